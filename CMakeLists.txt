@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.20)
+project(uam VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(UAM_WERROR "Treat warnings as errors" OFF)
+option(UAM_BUILD_TESTS "Build the GoogleTest suites" ON)
+set(UAM_GOLDEN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/golden"
+    CACHE PATH "Golden cases from the independent 50-digit implementation")
+
+# A missing dependency stops configuration with the Debian package that provides it.
+macro(uam_require found package)
+  if(NOT ${found})
+    message(FATAL_ERROR "uam: missing dependency; install the Debian package '${package}' "
+                        "(or run scripts/install-deps.sh)")
+  endif()
+endmacro()
+
+find_package(Eigen3 3.4 QUIET NO_MODULE)
+uam_require(Eigen3_FOUND libeigen3-dev)
+find_package(nlohmann_json 3 QUIET)
+uam_require(nlohmann_json_FOUND nlohmann-json3-dev)
+find_package(CLI11 QUIET)
+uam_require(CLI11_FOUND libcli11-dev)
+
+add_library(uam_warnings INTERFACE)
+target_compile_options(uam_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                              -Wno-sign-conversion)
+if(UAM_WERROR)
+  target_compile_options(uam_warnings INTERFACE -Werror)
+endif()
+
+add_subdirectory(solver)
+add_subdirectory(experiments)
+
+if(UAM_BUILD_TESTS)
+  find_package(GTest QUIET)
+  uam_require(GTest_FOUND libgtest-dev)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

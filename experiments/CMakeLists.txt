@@ -1,0 +1,9 @@
+# Experiment drivers behind the one `uam` command.
+add_library(uam_experiments eval.cpp demo.cpp output.cpp svg.cpp)
+target_include_directories(uam_experiments PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(uam_experiments PUBLIC uam::solver nlohmann_json::nlohmann_json
+                                      PRIVATE uam_warnings)
+
+add_executable(uam main.cpp)
+target_link_libraries(uam PRIVATE uam_experiments CLI11::CLI11 uam_warnings)
+set_target_properties(uam PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

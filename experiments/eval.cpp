@@ -1,0 +1,171 @@
+#include "experiments/eval.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <istream>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+
+#include "solver/solve.hpp"
+
+namespace uam {
+
+namespace {
+
+using nlohmann::json;
+
+// Thrown for a line that does not follow the input format; its text is the message.
+struct InputError {
+  std::string message;
+};
+
+void append_number(std::string& out, double x) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 17);
+  out.append(buf, r.ptr);
+}
+
+std::string failure_line(const std::string& id, const char* reason, const std::string& message) {
+  return "{\"id\":" + id + ",\"exists\":false,\"reason\":\"" + reason +
+         "\",\"message\":" + json(message).dump() + "}";
+}
+
+double finite_number(const json& v, const std::string& where) {
+  if (!v.is_number()) throw InputError{where + " is not a number"};
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) throw InputError{where + " is not finite"};
+  return x;
+}
+
+// Dimension of a pose: its number of points minus one, checked against its points' lengths.
+int pose_dimension(const json& pose, const std::string& where) {
+  if (!pose.is_array() || pose.empty()) throw InputError{where + " is not a list of points"};
+  const int d = static_cast<int>(pose.size()) - 1;
+  if (d != 2 && d != 3)
+    throw InputError{where + " has " + std::to_string(pose.size()) +
+                     " points; a pose has 3 (2D triangle) or 4 (3D tetrahedron)"};
+  for (std::size_t i = 0; i < pose.size(); ++i)
+    if (!pose[i].is_array() || static_cast<int>(pose[i].size()) != d)
+      throw InputError{where + " point " + std::to_string(i) + " is not a list of " +
+                       std::to_string(d) + " numbers (a " + std::to_string(d) +
+                       "D pose has " + std::to_string(d + 1) + " points)"};
+  return d;
+}
+
+template <int D>
+Vertices<D> read_pose(const json& pose, const std::string& where) {
+  Vertices<D> v;
+  for (int i = 0; i <= D; ++i)
+    for (int k = 0; k < D; ++k)
+      v(k, i) = finite_number(pose[i][k], where + " point " + std::to_string(i) + " coordinate " +
+                                              std::to_string(k));
+  return v;
+}
+
+template <int D>
+std::string answer(const std::string& id, Method method, const json& poses,
+                   const std::vector<double>& times, bool* exists) {
+  std::vector<Vertices<D>> vs;
+  for (std::size_t p = 0; p < poses.size(); ++p)
+    vs.push_back(read_pose<D>(poses[p], "pose " + std::to_string(p)));
+  const Result<Motion<D>> motion = solve<D>(method, vs);
+  if (!motion) return failure_line(id, reason_name(motion.failure().reason), motion.failure().message);
+  std::string out = "{\"id\":" + id + ",\"exists\":true,\"frames\":[";
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const Vertices<D> v = motion->vertices(times[i]);
+    if (!v.allFinite()) {
+      std::ostringstream msg;
+      msg.precision(17);
+      msg << "the pose at t = " << times[i] << " is beyond the range of double precision";
+      throw InputError{msg.str()};
+    }
+    out += i ? ",[" : "[";
+    for (int p = 0; p <= D; ++p) {
+      out += p ? ",[" : "[";
+      for (int k = 0; k < D; ++k) {
+        if (k) out += ',';
+        append_number(out, v(k, p));
+      }
+      out += ']';
+    }
+    out += ']';
+  }
+  out += "]}";
+  *exists = true;
+  return out;
+}
+
+}  // namespace
+
+std::string eval_line(const std::string& line, bool* invalid, bool* exists) {
+  *invalid = false;
+  *exists = false;
+  std::string id = "null";
+  try {
+    json in;
+    try {
+      in = json::parse(line);
+    } catch (const json::parse_error& e) {
+      throw InputError{std::string("the line is not valid JSON: ") + e.what()};
+    } catch (const json::out_of_range& e) {
+      throw InputError{std::string("a number is out of the range of double: ") + e.what()};
+    }
+    if (!in.is_object()) throw InputError{"the line is not a JSON object"};
+    if (in.contains("id")) id = in["id"].dump();
+    if (!in.contains("method") || !in["method"].is_string())
+      throw InputError{"field \"method\" is missing or not a string"};
+    const std::string name = in["method"].get<std::string>();
+    Method method;
+    if (name == "sam")
+      method = Method::kSam;
+    else if (name == "uam-rest")
+      method = Method::kUamRest;
+    else if (name == "uam-mid")
+      method = Method::kUamMid;
+    else
+      throw InputError{"unknown method \"" + name + "\" (expected sam, uam-rest or uam-mid)"};
+    if (!in.contains("poses") || !in["poses"].is_array())
+      throw InputError{"field \"poses\" is missing or not a list"};
+    const json& poses = in["poses"];
+    const std::size_t want = static_cast<std::size_t>(pose_count(method));
+    if (poses.size() != want)
+      throw InputError{"method " + name + " takes " + std::to_string(want) + " poses, got " +
+                       std::to_string(poses.size())};
+    const int d = pose_dimension(poses[0], "pose 0");
+    for (std::size_t p = 1; p < poses.size(); ++p)
+      if (pose_dimension(poses[p], "pose " + std::to_string(p)) != d)
+        throw InputError{"pose " + std::to_string(p) + " is not " + std::to_string(d) +
+                         "D like pose 0 (mixed dimensions)"};
+    if (!in.contains("times") || !in["times"].is_array())
+      throw InputError{"field \"times\" is missing or not a list"};
+    std::vector<double> times;
+    for (std::size_t i = 0; i < in["times"].size(); ++i)
+      times.push_back(finite_number(in["times"][i], "times[" + std::to_string(i) + "]"));
+    std::string out = d == 2 ? answer<2>(id, method, poses, times, exists)
+                             : answer<3>(id, method, poses, times, exists);
+    return out;
+  } catch (const InputError& e) {
+    *invalid = true;
+    return failure_line(id, "invalid-input", e.message);
+  } catch (const json::exception& e) {
+    *invalid = true;
+    return failure_line(id, "invalid-input", std::string("malformed input: ") + e.what());
+  }
+}
+
+EvalSummary run_eval(std::istream& in, std::ostream& out) {
+  EvalSummary s;
+  std::string line;
+  while (std::getline(in, line)) {
+    bool invalid = false, exists = false;
+    out << eval_line(line, &invalid, &exists) << '\n';
+    ++s.lines;
+    s.invalid += invalid;
+    s.exists += exists;
+  }
+  out.flush();
+  return s;
+}
+
+}  // namespace uam

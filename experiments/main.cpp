@@ -1,0 +1,69 @@
+// `uam`: the one command of the project. Subcommands:
+//   eval  JSON Lines in, one answer per line out (experiments/eval.hpp)
+//   demo  the default experiment: built-in configurations through every method, written as
+//         CSV / JSON with SVG figures (experiments/demo.hpp)
+#include <CLI/CLI.hpp>
+#include <fstream>
+#include <iostream>
+
+#include "experiments/demo.hpp"
+#include "experiments/eval.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "uam: steady (SAM) and uniformly accelerated (UAM) affine motions in closed form.\n"
+      "Run 'uam <command> --help' for the options of a command."};
+  app.require_subcommand(1);
+
+  auto* eval = app.add_subcommand(
+      "eval",
+      "Read JSON Lines cases on stdin, write one JSON answer per line on stdout.\n"
+      "Case: {\"id\": ..., \"method\": \"sam\"|\"uam-rest\"|\"uam-mid\", \"poses\": [P0, (Pm,) P1],"
+      " \"times\": [t, ...]}\nExit status: 0 when every line was valid, 2 when any was not.");
+  std::string eval_input = "-", eval_output = "-";
+  eval->add_option("-i,--input", eval_input, "input file ('-': stdin)")->capture_default_str();
+  eval->add_option("-o,--output", eval_output, "output file ('-': stdout)")->capture_default_str();
+
+  auto* demo = app.add_subcommand(
+      "demo", "Run built-in configurations through sam, uam-rest and uam-mid; write CSV, JSON "
+              "and SVG figures to the results folder.");
+  uam::DemoOptions demo_options;
+  demo->add_option("-o,--out", demo_options.out_dir, "results folder")->capture_default_str();
+  demo->add_option("-n,--frames", demo_options.frames, "frames sampled per motion")
+      ->check(CLI::Range(2, 100000))
+      ->capture_default_str();
+
+  CLI11_PARSE(app, argc, argv);
+
+  if (*eval) {
+    std::ifstream fin;
+    std::ofstream fout;
+    std::istream* in = &std::cin;
+    std::ostream* out = &std::cout;
+    if (eval_input != "-") {
+      fin.open(eval_input);
+      if (!fin) {
+        std::cerr << "uam eval: cannot open input file '" << eval_input << "'\n";
+        return 1;
+      }
+      in = &fin;
+    }
+    if (eval_output != "-") {
+      fout.open(eval_output);
+      if (!fout) {
+        std::cerr << "uam eval: cannot open output file '" << eval_output << "'\n";
+        return 1;
+      }
+      out = &fout;
+    }
+    std::ios::sync_with_stdio(false);
+    const uam::EvalSummary s = uam::run_eval(*in, *out);
+    if (!*out) {
+      std::cerr << "uam eval: writing the answers failed\n";
+      return 1;
+    }
+    return s.invalid > 0 ? 2 : 0;
+  }
+  if (*demo) return uam::run_demo(demo_options, std::cout, std::cerr);
+  return 0;
+}

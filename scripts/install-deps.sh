@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian packages uam builds against (idempotent, apt only).
+# Usage: scripts/install-deps.sh   (as root, or with sudo available)
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev      # fixed-size linear algebra (solver), MatrixFunctions (reference)
+  libboost-dev       # Boost.Odeint (reference ODE integration, header-only)
+  libceres-dev       # least-squares reference fit
+  libgtest-dev       # tests
+  libbenchmark-dev   # bench
+  nlohmann-json3-dev # JSON Lines I/O of `uam eval`
+  libcli11-dev       # command line of `uam`
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

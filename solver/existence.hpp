@@ -1,0 +1,19 @@
+// Existence of real motions (MATH.md, "Existence (real, primary branch)").
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "solver/result.hpp"
+#include "solver/spectrum.hpp"
+
+namespace uam {
+
+/// The principal real function exists iff no real eigenvalue of the linear part lies on the
+/// branch cut (-inf, cut_end]: cut_end = 0 for log (SAM), -1 for arccosh^2 (UAM, both cases).
+/// An eigenvalue at cut_end = -1 itself is the branch point (a half turn): reported as such.
+/// Returns the failure naming the eigenvalue and the cut, or nothing when the motion exists.
+std::optional<Failure> branch_cut_failure(const Spectrum& linear, double cut_end,
+                                          const std::string& matrix, const std::string& function);
+
+}  // namespace uam

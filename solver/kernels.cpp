@@ -1,0 +1,180 @@
+#include "solver/kernels.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "solver/jet.hpp"
+#include "solver/thresholds.hpp"
+
+namespace uam {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Distance from z to the real ray (-inf, a].
+double distance_to_ray(cplx z, double a) {
+  return z.real() > a ? std::abs(z - a) : std::abs(z.imag());
+}
+
+}  // namespace
+
+// ---- log ---------------------------------------------------------------------------------
+
+cplx LogKernel::value(cplx z) const {
+  if (z.imag() == 0.0 && z.real() > 0.0) return std::log(z.real());
+  return std::log(z);
+}
+
+double LogKernel::cluster_radius(cplx z) const { return distance_to_ray(z, 0.0); }
+
+TaylorCentre LogKernel::centre(cplx mean, double) const {
+  return {mean, distance_to_ray(mean, 0.0)};
+}
+
+void LogKernel::taylor(cplx c, int order, cplx* out) const {
+  out[0] = value(c);
+  const cplx inv = 1.0 / c;
+  cplx p = inv;  // c^-k
+  for (int k = 1; k <= order; ++k, p *= inv) out[k] = (k % 2 == 1 ? 1.0 : -1.0) * p / double(k);
+}
+
+// ---- arccosh^2 -----------------------------------------------------------------------------
+
+cplx AcoshSquaredKernel::value(cplx z) const {
+  if (z.imag() == 0.0) {
+    const double x = z.real();
+    if (x >= 1.0) {
+      const double e = x - 1.0;  // acosh(1 + e) = log1p(e + sqrt(e (2 + e))), accurate near 1
+      const double th = std::log1p(e + std::sqrt(e * (2.0 + e)));
+      return th * th;
+    }
+    if (x >= -1.0) {
+      const double th = std::acos(x);  // acosh(x) = i acos(x) on [-1, 1]
+      return -th * th;
+    }
+  }
+  const cplx th = std::acosh(z);
+  return th * th;
+}
+
+double AcoshSquaredKernel::cluster_radius(cplx z) const { return distance_to_ray(z, -1.0); }
+
+TaylorCentre AcoshSquaredKernel::centre(cplx mean, double spread) const {
+  // The series about 1 converges up to the branch point -1 (radius 2). Away from 1 the
+  // coefficients come from sqrt(z - 1) sqrt(z + 1), singular at 1 as well: keep 1 outside twice
+  // the spread, or expand about 1 itself.
+  const double to_one = std::abs(mean - 1.0);
+  if (to_one <= std::max(0.5, 2.0 * spread)) return {cplx(1.0), 2.0};
+  return {mean, std::min(distance_to_ray(mean, -1.0), to_one)};
+}
+
+void AcoshSquaredKernel::taylor(cplx c, int order, cplx* out) const {
+  if (c == cplx(1.0)) {
+    // (x^2 - 1) y'' + x y' = 2 at x = 1 gives a_{k+1} = -k^2 a_k / ((2k + 1)(k + 1)), a_1 = 2.
+    out[0] = 0.0;
+    if (order >= 1) out[1] = 2.0;
+    for (int k = 1; k < order; ++k) out[k + 1] = -double(k) * k * out[k] / ((2.0 * k + 1) * (k + 1));
+    return;
+  }
+  // theta = acosh z, theta' = 1 / (sqrt(z - 1) sqrt(z + 1)) (principal roots), y = theta^2.
+  const Jet x = Jet::variable(order, c);
+  const Jet dtheta = pow(x - Jet(order, 1.0), -0.5) * pow(x + Jet(order, 1.0), -0.5);
+  const Jet theta = dtheta.integral(std::acosh(c));
+  const Jet y = theta * theta;
+  for (int k = 0; k <= order; ++k) out[k] = y[k];
+}
+
+// ---- exp(t z) ------------------------------------------------------------------------------
+
+cplx ExpKernel::value(cplx z) const {
+  if (z.imag() == 0.0) return std::exp(t_ * z.real());
+  return std::exp(t_ * z);
+}
+
+// Entire: a series about any centre converges; the radius caps |t (z - c)| so that few terms do.
+double ExpKernel::cluster_radius(cplx) const { return t_ == 0.0 ? kInf : 4.0 / std::abs(t_); }
+
+TaylorCentre ExpKernel::centre(cplx mean, double) const { return {mean, cluster_radius(mean)}; }
+
+void ExpKernel::taylor(cplx c, int order, cplx* out) const {
+  out[0] = value(c);
+  for (int k = 1; k <= order; ++k) out[k] = out[k - 1] * (t_ / double(k));
+}
+
+// ---- cosh(t sqrt u), sinh(t sqrt u) / sqrt u -------------------------------------------------
+
+namespace {
+
+// Entire in u, but the Taylor coefficients away from 0 come from sqrt(u): singular at 0.
+// Near 0 (|t^2 u| small) the series about 0 itself is used.
+double entire_sqrt_radius(double t, cplx u) {
+  if (t == 0.0) return kInf;
+  return std::max(std::abs(u), 1.0 / (t * t));
+}
+
+TaylorCentre entire_sqrt_centre(double t, cplx mean, double spread) {
+  const double t2 = t * t;
+  if (t2 * (std::abs(mean) + spread) <= thresholds::kEntireSeriesAtZero)
+    return {cplx(0.0), t == 0.0 ? kInf : 2.0 * thresholds::kEntireSeriesAtZero / t2};
+  return {mean, std::abs(mean)};
+}
+
+}  // namespace
+
+cplx CoshSqrtKernel::value(cplx u) const {
+  if (u.imag() == 0.0) {
+    const double x = u.real();
+    return x >= 0.0 ? std::cosh(t_ * std::sqrt(x)) : std::cos(t_ * std::sqrt(-x));
+  }
+  return std::cosh(t_ * std::sqrt(u));
+}
+
+double CoshSqrtKernel::cluster_radius(cplx u) const { return entire_sqrt_radius(t_, u); }
+
+TaylorCentre CoshSqrtKernel::centre(cplx mean, double spread) const {
+  return entire_sqrt_centre(t_, mean, spread);
+}
+
+void CoshSqrtKernel::taylor(cplx c, int order, cplx* out) const {
+  if (c == cplx(0.0)) {
+    // a_k = t^(2k) / (2k)!
+    out[0] = 1.0;
+    for (int k = 1; k <= order; ++k) out[k] = out[k - 1] * (t_ * t_ / ((2.0 * k - 1) * (2.0 * k)));
+    return;
+  }
+  const Jet w = t_ * pow(Jet::variable(order, c), 0.5);
+  const Jet y = 0.5 * (exp(w) + exp(-1.0 * w));
+  for (int k = 0; k <= order; ++k) out[k] = y[k];
+}
+
+cplx SinhcSqrtKernel::value(cplx u) const {
+  if (u.imag() == 0.0) {
+    const double x = u.real();
+    if (x == 0.0) return t_;
+    const double w = std::sqrt(std::abs(x));
+    return x > 0.0 ? std::sinh(t_ * w) / w : std::sin(t_ * w) / w;
+  }
+  const cplx w = std::sqrt(u);
+  return std::sinh(t_ * w) / w;
+}
+
+double SinhcSqrtKernel::cluster_radius(cplx u) const { return entire_sqrt_radius(t_, u); }
+
+TaylorCentre SinhcSqrtKernel::centre(cplx mean, double spread) const {
+  return entire_sqrt_centre(t_, mean, spread);
+}
+
+void SinhcSqrtKernel::taylor(cplx c, int order, cplx* out) const {
+  if (c == cplx(0.0)) {
+    // a_k = t^(2k+1) / (2k+1)!
+    out[0] = t_;
+    for (int k = 1; k <= order; ++k) out[k] = out[k - 1] * (t_ * t_ / ((2.0 * k) * (2.0 * k + 1)));
+    return;
+  }
+  const Jet w = pow(Jet::variable(order, c), 0.5);
+  const Jet y = (0.5 * (exp(t_ * w) - exp(-t_ * w))) / w;
+  for (int k = 0; k <= order; ++k) out[k] = y[k];
+}
+
+}  // namespace uam

@@ -1,0 +1,91 @@
+// Scalar functions ("kernels") that the solver lifts to matrices, each with what its divided
+// differences at clustered eigenvalues need: values, Taylor coefficients about a centre, and the
+// radius within which that Taylor series can be trusted.
+#pragma once
+
+#include "solver/types.hpp"
+
+namespace uam {
+
+/// A Taylor centre for a cluster of nodes and the radius within which its series is trusted
+/// (the distance to the nearest singularity or branch cut of f or of the formulas that give its
+/// coefficients).
+struct TaylorCentre {
+  cplx point;
+  double radius;
+};
+
+class Kernel {
+ public:
+  virtual ~Kernel() = default;
+  /// f(z), principal branch, accurate for every z off the branch cut.
+  virtual cplx value(cplx z) const = 0;
+  /// Distance from z to the nearest singularity or cut of f (infinity for entire f, capped at
+  /// the scale beyond which a single series needs too many terms).
+  virtual double cluster_radius(cplx z) const = 0;
+  /// Where to centre the Taylor series of a cluster with this mean and spread (max |z - mean|).
+  virtual TaylorCentre centre(cplx mean, double spread) const = 0;
+  /// Taylor coefficients out[k] = f^(k)(c) / k!, k = 0..order.
+  virtual void taylor(cplx c, int order, cplx* out) const = 0;
+};
+
+/// log z, principal branch, cut (-inf, 0]. SAM: L = log G1 (MATH.md).
+class LogKernel final : public Kernel {
+ public:
+  cplx value(cplx z) const override;
+  double cluster_radius(cplx z) const override;
+  TaylorCentre centre(cplx mean, double spread) const override;
+  void taylor(cplx c, int order, cplx* out) const override;
+};
+
+/// arccosh(z)^2, analytic at z = 1 (= 2 (z-1) - (z-1)^2 / 3 + ...), cut (-inf, -1].
+/// UAM: K = arccosh(G1)^2 (case 1) and K = 4 arccosh(c)^2 (case 2) (MATH.md).
+class AcoshSquaredKernel final : public Kernel {
+ public:
+  cplx value(cplx z) const override;
+  double cluster_radius(cplx z) const override;
+  TaylorCentre centre(cplx mean, double spread) const override;
+  void taylor(cplx c, int order, cplx* out) const override;
+};
+
+/// exp(t z), entire. SAM: A(t) = exp(t L).
+class ExpKernel final : public Kernel {
+ public:
+  explicit ExpKernel(double t) : t_(t) {}
+  cplx value(cplx z) const override;
+  double cluster_radius(cplx z) const override;
+  TaylorCentre centre(cplx mean, double spread) const override;
+  void taylor(cplx c, int order, cplx* out) const override;
+
+ private:
+  double t_;
+};
+
+/// cosh(t sqrt u) = sum (t^2 u)^k / (2k)!, entire in u. UAM: C(t) = cosh(t sqrt K) (MATH.md).
+class CoshSqrtKernel final : public Kernel {
+ public:
+  explicit CoshSqrtKernel(double t) : t_(t) {}
+  cplx value(cplx u) const override;
+  double cluster_radius(cplx u) const override;
+  TaylorCentre centre(cplx mean, double spread) const override;
+  void taylor(cplx c, int order, cplx* out) const override;
+
+ private:
+  double t_;
+};
+
+/// sinh(t sqrt u) / sqrt u = sum t^(2k+1) u^k / (2k+1)!, entire in u.
+/// UAM: S(t) = sinh(t sqrt K) / sqrt K (MATH.md).
+class SinhcSqrtKernel final : public Kernel {
+ public:
+  explicit SinhcSqrtKernel(double t) : t_(t) {}
+  cplx value(cplx u) const override;
+  double cluster_radius(cplx u) const override;
+  TaylorCentre centre(cplx mean, double spread) const override;
+  void taylor(cplx c, int order, cplx* out) const override;
+
+ private:
+  double t_;
+};
+
+}  // namespace uam

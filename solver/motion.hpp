@@ -1,0 +1,96 @@
+// An affine motion A(t) relative to the first pose, with A(0) = I and A'' = A K (MATH.md):
+//   UAM: A(t) = C(t) + V S(t), C(t) = cosh(t sqrt K), S(t) = sinh(t sqrt K) / sqrt K,
+//        A'(t) = K S(t) + V C(t), A''(t) = A(t) K;
+//   SAM: A(t) = exp(t L), A' = A L, A'' = A L^2 (so K = L^2, V = L).
+// C and S are entire in K, so no square root of K is ever formed. World frames are
+// F(t) = F0 A(t), with F0 the frame of the first pose.
+#pragma once
+
+#include "solver/kernels.hpp"
+#include "solver/matrix_function.hpp"
+#include "solver/pose.hpp"
+
+namespace uam {
+
+/// A(t) and its first two time derivatives.
+template <int D>
+struct MotionState {
+  Hom<D> pose;          // A(t)
+  Hom<D> velocity;      // A'(t)
+  Hom<D> acceleration;  // A''(t)
+};
+
+template <int D>
+class Motion {
+ public:
+  /// The steady motion A(t) = exp(t L) from the frame F0 (L: homogeneous, corner 0).
+  static Motion steady(const Hom<D>& world_from_local0, const Hom<D>& log_motion) {
+    return Motion(world_from_local0, log_motion * log_motion, log_motion, log_motion, true);
+  }
+  /// The uniformly accelerated motion with A(0) = I, A'(0) = V, A'' = A K from the frame F0.
+  static Motion accelerated(const Hom<D>& world_from_local0, const Hom<D>& k, const Hom<D>& v) {
+    return Motion(world_from_local0, k, v, k, false);
+  }
+
+  bool is_steady() const { return steady_; }
+  /// Frame of the first pose, F0.
+  const Hom<D>& world_from_local0() const { return f0_; }
+  /// The constant local acceleration K = A^-1 A'' (L^2 for a SAM).
+  const Hom<D>& local_acceleration() const { return k_; }
+  /// The initial local velocity V = A'(0) (L for a SAM).
+  const Hom<D>& initial_velocity() const { return v_; }
+  /// L = A^-1 A' of a SAM (meaningful only when is_steady()).
+  const Hom<D>& local_velocity() const { return v_; }
+
+  /// A(t), A'(t), A''(t) relative to the first pose. Cost: the divided differences of two
+  /// entire kernels (one for a SAM) at the D+1 eigenvalues of K (or L) and a few products.
+  MotionState<D> relative_state(double t) const {
+    MotionState<D> s;
+    if (steady_) {
+      s.pose = generator_(ExpKernel(t));
+      s.velocity = s.pose * v_;
+      s.acceleration = s.velocity * v_;
+    } else {
+      const Hom<D> c = generator_(CoshSqrtKernel(t));
+      const Hom<D> sh = generator_(SinhcSqrtKernel(t));
+      s.pose = c + v_ * sh;
+      s.velocity = k_ * sh + v_ * c;
+      s.acceleration = s.pose * k_;
+    }
+    return s;
+  }
+  Hom<D> relative_pose(double t) const { return relative_state(t).pose; }
+
+  /// World frame F(t) = F0 A(t) and its derivatives.
+  MotionState<D> state(double t) const {
+    MotionState<D> s = relative_state(t);
+    s.pose = f0_ * s.pose;
+    s.velocity = f0_ * s.velocity;
+    s.acceleration = f0_ * s.acceleration;
+    return s;
+  }
+  Hom<D> pose(double t) const { return f0_ * relative_pose(t); }
+  /// Vertex positions at t (column k: vertex k).
+  Vertices<D> vertices(double t) const { return vertices_of<D>(pose(t)); }
+  /// Vertex velocities and accelerations at t.
+  Vertices<D> vertex_velocities(double t) const { return vertices_of<D>(state(t).velocity); }
+  Vertices<D> vertex_accelerations(double t) const {
+    return vertices_of<D>(state(t).acceleration);
+  }
+
+ private:
+  Motion(const Hom<D>& f0, const Hom<D>& k, const Hom<D>& v, const Hom<D>& generator, bool steady)
+      : f0_(f0),
+        k_(k),
+        v_(v),
+        steady_(steady),
+        generator_(generator, homogeneous_spectrum<D>(generator)) {}
+
+  Hom<D> f0_;
+  Hom<D> k_;
+  Hom<D> v_;
+  bool steady_;
+  MatrixFunction<D + 1> generator_;  // functions of L (SAM) or of K (UAM)
+};
+
+}  // namespace uam

@@ -1,0 +1,35 @@
+// Poses (triangles, tetrahedra) and their homogeneous frames.
+#pragma once
+
+#include <string>
+
+#include "solver/result.hpp"
+#include "solver/types.hpp"
+
+namespace uam {
+
+/// The frame of a pose, F = [[p1 - p0, ..., pD - p0, p0], [0, 1]] (MATH.md): it maps local
+/// coordinates (vertex 0 at the origin, vertex k at e_k) to world coordinates.
+/// Fails with kInvalidInput on non-finite coordinates and with kDegeneratePose when the
+/// normalised volume |det E| / prod |e_i| is below thresholds::kDegeneratePose (collinear or
+/// coplanar vertices, or coincident ones), judged independently of the pose's size.
+template <int D>
+Result<Hom<D>> world_from_local(const Vertices<D>& pose, const std::string& name);
+
+/// Vertices of the frame F: p0 = translation column, pk = p0 + k-th linear column.
+template <int D>
+Vertices<D> vertices_of(const Hom<D>& frame) {
+  Vertices<D> v;
+  v.col(0) = frame.template topRightCorner<D, 1>();
+  for (int k = 1; k <= D; ++k) v.col(k) = v.col(0) + frame.template block<D, 1>(0, k - 1);
+  return v;
+}
+
+/// Images of the vertex velocities (or accelerations) under a derivative F' of a frame:
+/// p0' = translation column, pk' = p0' + k-th linear column (same map as vertices_of).
+template <int D>
+Vertices<D> vertex_derivatives_of(const Hom<D>& frame_derivative) {
+  return vertices_of<D>(frame_derivative);
+}
+
+}  // namespace uam

@@ -1,0 +1,42 @@
+// Poses to motions in closed form: SAM, UAM from rest (thesis sec. 3.4), UAM through an
+// intermediate pose at t = 1/2 (thesis sec. 3.5, ch. 5), in 2D and 3D.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "solver/motion.hpp"
+
+namespace uam {
+
+enum class Method { kSam, kUamRest, kUamMid };
+
+/// "sam", "uam-rest", "uam-mid".
+const char* method_name(Method m);
+/// Number of poses the method interpolates (2 or 3).
+int pose_count(Method m);
+
+/// SAM: A(t) = G1^t = exp(t L), L = log G1 (principal), G1 = F0^-1 F1.
+/// Exists iff the linear part of G1 has no real eigenvalue in (-inf, 0] (MATH.md).
+template <int D>
+Result<Motion<D>> solve_sam(const Vertices<D>& p0, const Vertices<D>& p1);
+
+/// UAM from rest (thesis case 1): A(0) = I, A'(0) = 0, A(1) = G1, so
+/// A(t) = cosh(t arccosh G1) = T_t(G1), K = (arccosh G1)^2 (principal).
+/// Exists iff the linear part of G1 has no real eigenvalue in (-inf, -1] (MATH.md).
+template <int D>
+Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1);
+
+/// UAM through Gm = F0^-1 Fm at t = 1/2 (thesis case 2): with c = C(1/2) = Fm^-1 (F0 + F1) / 2
+/// (the doubling formula, MATH.md), K = 4 arccosh(c)^2 and V = (Gm - c) S(1/2)^-1, so that
+/// A(t) = T_2t(c) + (Gm - c) U_2t-1(c). Exists iff the linear part of c has no real eigenvalue
+/// in (-inf, -1] (MATH.md).
+template <int D>
+Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
+                                const Vertices<D>& p1);
+
+/// Dispatch on the method: `poses` holds pose_count(m) poses.
+template <int D>
+Result<Motion<D>> solve(Method m, const std::vector<Vertices<D>>& poses);
+
+}  // namespace uam

@@ -1,0 +1,51 @@
+// Eigenvalues of real 2x2 and 3x3 matrices in closed form (trace / discriminant, cubic).
+#pragma once
+
+#include <array>
+
+#include "solver/types.hpp"
+
+namespace uam {
+
+/// Eigenvalues ("nodes") of a real matrix, at most four, closed under conjugation and
+/// ordered with a complex pair first: {z, conj z, reals...}. Multiple eigenvalues repeat.
+struct Spectrum {
+  std::array<cplx, 4> node{};
+  int size = 0;
+  bool has_pair = false;  // node[0], node[1] are a complex-conjugate pair (Im node[0] > 0)
+
+  void push_real(double x) { node[size++] = cplx(x, 0.0); }
+};
+
+/// Eigenvalues of a real 2x2 matrix X: tau +- sqrt(Delta), tau = tr X / 2,
+/// Delta = ((x00 - x11) / 2)^2 + x01 x10 (= tau^2 - det X without its cancellation; MATH.md).
+/// A real pair is formed as q = tau + sign(tau) sqrt(Delta) and det X / q, so neither root
+/// suffers cancellation. Cost: one square root.
+Spectrum spectrum_2x2(const Eigen::Matrix2d& x);
+
+/// Eigenvalues of a real 3x3 matrix: one real root mu of the characteristic cubic of
+/// X - (tr X / 3) I (trigonometric / Cardano form, the most isolated root when all three are
+/// real, polished by Newton), then the other two from the deflated quadratic, whose sum and
+/// product are accurate even when those two are (nearly) equal. Cost: a cube root or
+/// acos + cos, one square root.
+Spectrum spectrum_3x3(const Eigen::Matrix3d& x);
+
+/// Spectrum of the linear part of a homogeneous matrix (D = 2 or 3).
+template <int D>
+Spectrum linear_spectrum(const Hom<D>& m) {
+  if constexpr (D == 2) {
+    return spectrum_2x2(m.template topLeftCorner<2, 2>());
+  } else {
+    return spectrum_3x3(m.template topLeftCorner<3, 3>());
+  }
+}
+
+/// Spectrum of a homogeneous matrix: its linear spectrum plus the corner entry.
+template <int D>
+Spectrum homogeneous_spectrum(const Hom<D>& m) {
+  Spectrum s = linear_spectrum<D>(m);
+  s.push_real(m(D, D));
+  return s;
+}
+
+}  // namespace uam

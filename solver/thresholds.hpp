@@ -1,0 +1,33 @@
+// Every numerical threshold of the solver, with the reason for its value.
+#pragma once
+
+#include <limits>
+
+namespace uam::thresholds {
+
+inline constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+/// A pose is degenerate when its normalised volume |det(e_1..e_D)| / prod |e_i| (the sine of
+/// the angle between the edges in 2D) is below this. The relative motion F0^-1 F1 amplifies
+/// relative input rounding by about 1 / (normalised volume); below 1e-10 fewer than six
+/// significant digits of the motion would survive, so no answer could be trusted.
+inline constexpr double kDegeneratePose = 1e-10;
+
+/// Two eigenvalues are evaluated as one cluster (by a Taylor series about a common centre)
+/// when they are closer than this fraction of the convergence radius of the function there.
+/// Beyond it the Newton quotient (f(a) - f(b)) / (a - b) loses at most log10(1 / 0.25) digits
+/// per level; within it the series' convergence ratio stays below the limit below.
+inline constexpr double kClusterFraction = 0.25;
+
+/// Largest admitted ratio (distance of a node from the Taylor centre) / (convergence radius).
+/// At 1/2, 53 terms reach double precision; a cluster spread wider is split into Newton quotients.
+inline constexpr double kMaxSeriesRatio = 0.5;
+
+/// Upper bound on Taylor terms for a divided difference; enough for kMaxSeriesRatio.
+inline constexpr int kMaxTaylorOrder = 64;
+
+/// Entire kernels cosh(t sqrt u), sinh(t sqrt u)/sqrt u are expanded about u = 0 while
+/// |t^2 u| stays below this: their series terms peak near 45 times the result, losing < 2 digits.
+inline constexpr double kEntireSeriesAtZero = 32.0;
+
+}  // namespace uam::thresholds
