@@ -31,13 +31,12 @@ Eigen::MatrixXd triangle(double x0, double y0, double x1, double y1, double x2, 
 }
 
 // The pose p mapped by the affine map x -> a x + b.
-Eigen::MatrixXd mapped(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen::MatrixXd& p) {
+Eigen::MatrixXd mapped(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
+                       const Eigen::MatrixXd& p) {
   return (a * p).colwise() + b;
 }
 
-Eigen::Matrix2d rotation(double angle) {
-  return Eigen::Rotation2Dd(angle).toRotationMatrix();
-}
+Eigen::Matrix2d rotation(double angle) { return Eigen::Rotation2Dd(angle).toRotationMatrix(); }
 
 std::vector<Configuration> configurations() {
   const double pi = std::numbers::pi;
@@ -46,16 +45,21 @@ std::vector<Configuration> configurations() {
   {
     Eigen::Matrix2d s;
     s << 1.6, 0.0, 0.0, 0.7;
-    cs.push_back({"turn-and-stretch-2d", "2D: a 120 degree turn with an anisotropic stretch", 2,
-                  {t0, mapped(rotation(pi / 3) * Eigen::Matrix2d::Identity() * 1.2,
-                              Eigen::Vector2d(1.2, 0.9), t0),
+    cs.push_back({"turn-and-stretch-2d",
+                  "2D: a 120 degree turn with an anisotropic stretch",
+                  2,
+                  {t0,
+                   mapped(rotation(pi / 3) * Eigen::Matrix2d::Identity() * 1.2,
+                          Eigen::Vector2d(1.2, 0.9), t0),
                    mapped(rotation(2 * pi / 3) * s, Eigen::Vector2d(1.5, 2.0), t0)}});
   }
   {
     Eigen::Matrix2d sh, half;
     sh << 1.0, 2.0, 0.0, 1.0;
     half << 1.0, 1.0, 0.0, 1.0;
-    cs.push_back({"shear-2d", "2D: a pure shear (a Jordan block at eigenvalue 1)", 2,
+    cs.push_back({"shear-2d",
+                  "2D: a pure shear (a Jordan block at eigenvalue 1)",
+                  2,
                   {t0, mapped(half, Eigen::Vector2d(0.8, 0.4), t0),
                    mapped(sh, Eigen::Vector2d(1.5, 0.5), t0)}});
   }
@@ -74,17 +78,18 @@ std::vector<Configuration> configurations() {
                   "2D: eigenvalues -2 and -0.5; no SAM and no UAM from rest (MATH.md), a UAM "
                   "through a midpoint exists",
                   2,
-                  {t0, mapped(rotation(pi / 2) * Eigen::DiagonalMatrix<double, 2>(1.4, 0.7),
-                              Eigen::Vector2d(0.5, 1.0), t0),
+                  {t0,
+                   mapped(rotation(pi / 2) * Eigen::DiagonalMatrix<double, 2>(1.4, 0.7),
+                          Eigen::Vector2d(0.5, 1.0), t0),
                    mapped(m, Eigen::Vector2d(1.0, 1.0), t0)}});
   }
   {
     Eigen::MatrixXd tet(3, 4);
     tet << 0, 1, 0, 0.2, 0, 0, 1, 0.3, 0, 0, 0, 1;
-    const Eigen::Matrix3d r = Eigen::AngleAxisd(2.0, Eigen::Vector3d(0.3, 0.4, 1).normalized())
-                                  .toRotationMatrix();
-    const Eigen::Matrix3d rm = Eigen::AngleAxisd(1.0, Eigen::Vector3d(0.3, 0.4, 1).normalized())
-                                   .toRotationMatrix();
+    const Eigen::Matrix3d r =
+        Eigen::AngleAxisd(2.0, Eigen::Vector3d(0.3, 0.4, 1).normalized()).toRotationMatrix();
+    const Eigen::Matrix3d rm =
+        Eigen::AngleAxisd(1.0, Eigen::Vector3d(0.3, 0.4, 1).normalized()).toRotationMatrix();
     Eigen::Matrix3d grow = Eigen::Vector3d(1.5, 0.8, 1.1).asDiagonal();
     cs.push_back({"screw-and-grow-3d",
                   "3D: a screw motion (rotation 2 rad about an axis plus a translation along "
@@ -137,12 +142,13 @@ Run run_method(const Configuration& c, Method m, int frames) {
   r.v = motion->initial_velocity();
   double size = 0.0;
   for (const auto& p : poses) size = std::max(size, p.cwiseAbs().maxCoeff());
-  const std::vector<double> at = m == Method::kUamMid ? std::vector<double>{0.0, 0.5, 1.0}
-                                                      : std::vector<double>{0.0, 1.0};
+  const std::vector<double> at =
+      m == Method::kUamMid ? std::vector<double>{0.0, 0.5, 1.0} : std::vector<double>{0.0, 1.0};
   for (std::size_t i = 0; i < at.size(); ++i)
-    r.boundary_error = std::max(
-        r.boundary_error, (motion->vertices(at[i]) - poses[i]).cwiseAbs().maxCoeff() / size);
-  const Hom<D> reference = motion->is_steady() ? motion->local_velocity() : motion->local_acceleration();
+    r.boundary_error = std::max(r.boundary_error,
+                                (motion->vertices(at[i]) - poses[i]).cwiseAbs().maxCoeff() / size);
+  const Hom<D> reference =
+      motion->is_steady() ? motion->local_velocity() : motion->local_acceleration();
   const double ref_norm = std::max(reference.norm(), 1e-300);
   for (int i = 0; i < frames; ++i) {
     const double t = double(i) / (frames - 1);
@@ -183,7 +189,10 @@ std::string figure(const Configuration& c, const std::vector<Run>& runs) {
   const double panel = 360, top = 60;
   Svg svg(panel * 3, panel + top + 30);
   svg.text({10, 24}, c.name + ": " + c.caption, 15);
-  svg.text({10, 46}, "input poses dark, frames every 1/8 light, vertex trails coloured (vertex 0 red, 1 green, 2 blue, 3 orange)", 12);
+  svg.text({10, 46},
+           "input poses dark, frames every 1/8 light, vertex trails coloured (vertex 0 red, 1 "
+           "green, 2 blue, 3 orange)",
+           12);
   double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
   auto extend = [&](const Eigen::MatrixXd& p) {
     for (int j = 0; j < p.cols(); ++j) {
@@ -207,9 +216,11 @@ std::string figure(const Configuration& c, const std::vector<Run>& runs) {
       return pts;
     };
     for (std::size_t i = 0; i < c.poses.size(); ++i)
-      if (r.method == Method::kUamMid || i != 1) svg.polygon(outline(c.poses[i]), "#333", "#888", 1.5);
+      if (r.method == Method::kUamMid || i != 1)
+        svg.polygon(outline(c.poses[i]), "#333", "#888", 1.5);
     if (!r.exists) {
-      svg.text({origin.x + panel / 2, origin.y + panel / 2}, "no motion: " + r.reason, 13, "middle");
+      svg.text({origin.x + panel / 2, origin.y + panel / 2}, "no motion: " + r.reason, 13,
+               "middle");
       continue;
     }
     const std::size_t n = r.vertices.size();
@@ -246,8 +257,8 @@ int run_demo(const DemoOptions& options, std::ostream& out, std::ostream& err) {
             << ",\"motions\":[";
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const Run& r = runs[k];
-      summary << (k ? "," : "") << "{\"method\":\"" << method_name(r.method) << "\",\"exists\":"
-              << (r.exists ? "true" : "false");
+      summary << (k ? "," : "") << "{\"method\":\"" << method_name(r.method)
+              << "\",\"exists\":" << (r.exists ? "true" : "false");
       if (!r.exists) {
         summary << ",\"reason\":\"" << r.reason << "\",\"message\":" << json_string(r.message)
                 << "}";

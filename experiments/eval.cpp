@@ -48,8 +48,8 @@ int pose_dimension(const json& pose, const std::string& where) {
   for (std::size_t i = 0; i < pose.size(); ++i)
     if (!pose[i].is_array() || static_cast<int>(pose[i].size()) != d)
       throw InputError{where + " point " + std::to_string(i) + " is not a list of " +
-                       std::to_string(d) + " numbers (a " + std::to_string(d) +
-                       "D pose has " + std::to_string(d + 1) + " points)"};
+                       std::to_string(d) + " numbers (a " + std::to_string(d) + "D pose has " +
+                       std::to_string(d + 1) + " points)"};
   return d;
 }
 
@@ -58,8 +58,8 @@ Vertices<D> read_pose(const json& pose, const std::string& where) {
   Vertices<D> v;
   for (int i = 0; i <= D; ++i)
     for (int k = 0; k < D; ++k)
-      v(k, i) = finite_number(pose[i][k], where + " point " + std::to_string(i) + " coordinate " +
-                                              std::to_string(k));
+      v(k, i) = finite_number(
+          pose[i][k], where + " point " + std::to_string(i) + " coordinate " + std::to_string(k));
   return v;
 }
 
@@ -70,7 +70,8 @@ std::string answer(const std::string& id, Method method, const json& poses,
   for (std::size_t p = 0; p < poses.size(); ++p)
     vs.push_back(read_pose<D>(poses[p], "pose " + std::to_string(p)));
   const Result<Motion<D>> motion = solve<D>(method, vs);
-  if (!motion) return failure_line(id, reason_name(motion.failure().reason), motion.failure().message);
+  if (!motion)
+    return failure_line(id, reason_name(motion.failure().reason), motion.failure().message);
   std::string out = "{\"id\":" + id + ",\"exists\":true,\"frames\":[";
   for (std::size_t i = 0; i < times.size(); ++i) {
     const Vertices<D> v = motion->vertices(times[i]);

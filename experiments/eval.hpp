@@ -12,9 +12,9 @@
 namespace uam {
 
 struct EvalSummary {
-  long lines = 0;     // input lines answered
-  long invalid = 0;   // lines answered with reason invalid-input
-  long exists = 0;    // lines answered with a motion
+  long lines = 0;    // input lines answered
+  long invalid = 0;  // lines answered with reason invalid-input
+  long exists = 0;   // lines answered with a motion
 };
 
 /// Answers every line of `in` on `out`, in order. A malformed line gets an invalid-input answer

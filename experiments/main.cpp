@@ -25,8 +25,9 @@ int main(int argc, char** argv) {
   eval->add_option("-o,--output", eval_output, "output file ('-': stdout)")->capture_default_str();
 
   auto* demo = app.add_subcommand(
-      "demo", "Run built-in configurations through sam, uam-rest and uam-mid; write CSV, JSON "
-              "and SVG figures to the results folder.");
+      "demo",
+      "Run built-in configurations through sam, uam-rest and uam-mid; write CSV, JSON "
+      "and SVG figures to the results folder.");
   uam::DemoOptions demo_options;
   demo->add_option("-o,--out", demo_options.out_dir, "results folder")->capture_default_str();
   demo->add_option("-n,--frames", demo_options.frames, "frames sampled per motion")

@@ -8,7 +8,6 @@ namespace uam {
 
 /// Writes `content` to `path` (via path + ".tmp" and a rename); creates parent folders.
 /// Returns false, with the reason in *error, on failure.
-bool write_file_atomically(const std::string& path, const std::string& content,
-                           std::string* error);
+bool write_file_atomically(const std::string& path, const std::string& content, std::string* error);
 
 }  // namespace uam

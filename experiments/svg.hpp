@@ -19,7 +19,8 @@ class Svg {
                 double opacity = 1.0);
   void polygon(const std::vector<Point2>& pts, const std::string& stroke, const std::string& fill,
                double width, double opacity = 1.0);
-  void text(Point2 at, const std::string& s, double size = 14.0, const std::string& anchor = "start");
+  void text(Point2 at, const std::string& s, double size = 14.0,
+            const std::string& anchor = "start");
   void circle(Point2 c, double r, const std::string& fill);
 
   std::string str() const;

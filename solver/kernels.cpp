@@ -74,7 +74,8 @@ void AcoshSquaredKernel::taylor(cplx c, int order, cplx* out) const {
     // (x^2 - 1) y'' + x y' = 2 at x = 1 gives a_{k+1} = -k^2 a_k / ((2k + 1)(k + 1)), a_1 = 2.
     out[0] = 0.0;
     if (order >= 1) out[1] = 2.0;
-    for (int k = 1; k < order; ++k) out[k + 1] = -double(k) * k * out[k] / ((2.0 * k + 1) * (k + 1));
+    for (int k = 1; k < order; ++k)
+      out[k + 1] = -double(k) * k * out[k] / ((2.0 * k + 1) * (k + 1));
     return;
   }
   // theta = acosh z, theta' = 1 / (sqrt(z - 1) sqrt(z + 1)) (principal roots), y = theta^2.

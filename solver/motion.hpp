@@ -74,9 +74,7 @@ class Motion {
   Vertices<D> vertices(double t) const { return vertices_of<D>(pose(t)); }
   /// Vertex velocities and accelerations at t.
   Vertices<D> vertex_velocities(double t) const { return vertices_of<D>(state(t).velocity); }
-  Vertices<D> vertex_accelerations(double t) const {
-    return vertices_of<D>(state(t).acceleration);
-  }
+  Vertices<D> vertex_accelerations(double t) const { return vertices_of<D>(state(t).acceleration); }
 
  private:
   Motion(const Hom<D>& f0, const Hom<D>& k, const Hom<D>& v, const Hom<D>& generator, bool steady)

@@ -16,6 +16,19 @@ namespace uam {
 template <int D>
 Result<Hom<D>> world_from_local(const Vertices<D>& pose, const std::string& name);
 
+/// The relative motion G = Fa^-1 Fb = [[Ea^-1 Eb, Ea^-1 (ob - oa)], [0, 1]] of two frames
+/// (E: linear part, o: origin). Differencing the origins first keeps the digits of poses far
+/// from the world origin.
+template <int D>
+Hom<D> relative_motion(const Hom<D>& from, const Hom<D>& to) {
+  const Lin<D> from_inv = from.template topLeftCorner<D, D>().inverse();
+  Hom<D> g = Hom<D>::Identity();
+  g.template topLeftCorner<D, D>() = from_inv * to.template topLeftCorner<D, D>();
+  g.template topRightCorner<D, 1>() =
+      from_inv * (to.template topRightCorner<D, 1>() - from.template topRightCorner<D, 1>());
+  return g;
+}
+
 /// Vertices of the frame F: p0 = translation column, pk = p0 + k-th linear column.
 template <int D>
 Vertices<D> vertices_of(const Hom<D>& frame) {

@@ -26,7 +26,7 @@ struct Failure {
 template <class T>
 class Result {
  public:
-  Result(T value) : v_(std::move(value)) {}          // NOLINT: implicit by design
+  Result(T value) : v_(std::move(value)) {}            // NOLINT: implicit by design
   Result(Failure failure) : v_(std::move(failure)) {}  // NOLINT: implicit by design
 
   bool ok() const { return v_.index() == 0; }

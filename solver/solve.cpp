@@ -36,7 +36,7 @@ Result<Motion<D>> solve_sam(const Vertices<D>& p0, const Vertices<D>& p1) {
   if (!f0) return f0.failure();
   const auto f1 = world_from_local<D>(p1, "pose 1");
   if (!f1) return f1.failure();
-  const Hom<D> g1 = with_last_row<D>(f0->inverse() * *f1, 1.0);
+  const Hom<D> g1 = relative_motion<D>(*f0, *f1);
   const Spectrum s = homogeneous_spectrum<D>(g1);
   Spectrum linear = s;
   linear.size = D;
@@ -51,12 +51,11 @@ Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1) {
   if (!f0) return f0.failure();
   const auto f1 = world_from_local<D>(p1, "pose 1");
   if (!f1) return f1.failure();
-  const Hom<D> g1 = with_last_row<D>(f0->inverse() * *f1, 1.0);
+  const Hom<D> g1 = relative_motion<D>(*f0, *f1);
   const Spectrum s = homogeneous_spectrum<D>(g1);
   Spectrum linear = s;
   linear.size = D;
-  if (auto fail = branch_cut_failure(linear, -1.0, "G1 = F0^-1 F1", "arccosh"))
-    return *fail;
+  if (auto fail = branch_cut_failure(linear, -1.0, "G1 = F0^-1 F1", "arccosh")) return *fail;
   const Hom<D> k = with_last_row<D>(MatrixFunction<D + 1>(g1, s)(AcoshSquaredKernel()), 0.0);
   return Motion<D>::accelerated(*f0, k, Hom<D>::Zero());
 }
@@ -70,16 +69,16 @@ Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
   if (!fm) return fm.failure();
   const auto f1 = world_from_local<D>(p1, "pose 2");
   if (!f1) return f1.failure();
-  const Hom<D> fm_inv = fm->inverse();
-  const Hom<D> c = with_last_row<D>(0.5 * fm_inv * (*f0 + *f1), 1.0);
-  const Hom<D> gm = with_last_row<D>(f0->inverse() * *fm, 1.0);
+  // c = Fm^-1 (F0 + F1) / 2 = (Gm0 + Gm1) / 2 with Gmk = Fm^-1 Fk: both relative motions
+  // difference their origins first (relative_motion).
+  const Hom<D> c = 0.5 * (relative_motion<D>(*fm, *f0) + relative_motion<D>(*fm, *f1));
+  const Hom<D> gm = relative_motion<D>(*f0, *fm);
   const Spectrum s = homogeneous_spectrum<D>(c);
   Spectrum linear = s;
   linear.size = D;
   if (auto fail = branch_cut_failure(linear, -1.0, "c = Fm^-1 (F0 + F1) / 2", "arccosh"))
     return *fail;
-  const Hom<D> k =
-      with_last_row<D>(4.0 * MatrixFunction<D + 1>(c, s)(AcoshSquaredKernel()), 0.0);
+  const Hom<D> k = with_last_row<D>(4.0 * MatrixFunction<D + 1>(c, s)(AcoshSquaredKernel()), 0.0);
   // V = (Gm - c) S(1/2)^-1 with S(1/2) = sinh(theta) / (2 theta), theta = arccosh c.
   const Hom<D> s_half = MatrixFunction<D + 1>(k, homogeneous_spectrum<D>(k))(SinhcSqrtKernel(0.5));
   const Hom<D> v = with_last_row<D>((gm - c) * s_half.inverse(), 0.0);
@@ -99,11 +98,11 @@ Result<Motion<D>> solve(Method m, const std::vector<Vertices<D>>& poses) {
   return Failure{Reason::kInvalidInput, "unknown method"};
 }
 
-#define UAM_INSTANTIATE(D)                                                                      \
-  template Result<Motion<D>> solve_sam<D>(const Vertices<D>&, const Vertices<D>&);              \
-  template Result<Motion<D>> solve_uam_rest<D>(const Vertices<D>&, const Vertices<D>&);         \
-  template Result<Motion<D>> solve_uam_mid<D>(const Vertices<D>&, const Vertices<D>&,           \
-                                              const Vertices<D>&);                              \
+#define UAM_INSTANTIATE(D)                                                              \
+  template Result<Motion<D>> solve_sam<D>(const Vertices<D>&, const Vertices<D>&);      \
+  template Result<Motion<D>> solve_uam_rest<D>(const Vertices<D>&, const Vertices<D>&); \
+  template Result<Motion<D>> solve_uam_mid<D>(const Vertices<D>&, const Vertices<D>&,   \
+                                              const Vertices<D>&);                      \
   template Result<Motion<D>> solve<D>(Method, const std::vector<Vertices<D>>&);
 UAM_INSTANTIATE(2)
 UAM_INSTANTIATE(3)

@@ -1,0 +1,143 @@
+// Divided differences of the solver's kernels against quadruple-precision Newton quotients
+// (__float128: 34 digits, so quotients over nodes 1e-4 apart keep ~20) and exact confluent
+// limits, including nodes on both sides of the clustering threshold.
+#include <gtest/gtest.h>
+#include <quadmath.h>
+
+#include <cmath>
+
+#include "solver/divided_differences.hpp"
+#include "solver/thresholds.hpp"
+
+namespace uam {
+namespace {
+
+using qcplx = __complex128;
+
+// The kernels again, in quad precision (principal branches, real on the real line).
+qcplx q_exp(qcplx z, double t) { return cexpq(static_cast<__float128>(t) * z); }
+qcplx q_log(qcplx z) { return clogq(z); }
+qcplx q_acosh2(qcplx z) {
+  const qcplx th = cacoshq(z);
+  return th * th;
+}
+qcplx q_cosh_sqrt(qcplx u, double t) { return ccoshq(static_cast<__float128>(t) * csqrtq(u)); }
+
+qcplx to_q(cplx z) {
+  qcplx q;
+  __real__ q = z.real();
+  __imag__ q = z.imag();
+  return q;
+}
+
+// f[z_0..z_k] by the Newton recurrence in quad precision (nodes distinct).
+template <class F>
+std::vector<cplx> quad_newton(F f, const Spectrum& s) {
+  std::vector<qcplx> table(s.size);
+  for (int i = 0; i < s.size; ++i) table[i] = f(to_q(s.node[i]));
+  std::vector<cplx> out;
+  out.push_back(cplx(static_cast<double>(crealq(table[0])), static_cast<double>(cimagq(table[0]))));
+  for (int k = 1; k < s.size; ++k) {
+    for (int i = s.size - 1; i >= k; --i)
+      table[i] = (table[i] - table[i - 1]) / (to_q(s.node[i]) - to_q(s.node[i - k]));
+    out.push_back(
+        cplx(static_cast<double>(crealq(table[k])), static_cast<double>(cimagq(table[k]))));
+  }
+  return out;
+}
+
+Spectrum nodes(std::initializer_list<cplx> zs, bool pair) {
+  Spectrum s;
+  for (cplx z : zs) s.node[s.size++] = z;
+  s.has_pair = pair;
+  return s;
+}
+
+// Relative to the largest divided difference of the same order or 1.
+template <class F>
+void expect_matches_quad(const Kernel& kernel, F f, const Spectrum& s, double tol) {
+  const auto ours = newton_coefficients(kernel, s);
+  const auto ref = quad_newton(f, s);
+  for (int k = 0; k < s.size; ++k)
+    EXPECT_LT(std::abs(ours[k] - ref[k]), tol * std::max(1.0, std::abs(ref[k])))
+        << "order " << k << " ours " << ours[k] << " quad " << ref[k];
+}
+
+// Gaps from far apart to 1e-5, across kClusterFraction: the two evaluation paths join smoothly.
+constexpr double kGaps[] = {1.0, 0.3, 0.1, 0.03, 1e-2, 3e-3, 1e-3, 1e-4, 1e-5};
+constexpr double kTolerance = 1e-13;
+
+TEST(DividedDifferences, ExpAcrossTheClusterThreshold) {
+  for (double t : {0.5, 1.0, -1.3})
+    for (double gap : kGaps) {
+      const ExpKernel k(t);
+      auto f = [t](qcplx z) { return q_exp(z, t); };
+      expect_matches_quad(k, f, nodes({0.7, 0.7 + gap, 0.7 + 2.3 * gap, 0.0}, false), kTolerance);
+      expect_matches_quad(k, f, nodes({cplx(0.2, gap), cplx(0.2, -gap), 0.2 + gap, 0.0}, true),
+                          kTolerance);
+    }
+}
+
+TEST(DividedDifferences, LogAcrossTheClusterThreshold) {
+  const LogKernel k;
+  auto f = [](qcplx z) { return q_log(z); };
+  for (double gap : kGaps) {
+    expect_matches_quad(k, f, nodes({1.0, 1.0 + gap, 1.0 - 0.7 * gap, 3.7}, false), kTolerance);
+    expect_matches_quad(
+        k, f, nodes({cplx(-0.8, 0.3 + gap), cplx(-0.8, -0.3 - gap), 2.0, 1.0}, true), kTolerance);
+    expect_matches_quad(k, f, nodes({cplx(3.0, gap), cplx(3.0, -gap), 3.0 + gap, 1.0}, true),
+                        kTolerance);
+  }
+}
+
+TEST(DividedDifferences, AcoshSquaredAcrossTheClusterThreshold) {
+  const AcoshSquaredKernel k;
+  auto f = [](qcplx z) { return q_acosh2(z); };
+  for (double gap : kGaps) {
+    expect_matches_quad(k, f, nodes({1.0 + gap, 1.0 - gap, 1.0}, false), kTolerance);
+    expect_matches_quad(k, f, nodes({cplx(0.0, gap), cplx(0.0, -gap), 1.0}, true), kTolerance);
+    expect_matches_quad(k, f, nodes({2.5, 2.5 + gap, 2.5 - 0.5 * gap, 1.0}, false), kTolerance);
+    expect_matches_quad(k, f, nodes({cplx(-0.9, gap), cplx(-0.9, -gap), 0.5, 1.0}, true),
+                        kTolerance);
+  }
+}
+
+TEST(DividedDifferences, CoshSqrtAcrossTheClusterThreshold) {
+  for (double t : {0.25, 1.0, 1.5})
+    for (double gap : kGaps) {
+      const CoshSqrtKernel k(t);
+      auto f = [t](qcplx u) { return q_cosh_sqrt(u, t); };
+      expect_matches_quad(k, f, nodes({-2.0, -2.0 + gap, -2.0 - gap, 0.0}, false), kTolerance);
+      expect_matches_quad(k, f, nodes({60.0, 60.0 + gap, 60.0 - gap, 0.0}, false), kTolerance);
+      expect_matches_quad(k, f, nodes({cplx(-9.0, gap), cplx(-9.0, -gap), 0.0}, true), kTolerance);
+    }
+}
+
+// Exactly repeated nodes: the confluent limits f[x, x] = f'(x), f[x, x, x] = f''(x) / 2.
+TEST(DividedDifferences, RepeatedNodesGiveDerivatives) {
+  const ExpKernel e(0.8);
+  const auto d = newton_coefficients(e, nodes({2.0, 2.0, 2.0, 2.0}, false));
+  const double v = std::exp(1.6);
+  EXPECT_NEAR(d[1].real(), 0.8 * v, 1e-15 * v);
+  EXPECT_NEAR(d[2].real(), 0.32 * v, 1e-15 * v);
+  EXPECT_NEAR(d[3].real(), 0.8 * 0.8 * 0.8 / 6 * v, 1e-15 * v);
+  const LogKernel l;
+  const auto dl = newton_coefficients(l, nodes({4.0, 4.0, 1.0}, false));
+  EXPECT_NEAR(dl[1].real(), 0.25, 1e-16);
+  EXPECT_NEAR(dl[2].real(), (0.25 - std::log(4.0) / 3.0) / 3.0, 1e-16);
+  const AcoshSquaredKernel a;
+  const auto da = newton_coefficients(a, nodes({1.0, 1.0, 1.0}, false));
+  EXPECT_NEAR(da[1].real(), 2.0, 1e-15);         // (acosh^2)'(1) = 2
+  EXPECT_NEAR(da[2].real(), -1.0 / 3.0, 1e-15);  // (acosh^2)''(1) / 2 = -1/3
+}
+
+// A conjugate pair gives real divided differences from the first order on.
+TEST(DividedDifferences, ConjugatePairsGiveRealCoefficients) {
+  const LogKernel l;
+  const auto d = newton_coefficients(l, nodes({cplx(-1.0, 1e-6), cplx(-1.0, -1e-6), 1.0}, true));
+  EXPECT_EQ(d[1].imag(), 0.0);
+  EXPECT_NEAR(d[1].real(), std::atan2(1e-6, -1.0) / 1e-6, 1e-9);  // arg z / Im z
+}
+
+}  // namespace
+}  // namespace uam

@@ -1,0 +1,254 @@
+// The mathematical contract of the closed-form motions, checked on thousands of reproducible
+// random configurations in every eigen-regime (tests/sampling.hpp), in 2D and 3D.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "solver/solve.hpp"
+#include "tests/quad_series.hpp"
+#include "tests/sampling.hpp"
+
+namespace uam {
+namespace {
+
+using testing::all_regimes;
+using testing::Regime;
+using testing::regime_name;
+
+// Samples per (regime, dimension, method) and property.
+constexpr int kSamples = 200;
+
+// Boundary poses and the quadruple-precision reference, relative to the configuration's scale.
+// A double-precision method can be held to a small multiple of eps times the condition number;
+// the sampled regimes are well conditioned (kappa <= ~10) except near a half turn, where the
+// sensitivity of log / arccosh^2 at the eigenvalue -1 grows like 1 / (pi - angle) <= 1e7.
+constexpr double kTolerance = 1e-13;
+constexpr double kNearHalfTurnTolerance = 1e-13 * 1e7;
+
+double tolerance(Regime r) {
+  return r == Regime::kNearHalfTurn ? kNearHalfTurnTolerance : kTolerance;
+}
+
+// The scale of a configuration (golden/README.md): max of the bounding-box diagonal and the
+// largest absolute coordinate.
+template <int D>
+double scale_of(const std::vector<Vertices<D>>& poses) {
+  Eigen::Matrix<double, D, 1> lo = poses[0].rowwise().minCoeff(),
+                              hi = poses[0].rowwise().maxCoeff();
+  double m = 0.0;
+  for (const auto& p : poses) {
+    lo = lo.cwiseMin(p.rowwise().minCoeff());
+    hi = hi.cwiseMax(p.rowwise().maxCoeff());
+    m = std::max(m, p.cwiseAbs().maxCoeff());
+  }
+  return std::max((hi - lo).norm(), m);
+}
+
+template <int D>
+std::vector<Vertices<D>> poses_for(const testing::Configuration<D>& c, Method m) {
+  if (m == Method::kUamMid) return {c.p0, c.pm, c.p1};
+  return {c.p0, c.p1};
+}
+
+template <int D>
+std::vector<double> pose_times(Method m) {
+  return m == Method::kUamMid ? std::vector<double>{0.0, 0.5, 1.0} : std::vector<double>{0.0, 1.0};
+}
+
+const Method kMethods[] = {Method::kSam, Method::kUamRest, Method::kUamMid};
+
+template <int D>
+class MotionProperties : public ::testing::Test {
+ protected:
+  testing::ConfigurationSampler<D> sampler{testing::test_seed() + D};
+};
+
+using Dimensions = ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
+template <class T>
+class MotionPropertiesD : public MotionProperties<T::value> {};
+TYPED_TEST_SUITE(MotionPropertiesD, Dimensions);
+
+// I at 0, Gm at 1/2, G1 at 1, and finite frames everywhere they are asked for.
+TYPED_TEST(MotionPropertiesD, ReproducesTheGivenPoses) {
+  constexpr int D = TypeParam::value;
+  for (Regime r : all_regimes())
+    for (Method m : kMethods) {
+      int solved = 0;
+      for (int i = 0; i < kSamples; ++i) {
+        const auto c = this->sampler.sample(r);
+        const auto poses = poses_for<D>(c, m);
+        const auto motion = solve<D>(m, poses);
+        if (!motion) {
+          ASSERT_EQ(motion.failure().reason, Reason::kNoRealSolution) << motion.failure().message;
+          continue;
+        }
+        ++solved;
+        const double scale = scale_of<D>(poses);
+        const auto times = pose_times<D>(m);
+        for (std::size_t k = 0; k < times.size(); ++k) {
+          const double err = (motion->vertices(times[k]) - poses[k]).cwiseAbs().maxCoeff() / scale;
+          ASSERT_LT(err, tolerance(r))
+              << regime_name(r) << " " << method_name(m) << " sample " << i << " t=" << times[k];
+        }
+        for (double t : {-1.0, -0.25, 0.33, 0.77, 1.25, 2.0})
+          ASSERT_TRUE(motion->vertices(t).allFinite()) << regime_name(r) << " t=" << t;
+      }
+      // Every regime but the sampled ones near a cut admits most motions.
+      EXPECT_GT(solved, kSamples / 4) << regime_name(r) << " " << method_name(m);
+    }
+}
+
+// The closed-form evaluation against the power series of the same K and V in quad precision,
+// and the quad-precision A(1) against G1: K and V are right, and so is their evaluation.
+TYPED_TEST(MotionPropertiesD, AgreesWithQuadPrecisionSeries) {
+  constexpr int D = TypeParam::value;
+  for (Regime r : all_regimes())
+    for (Method m : kMethods)
+      for (int i = 0; i < kSamples / 4; ++i) {
+        const auto c = this->sampler.sample(r);
+        const auto poses = poses_for<D>(c, m);
+        const auto motion = solve<D>(m, poses);
+        if (!motion) continue;
+        const Hom<D> k = motion->local_acceleration(), v = motion->initial_velocity();
+        for (double t : {-0.25, 0.3, 0.5, 1.0, 1.5}) {
+          Hom<D> reference;
+          double scale = 1.0;
+          if (motion->is_steady()) {
+            reference = testing::quad_exp<D + 1>(v, t);
+          } else {
+            const auto q = testing::quad_uam_pose<D + 1>(k, v, t);
+            reference = q.pose;
+            scale = q.intermediate_scale;  // C + V S may cancel: scale by the terms
+          }
+          const Hom<D> ours = motion->relative_pose(t);
+          const double err = (ours - reference).cwiseAbs().maxCoeff() /
+                             std::max({1.0, scale, reference.cwiseAbs().maxCoeff()});
+          ASSERT_LT(err, tolerance(r)) << regime_name(r) << " " << method_name(m) << " t=" << t;
+        }
+      }
+}
+
+// A'' = A K (UAM) and A' = A L (SAM), i.e. constant local acceleration / velocity, at every t,
+// with A' and A'' from central differences of A(t) itself. The error bound of a difference,
+// truncation h^2 |A K^2| / 12 plus rounding 4 eps |A| / h^2, is relative to |A| max(1, |K|);
+// with h = 1e-4 (second difference) and 1e-5 (first) both stay below 1e-7 for |K| <= 100.
+TYPED_TEST(MotionPropertiesD, LocalAccelerationIsConstantByFiniteDifferences) {
+  constexpr int D = TypeParam::value;
+  constexpr double h1 = 1e-5, h2 = 1e-4;
+  constexpr double kFiniteDifferenceTolerance = 1e-6;
+  for (Regime r : {Regime::kGeneric, Regime::kRotation, Regime::kShear, Regime::kRotationScaling,
+                   Regime::kUniformScaling})
+    for (Method m : kMethods)
+      for (int i = 0; i < kSamples / 4; ++i) {
+        const auto c = this->sampler.sample(r);
+        const auto motion = solve<D>(m, poses_for<D>(c, m));
+        if (!motion) continue;
+        const Hom<D> k = motion->local_acceleration();
+        for (double t : {-0.5, 0.0, 0.4, 1.0, 1.3}) {
+          auto pose = [&](double s) { return motion->relative_pose(s); };
+          const Hom<D> a = pose(t);
+          const Hom<D> fd_velocity = (pose(t + h1) - pose(t - h1)) / (2 * h1);
+          const Hom<D> fd_acceleration = (pose(t + h2) - 2.0 * a + pose(t - h2)) / (h2 * h2);
+          const double scale = a.norm() * std::max(1.0, k.norm());
+          if (motion->is_steady()) {
+            ASSERT_LT((fd_velocity - a * motion->local_velocity()).norm() / scale,
+                      kFiniteDifferenceTolerance)
+                << regime_name(r) << " t=" << t;
+          }
+          ASSERT_LT((fd_acceleration - a * k).norm() / scale, kFiniteDifferenceTolerance)
+              << regime_name(r) << " " << method_name(m) << " t=" << t;
+          // The motion's own derivatives: A' against the difference, A^-1 A'' against K.
+          const MotionState<D> s = motion->relative_state(t);
+          ASSERT_LT((s.velocity - fd_velocity).norm() / scale, kFiniteDifferenceTolerance)
+              << regime_name(r) << " " << method_name(m) << " t=" << t;
+          ASSERT_LT((s.acceleration - a * k).norm() / scale, kTolerance)
+              << regime_name(r) << " " << method_name(m) << " t=" << t;
+        }
+      }
+}
+
+// uam-mid through (P1, Pm, P0) retraces uam-mid through (P0, Pm, P1) backwards; uam-rest does not.
+TYPED_TEST(MotionPropertiesD, UamMidIsReversibleAndUamRestIsNot) {
+  constexpr int D = TypeParam::value;
+  int rest_differs = 0, rest_pairs = 0;
+  for (Regime r : {Regime::kGeneric, Regime::kRotation, Regime::kShear, Regime::kRotationScaling})
+    for (int i = 0; i < kSamples; ++i) {
+      const auto c = this->sampler.sample(r);
+      const auto forward = solve_uam_mid<D>(c.p0, c.pm, c.p1);
+      const auto backward = solve_uam_mid<D>(c.p1, c.pm, c.p0);
+      ASSERT_EQ(forward.ok(), backward.ok()) << regime_name(r);
+      if (forward) {
+        const double scale = scale_of<D>({c.p0, c.pm, c.p1});
+        for (double t : {-0.3, 0.1, 0.25, 0.6, 0.9, 1.4}) {
+          const double err =
+              (forward->vertices(t) - backward->vertices(1.0 - t)).cwiseAbs().maxCoeff() / scale;
+          ASSERT_LT(err, 10 * kTolerance) << regime_name(r) << " t=" << t;
+        }
+      }
+      const auto rest = solve_uam_rest<D>(c.p0, c.p1);
+      const auto rest_back = solve_uam_rest<D>(c.p1, c.p0);
+      if (rest && rest_back && r != Regime::kRotation) {
+        ++rest_pairs;
+        const double scale = scale_of<D>({c.p0, c.p1});
+        const double gap =
+            (rest->vertices(0.5) - rest_back->vertices(0.5)).cwiseAbs().maxCoeff() / scale;
+        rest_differs += gap > 1e-6;
+      }
+    }
+  // A rigid turn starting at rest is symmetric in time; other motions almost never are.
+  EXPECT_GT(rest_differs, rest_pairs * 9 / 10);
+}
+
+// The same configuration in another coordinate system gives the same vertex paths.
+TYPED_TEST(MotionPropertiesD, IsAffineInvariant) {
+  constexpr int D = TypeParam::value;
+  for (Regime r : all_regimes())
+    for (Method m : kMethods)
+      for (int i = 0; i < kSamples / 4; ++i) {
+        const auto c = this->sampler.sample(r);
+        const Lin<D> x = this->sampler.perturbed_identity(0.5);
+        if (x.jacobiSvd().singularValues().minCoeff() < 0.2) continue;  // keep it well conditioned
+        Eigen::Matrix<double, D, 1> shift;
+        for (int k = 0; k < D; ++k) shift(k) = this->sampler.normal();
+        auto map = [&](const Vertices<D>& p) { return Vertices<D>((x * p).colwise() + shift); };
+        const auto poses = poses_for<D>(c, m);
+        std::vector<Vertices<D>> mapped;
+        for (const auto& p : poses) mapped.push_back(map(p));
+        const auto a = solve<D>(m, poses);
+        const auto b = solve<D>(m, mapped);
+        ASSERT_EQ(a.ok(), b.ok()) << regime_name(r) << " " << method_name(m);
+        if (!a) continue;
+        const double scale = scale_of<D>(mapped);
+        for (double t : {-0.5, 0.2, 0.5, 0.8, 1.5}) {
+          const double err = (map(a->vertices(t)) - b->vertices(t)).cwiseAbs().maxCoeff() / scale;
+          ASSERT_LT(err, 10 * tolerance(r))
+              << regime_name(r) << " " << method_name(m) << " t=" << t;
+        }
+      }
+}
+
+// uam-mid through the SAM's own midpoint is the SAM (MATH.md; thesis fig. 3.7).
+TYPED_TEST(MotionPropertiesD, UamMidThroughTheSamMidpointIsTheSam) {
+  constexpr int D = TypeParam::value;
+  for (Regime r : {Regime::kGeneric, Regime::kRotation, Regime::kShear, Regime::kUniformScaling,
+                   Regime::kRotationScaling, Regime::kNearIdentity, Regime::kTranslation})
+    for (int i = 0; i < kSamples / 2; ++i) {
+      const auto c = this->sampler.sample(r);
+      const auto sam = solve_sam<D>(c.p0, c.p1);
+      if (!sam) continue;
+      const Vertices<D> mid = sam->vertices(0.5);
+      const auto uam = solve_uam_mid<D>(c.p0, mid, c.p1);
+      ASSERT_TRUE(uam.ok()) << regime_name(r) << ": " << uam.failure().message;
+      const double scale = scale_of<D>({c.p0, c.p1});
+      for (double t : {-0.5, 0.1, 0.3, 0.7, 1.0, 1.5})
+        ASSERT_LT((uam->vertices(t) - sam->vertices(t)).cwiseAbs().maxCoeff() / scale,
+                  10 * kTolerance)
+            << regime_name(r) << " t=" << t;
+      // Its local acceleration is the SAM's L^2.
+      ASSERT_LT((uam->local_acceleration() - sam->local_acceleration()).norm(),
+                100 * kTolerance * std::max(1.0, sam->local_acceleration().norm()));
+    }
+}
+
+}  // namespace
+}  // namespace uam
