@@ -1,6 +1,10 @@
 #include "solver/existence.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
+
+#include "solver/thresholds.hpp"
 
 namespace uam {
 
@@ -20,15 +24,24 @@ std::optional<Failure> branch_cut_failure(const Spectrum& linear, double cut_end
                                           const std::string& matrix, const std::string& function) {
   for (int k = 0; k < linear.size; ++k) {
     const cplx z = linear.node[k];
-    if (z.imag() != 0.0 || z.real() > cut_end) continue;
+    const double scale = std::max(1.0, std::abs(z));
+    const double to_cut = z.real() > cut_end ? std::abs(z - cut_end) : std::abs(z.imag());
+    const double to_end = std::abs(z - cut_end);
+    if (to_cut > thresholds::kCutRounding * scale) continue;
     std::ostringstream msg;
     msg.precision(17);
-    msg << "the linear part of " << matrix << " has the real eigenvalue " << z.real();
-    if (z.real() == cut_end && cut_end != 0.0)
-      msg << " at the branch point " << cut_end << " of " << function
+    msg << "the linear part of " << matrix << " has the eigenvalue ";
+    if (z.imag() == 0.0)
+      msg << z.real();
+    else
+      msg << z.real() << (z.imag() > 0 ? " + " : " - ") << std::abs(z.imag()) << "i";
+    if (cut_end != 0.0 && to_end <= thresholds::kCutRounding * scale)
+      msg << (z == cplx(cut_end) ? " at" : ", within rounding of,") << " the branch point "
+          << cut_end << " of " << function
           << " (a half turn): the motion depends on the side of approach";
     else
-      msg << " on the branch cut (-inf, " << cut_end << "] of " << function;
+      msg << (z.imag() == 0.0 && z.real() <= cut_end ? " on" : ", within rounding of,")
+          << " the branch cut (-inf, " << cut_end << "] of " << function;
     msg << ", so no real principal " << function << " exists";
     return Failure{Reason::kNoRealSolution, msg.str()};
   }

@@ -21,7 +21,11 @@ Result<Hom<D>> world_from_local(const Vertices<D>& pose, const std::string& name
 /// from the world origin.
 template <int D>
 Hom<D> relative_motion(const Hom<D>& from, const Hom<D>& to) {
-  const Lin<D> from_inv = from.template topLeftCorner<D, D>().inverse();
+  // Inverse of the edge matrix scaled to unit size: its determinant neither under- nor
+  // overflows for poses of size 1e-150 or 1e150.
+  const Lin<D> edges = from.template topLeftCorner<D, D>();
+  const double size = edges.cwiseAbs().maxCoeff();
+  const Lin<D> from_inv = (edges / size).inverse() / size;
   Hom<D> g = Hom<D>::Identity();
   g.template topLeftCorner<D, D>() = from_inv * to.template topLeftCorner<D, D>();
   g.template topRightCorner<D, 1>() =

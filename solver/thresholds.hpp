@@ -13,6 +13,13 @@ inline constexpr double kEps = std::numeric_limits<double>::epsilon();
 /// significant digits of the motion would survive, so no answer could be trusted.
 inline constexpr double kDegeneratePose = 1e-10;
 
+/// An eigenvalue closer than this (relative to max(1, |z|)) to a branch cut is treated as on it:
+/// G1 and c carry the rounding of the input poses (a few eps times the frames' condition), so
+/// a half turn given in any frame but the standard one lands at -1 +- 1e-16 i, and which side of
+/// the cut it falls on is an accident of rounding. 1e3 eps leaves room for frames with
+/// condition numbers up to ~100 and is far below the 1e-6 of golden/README.md's near-boundary.
+inline constexpr double kCutRounding = 1e3 * kEps;
+
 /// Two eigenvalues are evaluated as one cluster (by a Taylor series about a common centre)
 /// when they are closer than this fraction of the convergence radius of the function there.
 /// Beyond it the Newton quotient (f(a) - f(b)) / (a - b) loses at most log10(1 / 0.25) digits

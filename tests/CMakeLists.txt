@@ -6,6 +6,7 @@ target_link_libraries(uam_test_support PUBLIC uam::solver PRIVATE uam_warnings)
 
 add_executable(uam_tests
   test_divided_differences.cpp
+  test_existence.cpp
   test_motion_properties.cpp
   test_spectrum.cpp)
 target_link_libraries(uam_tests PRIVATE uam_test_support uam_experiments GTest::gtest_main quadmath

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "solver/solve.hpp"
 #include "tests/quad_series.hpp"
@@ -129,13 +130,15 @@ TYPED_TEST(MotionPropertiesD, AgreesWithQuadPrecisionSeries) {
 }
 
 // A'' = A K (UAM) and A' = A L (SAM), i.e. constant local acceleration / velocity, at every t,
-// with A' and A'' from central differences of A(t) itself. The error bound of a difference,
-// truncation h^2 |A K^2| / 12 plus rounding 4 eps |A| / h^2, is relative to |A| max(1, |K|);
-// with h = 1e-4 (second difference) and 1e-5 (first) both stay below 1e-7 for |K| <= 100.
+// with A' and A'' from central differences of A(t) itself. Each difference is held to twice its
+// error bound: truncation h^2 |A'''| / 6 (first, A''' = A' K) or h^2 |A''''| / 12 (second,
+// A'''' = A K^2), plus the evaluation error delta |A| of A amplified to delta |A| / h or
+// 4 delta |A| / h^2; delta = kEvaluation, 100 times the worst seen against quad precision.
+// h = 1e-5 and 1e-3 balance the two for |K| up to ~10.
+constexpr double kEvaluation = 1e-14;
 TYPED_TEST(MotionPropertiesD, LocalAccelerationIsConstantByFiniteDifferences) {
   constexpr int D = TypeParam::value;
-  constexpr double h1 = 1e-5, h2 = 1e-4;
-  constexpr double kFiniteDifferenceTolerance = 1e-6;
+  constexpr double h1 = 1e-5, h2 = 1e-3;
   for (Regime r : {Regime::kGeneric, Regime::kRotation, Regime::kShear, Regime::kRotationScaling,
                    Regime::kUniformScaling})
     for (Method m : kMethods)
@@ -149,19 +152,28 @@ TYPED_TEST(MotionPropertiesD, LocalAccelerationIsConstantByFiniteDifferences) {
           const Hom<D> a = pose(t);
           const Hom<D> fd_velocity = (pose(t + h1) - pose(t - h1)) / (2 * h1);
           const Hom<D> fd_acceleration = (pose(t + h2) - 2.0 * a + pose(t - h2)) / (h2 * h2);
-          const double scale = a.norm() * std::max(1.0, k.norm());
+          const MotionState<D> s = motion->relative_state(t);
+          // Rounding is proportional to the largest intermediate, max(|A|, |C|, |V| |S|).
+          const double size = motion->is_steady()
+                                  ? a.norm()
+                                  : std::max(a.norm(), 3.0 * testing::quad_uam_pose<D + 1>(
+                                                                 k, motion->initial_velocity(), t)
+                                                                 .intermediate_scale);
+          const double bound1 =
+              2.0 * (h1 * h1 / 6.0 * (s.velocity * k).norm() + kEvaluation * size / h1);
+          const double bound2 =
+              2.0 * (h2 * h2 / 12.0 * (a * k * k).norm() + 4.0 * kEvaluation * size / (h2 * h2));
           if (motion->is_steady()) {
-            ASSERT_LT((fd_velocity - a * motion->local_velocity()).norm() / scale,
-                      kFiniteDifferenceTolerance)
+            ASSERT_LT((fd_velocity - a * motion->local_velocity()).norm(), bound1)
                 << regime_name(r) << " t=" << t;
           }
-          ASSERT_LT((fd_acceleration - a * k).norm() / scale, kFiniteDifferenceTolerance)
+          ASSERT_LT((fd_acceleration - a * k).norm(), bound2)
               << regime_name(r) << " " << method_name(m) << " t=" << t;
           // The motion's own derivatives: A' against the difference, A^-1 A'' against K.
-          const MotionState<D> s = motion->relative_state(t);
-          ASSERT_LT((s.velocity - fd_velocity).norm() / scale, kFiniteDifferenceTolerance)
+          ASSERT_LT((s.velocity - fd_velocity).norm(), bound1)
               << regime_name(r) << " " << method_name(m) << " t=" << t;
-          ASSERT_LT((s.acceleration - a * k).norm() / scale, kTolerance)
+          ASSERT_LT((s.acceleration - a * k).norm() / (a.norm() * std::max(1.0, k.norm())),
+                    kTolerance)
               << regime_name(r) << " " << method_name(m) << " t=" << t;
         }
       }
