@@ -186,10 +186,11 @@ std::string json_string(const std::string& in) {
 }
 
 std::string figure(const Configuration& c, const std::vector<Run>& runs) {
-  const double panel = 360, top = 60;
+  const double panel = 360, top = 70;
   Svg svg(panel * 3, panel + top + 30);
-  svg.text({10, 24}, c.name + ": " + c.caption, 15);
-  svg.text({10, 46},
+  svg.text({10, 22}, c.name, 16);
+  svg.text({10, 42}, c.caption, 13);
+  svg.text({10, 60},
            "input poses dark, frames every 1/8 light, vertex trails coloured (vertex 0 red, 1 "
            "green, 2 blue, 3 orange)",
            12);
@@ -210,14 +211,21 @@ std::string figure(const Configuration& c, const std::vector<Run>& runs) {
     const Point2 origin{panel * double(k), top};
     const PanelMap map(xmin, xmax, ymin, ymax, origin, panel, panel);
     svg.text({origin.x + panel / 2, origin.y + panel + 20}, method_name(r.method), 15, "middle");
-    auto outline = [&](const Eigen::MatrixXd& p) {
+    // A triangle as a filled polygon; a tetrahedron as its six projected edges.
+    auto draw_pose = [&](const Eigen::MatrixXd& p, const std::string& stroke,
+                         const std::string& fill, double width, double opacity) {
       std::vector<Point2> pts;
       for (int j = 0; j < p.cols(); ++j) pts.push_back(map(project(p.col(j))));
-      return pts;
+      if (pts.size() == 3) {
+        svg.polygon(pts, stroke, fill, width, opacity);
+        return;
+      }
+      for (std::size_t a = 0; a < pts.size(); ++a)
+        for (std::size_t b = a + 1; b < pts.size(); ++b)
+          svg.polyline({pts[a], pts[b]}, stroke, width, opacity);
     };
     for (std::size_t i = 0; i < c.poses.size(); ++i)
-      if (r.method == Method::kUamMid || i != 1)
-        svg.polygon(outline(c.poses[i]), "#333", "#888", 1.5);
+      if (r.method == Method::kUamMid || i != 1) draw_pose(c.poses[i], "#333", "#888", 1.5, 1.0);
     if (!r.exists) {
       svg.text({origin.x + panel / 2, origin.y + panel / 2}, "no motion: " + r.reason, 13,
                "middle");
@@ -225,7 +233,7 @@ std::string figure(const Configuration& c, const std::vector<Run>& runs) {
     }
     const std::size_t n = r.vertices.size();
     for (std::size_t i = 0; i < n; i += std::max<std::size_t>(1, (n - 1) / 8))
-      svg.polygon(outline(r.vertices[i]), "#6a5acd", "#b0a8f0", 0.8, 0.5);
+      draw_pose(r.vertices[i], "#6a5acd", "#b0a8f0", 0.8, 0.5);
     for (int v = 0; v < r.vertices[0].cols(); ++v) {
       std::vector<Point2> trail;
       for (const auto& p : r.vertices) trail.push_back(map(project(p.col(v))));

@@ -1,14 +1,19 @@
 include(GoogleTest)
 
-add_library(uam_test_support sampling.cpp)
+add_library(uam_test_support sampling.cpp process.cpp)
 target_include_directories(uam_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uam_test_support PUBLIC uam::solver PRIVATE uam_warnings)
+target_compile_definitions(uam_test_support PRIVATE UAM_BINARY="$<TARGET_FILE:uam>")
 
 add_executable(uam_tests
   test_divided_differences.cpp
+  test_eval.cpp
   test_existence.cpp
+  test_golden.cpp
   test_motion_properties.cpp
   test_spectrum.cpp)
 target_link_libraries(uam_tests PRIVATE uam_test_support uam_experiments GTest::gtest_main quadmath
                                         uam_warnings)
+target_compile_definitions(uam_tests PRIVATE UAM_GOLDEN_DIR="${UAM_GOLDEN_DIR}")
+add_dependencies(uam_tests uam)
 gtest_discover_tests(uam_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,19 @@
+// Runs the `uam` command as a user would: input on stdin, output and exit status captured.
+#pragma once
+
+#include <string>
+
+namespace uam::testing {
+
+struct ProcessResult {
+  std::string out;
+  int exit_status = -1;
+};
+
+/// Runs `command` through the shell with `input` on its standard input.
+ProcessResult run_process(const std::string& command, const std::string& input);
+
+/// Path of the built `uam` binary (set by CMake).
+std::string uam_binary();
+
+}  // namespace uam::testing

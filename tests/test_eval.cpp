@@ -1,0 +1,150 @@
+// The `uam eval` contract (experiments/eval.hpp), through the real command.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tests/process.hpp"
+
+namespace uam {
+namespace {
+
+using nlohmann::json;
+
+const char* kTriangle = "[[0,0],[1,0],[0.2,0.9]]";
+const char* kMoved = "[[0.5,0.1],[1.4,0.6],[0.1,1.0]]";
+const char* kMid = "[[0.2,0.0],[1.2,0.3],[0.1,0.95]]";
+
+std::vector<json> answers(const std::string& out) {
+  std::vector<json> v;
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line)) v.push_back(json::parse(line));
+  return v;
+}
+
+std::string case_line(const std::string& id, const std::string& method, const std::string& poses,
+                      const std::string& times = "[0, 0.5, 1]") {
+  return R"({"id": ")" + id + R"(", "method": ")" + method + R"(", "poses": )" + poses +
+         R"(, "times": )" + times + "}\n";
+}
+
+TEST(Eval, AnswersEveryLineInOrderWithFramesAtTheRequestedTimes) {
+  const std::string in =
+      case_line("a", "sam", std::string("[") + kTriangle + "," + kMoved + "]") +
+      case_line("b", "uam-rest", std::string("[") + kTriangle + "," + kMoved + "]", "[0, 1, 2.5, -1]") +
+      case_line("c", "uam-mid", std::string("[") + kTriangle + "," + kMid + "," + kMoved + "]");
+  const auto r = testing::run_process(testing::uam_binary() + " eval", in);
+  EXPECT_EQ(r.exit_status, 0);
+  const auto a = answers(r.out);
+  ASSERT_EQ(a.size(), 3u);
+  EXPECT_EQ(a[0]["id"], "a");
+  EXPECT_EQ(a[1]["id"], "b");
+  EXPECT_EQ(a[2]["id"], "c");
+  for (const auto& x : a) ASSERT_TRUE(x["exists"].get<bool>()) << x.dump();
+  EXPECT_EQ(a[1]["frames"].size(), 4u);
+  // Boundary poses, as printed: t = 0 gives P0, t = 1 gives P1, uam-mid's t = 1/2 gives Pm.
+  const json p0 = json::parse(kTriangle), p1 = json::parse(kMoved), pm = json::parse(kMid);
+  for (int v = 0; v < 3; ++v)
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_NEAR(a[0]["frames"][0][v][k].get<double>(), p0[v][k].get<double>(), 1e-15);
+      EXPECT_NEAR(a[0]["frames"][2][v][k].get<double>(), p1[v][k].get<double>(), 1e-14);
+      EXPECT_NEAR(a[2]["frames"][1][v][k].get<double>(), pm[v][k].get<double>(), 1e-14);
+    }
+}
+
+TEST(Eval, PrintsSeventeenSignificantDigits) {
+  const auto r = testing::run_process(
+      testing::uam_binary() + " eval",
+      case_line("d", "sam", std::string("[") + kTriangle + "," + kMoved + "]", "[0.3]"));
+  // A generic coordinate printed to 17 digits has a mantissa of 17 digits.
+  const std::size_t at = r.out.find("[[[") + 3;
+  const std::string number = r.out.substr(at, r.out.find_first_of(",]", at) - at);
+  std::size_t digits = 0;
+  for (char ch : number.substr(0, number.find('e'))) digits += std::isdigit(ch) != 0;
+  EXPECT_GE(digits, 16u) << number;  // 17 significant digits (a leading "0." adds one)
+}
+
+TEST(Eval, ReportsNonExistenceWithItsReason) {
+  const std::string in =
+      case_line("half-turn", "uam-rest", R"([[[0,0],[1,0],[0,1]],[[1,1],[0,1],[1,0]]])") +
+      case_line("flat", "sam", R"([[[0,0],[1,0],[0,1]],[[0,0],[1,1],[2,2]]])");
+  const auto r = testing::run_process(testing::uam_binary() + " eval", in);
+  EXPECT_EQ(r.exit_status, 0);  // valid lines, motions that do not exist
+  const auto a = answers(r.out);
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_FALSE(a[0]["exists"].get<bool>());
+  EXPECT_EQ(a[0]["reason"], "no-real-solution");
+  EXPECT_NE(a[0]["message"].get<std::string>().find("branch point"), std::string::npos);
+  EXPECT_EQ(a[1]["reason"], "degenerate-pose");
+  EXPECT_NE(a[1]["message"].get<std::string>().find("collinear"), std::string::npos);
+}
+
+// Every malformed line is answered with invalid-input and a message naming the problem; the
+// valid lines around it are still answered; the exit status is 2.
+TEST(Eval, MalformedLinesGetInvalidInputAndTheRestIsAnswered) {
+  const std::string good = case_line("ok", "sam", std::string("[") + kTriangle + "," + kMoved + "]");
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"{not json", "not valid JSON"},
+      {R"({"id": "big", "method": "sam", "poses": [[[0,0],[1,0],[0,1]],[[0,0],[1,0],[0,1e999]]], "times": [0]})",
+       "out of the range"},
+      {"[1, 2]", "not a JSON object"},
+      {R"({"id": "m", "method": "spline", "poses": [], "times": []})", "unknown method"},
+      {R"({"id": "n", "method": "uam-mid", "poses": [[[0,0],[1,0],[0,1]],[[0,0],[1,0],[0,1]]], "times": [0]})",
+       "takes 3 poses"},
+      {R"({"id": "p", "method": "sam", "poses": [[[0,0],[1,0]],[[0,0],[1,0]]], "times": [0]})",
+       "has 2 points"},
+      {R"({"id": "q", "method": "sam", "poses": [[[0,0],[1,0],[0,1]],[[0,0,0],[1,0,0],[0,1,0],[0,0,1]]], "times": [0]})",
+       "mixed dimensions"},
+      {R"({"id": "r", "method": "sam", "poses": [[[0,0],[1,0],[0,"x"]],[[0,0],[1,0],[0,1]]], "times": [0]})",
+       "not a number"},
+      {R"({"id": "s", "method": "sam", "poses": [[[0,0],[1,0],[0,1]],[[0,0],[1,0],[0,1]]], "times": [0, null]})",
+       "times[1]"},
+      {R"({"id": "t", "poses": [], "times": []})", "\"method\""},
+      {R"({"id": "u", "method": "sam", "poses": [[[0,0],[1,0],[0,1]],[[0,0],[1,0],[0,1]]]})", "\"times\""},
+      {R"({"id": "v", "method": "sam", "poses": [[[0,0],[1,0],[0,1]],[[0,0],[1,0,5],[0,1]]], "times": [0]})",
+       "point 1"},
+      {"", "not valid JSON"},
+  };
+  std::string in = good;
+  for (const auto& [line, _] : bad) in += line + "\n" + good;
+  const auto r = testing::run_process(testing::uam_binary() + " eval", in);
+  EXPECT_EQ(r.exit_status, 2);
+  const auto a = answers(r.out);
+  ASSERT_EQ(a.size(), 2 * bad.size() + 1);
+  for (std::size_t i = 0; i < bad.size(); ++i) {
+    EXPECT_TRUE(a[2 * i]["exists"].get<bool>());
+    const json& x = a[2 * i + 1];
+    EXPECT_FALSE(x["exists"].get<bool>()) << bad[i].first;
+    EXPECT_EQ(x["reason"], "invalid-input") << bad[i].first;
+    EXPECT_NE(x["message"].get<std::string>().find(bad[i].second), std::string::npos)
+        << bad[i].first << " -> " << x["message"];
+  }
+  EXPECT_TRUE(a.back()["exists"].get<bool>());
+  EXPECT_EQ(a[2 * 3 + 1]["id"], "m");  // ids are echoed when they can be read
+}
+
+TEST(Eval, UnknownFieldsAreIgnoredAndIdsOfAnyTypeAreEchoed) {
+  const auto r = testing::run_process(
+      testing::uam_binary() + " eval",
+      R"({"id": 42, "category": "x", "dim": 2, "method": "sam", "poses": [[[0,0],[1,0],[0,1]],[[0,0],[2,0],[0,2]]], "times": [0.5]})"
+      "\n");
+  EXPECT_EQ(r.exit_status, 0);
+  const auto a = answers(r.out);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0]["id"], 42);
+  EXPECT_TRUE(a[0]["exists"].get<bool>());
+  EXPECT_NEAR(a[0]["frames"][0][1][0].get<double>(), std::sqrt(2.0), 1e-15);  // 2^(1/2)
+}
+
+TEST(Eval, BadCommandLineIsAnErrorWithHelp) {
+  const auto r = testing::run_process(testing::uam_binary() + " eval --no-such-flag 2>&1", "");
+  EXPECT_NE(r.exit_status, 0);
+  const auto h = testing::run_process(testing::uam_binary() + " --help", "");
+  EXPECT_EQ(h.exit_status, 0);
+  EXPECT_NE(h.out.find("eval"), std::string::npos);
+  EXPECT_NE(h.out.find("demo"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace uam
