@@ -6,6 +6,7 @@ target_link_libraries(uam_test_support PUBLIC uam::solver PRIVATE uam_warnings)
 target_compile_definitions(uam_test_support PRIVATE UAM_BINARY="$<TARGET_FILE:uam>")
 
 add_executable(uam_tests
+  test_adversarial.cpp
   test_divided_differences.cpp
   test_eval.cpp
   test_existence.cpp

@@ -32,7 +32,8 @@ std::string case_line(const std::string& id, const std::string& method, const st
 TEST(Eval, AnswersEveryLineInOrderWithFramesAtTheRequestedTimes) {
   const std::string in =
       case_line("a", "sam", std::string("[") + kTriangle + "," + kMoved + "]") +
-      case_line("b", "uam-rest", std::string("[") + kTriangle + "," + kMoved + "]", "[0, 1, 2.5, -1]") +
+      case_line("b", "uam-rest", std::string("[") + kTriangle + "," + kMoved + "]",
+                "[0, 1, 2.5, -1]") +
       case_line("c", "uam-mid", std::string("[") + kTriangle + "," + kMid + "," + kMoved + "]");
   const auto r = testing::run_process(testing::uam_binary() + " eval", in);
   EXPECT_EQ(r.exit_status, 0);
@@ -83,7 +84,8 @@ TEST(Eval, ReportsNonExistenceWithItsReason) {
 // Every malformed line is answered with invalid-input and a message naming the problem; the
 // valid lines around it are still answered; the exit status is 2.
 TEST(Eval, MalformedLinesGetInvalidInputAndTheRestIsAnswered) {
-  const std::string good = case_line("ok", "sam", std::string("[") + kTriangle + "," + kMoved + "]");
+  const std::string good =
+      case_line("ok", "sam", std::string("[") + kTriangle + "," + kMoved + "]");
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"{not json", "not valid JSON"},
       {R"({"id": "big", "method": "sam", "poses": [[[0,0],[1,0],[0,1]],[[0,0],[1,0],[0,1e999]]], "times": [0]})",
@@ -101,7 +103,8 @@ TEST(Eval, MalformedLinesGetInvalidInputAndTheRestIsAnswered) {
       {R"({"id": "s", "method": "sam", "poses": [[[0,0],[1,0],[0,1]],[[0,0],[1,0],[0,1]]], "times": [0, null]})",
        "times[1]"},
       {R"({"id": "t", "poses": [], "times": []})", "\"method\""},
-      {R"({"id": "u", "method": "sam", "poses": [[[0,0],[1,0],[0,1]],[[0,0],[1,0],[0,1]]]})", "\"times\""},
+      {R"({"id": "u", "method": "sam", "poses": [[[0,0],[1,0],[0,1]],[[0,0],[1,0],[0,1]]]})",
+       "\"times\""},
       {R"({"id": "v", "method": "sam", "poses": [[[0,0],[1,0],[0,1]],[[0,0],[1,0,5],[0,1]]], "times": [0]})",
        "point 1"},
       {"", "not valid JSON"},
