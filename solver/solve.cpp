@@ -28,61 +28,72 @@ Hom<D> with_last_row(Hom<D> m, double corner) {
   return m;
 }
 
+// The principal f(X) of a homogeneous X (corner 1) whose f has the branch cut (-inf, cut_end],
+// or the failure naming the eigenvalue on the cut. The result's corner is f(1) = 0 (log and
+// arccosh^2 both vanish at 1).
+template <int D>
+Result<Hom<D>> principal_function(const Hom<D>& x, const Kernel& f, double cut_end,
+                                  const std::string& matrix, const std::string& function) {
+  const Spectrum s = homogeneous_spectrum<D>(x);
+  Spectrum linear = s;
+  linear.size = D;
+  if (auto fail = branch_cut_failure(linear, cut_end, matrix, function)) return *fail;
+  return with_last_row<D>(MatrixFunction<D + 1>(x, s)(f), 0.0);
+}
+
+// Frames of the poses, or the first failure (names: "pose 0", "pose 1", ...).
+template <int D>
+Result<std::vector<Hom<D>>> frames_of(const std::vector<const Vertices<D>*>& poses) {
+  std::vector<Hom<D>> frames;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    std::string name = "pose " + std::to_string(i);
+    if (poses.size() == 3 && i == 1) name += " (the intermediate pose)";
+    auto f = world_from_local<D>(*poses[i], name);
+    if (!f) return f.failure();
+    frames.push_back(*f);
+  }
+  return frames;
+}
+
 }  // namespace
 
 template <int D>
 Result<Motion<D>> solve_sam(const Vertices<D>& p0, const Vertices<D>& p1) {
-  const auto f0 = world_from_local<D>(p0, "pose 0");
-  if (!f0) return f0.failure();
-  const auto f1 = world_from_local<D>(p1, "pose 1");
-  if (!f1) return f1.failure();
-  const Hom<D> g1 = relative_motion<D>(*f0, *f1);
-  const Spectrum s = homogeneous_spectrum<D>(g1);
-  Spectrum linear = s;
-  linear.size = D;
-  if (auto fail = branch_cut_failure(linear, 0.0, "G1 = F0^-1 F1", "log")) return *fail;
-  const Hom<D> l = with_last_row<D>(MatrixFunction<D + 1>(g1, s)(LogKernel()), 0.0);
-  return Motion<D>::steady(*f0, l);
+  const auto f = frames_of<D>({&p0, &p1});
+  if (!f) return f.failure();
+  const auto l = principal_function<D>(relative_motion<D>((*f)[0], (*f)[1]), LogKernel(), 0.0,
+                                       "G1 = F0^-1 F1", "log");
+  if (!l) return l.failure();
+  return Motion<D>::steady((*f)[0], *l);
 }
 
 template <int D>
 Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1) {
-  const auto f0 = world_from_local<D>(p0, "pose 0");
-  if (!f0) return f0.failure();
-  const auto f1 = world_from_local<D>(p1, "pose 1");
-  if (!f1) return f1.failure();
-  const Hom<D> g1 = relative_motion<D>(*f0, *f1);
-  const Spectrum s = homogeneous_spectrum<D>(g1);
-  Spectrum linear = s;
-  linear.size = D;
-  if (auto fail = branch_cut_failure(linear, -1.0, "G1 = F0^-1 F1", "arccosh")) return *fail;
-  const Hom<D> k = with_last_row<D>(MatrixFunction<D + 1>(g1, s)(AcoshSquaredKernel()), 0.0);
-  return Motion<D>::accelerated(*f0, k, Hom<D>::Zero());
+  const auto f = frames_of<D>({&p0, &p1});
+  if (!f) return f.failure();
+  const auto k = principal_function<D>(relative_motion<D>((*f)[0], (*f)[1]), AcoshSquaredKernel(),
+                                       -1.0, "G1 = F0^-1 F1", "arccosh");
+  if (!k) return k.failure();
+  return Motion<D>::accelerated((*f)[0], *k, Hom<D>::Zero());
 }
 
 template <int D>
 Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
                                 const Vertices<D>& p1) {
-  const auto f0 = world_from_local<D>(p0, "pose 0");
-  if (!f0) return f0.failure();
-  const auto fm = world_from_local<D>(pm, "pose 1 (the intermediate pose)");
-  if (!fm) return fm.failure();
-  const auto f1 = world_from_local<D>(p1, "pose 2");
-  if (!f1) return f1.failure();
+  const auto f = frames_of<D>({&p0, &pm, &p1});
+  if (!f) return f.failure();
+  const Hom<D>&f0 = (*f)[0], &fm = (*f)[1], &f1 = (*f)[2];
   // c = Fm^-1 (F0 + F1) / 2 = (Gm0 + Gm1) / 2 with Gmk = Fm^-1 Fk: both relative motions
   // difference their origins first (relative_motion).
-  const Hom<D> c = 0.5 * (relative_motion<D>(*fm, *f0) + relative_motion<D>(*fm, *f1));
-  const Hom<D> gm = relative_motion<D>(*f0, *fm);
-  const Spectrum s = homogeneous_spectrum<D>(c);
-  Spectrum linear = s;
-  linear.size = D;
-  if (auto fail = branch_cut_failure(linear, -1.0, "c = Fm^-1 (F0 + F1) / 2", "arccosh"))
-    return *fail;
-  const Hom<D> k = with_last_row<D>(4.0 * MatrixFunction<D + 1>(c, s)(AcoshSquaredKernel()), 0.0);
+  const Hom<D> c = 0.5 * (relative_motion<D>(fm, f0) + relative_motion<D>(fm, f1));
+  const auto theta2 =
+      principal_function<D>(c, AcoshSquaredKernel(), -1.0, "c = Fm^-1 (F0 + F1) / 2", "arccosh");
+  if (!theta2) return theta2.failure();
+  const Hom<D> k = 4.0 * *theta2;
   // V = (Gm - c) S(1/2)^-1 with S(1/2) = sinh(theta) / (2 theta), theta = arccosh c.
   const Hom<D> s_half = MatrixFunction<D + 1>(k, homogeneous_spectrum<D>(k))(SinhcSqrtKernel(0.5));
-  const Hom<D> v = with_last_row<D>((gm - c) * s_half.inverse(), 0.0);
-  return Motion<D>::accelerated(*f0, k, v);
+  const Hom<D> v = with_last_row<D>((relative_motion<D>(f0, fm) - c) * s_half.inverse(), 0.0);
+  return Motion<D>::accelerated(f0, k, v);
 }
 
 template <int D>
