@@ -1,5 +1,5 @@
 # Experiment drivers behind the one `uam` command.
-add_library(uam_experiments eval.cpp demo.cpp output.cpp svg.cpp)
+add_library(uam_experiments demo.cpp eval.cpp output.cpp sampling.cpp svg.cpp)
 target_include_directories(uam_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uam_experiments PUBLIC uam::solver nlohmann_json::nlohmann_json
                                       PRIVATE uam_warnings)

@@ -1,6 +1,6 @@
 include(GoogleTest)
 
-add_library(uam_test_support sampling.cpp process.cpp)
+add_library(uam_test_support process.cpp)
 target_include_directories(uam_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uam_test_support PUBLIC uam::solver PRIVATE uam_warnings)
 target_compile_definitions(uam_test_support PRIVATE UAM_BINARY="$<TARGET_FILE:uam>")

@@ -7,14 +7,15 @@
 #include <cmath>
 #include <numbers>
 
+#include "experiments/sampling.hpp"
 #include "solver/solve.hpp"
 #include "solver/thresholds.hpp"
-#include "tests/sampling.hpp"
+#include "tests/seed.hpp"
 
 namespace uam {
 namespace {
 
-using testing::affine;
+using sampling::affine;
 
 // The unit triangle: its frame is the identity, so G1 and Gm are exactly the given matrices.
 const Vertices<2> kUnit = (Vertices<2>() << 0, 1, 0, 0, 0, 1).finished();

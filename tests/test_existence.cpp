@@ -8,14 +8,15 @@
 #include <limits>
 #include <numbers>
 
+#include "experiments/sampling.hpp"
 #include "solver/solve.hpp"
-#include "tests/sampling.hpp"
+#include "tests/seed.hpp"
 
 namespace uam {
 namespace {
 
-using testing::affine;
-using testing::moved;
+using sampling::affine;
+using sampling::moved;
 
 const Vertices<2> kTriangle = (Vertices<2>() << 0.0, 1.0, 0.2, 0.0, 0.1, 0.9).finished();
 const Vertices<3> kTetrahedron =
@@ -131,7 +132,7 @@ TEST(Existence, NonFiniteCoordinatesAreInvalidInput) {
 // Existence agrees with MATH.md's criteria evaluated by an independent eigen-solver.
 template <int D>
 void check_existence_against_eigen_solver(unsigned seed) {
-  testing::ConfigurationSampler<D> sampler(seed);
+  sampling::ConfigurationSampler<D> sampler(seed);
   int exists[3] = {0, 0, 0}, total = 0;
   for (int i = 0; i < 3000; ++i) {
     // Wide random motions so that every criterion fails sometimes.

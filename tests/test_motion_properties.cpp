@@ -5,16 +5,17 @@
 #include <cmath>
 #include <limits>
 
+#include "experiments/sampling.hpp"
 #include "solver/solve.hpp"
 #include "tests/quad_series.hpp"
-#include "tests/sampling.hpp"
+#include "tests/seed.hpp"
 
 namespace uam {
 namespace {
 
-using testing::all_regimes;
-using testing::Regime;
-using testing::regime_name;
+using sampling::all_regimes;
+using sampling::Regime;
+using sampling::regime_name;
 
 // Samples per (regime, dimension, method) and property.
 constexpr int kSamples = 200;
@@ -46,7 +47,7 @@ double scale_of(const std::vector<Vertices<D>>& poses) {
 }
 
 template <int D>
-std::vector<Vertices<D>> poses_for(const testing::Configuration<D>& c, Method m) {
+std::vector<Vertices<D>> poses_for(const sampling::Configuration<D>& c, Method m) {
   if (m == Method::kUamMid) return {c.p0, c.pm, c.p1};
   return {c.p0, c.p1};
 }
@@ -61,7 +62,7 @@ const Method kMethods[] = {Method::kSam, Method::kUamRest, Method::kUamMid};
 template <int D>
 class MotionProperties : public ::testing::Test {
  protected:
-  testing::ConfigurationSampler<D> sampler{testing::test_seed() + D};
+  sampling::ConfigurationSampler<D> sampler{testing::test_seed() + D};
 };
 
 using Dimensions = ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;

@@ -5,8 +5,9 @@
 #include <algorithm>
 #include <numbers>
 
+#include "experiments/sampling.hpp"
 #include "solver/spectrum.hpp"
-#include "tests/sampling.hpp"
+#include "tests/seed.hpp"
 
 namespace uam {
 namespace {

@@ -1,13 +1,11 @@
-#include "tests/sampling.hpp"
+#include "experiments/sampling.hpp"
 
 #include <cmath>
-#include <cstdlib>
-#include <iostream>
 #include <numbers>
 
 #include "solver/pose.hpp"
 
-namespace uam::testing {
+namespace uam::sampling {
 
 const std::vector<Regime>& all_regimes() {
   static const std::vector<Regime> r = {
@@ -39,16 +37,6 @@ const char* regime_name(Regime r) {
       return "scale-extremes";
   }
   return "?";
-}
-
-unsigned test_seed() {
-  static const unsigned seed = [] {
-    const char* env = std::getenv("UAM_SEED");
-    const unsigned s = env ? static_cast<unsigned>(std::strtoul(env, nullptr, 10)) : 20261214u;
-    std::cout << "[sampling] seed " << s << " (set UAM_SEED to replay another)\n";
-    return s;
-  }();
-  return seed;
 }
 
 template <int D>
@@ -161,4 +149,4 @@ template class ConfigurationSampler<3>;
 template Vertices<2> moved<2>(const Vertices<2>&, const Hom<2>&);
 template Vertices<3> moved<3>(const Vertices<3>&, const Hom<3>&);
 
-}  // namespace uam::testing
+}  // namespace uam::sampling

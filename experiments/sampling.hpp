@@ -1,5 +1,5 @@
-// Reproducible random configurations across the eigen-regimes of the solver, for the tests.
-// The seed is printed once and can be overridden with the environment variable UAM_SEED.
+// Reproducible random configurations across the eigen-regimes of the solver, for the tests
+// and the stress driver.
 #pragma once
 
 #include <random>
@@ -8,7 +8,7 @@
 
 #include "solver/types.hpp"
 
-namespace uam::testing {
+namespace uam::sampling {
 
 /// The regimes sampled: each stresses one branch of the closed form.
 enum class Regime {
@@ -32,9 +32,6 @@ struct Configuration {
   Regime regime;
   Vertices<D> p0, pm, p1;
 };
-
-/// The seed of this run: UAM_SEED if set, else a fixed default; printed on first use.
-unsigned test_seed();
 
 template <int D>
 class ConfigurationSampler {
@@ -72,4 +69,4 @@ Hom<D> affine(const Lin<D>& linear, const Eigen::Matrix<double, D, 1>& translati
 template <int D>
 Vertices<D> moved(const Vertices<D>& p0, const Hom<D>& g);
 
-}  // namespace uam::testing
+}  // namespace uam::sampling
