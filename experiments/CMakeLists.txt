@@ -1,7 +1,8 @@
 # Experiment drivers behind the one `uam` command.
-add_library(uam_experiments demo.cpp eval.cpp output.cpp sampling.cpp svg.cpp)
+add_library(uam_experiments demo.cpp eval.cpp output.cpp sampling.cpp stress.cpp svg.cpp)
 target_include_directories(uam_experiments PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(uam_experiments PUBLIC uam::solver nlohmann_json::nlohmann_json
+find_package(Threads REQUIRED)
+target_link_libraries(uam_experiments PUBLIC uam::solver nlohmann_json::nlohmann_json Threads::Threads
                                       PRIVATE uam_warnings)
 
 add_executable(uam main.cpp)

@@ -8,6 +8,7 @@
 
 #include "experiments/demo.hpp"
 #include "experiments/eval.hpp"
+#include "experiments/stress.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -33,6 +34,22 @@ int main(int argc, char** argv) {
   demo->add_option("-n,--frames", demo_options.frames, "frames sampled per motion")
       ->check(CLI::Range(2, 100000))
       ->capture_default_str();
+
+  auto* check = app.add_subcommand(
+      "check",
+      "Robustness checks. --stress N: N random configurations in every regime and at "
+      "every scale (1e-300 .. 1e300), near branch points and degenerate poses, through "
+      "every method; fails (exit 1) on a crash-free but wrong answer: NaN/Inf, a "
+      "non-existence without reason, or boundary poses missed beyond tolerance.");
+  uam::StressOptions stress;
+  check->add_option("--stress", stress.configurations, "number of random configurations")
+      ->required()
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 40));
+  check->add_option("--seed", stress.seed, "random seed")->capture_default_str();
+  check->add_option("--threads", stress.threads, "worker threads (0: all cores)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  check->add_option("--json", stress.json_path, "also write the report as JSON to this file");
 
   CLI11_PARSE(app, argc, argv);
 
@@ -66,5 +83,6 @@ int main(int argc, char** argv) {
     return s.invalid > 0 ? 2 : 0;
   }
   if (*demo) return uam::run_demo(demo_options, std::cout, std::cerr);
+  if (*check) return uam::run_stress(stress, std::cout, std::cerr);
   return 0;
 }

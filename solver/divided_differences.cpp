@@ -3,130 +3,110 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <optional>
-
-#include "solver/thresholds.hpp"
 
 namespace uam {
 
-namespace {
+DividedDifferences::DividedDifferences(const Kernel& f, const Spectrum& s) : f_(f), s_(s) {
+  find_clusters();
+}
 
-struct Cluster {
-  TaylorCentre centre;
-  int order = 0;  // highest Taylor coefficient computed
-  std::array<cplx, thresholds::kMaxTaylorOrder + 1> a{};
-};
+cplx DividedDifferences::of(unsigned subset) {
+  if (memo_[subset]) return *memo_[subset];
+  const cplx v = compute(subset);
+  memo_[subset] = v;
+  return v;
+}
 
-class DividedDifferences {
- public:
-  DividedDifferences(const Kernel& f, const Spectrum& s) : f_(f), s_(s) { find_clusters(); }
-
-  cplx of(unsigned subset) {
-    if (memo_[subset]) return *memo_[subset];
-    const cplx v = compute(subset);
-    memo_[subset] = v;
-    return v;
-  }
-
- private:
-  void find_clusters() {
-    const int n = s_.size;
-    for (int i = 0; i < n; ++i) label_[i] = i;
-    // Union of nodes closer than a fraction of the convergence radius at either.
-    for (int i = 0; i < n; ++i)
-      for (int j = i + 1; j < n; ++j) {
-        const double r = std::min(f_.cluster_radius(s_.node[i]), f_.cluster_radius(s_.node[j]));
-        if (std::abs(s_.node[i] - s_.node[j]) <= thresholds::kClusterFraction * r) {
-          const int from = label_[j], to = label_[i];
-          for (int k = 0; k < n; ++k)
-            if (label_[k] == from) label_[k] = to;
-        }
-      }
-    for (int root = 0; root < n; ++root) {
-      unsigned members = 0;
-      for (int k = 0; k < n; ++k)
-        if (label_[k] == root) members |= 1u << k;
-      if (std::popcount(members) < 2) continue;
-      if (!build_cluster(root, members))
+void DividedDifferences::find_clusters() {
+  const int n = s_.size;
+  for (int i = 0; i < n; ++i) label_[i] = i, cluster_of_root_[i] = -1;
+  // Union of nodes closer than a fraction of the convergence radius at either.
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const double r = std::min(f_.cluster_radius(s_.node[i]), f_.cluster_radius(s_.node[j]));
+      if (std::abs(s_.node[i] - s_.node[j]) <= thresholds::kClusterFraction * r) {
+        const int from = label_[j], to = label_[i];
         for (int k = 0; k < n; ++k)
-          if (members >> k & 1u) label_[k] = k;  // too wide for one series: keep them apart
-    }
-  }
-
-  bool build_cluster(int root, unsigned members) {
-    cplx mean = 0.0;
-    const int count = std::popcount(members);
-    for (int k = 0; k < s_.size; ++k)
-      if (members >> k & 1u) mean += s_.node[k];
-    mean /= double(count);
-    double spread = 0.0;
-    for (int k = 0; k < s_.size; ++k)
-      if (members >> k & 1u) spread = std::max(spread, std::abs(s_.node[k] - mean));
-    Cluster& c = cluster_[root];
-    c.centre = f_.centre(mean, spread);
-    double reach = 0.0;
-    for (int k = 0; k < s_.size; ++k)
-      if (members >> k & 1u) reach = std::max(reach, std::abs(s_.node[k] - c.centre.point));
-    const double ratio = reach / c.centre.radius;
-    if (!(ratio <= thresholds::kMaxSeriesRatio)) return false;
-    // Terms beyond the first needed until ratio^j < eps / 8 (binomial growth covered by count).
-    int terms = 0;
-    if (ratio > 0.0)
-      terms = int(std::ceil(std::log(thresholds::kEps / 8.0) / std::log(ratio))) + count;
-    c.order = std::min(count - 1 + terms, thresholds::kMaxTaylorOrder);
-    f_.taylor(c.centre.point, c.order, c.a.data());
-    return true;
-  }
-
-  cplx compute(unsigned subset) {
-    const int count = std::popcount(subset);
-    int first = std::countr_zero(subset);
-    if (count == 1) return f_.value(s_.node[first]);
-    bool same = true;
-    for (int k = 0; k < s_.size; ++k)
-      if ((subset >> k & 1u) && label_[k] != label_[first]) same = false;
-    if (same) return from_series(cluster_[label_[first]], subset, count - 1);
-    // Split on the farthest pair of nodes that lie in different clusters.
-    int a = -1, b = -1;
-    double best = -1.0;
-    for (int i = 0; i < s_.size; ++i)
-      for (int j = i + 1; j < s_.size; ++j)
-        if ((subset >> i & 1u) && (subset >> j & 1u) && label_[i] != label_[j]) {
-          const double d = std::abs(s_.node[i] - s_.node[j]);
-          if (d > best) best = d, a = i, b = j;
-        }
-    return (of(subset & ~(1u << a)) - of(subset & ~(1u << b))) / (s_.node[b] - s_.node[a]);
-  }
-
-  // f[S] = sum_{j >= 0} a_{k+j} h_j(offsets of S from the centre).
-  cplx from_series(const Cluster& c, unsigned subset, int k) const {
-    const int jmax = c.order - k;
-    std::array<cplx, thresholds::kMaxTaylorOrder + 1> h{};
-    h[0] = 1.0;
-    bool started = false;
-    for (int i = 0; i < s_.size; ++i) {
-      if (!(subset >> i & 1u)) continue;
-      const cplx d = s_.node[i] - c.centre.point;
-      if (!started) {
-        for (int j = 1; j <= jmax; ++j) h[j] = h[j - 1] * d;
-        started = true;
-      } else {
-        for (int j = 1; j <= jmax; ++j) h[j] += d * h[j - 1];
+          if (label_[k] == from) label_[k] = to;
       }
     }
-    cplx sum = 0.0;
-    for (int j = jmax; j >= 0; --j) sum += c.a[k + j] * h[j];
-    return sum;
+  for (int root = 0; root < n; ++root) {
+    unsigned members = 0;
+    for (int k = 0; k < n; ++k)
+      if (label_[k] == root) members |= 1u << k;
+    if (std::popcount(members) < 2) continue;
+    if (!build_cluster(root, members))
+      for (int k = 0; k < n; ++k)
+        if (members >> k & 1u) label_[k] = k;  // too wide for one series: keep them apart
   }
+}
 
-  const Kernel& f_;
-  const Spectrum& s_;
-  std::array<int, 4> label_{};
-  std::array<Cluster, 4> cluster_{};
-  std::array<std::optional<cplx>, 16> memo_{};
-};
+bool DividedDifferences::build_cluster(int root, unsigned members) {
+  cplx mean = 0.0;
+  const int count = std::popcount(members);
+  for (int k = 0; k < s_.size; ++k)
+    if (members >> k & 1u) mean += s_.node[k];
+  mean /= double(count);
+  double spread = 0.0;
+  for (int k = 0; k < s_.size; ++k)
+    if (members >> k & 1u) spread = std::max(spread, std::abs(s_.node[k] - mean));
+  Cluster& c = clusters_[cluster_count_];
+  c.centre = f_.centre(mean, spread);
+  double reach = 0.0;
+  for (int k = 0; k < s_.size; ++k)
+    if (members >> k & 1u) reach = std::max(reach, std::abs(s_.node[k] - c.centre.point));
+  const double ratio = reach / c.centre.radius;
+  if (!(ratio <= thresholds::kMaxSeriesRatio)) return false;
+  // Terms beyond the first needed until ratio^j < eps / 8 (binomial growth covered by count).
+  int terms = 0;
+  if (ratio > 0.0)
+    terms = int(std::ceil(std::log(thresholds::kEps / 8.0) / std::log(ratio))) + count;
+  c.order = std::min(count - 1 + terms, thresholds::kMaxTaylorOrder);
+  f_.taylor(c.centre.point, c.order, c.a.data());
+  cluster_of_root_[root] = cluster_count_++;
+  return true;
+}
 
-}  // namespace
+cplx DividedDifferences::compute(unsigned subset) {
+  const int count = std::popcount(subset);
+  const int first = std::countr_zero(subset);
+  if (count == 1) return f_.value(s_.node[first]);
+  bool same = true;
+  for (int k = 0; k < s_.size; ++k)
+    if ((subset >> k & 1u) && label_[k] != label_[first]) same = false;
+  if (same) return from_series(clusters_[cluster_of_root_[label_[first]]], subset, count - 1);
+  // Split on the farthest pair of nodes that lie in different clusters.
+  int a = -1, b = -1;
+  double best = -1.0;
+  for (int i = 0; i < s_.size; ++i)
+    for (int j = i + 1; j < s_.size; ++j)
+      if ((subset >> i & 1u) && (subset >> j & 1u) && label_[i] != label_[j]) {
+        const double d = std::abs(s_.node[i] - s_.node[j]);
+        if (d > best) best = d, a = i, b = j;
+      }
+  return (of(subset & ~(1u << a)) - of(subset & ~(1u << b))) / (s_.node[b] - s_.node[a]);
+}
+
+// f[S] = sum_{j >= 0} a_{k+j} h_j(offsets of S from the centre).
+cplx DividedDifferences::from_series(const Cluster& c, unsigned subset, int k) const {
+  const int jmax = c.order - k;
+  std::array<cplx, thresholds::kMaxTaylorOrder + 1> h;
+  h[0] = 1.0;
+  bool started = false;
+  for (int i = 0; i < s_.size; ++i) {
+    if (!(subset >> i & 1u)) continue;
+    const cplx d = s_.node[i] - c.centre.point;
+    if (!started) {
+      for (int j = 1; j <= jmax; ++j) h[j] = h[j - 1] * d;
+      started = true;
+    } else {
+      for (int j = 1; j <= jmax; ++j) h[j] += d * h[j - 1];
+    }
+  }
+  cplx sum = 0.0;
+  for (int j = jmax; j >= 0; --j) sum += c.a[k + j] * h[j];
+  return sum;
+}
 
 std::array<cplx, 4> newton_coefficients(const Kernel& f, const Spectrum& s) {
   DividedDifferences dd(f, s);

@@ -2,13 +2,15 @@
 #pragma once
 
 #include <array>
+#include <optional>
 
 #include "solver/kernels.hpp"
 #include "solver/spectrum.hpp"
+#include "solver/thresholds.hpp"
 
 namespace uam {
 
-/// The Newton coefficients d_k = f[z_0, ..., z_k], k = 0..size-1, for the nodes in their order.
+/// Divided differences f[z_i : i in S] for subsets S of the nodes (bit i of `subset`: node i).
 ///
 /// Nodes closer than thresholds::kClusterFraction of the kernel's convergence radius form a
 /// cluster; within a cluster, f[z_0..z_k] = sum_{m >= k} a_m h_{m-k}(z_0 - c, ..., z_k - c),
@@ -16,6 +18,34 @@ namespace uam {
 /// symmetric polynomials (exact for repeated nodes, no cancellation for close ones). Sets that
 /// span clusters use f[S] = (f[S \ {a}] - f[S \ {b}]) / (b - a) for a, b in different clusters.
 /// Cost: at most 16 subsets of at most 4 nodes; Taylor coefficients only for clusters.
+class DividedDifferences {
+ public:
+  DividedDifferences(const Kernel& f, const Spectrum& s);
+
+  cplx of(unsigned subset);
+
+ private:
+  struct Cluster {
+    TaylorCentre centre;
+    int order = 0;  // highest Taylor coefficient computed
+    std::array<cplx, thresholds::kMaxTaylorOrder + 1> a;
+  };
+
+  void find_clusters();
+  bool build_cluster(int root, unsigned members);
+  cplx compute(unsigned subset);
+  cplx from_series(const Cluster& c, unsigned subset, int k) const;
+
+  const Kernel& f_;
+  Spectrum s_;
+  std::array<int, 4> label_{};
+  std::array<int, 4> cluster_of_root_{};  // index into clusters_, -1 if none
+  std::array<Cluster, 2> clusters_;       // at most two clusters of >= 2 among 4 nodes
+  int cluster_count_ = 0;
+  std::array<std::optional<cplx>, 16> memo_{};
+};
+
+/// The Newton coefficients d_k = f[z_0, ..., z_k], k = 0..size-1, for the nodes in their order.
 std::array<cplx, 4> newton_coefficients(const Kernel& f, const Spectrum& s);
 
 }  // namespace uam

@@ -1,7 +1,10 @@
 #include "solver/kernels.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "solver/jet.hpp"
 #include "solver/thresholds.hpp"
@@ -175,6 +178,78 @@ void SinhcSqrtKernel::taylor(cplx c, int order, cplx* out) const {
   }
   const Jet w = pow(Jet::variable(order, c), 0.5);
   const Jet y = (0.5 * (exp(t_ * w) - exp(-t_ * w))) / w;
+  for (int k = 0; k <= order; ++k) out[k] = y[k];
+}
+
+// ---- sinh(a w) / sinh(b w), w cosh(a w) / sinh(b w), w = sqrt u ------------------------------
+
+namespace {
+
+// Distance from u to the nearest pole -(pi k / b)^2 of the ratio.
+double distance_to_ratio_poles(double b, cplx u) {
+  const double first = std::numbers::pi * std::numbers::pi / (b * b);
+  double best = kInf;
+  for (int k = 1; k <= 3; ++k) best = std::min(best, std::abs(u + first * k * k));
+  return best;
+}
+
+}  // namespace
+
+cplx SinhRatioKernel::value(cplx u) const {
+  // Small |u|: the series about 0 (no cancellation in 1 - e^(-2 b w)).
+  const double scale = std::max(a_ * a_, b_ * b_);
+  if (std::abs(u) * scale < 1e-2) {
+    std::array<cplx, 12> a;
+    taylor(0.0, 11, a.data());
+    cplx sum = 0.0;
+    for (int k = 11; k >= 0; --k) sum = sum * u + a[k];
+    return sum;
+  }
+  cplx w = std::sqrt(u);  // principal: Re w >= 0
+  if (w.real() == 0.0 && w.imag() < 0.0) w = -w;
+  // With Re w >= 0 and b > 0: 1 / sinh(b w) = 2 e^(-b w) / (1 - e^(-2 b w)), free of overflow.
+  const cplx inv_sinh = 2.0 * std::exp(-b_ * w) / (1.0 - std::exp(-2.0 * b_ * w));
+  if (derivative_) return w * std::cosh(a_ * w) * inv_sinh;
+  return std::sinh(a_ * w) * inv_sinh;
+}
+
+double SinhRatioKernel::cluster_radius(cplx u) const {
+  const double t = std::max(std::abs(a_), b_);
+  return std::min(entire_sqrt_radius(t, u), distance_to_ratio_poles(b_, u));
+}
+
+TaylorCentre SinhRatioKernel::centre(cplx mean, double spread) const {
+  const double t = std::max(std::abs(a_), b_);
+  TaylorCentre c = entire_sqrt_centre(t, mean, spread);
+  c.radius = std::min(c.radius, distance_to_ratio_poles(b_, c.point));
+  return c;
+}
+
+void SinhRatioKernel::taylor(cplx c, int order, cplx* out) const {
+  if (c == cplx(0.0)) {
+    // Numerator sum n_k u^k and denominator sum d_k u^k in u = w^2:
+    //   sinh(a w) / w = sum a^(2k+1) u^k / (2k+1)!,  w cosh(a w) / w... = sum a^(2k) u^k / (2k)!
+    // (the derivative's numerator w cosh(a w) over the denominator's w), sinh(b w) / w likewise.
+    Jet num(order, 0.0), den(order, 0.0);
+    cplx pa = derivative_ ? 1.0 : a_, pb = b_;
+    for (int k = 0; k <= order; ++k) {
+      num[k] = pa;
+      den[k] = pb;
+      if (derivative_)
+        pa *= a_ * a_ / ((2.0 * k + 1) * (2.0 * k + 2));
+      else
+        pa *= a_ * a_ / ((2.0 * k + 2) * (2.0 * k + 3));
+      pb *= b_ * b_ / ((2.0 * k + 2) * (2.0 * k + 3));
+    }
+    const Jet y = num / den;
+    for (int k = 0; k <= order; ++k) out[k] = y[k];
+    return;
+  }
+  const Jet w = pow(Jet::variable(order, c), 0.5);
+  const Jet den = 0.5 * (exp(b_ * w) - exp(-b_ * w));
+  const Jet num =
+      derivative_ ? w * (0.5 * (exp(a_ * w) + exp(-a_ * w))) : 0.5 * (exp(a_ * w) - exp(-a_ * w));
+  const Jet y = num / den;
   for (int k = 0; k <= order; ++k) out[k] = y[k];
 }
 

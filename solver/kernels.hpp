@@ -88,4 +88,22 @@ class SinhcSqrtKernel final : public Kernel {
   double t_;
 };
 
+/// sinh(a sqrt u) / sinh(b sqrt u) (derivative = false) or
+/// sqrt u cosh(a sqrt u) / sinh(b sqrt u) (derivative = true, its d/da), b > 0: even in sqrt u,
+/// so analytic in u except for poles at u = -(pi k / b)^2, k >= 1 (for b = 1/2 the eigenvalue
+/// -1 of c, excluded by existence). UAM through a midpoint: U_2t-1(c) = sinh(t sqrt K) /
+/// sinh(sqrt K / 2), its t-derivative the velocity (motion.hpp).
+class SinhRatioKernel final : public Kernel {
+ public:
+  SinhRatioKernel(double a, double b, bool derivative) : a_(a), b_(b), derivative_(derivative) {}
+  cplx value(cplx u) const override;
+  double cluster_radius(cplx u) const override;
+  TaylorCentre centre(cplx mean, double spread) const override;
+  void taylor(cplx c, int order, cplx* out) const override;
+
+ private:
+  double a_, b_;
+  bool derivative_;
+};
+
 }  // namespace uam

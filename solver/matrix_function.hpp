@@ -1,10 +1,24 @@
-// f(X) for a real N x N matrix X (N <= 4) by Newton interpolation on its eigenvalues:
-//   f(X) = sum_k f[z_0..z_k] prod_{i<k} (X - z_i I),
-// which is exact for any X (Cayley-Hamilton: the interpolant matches f on the spectrum with the
-// multiplicities of the characteristic polynomial), in real arithmetic: a conjugate pair first
-// gives f[z] I + f[z, conj z] (X - z I) = Re f(z) I + f[z, conj z] (X - Re z I) (MATH.md's
-// 2x2 form alpha I + beta (X - tau I)), then (X - z I)(X - conj z I) = (X - Re z)^2 + (Im z)^2.
-// No eigenvectors, no Schur form: the only spectral information is the nodes.
+// f(X) for a homogeneous (D+1)x(D+1) matrix X = [[M, t], [0, c]] (D = 2, 3), in closed form:
+//   f(X) = [[f(M), g(M) t], [0, f(c)]],  g(x) = f[x, c] = (f(x) - f(c)) / (x - c)
+// (MATH.md, divided-difference structure of homogeneous matrices), with f(M) and g(M) by Newton
+// interpolation on the eigenvalues z_0..z_{D-1} of M:
+//   f(M) = sum_k f[z_0..z_k] P_k,  g(M) = sum_k f[z_0..z_k, c] P_k,  P_k = prod_{i<k} (M - z_i I),
+// exact for any M (Cayley-Hamilton: the interpolant matches f on the spectrum with the
+// multiplicities of the characteristic polynomial). Real arithmetic: a conjugate pair first
+// gives f[z] I + f[z, conj z] (M - z I) = Re f(z) I + f[z, conj z] (M - Re z I) (MATH.md's
+// 2x2 form alpha I + beta (M - tau I)), then (M - z I)(M - conj z I) = (M - Re z)^2 + (Im z)^2.
+// Keeping the translation out of the products avoids forming (X - z_0)(X - z_1) in full, whose
+// linear block cancels to rounding of size |M|^2 (ruinous when |M| is large).
+// In 3D, when one real eigenvalue mu is well separated (Spectrum::deflated), the Newton products
+// would cancel for a widely spread, non-normal M (a nearly flat pose stretched to a round one);
+// there M is first brought to Q^T M Q = [[mu, w^T], [0, B]] by the orthonormal basis of the
+// spectrum, and f of the block-triangular homogeneous matrix [[mu, w^T, s1], [0, B, s2],
+// [0, 0, c]] is assembled from divided differences along its block paths (the Parlett
+// recurrence in closed form):
+//   f(T)_12 = w^T f[mu, B],  f(T)_23 = f[B, c] s2,  f(T)_13 = f[mu, c] s1 + w^T f[mu, B, c] s2,
+// each f[.., B, ..] a function of the 2x2 block B by the 2x2 Newton form above.
+// No Schur form is computed: the only spectral information is the nodes and, when deflated,
+// one eigenvector in closed form.
 #pragma once
 
 #include <array>
@@ -13,41 +27,91 @@
 
 namespace uam {
 
-template <int N>
-class MatrixFunction {
+template <int D>
+class HomogeneousFunction {
  public:
-  using Matrix = Eigen::Matrix<double, N, N>;
-
-  /// Prepares the Newton basis of X; `s` must hold the N eigenvalues of X (spectrum.hpp).
-  MatrixFunction(const Matrix& x, const Spectrum& s) : s_(s) {
-    const Matrix id = Matrix::Identity();
-    basis_[0] = id;
-    basis_[1] = x - s.node[0].real() * id;
-    int k = 2;
-    if (s.has_pair) {
-      const double im = s.node[0].imag();
-      basis_[2] = basis_[1] * basis_[1] + (im * im) * id;
-      k = 3;
-    } else {
-      basis_[2] = basis_[1] * (x - s.node[1].real() * id);
-      k = 3;
+  /// Prepares the Newton basis of the linear block M of X; `s` must hold the D eigenvalues of M
+  /// followed by the corner c (homogeneous_spectrum in spectrum.hpp).
+  HomogeneousFunction(const Hom<D>& x, const Spectrum& s) : x_(x), s_(s) {
+    if constexpr (D == 3) {
+      if (s.deflated) {
+        const Eigen::Matrix3d t =
+            s.deflation.transpose() * x.template topLeftCorner<3, 3>() * s.deflation;
+        w_ = t.block<1, 2>(0, 1);
+        b_ = t.block<2, 2>(1, 1);
+        b_basis_ = b_ - s.node[0].real() * Eigen::Matrix2d::Identity();
+        shifted_translation_ = s.deflation.transpose() * x.template topRightCorner<3, 1>();
+        return;
+      }
     }
-    for (; k < N; ++k) basis_[k] = basis_[k - 1] * (x - s.node[k - 1].real() * id);
+    const Lin<D> m = x.template topLeftCorner<D, D>();
+    const Lin<D> id = Lin<D>::Identity();
+    basis_[0] = id;
+    basis_[1] = m - s.node[0].real() * id;
+    if constexpr (D == 3) {
+      if (s.has_pair) {
+        const double im = s.node[0].imag();
+        basis_[2] = basis_[1] * basis_[1] + (im * im) * id;
+      } else {
+        basis_[2] = basis_[1] * (m - s.node[1].real() * id);
+      }
+    }
   }
 
-  /// f(X). Cost: the divided differences of f at the nodes plus N scaled additions.
-  Matrix operator()(const Kernel& f) const {
-    const std::array<cplx, 4> d = newton_coefficients(f, s_);
-    Matrix r = d[0].real() * basis_[0];
-    for (int k = 1; k < N; ++k) r += d[k].real() * basis_[k];
+  /// f(X). Cost: 2D + 1 divided differences of f at the nodes and a few D x D operations.
+  Hom<D> operator()(const Kernel& f) const {
+    DividedDifferences dd(f, s_);
+    if constexpr (D == 3) {
+      if (s_.deflated) return deflated(dd);
+    }
+    const unsigned corner = 1u << D;
+    Lin<D> fm = dd.of(1u).real() * basis_[0];
+    Lin<D> gm = dd.of(1u | corner).real() * basis_[0];
+    for (int k = 1; k < D; ++k) {
+      const unsigned leading = (1u << (k + 1)) - 1u;  // nodes 0..k
+      fm += dd.of(leading).real() * basis_[k];
+      gm += dd.of(leading | corner).real() * basis_[k];
+    }
+    Hom<D> r = Hom<D>::Zero();
+    r.template topLeftCorner<D, D>() = fm;
+    r.template topRightCorner<D, 1>() = gm * x_.template topRightCorner<D, 1>();
+    r(D, D) = dd.of(corner).real();
     return r;
   }
 
   const Spectrum& spectrum() const { return s_; }
 
  private:
+  // Nodes: 0, 1 (the block B), 2 (mu), 3 (the corner c); bit k of a subset: node k.
+  Hom<D> deflated(DividedDifferences& dd) const {
+    constexpr unsigned kB0 = 1, kB = 3, kMu = 4, kC = 8;
+    // h(B) for a function h on B's nodes given by its divided differences over the extra nodes.
+    auto on_b = [&](unsigned extra) -> Eigen::Matrix2d {
+      return dd.of(kB0 | extra).real() * Eigen::Matrix2d::Identity() +
+             dd.of(kB | extra).real() * b_basis_;
+    };
+    Eigen::Matrix3d ft = Eigen::Matrix3d::Zero();
+    ft(0, 0) = dd.of(kMu).real();
+    ft.block<1, 2>(0, 1) = w_ * on_b(kMu);
+    ft.block<2, 2>(1, 1) = on_b(0);
+    Eigen::Vector3d r;
+    const Eigen::Vector2d s2 = shifted_translation_.tail<2>();
+    r(0) = dd.of(kMu | kC).real() * shifted_translation_(0) + (w_ * on_b(kMu | kC) * s2)(0);
+    r.tail<2>() = on_b(kC) * s2;
+    Hom<D> out = Hom<D>::Zero();
+    out.template topLeftCorner<3, 3>() = s_.deflation * ft * s_.deflation.transpose();
+    out.template topRightCorner<3, 1>() = s_.deflation * r;
+    out(3, 3) = dd.of(kC).real();
+    return out;
+  }
+
+  Hom<D> x_;
   Spectrum s_;
-  std::array<Matrix, N> basis_;
+  std::array<Lin<D>, D> basis_;
+  // Deflated 3D form (Spectrum::deflated): Q^T M Q = [[mu, w^T], [0, B]], Q^T t.
+  Eigen::RowVector2d w_;
+  Eigen::Matrix2d b_, b_basis_;
+  Eigen::Vector3d shifted_translation_;
 };
 
 }  // namespace uam

@@ -1,6 +1,14 @@
 // An affine motion A(t) relative to the first pose, with A(0) = I and A'' = A K (MATH.md):
 //   UAM: A(t) = C(t) + V S(t), C(t) = cosh(t sqrt K), S(t) = sinh(t sqrt K) / sqrt K,
 //        A'(t) = K S(t) + V C(t), A''(t) = A(t) K;
+//   UAM through Gm at t = 1/2 and G1 at t = 1, in two equivalent forms
+//        A(t) = Gm R(t) - R(t - 1/2)            for t <= 1/2,
+//        A(t) = G1 R(t - 1/2) - Gm R(t - 1)     for t > 1/2,
+//        R(a) = sinh(a sqrt K) / sinh(sqrt K / 2) = U_2a-1(c), from MATH.md's
+//        T_2t(c) + (Gm - c) U_2t-1(c) with T_nu - x U_nu-1 = -U_nu-2, U_nu-1 = 2 x U_nu-2 -
+//        U_nu-3 and Gm c = (I + G1) / 2. Where |c| is large (a nearly flat intermediate pose)
+//        C + V S cancels from |c|^2 (from e^|sqrt K| in general); these forms only from
+//        |R| <= 1, and need no inverse of S(1/2);
 //   SAM: A(t) = exp(t L), A' = A L, A'' = A L^2 (so K = L^2, V = L).
 // C and S are entire in K, so no square root of K is ever formed. World frames are
 // F(t) = F0 A(t), with F0 the frame of the first pose.
@@ -31,6 +39,16 @@ class Motion {
   static Motion accelerated(const Hom<D>& world_from_local0, const Hom<D>& k, const Hom<D>& v) {
     return Motion(world_from_local0, k, v, k, false);
   }
+  /// The same motion when it passes through Gm at t = 1/2 and G1 at t = 1 (evaluated in the
+  /// cancellation-free midpoint forms above).
+  static Motion accelerated_through_midpoint(const Hom<D>& world_from_local0, const Hom<D>& k,
+                                             const Hom<D>& v, const Hom<D>& gm, const Hom<D>& g1) {
+    Motion m(world_from_local0, k, v, k, false);
+    m.midpoint_ = true;
+    m.gm_ = gm;
+    m.g1_ = g1;
+    return m;
+  }
 
   bool is_steady() const { return steady_; }
   /// Frame of the first pose, F0.
@@ -50,6 +68,18 @@ class Motion {
       s.pose = generator_(ExpKernel(t));
       s.velocity = s.pose * v_;
       s.acceleration = s.velocity * v_;
+    } else if (midpoint_) {
+      // First half: Gm R(t) - R(t - 1/2); second half: G1 R(t - 1/2) - Gm R(t - 1).
+      const bool first = t <= 0.5;
+      const Hom<D>& a = first ? gm_ : g1_;
+      const double t0 = first ? t : t - 0.5, t1 = t0 - 0.5;
+      const Hom<D> r0 = generator_(SinhRatioKernel(t0, 0.5, false));
+      const Hom<D> r1 = generator_(SinhRatioKernel(t1, 0.5, false));
+      const Hom<D> dr0 = generator_(SinhRatioKernel(t0, 0.5, true));
+      const Hom<D> dr1 = generator_(SinhRatioKernel(t1, 0.5, true));
+      s.pose = a * r0 - (first ? r1 : Hom<D>(gm_ * r1));
+      s.velocity = a * dr0 - (first ? dr1 : Hom<D>(gm_ * dr1));
+      s.acceleration = s.pose * k_;
     } else {
       const Hom<D> c = generator_(CoshSqrtKernel(t));
       const Hom<D> sh = generator_(SinhcSqrtKernel(t));
@@ -59,7 +89,17 @@ class Motion {
     }
     return s;
   }
-  Hom<D> relative_pose(double t) const { return relative_state(t).pose; }
+  Hom<D> relative_pose(double t) const {
+    if (!steady_ && midpoint_) {
+      if (t <= 0.5)
+        return gm_ * generator_(SinhRatioKernel(t, 0.5, false)) -
+               generator_(SinhRatioKernel(t - 0.5, 0.5, false));
+      return g1_ * generator_(SinhRatioKernel(t - 0.5, 0.5, false)) -
+             gm_ * generator_(SinhRatioKernel(t - 1.0, 0.5, false));
+    }
+    if (!steady_) return generator_(CoshSqrtKernel(t)) + v_ * generator_(SinhcSqrtKernel(t));
+    return generator_(ExpKernel(t));
+  }
 
   /// World frame F(t) = F0 A(t) and its derivatives.
   MotionState<D> state(double t) const {
@@ -88,7 +128,9 @@ class Motion {
   Hom<D> k_;
   Hom<D> v_;
   bool steady_;
-  MatrixFunction<D + 1> generator_;  // functions of L (SAM) or of K (UAM)
+  HomogeneousFunction<D> generator_;  // functions of L (SAM) or of K (UAM)
+  bool midpoint_ = false;             // evaluated in the midpoint form
+  Hom<D> gm_ = Hom<D>::Zero(), g1_ = Hom<D>::Zero();
 };
 
 }  // namespace uam

@@ -38,7 +38,7 @@ Result<Hom<D>> principal_function(const Hom<D>& x, const Kernel& f, double cut_e
   Spectrum linear = s;
   linear.size = D;
   if (auto fail = branch_cut_failure(linear, cut_end, matrix, function)) return *fail;
-  return with_last_row<D>(MatrixFunction<D + 1>(x, s)(f), 0.0);
+  return with_last_row<D>(HomogeneousFunction<D>(x, s)(f), 0.0);
 }
 
 // Frames of the poses, or the first failure (names: "pose 0", "pose 1", ...).
@@ -90,10 +90,13 @@ Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
       principal_function<D>(c, AcoshSquaredKernel(), -1.0, "c = Fm^-1 (F0 + F1) / 2", "arccosh");
   if (!theta2) return theta2.failure();
   const Hom<D> k = 4.0 * *theta2;
-  // V = (Gm - c) S(1/2)^-1 with S(1/2) = sinh(theta) / (2 theta), theta = arccosh c.
-  const Hom<D> s_half = MatrixFunction<D + 1>(k, homogeneous_spectrum<D>(k))(SinhcSqrtKernel(0.5));
-  const Hom<D> v = with_last_row<D>((relative_motion<D>(f0, fm) - c) * s_half.inverse(), 0.0);
-  return Motion<D>::accelerated(f0, k, v);
+  // V = A'(0) = (Gm - c) S(1/2)^-1 = Gm R'(0) - R'(-1/2), R'(a) = sqrt K cosh(a sqrt K) /
+  // sinh(sqrt K / 2) (motion.hpp), with no inverse of S(1/2).
+  const HomogeneousFunction<D> of_k(k, homogeneous_spectrum<D>(k));
+  const Hom<D> gm = relative_motion<D>(f0, fm);
+  const Hom<D> v = with_last_row<D>(
+      gm * of_k(SinhRatioKernel(0.0, 0.5, true)) - of_k(SinhRatioKernel(-0.5, 0.5, true)), 0.0);
+  return Motion<D>::accelerated_through_midpoint(f0, k, v, gm, relative_motion<D>(f0, f1));
 }
 
 template <int D>

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
+
+#include "solver/thresholds.hpp"
 
 namespace uam {
 
@@ -36,32 +39,42 @@ double principal_minors(const Eigen::Matrix3d& b) {
 }
 
 // The eigenvector of mu is orthogonal to the rows of X - mu I: the largest cross product of two
-// rows. It is used only when that cross product is at least kSeparated |X - mu I|^2, i.e. when
-// mu is separated from the other eigenvalues by about a hundredth of the matrix's scale;
-// closer, the eigenvector is ill-conditioned and the cubic's coefficients are the better data.
-void refine_pair(const Eigen::Matrix3d& x, double mu, double* centre, double* delta) {
-  constexpr double kSeparated = 1e-2;
-  const Eigen::Matrix3d y = x - mu * Eigen::Matrix3d::Identity();
+// rows, refined by inverse iteration. It is accepted when its residual |(X - mu I) v| is below
+// kDeflationResidual |X|: then v is an exact eigenvector of a matrix within that relative distance
+// of X, so working on Q^T X Q = [[mu, w^T], [0, B]] (dropping the residual) is backward stable.
+// (Near a triple eigenvalue the residual of this v is the cube of mu's error, still tiny.) Returns
+// the orthonormal basis [v, u1, u2], or nothing (X = mu I, or a residual too large). The root of
+// the cubic carries the rounding of its coefficients (of order eps |X|^3 for a large non-normal X);
+// it is replaced by the Rayleigh quotient v^T X v of the refined v.
+std::optional<Eigen::Matrix3d> deflation_basis(const Eigen::Matrix3d& x, double* mu) {
+  constexpr double kDeflationResidual = 8.0 * thresholds::kEps;
+  Eigen::Matrix3d y = x - *mu * Eigen::Matrix3d::Identity();
   Eigen::Vector3d best = Eigen::Vector3d::Zero();
   for (int i = 0; i < 3; ++i)
     for (int j = i + 1; j < 3; ++j) {
       const Eigen::Vector3d c = y.row(i).transpose().cross(y.row(j).transpose());
       if (c.squaredNorm() > best.squaredNorm()) best = c;
     }
-  const double scale = y.squaredNorm();
-  if (!(best.norm() >= kSeparated * scale) || scale == 0.0) return;
-  const Eigen::Vector3d v = best.normalized();
-  // An orthonormal basis u1, u2 of the plane orthogonal to v.
+  if (!(best.squaredNorm() > 0.0)) return std::nullopt;
+  Eigen::Vector3d v = best.normalized();
+  // Inverse iteration, (X - mu I) z = v: whatever the conditioning of the eigenvector, the
+  // normalised solution has a residual of order eps |X| (the backward stability of the solve).
+  const double limit = kDeflationResidual * x.norm();
+  for (int it = 0; it < 3 && !((y * v).norm() <= limit); ++it) {
+    const Eigen::Vector3d z = y.partialPivLu().solve(v);
+    if (!z.allFinite() || !(z.squaredNorm() > 0.0)) break;
+    v = z.normalized();
+    const double rayleigh = v.dot(x * v);
+    y = x - rayleigh * Eigen::Matrix3d::Identity();
+    *mu = rayleigh;
+  }
+  if (!((y * v).norm() <= limit)) return std::nullopt;
   int axis = 0;
   v.cwiseAbs().minCoeff(&axis);
   const Eigen::Vector3d u1 = v.cross(Eigen::Vector3d::Unit(axis)).normalized();
-  const Eigen::Vector3d u2 = v.cross(u1);
-  Eigen::Matrix<double, 3, 2> u;
-  u << u1, u2;
-  const Eigen::Matrix2d b = u.transpose() * x * u;
-  const double half_diff = 0.5 * (b(0, 0) - b(1, 1));
-  *centre = 0.5 * (b(0, 0) + b(1, 1));
-  *delta = half_diff * half_diff + b(0, 1) * b(1, 0);
+  Eigen::Matrix3d q;
+  q << v, u1, v.cross(u1);
+  return q;
 }
 
 }  // namespace
@@ -107,15 +120,31 @@ Spectrum spectrum_3x3(const Eigen::Matrix3d& x) {
     const double bound_div = std::abs(q / y0);
     if (bound_div < bound_sum) prod = -q / y0;
   }
-  double centre = m - 0.5 * y0;  // mean of the other two eigenvalues
-  double delta = 0.25 * y0 * y0 - prod;
-  const double mu = m + y0;
-  // When mu is well separated, the other two are the eigenvalues of the 2x2 block
-  // B = U^T X U on the orthogonal complement of mu's eigenvector, whose discriminant
-  // ((b00 - b11) / 2)^2 + b01 b10 keeps the relative accuracy of a small imaginary part (a turn
-  // near a half turn) that tau^2 - prod of the cubic's coefficients loses.
-  refine_pair(x, mu, &centre, &delta);
+  double mu = m + y0;
+  const double centre = m - 0.5 * y0;  // mean of the other two eigenvalues
+  const double delta = 0.25 * y0 * y0 - prod;
+  // Distance from mu to the other two: deflation pays when mu is isolated; near a multiple
+  // eigenvalue the Newton form on close nodes is the more accurate (matrix_function.hpp).
+  constexpr double kIsolated = 1e-2;
+  const cplx pair_root = std::sqrt(cplx(delta, 0.0));
+  const double separation =
+      std::min(std::abs(mu - (centre + pair_root)), std::abs(mu - (centre - pair_root)));
   Spectrum s;
+  // When mu is well separated, the other two are the eigenvalues of the 2x2 block
+  // B = U^T X U on the orthogonal complement of mu's eigenvector: their discriminant
+  // ((b00 - b11) / 2)^2 + b01 b10 keeps the relative accuracy of a small imaginary part (a turn
+  // near a half turn) that tau^2 - prod of the cubic's coefficients loses, and the basis lets
+  // matrix functions work on the blocks (matrix_function.hpp).
+  const auto basis = separation >= kIsolated * std::max(1.0, std::abs(mu)) ? deflation_basis(x, &mu)
+                                                                           : std::nullopt;
+  if (basis) {
+    const Eigen::Matrix2d block = basis->rightCols<2>().transpose() * x * basis->rightCols<2>();
+    s = spectrum_2x2(block);
+    s.push_real(mu);
+    s.deflated = true;
+    s.deflation = *basis;
+    return s;
+  }
   if (delta < 0.0) {
     const double w = std::sqrt(-delta);
     s.node[0] = cplx(centre, w);
@@ -125,9 +154,9 @@ Spectrum spectrum_3x3(const Eigen::Matrix3d& x) {
     s.push_real(mu);
   } else {
     const double root = std::sqrt(delta);
-    s.push_real(mu);
     s.push_real(centre + root);
     s.push_real(centre - root);
+    s.push_real(mu);
   }
   return s;
 }

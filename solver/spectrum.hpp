@@ -8,11 +8,17 @@
 namespace uam {
 
 /// Eigenvalues ("nodes") of a real matrix, at most four, closed under conjugation and
-/// ordered with a complex pair first: {z, conj z, reals...}. Multiple eigenvalues repeat.
+/// ordered with a complex pair first: {z, conj z, reals...}; in 3D with three real eigenvalues
+/// the most isolated one comes last. Multiple eigenvalues repeat.
 struct Spectrum {
   std::array<cplx, 4> node{};
   int size = 0;
   bool has_pair = false;  // node[0], node[1] are a complex-conjugate pair (Im node[0] > 0)
+  // 3x3 only: node[2] is well separated from node[0], node[1], and `deflation` = [v, u1, u2] is
+  // orthonormal with v its unit eigenvector: Q^T X Q = [[node[2], w^T], [0, B]] with node[0],
+  // node[1] the eigenvalues of the 2x2 block B.
+  bool deflated = false;
+  Eigen::Matrix3d deflation;
 
   void push_real(double x) { node[size++] = cplx(x, 0.0); }
 };
@@ -25,9 +31,10 @@ Spectrum spectrum_2x2(const Eigen::Matrix2d& x);
 
 /// Eigenvalues of a real 3x3 matrix: one real root mu of the characteristic cubic of
 /// X - (tr X / 3) I (trigonometric / Cardano form, the most isolated root when all three are
-/// real, polished by Newton), then the other two from the deflated quadratic, whose sum and
-/// product are accurate even when those two are (nearly) equal. Cost: a cube root or
-/// acos + cos, one square root.
+/// real, polished by Newton); then, when mu is well separated, the other two as eigenvalues of
+/// the 2x2 block on the orthogonal complement of mu's eigenvector (a cross product of two rows
+/// of X - mu I), else from the deflated quadratic, whose sum and product are accurate even when
+/// those two are (nearly) equal. Cost: a cube root or acos + cos, two square roots.
 Spectrum spectrum_3x3(const Eigen::Matrix3d& x);
 
 /// Spectrum of the linear part of a homogeneous matrix (D = 2 or 3).

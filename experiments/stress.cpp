@@ -1,0 +1,326 @@
+// Families of the stress test. Each configuration is drawn from its own generator, seeded by
+// (seed, index), so a run is reproducible whatever the number of threads.
+//
+// Tolerances, for the boundary error max |P(t_i) - P_i| / scale (scale: the largest coordinate
+// or bounding-box diagonal of the poses, as in golden/README.md), per configuration:
+//   kWellConditioned = 1e-11 for every regime at every scale (condition <= ~10, with the
+//     cancellation between C and V S of strongly shrinking motions: ~1e2 eps observed),
+//   plus 45 eps times the condition where a family is built ill-conditioned: 1 / sqrt(|eps|)
+//     at a real eigenvalue -1 + eps, 1 / off at a turn by pi + off, and 1e4 / h for a pose of
+//     normalised volume h (F^-1 amplifies rounding by 1 / h; the measured loss is steeper).
+// The report gives, per family, the worst error and the worst ratio error / tolerance.
+#include "experiments/stress.hpp"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <numbers>
+#include <ostream>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include "experiments/output.hpp"
+#include "experiments/sampling.hpp"
+#include "solver/solve.hpp"
+
+namespace uam {
+
+namespace {
+
+constexpr double kWellConditioned = 1e-11;
+
+enum class Family {
+  kRegimeAtAnyScale,  // every sampling regime, poses scaled by 10^U(-300, 300) and offset
+  kNearBranchPoint,   // a real eigenvalue -1 +- 10^U(-12, -3) in G1 (uam-rest) and c (uam-mid)
+  kNearHalfTurn,      // turns by pi +- 10^U(-12, -4)
+  kNearDegenerate,    // a pose with normalised volume 10^U(-9.9, -6)
+  kDegenerate,        // coincident or collinear / coplanar vertices: must be reported
+};
+constexpr int kFamilies = 5;
+const char* family_name(Family f) {
+  switch (f) {
+    case Family::kRegimeAtAnyScale:
+      return "regime-at-any-scale";
+    case Family::kNearBranchPoint:
+      return "near-branch-point";
+    case Family::kNearHalfTurn:
+      return "near-half-turn";
+    case Family::kNearDegenerate:
+      return "near-degenerate";
+    case Family::kDegenerate:
+      return "degenerate";
+  }
+  return "?";
+}
+
+struct Tally {
+  std::int64_t cases = 0, motions = 0, failures = 0;
+  double worst = 0.0, worst_ratio = 0.0;
+  std::string first_failure;
+
+  void merge(const Tally& o) {
+    cases += o.cases, motions += o.motions, failures += o.failures;
+    worst = std::max(worst, o.worst);
+    worst_ratio = std::max(worst_ratio, o.worst_ratio);
+    if (first_failure.empty()) first_failure = o.first_failure;
+  }
+};
+
+std::uint64_t mix(std::uint64_t x) {  // splitmix64
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+template <int D>
+struct Drawn {
+  Family family;
+  std::vector<Vertices<D>> poses;  // P0, Pm, P1
+  double tolerance;
+  int degenerate_pose = -1;  // index of the (nearly) degenerate pose, if any
+};
+
+template <int D>
+Drawn<D> draw(std::uint64_t seed, std::int64_t index) {
+  using sampling::affine;
+  using sampling::moved;
+  sampling::ConfigurationSampler<D> s(static_cast<unsigned>(mix(seed ^ mix(index))));
+  const auto family = static_cast<Family>(index % kFamilies);
+  const double pi = std::numbers::pi;
+  using Vec = Eigen::Matrix<double, D, 1>;
+  const Vec zero = Vec::Zero();
+  Drawn<D> d{family, {}, kWellConditioned};
+  switch (family) {
+    case Family::kRegimeAtAnyScale: {
+      // Near half turns have their own family (and tolerance).
+      std::vector<sampling::Regime> regimes;
+      for (auto r : sampling::all_regimes())
+        if (r != sampling::Regime::kNearHalfTurn) regimes.push_back(r);
+      const auto c = s.sample(regimes[index / kFamilies % regimes.size()]);
+      const double scale = std::pow(10.0, s.uniform(-300.0, 300.0));
+      Vec offset;
+      for (int k = 0; k < D; ++k) offset(k) = scale * s.uniform(-10.0, 10.0);
+      for (const auto* p : {&c.p0, &c.pm, &c.p1})
+        d.poses.push_back(Vertices<D>((scale * *p).colwise() + offset));
+      break;
+    }
+    case Family::kNearBranchPoint: {
+      const double eps = std::pow(10.0, s.uniform(-12.0, -3.0)) * (s.uniform(0, 1) < 0.5 ? -1 : 1);
+      Lin<D> l = Lin<D>::Identity() * s.uniform(0.5, 2.0);
+      l(0, 0) = -1.0 + eps;
+      const Vertices<D> p0 = s.random_pose();
+      // G1 = l for uam-rest; for uam-mid, Gm = I gives c = (I + G1) / 2, put its eigenvalue there
+      // too: G1 = 2 l - I.
+      d.poses = {p0, moved<D>(p0, Hom<D>::Identity()), moved<D>(p0, affine<D>(l, zero))};
+      if (s.uniform(0, 1) < 0.5)
+        d.poses[2] = moved<D>(p0, affine<D>(2.0 * l - Lin<D>::Identity(), zero));
+      // arccosh^2 at -1 + eps has condition ~ 1 / sqrt(|eps|); allowed: 45 eps times that.
+      d.tolerance = kWellConditioned + 1e-14 / std::sqrt(std::abs(eps));
+      break;
+    }
+    case Family::kNearHalfTurn: {
+      const double off = std::pow(10.0, s.uniform(-12.0, -4.0)) * (s.uniform(0, 1) < 0.5 ? -1 : 1);
+      const Vertices<D> p0 = s.random_pose();
+      d.poses = {p0, moved<D>(p0, affine<D>(s.rotation(pi / 2 + s.uniform(-0.3, 0.3)), zero)),
+                 moved<D>(p0, affine<D>(s.rotation(pi + off), zero))};
+      // log and arccosh^2 at e^(i (pi - off)) have condition ~ 1 / off (golden case p0010:
+      // kappa = 2.9e6 at off = 1.7e-6); allowed: 45 eps times that.
+      d.tolerance = kWellConditioned + 1e-14 / std::abs(off);
+      break;
+    }
+    case Family::kNearDegenerate: {
+      const auto c = s.sample(sampling::Regime::kGeneric);
+      d.poses = {c.p0, c.pm, c.p1};
+      // Flatten one pose: move its last vertex to within h of the plane of the others.
+      const int which = static_cast<int>(index / kFamilies % 3);
+      Vertices<D>& p = d.poses[which];
+      const double h = std::pow(10.0, s.uniform(-9.9, -6.0));
+      // Replace the last edge by a combination of the others plus h times a unit normal to them.
+      Eigen::Matrix<double, D, D - 1> others;
+      for (int k = 0; k < D - 1; ++k) others.col(k) = p.col(k + 1) - p.col(0);
+      const Eigen::JacobiSVD<Eigen::Matrix<double, D, D - 1>> svd(others, Eigen::ComputeFullU);
+      const Vec n = svd.matrixU().col(D - 1);
+      Vec in_plane = others * Eigen::Matrix<double, D - 1, 1>::Constant(0.5);
+      p.col(D) = p.col(0) + in_plane + h * in_plane.norm() * n;
+      // F^-1 of a pose of normalised volume h amplifies rounding by 1 / h.
+      d.tolerance = kWellConditioned + 1e-12 / h;
+      d.degenerate_pose = which;
+      break;
+    }
+    case Family::kDegenerate: {
+      const auto c = s.sample(sampling::Regime::kGeneric);
+      d.poses = {c.p0, c.pm, c.p1};
+      d.degenerate_pose = static_cast<int>(index / kFamilies % 3);
+      Vertices<D>& p = d.poses[d.degenerate_pose];
+      if (s.uniform(0, 1) < 0.5)
+        p.col(1) = p.col(0);  // coincident
+      else
+        p.col(D) = p.col(0) + s.uniform(-2, 2) * (p.col(1) - p.col(0));  // collinear / coplanar
+      break;
+    }
+  }
+  return d;
+}
+
+template <int D>
+double scale_of(const std::vector<Vertices<D>>& poses) {
+  Eigen::Matrix<double, D, 1> lo = poses[0].rowwise().minCoeff(),
+                              hi = poses[0].rowwise().maxCoeff();
+  double m = 0.0;
+  for (const auto& p : poses) {
+    lo = lo.cwiseMin(p.rowwise().minCoeff());
+    hi = hi.cwiseMax(p.rowwise().maxCoeff());
+    m = std::max(m, p.cwiseAbs().maxCoeff());
+  }
+  return std::max((hi - lo).norm(), m);
+}
+
+template <int D>
+void check_one(std::uint64_t seed, std::int64_t index, Tally* tallies) {
+  const Drawn<D> d = draw<D>(seed, index);
+  Tally& t = tallies[static_cast<int>(d.family)];
+  ++t.cases;
+  const Method methods[] = {Method::kSam, Method::kUamRest, Method::kUamMid};
+  auto fail = [&](const std::string& what) {
+    ++t.failures;
+    if (t.first_failure.empty()) {
+      std::ostringstream s;
+      s << "configuration " << index << " (" << D << "D, " << family_name(d.family)
+        << "): " << what;
+      t.first_failure = s.str();
+    }
+  };
+  const double scale = scale_of<D>(d.poses);
+  for (Method m : methods) {
+    std::vector<Vertices<D>> poses = {d.poses[0], d.poses[2]};
+    std::vector<double> times = {0.0, 1.0};
+    if (m == Method::kUamMid) poses = d.poses, times = {0.0, 0.5, 1.0};
+    const Result<Motion<D>> motion = solve<D>(m, poses);
+    const bool uses_degenerate =
+        d.degenerate_pose >= 0 && (d.degenerate_pose != 1 || m == Method::kUamMid);
+    if (!motion) {
+      if (motion.failure().message.empty()) fail(std::string(method_name(m)) + ": no message");
+      if (!uses_degenerate && motion.failure().reason == Reason::kDegeneratePose)
+        fail(std::string(method_name(m)) +
+             ": unexpected degenerate-pose: " + motion.failure().message);
+      if (motion.failure().reason == Reason::kInvalidInput)
+        fail(std::string(method_name(m)) +
+             ": invalid-input on valid poses: " + motion.failure().message);
+      continue;
+    }
+    if (d.family == Family::kDegenerate && uses_degenerate)
+      fail(std::string(method_name(m)) + ": degenerate pose accepted");
+    ++t.motions;
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      const Vertices<D> v = motion->vertices(times[i]);
+      const double err = (v - poses[i]).cwiseAbs().maxCoeff() / scale;
+      if (!v.allFinite()) {
+        fail(std::string(method_name(m)) + ": non-finite pose at a boundary time");
+        continue;
+      }
+      t.worst = std::max(t.worst, err);
+      t.worst_ratio = std::max(t.worst_ratio, err / d.tolerance);
+      if (!(err <= d.tolerance)) {
+        std::ostringstream s;
+        s << method_name(m) << ": boundary error " << err << " at t = " << times[i] << " > "
+          << d.tolerance;
+        fail(s.str());
+      }
+    }
+    for (double tt : {-1.0, 0.25, 0.75, 2.0})
+      if (!motion->vertices(tt).allFinite()) {
+        // Finite unless the true pose itself is beyond double range (huge scales, large |t|).
+        const double reach =
+            scale * std::exp(std::abs(tt) * std::sqrt(motion->local_acceleration().norm()) + 1.0);
+        if (reach < 1e300)
+          fail(std::string(method_name(m)) + ": non-finite pose at t = " + std::to_string(tt));
+      }
+  }
+}
+
+}  // namespace
+
+int run_stress(const StressOptions& options, std::ostream& out, std::ostream& err) {
+  const int threads = options.threads > 0
+                          ? options.threads
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const std::int64_t n = options.configurations;
+  std::atomic<std::int64_t> next{0}, done{0};
+  std::vector<std::array<Tally, kFamilies>> per_thread(threads);
+  const auto start = std::chrono::steady_clock::now();
+  std::mutex progress_mutex;
+  auto worker = [&](int id) {
+    constexpr std::int64_t kChunk = 1000;
+    for (;;) {
+      const std::int64_t begin = next.fetch_add(kChunk);
+      if (begin >= n) return;
+      const std::int64_t end = std::min(n, begin + kChunk);
+      for (std::int64_t i = begin; i < end; ++i) {
+        // Alternate dimensions: even indices of a family in 2D, odd in 3D.
+        if ((i / kFamilies) % 2 == 0)
+          check_one<2>(options.seed, i, per_thread[id].data());
+        else
+          check_one<3>(options.seed, i, per_thread[id].data());
+      }
+      const std::int64_t d = done.fetch_add(end - begin) + (end - begin);
+      if (id == 0) {
+        const double secs =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        err << "\r[stress] " << d << " / " << n << " configurations, " << static_cast<long>(secs)
+            << " s" << std::flush;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 0; i < threads; ++i) pool.emplace_back(worker, i);
+  for (auto& th : pool) th.join();
+  const double secs =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  err << "\r[stress] " << n << " / " << n << " configurations, " << secs << " s\n";
+
+  std::array<Tally, kFamilies> total{};
+  for (const auto& pt : per_thread)
+    for (int f = 0; f < kFamilies; ++f) total[f].merge(pt[f]);
+  std::int64_t failures = 0;
+  out << "stress test: " << n << " configurations x 3 methods, seed " << options.seed << ", "
+      << threads << " threads, " << secs << " s\n";
+  out << "family                    cases     motions   failures  worst boundary error  "
+         "worst error/tolerance\n";
+  std::ostringstream json;
+  json << "{\"configurations\":" << n << ",\"seed\":" << options.seed << ",\"seconds\":" << secs
+       << ",\"families\":[";
+  for (int f = 0; f < kFamilies; ++f) {
+    const Tally& t = total[f];
+    char line[200];
+    std::snprintf(line, sizeof line, "%-20s %10lld %11lld %10lld  %20.3e  %21.3g\n",
+                  family_name(static_cast<Family>(f)), static_cast<long long>(t.cases),
+                  static_cast<long long>(t.motions), static_cast<long long>(t.failures), t.worst,
+                  t.worst_ratio);
+    out << line;
+    if (!t.first_failure.empty()) out << "    first failure: " << t.first_failure << "\n";
+    failures += t.failures;
+    json << (f ? "," : "") << "{\"family\":\"" << family_name(static_cast<Family>(f))
+         << "\",\"cases\":" << t.cases << ",\"motions\":" << t.motions
+         << ",\"failures\":" << t.failures << ",\"worst_boundary_error\":" << t.worst
+         << ",\"worst_error_over_tolerance\":" << t.worst_ratio << "}";
+  }
+  json << "],\"failures\":" << failures << "}\n";
+  out << (failures == 0 ? "PASS" : "FAIL") << ": " << failures << " failed checks\n";
+  if (!options.json_path.empty()) {
+    std::string error;
+    if (!write_file_atomically(options.json_path, json.str(), &error)) {
+      err << "uam check: " << error << "\n";
+      return 1;
+    }
+  }
+  return failures == 0 ? 0 : 1;
+}
+
+}  // namespace uam
