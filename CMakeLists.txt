@@ -10,6 +10,8 @@ endif()
 
 option(UAM_WERROR "Treat warnings as errors" OFF)
 option(UAM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(UAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(UAM_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 set(UAM_GOLDEN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/golden"
     CACHE PATH "Golden cases from the independent 50-digit implementation")
 
@@ -34,9 +36,23 @@ target_compile_options(uam_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow 
 if(UAM_WERROR)
   target_compile_options(uam_warnings INTERFACE -Werror)
 endif()
+if(UAM_SANITIZE OR UAM_BUILD_FUZZERS)
+  # Every target, so that the instrumented code and the runtime agree; a finding aborts.
+  set(uam_sanitizers address,undefined)
+  if(UAM_BUILD_FUZZERS)
+    set(uam_sanitizers fuzzer-no-link,address,undefined)
+  endif()
+  add_compile_options(-fsanitize=${uam_sanitizers} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_subdirectory(solver)
 add_subdirectory(experiments)
+
+if(UAM_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(UAM_BUILD_TESTS)
   find_package(GTest QUIET)

@@ -20,6 +20,12 @@ struct InputError {
   std::string message;
 };
 
+// A JSON string of arbitrary bytes: invalid UTF-8 (echoed from a malformed line) is replaced by
+// U+FFFD instead of making the serializer throw.
+std::string dump_text(const std::string& text) {
+  return json(text).dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
 void append_number(std::string& out, double x) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 17);
@@ -28,7 +34,7 @@ void append_number(std::string& out, double x) {
 
 std::string failure_line(const std::string& id, const char* reason, const std::string& message) {
   return "{\"id\":" + id + ",\"exists\":false,\"reason\":\"" + reason +
-         "\",\"message\":" + json(message).dump() + "}";
+         "\",\"message\":" + dump_text(message) + "}";
 }
 
 double finite_number(const json& v, const std::string& where) {
@@ -113,7 +119,7 @@ std::string eval_line(const std::string& line, bool* invalid, bool* exists) {
       throw InputError{std::string("a number is out of the range of double: ") + e.what()};
     }
     if (!in.is_object()) throw InputError{"the line is not a JSON object"};
-    if (in.contains("id")) id = in["id"].dump();
+    if (in.contains("id")) id = in["id"].dump(-1, ' ', false, json::error_handler_t::replace);
     if (!in.contains("method") || !in["method"].is_string())
       throw InputError{"field \"method\" is missing or not a string"};
     const std::string name = in["method"].get<std::string>();

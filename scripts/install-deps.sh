@@ -11,6 +11,7 @@ packages=(
   libbenchmark-dev   # bench
   nlohmann-json3-dev # JSON Lines I/O of `uam eval`
   libcli11-dev       # command line of `uam`
+  clang-14 libclang-rt-14-dev  # libFuzzer targets (scripts/fuzz.sh)
 )
 missing=()
 for p in "${packages[@]}"; do

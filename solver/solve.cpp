@@ -1,5 +1,9 @@
 #include "solver/solve.hpp"
 
+#include <optional>
+#include <string>
+#include <vector>
+
 #include "solver/existence.hpp"
 
 namespace uam {
@@ -28,17 +32,31 @@ Hom<D> with_last_row(Hom<D> m, double corner) {
   return m;
 }
 
+// A relative motion (or a function of one) whose entries overflow: poses whose sizes differ by
+// more than the range of double precision (e.g. subnormal against unit coordinates).
+template <int D>
+std::optional<Failure> out_of_range(const Hom<D>& m, const std::string& what) {
+  if (m.allFinite()) return std::nullopt;
+  return Failure{Reason::kInvalidInput,
+                 what +
+                     " overflows double precision: the poses differ in size by more than "
+                     "its range"};
+}
+
 // The principal f(X) of a homogeneous X (corner 1) whose f has the branch cut (-inf, cut_end],
 // or the failure naming the eigenvalue on the cut. The result's corner is f(1) = 0 (log and
 // arccosh^2 both vanish at 1).
 template <int D>
 Result<Hom<D>> principal_function(const Hom<D>& x, const Kernel& f, double cut_end,
                                   const std::string& matrix, const std::string& function) {
+  if (auto fail = out_of_range<D>(x, matrix)) return *fail;
   const Spectrum s = homogeneous_spectrum<D>(x);
   Spectrum linear = s;
   linear.size = D;
   if (auto fail = branch_cut_failure(linear, cut_end, matrix, function)) return *fail;
-  return with_last_row<D>(HomogeneousFunction<D>(x, s)(f), 0.0);
+  const Hom<D> fx = with_last_row<D>(HomogeneousFunction<D>(x, s)(f), 0.0);
+  if (auto fail = out_of_range<D>(fx, function + " of " + matrix)) return *fail;
+  return fx;
 }
 
 // Frames of the poses, or the first failure (names: "pose 0", "pose 1", ...).
@@ -94,9 +112,13 @@ Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
   // sinh(sqrt K / 2) (motion.hpp), with no inverse of S(1/2).
   const HomogeneousFunction<D> of_k(k, homogeneous_spectrum<D>(k));
   const Hom<D> gm = relative_motion<D>(f0, fm);
+  if (auto fail = out_of_range<D>(gm, "Gm = F0^-1 Fm")) return *fail;
   const Hom<D> v = with_last_row<D>(
       gm * of_k(SinhRatioKernel(0.0, 0.5, true)) - of_k(SinhRatioKernel(-0.5, 0.5, true)), 0.0);
-  return Motion<D>::accelerated_through_midpoint(f0, k, v, gm, relative_motion<D>(f0, f1));
+  if (auto fail = out_of_range<D>(v, "the initial velocity V")) return *fail;
+  const Hom<D> g1 = relative_motion<D>(f0, f1);
+  if (auto fail = out_of_range<D>(g1, "G1 = F0^-1 F1")) return *fail;
+  return Motion<D>::accelerated_through_midpoint(f0, k, v, gm, g1);
 }
 
 template <int D>

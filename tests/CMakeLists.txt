@@ -18,3 +18,6 @@ target_link_libraries(uam_tests PRIVATE uam_test_support uam_experiments GTest::
 target_compile_definitions(uam_tests PRIVATE UAM_GOLDEN_DIR="${UAM_GOLDEN_DIR}")
 add_dependencies(uam_tests uam)
 gtest_discover_tests(uam_tests DISCOVERY_TIMEOUT 60)
+
+# The stress driver as a user runs it: every family must pass on 20000 configurations.
+add_test(NAME StressCheck.TwentyThousandConfigurations COMMAND uam check --stress 20000 --seed 7)

@@ -108,6 +108,9 @@ TEST(Eval, MalformedLinesGetInvalidInputAndTheRestIsAnswered) {
       {R"({"id": "v", "method": "sam", "poses": [[[0,0],[1,0],[0,1]],[[0,0],[1,0,5],[0,1]]], "times": [0]})",
        "point 1"},
       {"", "not valid JSON"},
+      // Found by the eval_line fuzzer: invalid UTF-8 echoed in the parser's message made the
+      // JSON writer throw and `uam eval` abort.
+      {"{\"id\": \"\xff\", \"method\": \xff}", "not valid JSON"},
   };
   std::string in = good;
   for (const auto& [line, _] : bad) in += line + "\n" + good;

@@ -187,3 +187,25 @@ TEST(Existence, AgreesWithAnIndependentEigenSolver3D) {
 
 }  // namespace
 }  // namespace uam
+
+namespace uam {
+namespace {
+
+// Found by the solver_doubles fuzzer: a tetrahedron of size 1e-312 (subnormal) against unit
+// poses has a relative motion beyond double range; reported, not returned as Inf.
+TEST(Existence, PosesTooDifferentInSizeAreReported) {
+  const Vertices<3> unit = (Vertices<3>() << 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1).finished();
+  const Vertices<3> tiny = 1.35675105885e-312 * unit;
+  for (Method m : {Method::kSam, Method::kUamRest}) {
+    const auto r = solve<3>(m, {tiny, unit});
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.failure().reason, Reason::kInvalidInput);
+    EXPECT_NE(r.failure().message.find("overflows"), std::string::npos) << r.failure().message;
+  }
+  const auto mid = solve_uam_mid<3>(tiny, unit, unit);
+  ASSERT_FALSE(mid.ok());
+  EXPECT_EQ(mid.failure().reason, Reason::kInvalidInput);
+}
+
+}  // namespace
+}  // namespace uam
