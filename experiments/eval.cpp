@@ -76,8 +76,12 @@ std::string answer(const std::string& id, Method method, const json& poses,
   for (std::size_t p = 0; p < poses.size(); ++p)
     vs.push_back(read_pose<D>(poses[p], "pose " + std::to_string(p)));
   const Result<Motion<D>> motion = solve<D>(method, vs);
+  // Poses outside what double precision can relate are invalid input (exit status 2).
+  if (!motion && motion.failure().reason == Reason::kInvalidInput)
+    throw InputError{motion.failure().message};
   if (!motion)
     return failure_line(id, reason_name(motion.failure().reason), motion.failure().message);
+
   std::string out = "{\"id\":" + id + ",\"exists\":true,\"frames\":[";
   for (std::size_t i = 0; i < times.size(); ++i) {
     const Vertices<D> v = motion->vertices(times[i]);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <limits>
 
 namespace uam {
 
@@ -84,6 +85,8 @@ cplx DividedDifferences::compute(unsigned subset) {
         const double d = std::abs(s_.node[i] - s_.node[j]);
         if (d > best) best = d, a = i, b = j;
       }
+  // Non-finite nodes leave no pair: the result is NaN, which the solver reports as overflow.
+  if (a < 0) return cplx(std::numeric_limits<double>::quiet_NaN(), 0.0);
   return (of(subset & ~(1u << a)) - of(subset & ~(1u << b))) / (s_.node[b] - s_.node[a]);
 }
 

@@ -219,9 +219,13 @@ double SinhRatioKernel::cluster_radius(cplx u) const {
 }
 
 TaylorCentre SinhRatioKernel::centre(cplx mean, double spread) const {
+  // About 0 while the cluster lies well inside the first pole; else about its mean, where the
+  // series from sqrt(u) reaches |mean| (and the poles).
   const double t = std::max(std::abs(a_), b_);
   TaylorCentre c = entire_sqrt_centre(t, mean, spread);
   c.radius = std::min(c.radius, distance_to_ratio_poles(b_, c.point));
+  if (c.point == cplx(0.0) && std::abs(mean) + spread > thresholds::kMaxSeriesRatio * c.radius)
+    c = {mean, std::min(std::abs(mean), distance_to_ratio_poles(b_, mean))};
   return c;
 }
 

@@ -1,5 +1,6 @@
 #include "solver/solve.hpp"
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,6 +52,11 @@ Result<Hom<D>> principal_function(const Hom<D>& x, const Kernel& f, double cut_e
                                   const std::string& matrix, const std::string& function) {
   if (auto fail = out_of_range<D>(x, matrix)) return *fail;
   const Spectrum s = homogeneous_spectrum<D>(x);
+  for (int k = 0; k < s.size; ++k)
+    if (!std::isfinite(s.node[k].real()) || !std::isfinite(s.node[k].imag()))
+      return Failure{Reason::kInvalidInput, "the eigenvalues of " + matrix +
+                                                " overflow double precision: the poses differ "
+                                                "in size by more than its range"};
   Spectrum linear = s;
   linear.size = D;
   if (auto fail = branch_cut_failure(linear, cut_end, matrix, function)) return *fail;

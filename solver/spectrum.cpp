@@ -9,7 +9,8 @@
 
 namespace uam {
 
-Spectrum spectrum_2x2(const Eigen::Matrix2d& x) {
+// spectrum_2x2 for entries of size at most 1.
+static Spectrum spectrum_2x2_unit(const Eigen::Matrix2d& x) {
   const double tau = 0.5 * (x(0, 0) + x(1, 1));
   const double half_diff = 0.5 * (x(0, 0) - x(1, 1));
   const double delta = half_diff * half_diff + x(0, 1) * x(1, 0);
@@ -79,7 +80,8 @@ std::optional<Eigen::Matrix3d> deflation_basis(const Eigen::Matrix3d& x, double*
 
 }  // namespace
 
-Spectrum spectrum_3x3(const Eigen::Matrix3d& x) {
+// spectrum_3x3 for entries of size at most 1.
+static Spectrum spectrum_3x3_unit(const Eigen::Matrix3d& x) {
   // Shift to the traceless B = X - m I: its characteristic polynomial is y^3 + p y + q.
   const double m = x.trace() / 3.0;
   const Eigen::Matrix3d b = x - m * Eigen::Matrix3d::Identity();
@@ -139,7 +141,7 @@ Spectrum spectrum_3x3(const Eigen::Matrix3d& x) {
                                                                            : std::nullopt;
   if (basis) {
     const Eigen::Matrix2d block = basis->rightCols<2>().transpose() * x * basis->rightCols<2>();
-    s = spectrum_2x2(block);
+    s = spectrum_2x2_unit(block);
     s.push_real(mu);
     s.deflated = true;
     s.deflation = *basis;
@@ -159,6 +161,25 @@ Spectrum spectrum_3x3(const Eigen::Matrix3d& x) {
     s.push_real(mu);
   }
   return s;
+}
+
+// The eigenvalues of s Y are s times those of Y: computing them for Y = X / max|x_ij| keeps
+// the squares and cubes of the formulas within range for entries up to the largest double.
+template <class M, class F>
+static Spectrum scaled(const M& x, F unit) {
+  const double s = x.cwiseAbs().maxCoeff();
+  if (!(s > 0.0) || !std::isfinite(s)) return unit(x);
+  Spectrum r = unit((x / s).eval());
+  for (int k = 0; k < r.size; ++k) r.node[k] *= s;
+  return r;
+}
+
+Spectrum spectrum_2x2(const Eigen::Matrix2d& x) {
+  return scaled(x, [](const Eigen::Matrix2d& y) { return spectrum_2x2_unit(y); });
+}
+
+Spectrum spectrum_3x3(const Eigen::Matrix3d& x) {
+  return scaled(x, [](const Eigen::Matrix3d& y) { return spectrum_3x3_unit(y); });
 }
 
 }  // namespace uam

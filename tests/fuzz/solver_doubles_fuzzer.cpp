@@ -36,7 +36,7 @@ void run(uam::Method method, const double* x, std::size_t count) {
     if (motion.failure().message.empty()) __builtin_trap();
     // invalid-input only for non-finite coordinates or poses too different in size to relate.
     if (motion.failure().reason == uam::Reason::kInvalidInput && finite &&
-        motion.failure().message.find("overflows") == std::string::npos)
+        motion.failure().message.find("overflow") == std::string::npos)
       __builtin_trap();
     return;
   }
