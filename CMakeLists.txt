@@ -48,6 +48,7 @@ if(UAM_SANITIZE OR UAM_BUILD_FUZZERS)
 endif()
 
 add_subdirectory(solver)
+add_subdirectory(reference)
 add_subdirectory(experiments)
 
 if(UAM_BUILD_FUZZERS)

@@ -50,6 +50,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
   check->add_option("--json", stress.json_path, "also write the report as JSON to this file");
+  check->add_option("--replay", stress.replay,
+                    "print configuration INDEX of the run as `uam eval` lines (one per method) "
+                    "instead of running");
 
   CLI11_PARSE(app, argc, argv);
 

@@ -246,7 +246,43 @@ void check_one(std::uint64_t seed, std::int64_t index, Tally* tallies) {
 
 }  // namespace
 
+namespace {
+
+// Configuration `index` as one `uam eval` line per method, to rerun a failure by hand.
+template <int D>
+void replay(std::uint64_t seed, std::int64_t index, std::ostream& out) {
+  const Drawn<D> d = draw<D>(seed, index);
+  auto pose_json = [](const Vertices<D>& p) {
+    std::ostringstream s;
+    s.precision(17);
+    s << '[';
+    for (int i = 0; i <= D; ++i) {
+      s << (i ? ",[" : "[");
+      for (int k = 0; k < D; ++k) s << (k ? "," : "") << p(k, i);
+      s << ']';
+    }
+    s << ']';
+    return s.str();
+  };
+  for (Method m : {Method::kSam, Method::kUamRest, Method::kUamMid}) {
+    out << "{\"id\": \"stress-" << seed << "-" << index << "-" << method_name(m)
+        << "\", \"family\": \"" << family_name(d.family) << "\", \"tolerance\": " << d.tolerance
+        << ", \"method\": \"" << method_name(m) << "\", \"poses\": [" << pose_json(d.poses[0]);
+    if (m == Method::kUamMid) out << "," << pose_json(d.poses[1]);
+    out << "," << pose_json(d.poses[2]) << "], \"times\": [0, 0.5, 1]}\n";
+  }
+}
+
+}  // namespace
+
 int run_stress(const StressOptions& options, std::ostream& out, std::ostream& err) {
+  if (options.replay >= 0) {
+    if ((options.replay / kFamilies) % 2 == 0)
+      replay<2>(options.seed, options.replay, out);
+    else
+      replay<3>(options.seed, options.replay, out);
+    return 0;
+  }
   const int threads = options.threads > 0
                           ? options.threads
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -255,6 +291,7 @@ int run_stress(const StressOptions& options, std::ostream& out, std::ostream& er
   std::vector<std::array<Tally, kFamilies>> per_thread(threads);
   const auto start = std::chrono::steady_clock::now();
   std::mutex progress_mutex;
+  double next_report = 0.0;  // seconds; progress at most once a second
   auto worker = [&](int id) {
     constexpr std::int64_t kChunk = 1000;
     for (;;) {
@@ -272,6 +309,8 @@ int run_stress(const StressOptions& options, std::ostream& out, std::ostream& er
       if (id == 0) {
         const double secs =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (secs < next_report) continue;
+        next_report = secs + 1.0;
         std::lock_guard<std::mutex> lock(progress_mutex);
         err << "\r[stress] " << d << " / " << n << " configurations, " << static_cast<long>(secs)
             << " s" << std::flush;

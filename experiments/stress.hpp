@@ -12,8 +12,9 @@ namespace uam {
 struct StressOptions {
   std::int64_t configurations = 100000;
   std::uint64_t seed = 1;
-  int threads = 0;        // 0: all cores
-  std::string json_path;  // optional machine-readable report
+  int threads = 0;           // 0: all cores
+  std::string json_path;     // optional machine-readable report
+  std::int64_t replay = -1;  // >= 0: print configuration `replay` as `uam eval` lines instead
 };
 
 /// Runs the stress test, prints a table per family (cases, motions, failures, worst boundary

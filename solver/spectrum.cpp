@@ -125,7 +125,8 @@ static Spectrum spectrum_3x3_unit(const Eigen::Matrix3d& x) {
   double mu = m + y0;
   const double centre = m - 0.5 * y0;  // mean of the other two eigenvalues
   const double delta = 0.25 * y0 * y0 - prod;
-  // Distance from mu to the other two: deflation pays when mu is isolated; near a multiple
+  // Distance from mu to the other two, relative to the spectrum (not to the entries, which a
+  // non-normal matrix may have far larger): deflation pays when mu is isolated; near a multiple
   // eigenvalue the Newton form on close nodes is the more accurate (matrix_function.hpp).
   constexpr double kIsolated = 1e-2;
   const cplx pair_root = std::sqrt(cplx(delta, 0.0));
@@ -137,8 +138,10 @@ static Spectrum spectrum_3x3_unit(const Eigen::Matrix3d& x) {
   // ((b00 - b11) / 2)^2 + b01 b10 keeps the relative accuracy of a small imaginary part (a turn
   // near a half turn) that tau^2 - prod of the cubic's coefficients loses, and the basis lets
   // matrix functions work on the blocks (matrix_function.hpp).
-  const auto basis = separation >= kIsolated * std::max(1.0, std::abs(mu)) ? deflation_basis(x, &mu)
-                                                                           : std::nullopt;
+  const auto basis = separation > kIsolated * std::max({std::abs(mu), std::abs(centre + pair_root),
+                                                        std::abs(centre - pair_root)})
+                         ? deflation_basis(x, &mu)
+                         : std::nullopt;
   if (basis) {
     const Eigen::Matrix2d block = basis->rightCols<2>().transpose() * x * basis->rightCols<2>();
     s = spectrum_2x2_unit(block);

@@ -12,8 +12,9 @@ add_executable(uam_tests
   test_existence.cpp
   test_golden.cpp
   test_motion_properties.cpp
+  test_reference_ode.cpp
   test_spectrum.cpp)
-target_link_libraries(uam_tests PRIVATE uam_test_support uam_experiments GTest::gtest_main quadmath
+target_link_libraries(uam_tests PRIVATE uam_test_support uam_experiments uam::reference GTest::gtest_main quadmath
                                         uam_warnings)
 target_compile_definitions(uam_tests PRIVATE UAM_GOLDEN_DIR="${UAM_GOLDEN_DIR}")
 add_dependencies(uam_tests uam)
