@@ -1,0 +1,120 @@
+#include "reference/matfun.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <unsupported/Eigen/MatrixFunctions>
+
+namespace uam::reference {
+
+namespace {
+
+using Complex = Eigen::MatrixXcd;
+
+DynamicMatrix frame_of(const DynamicMatrix& p) {
+  const int n = static_cast<int>(p.rows());
+  DynamicMatrix f = DynamicMatrix::Identity(n + 1, n + 1);
+  for (int k = 0; k < n; ++k) f.block(0, k, n, 1) = p.col(k + 1) - p.col(0);
+  f.block(0, n, n, 1) = p.col(0);
+  return f;
+}
+
+bool degenerate(const DynamicMatrix& f) {
+  const int n = static_cast<int>(f.rows()) - 1;
+  DynamicMatrix e = f.topLeftCorner(n, n);
+  for (int k = 0; k < n; ++k) e.col(k).normalize();
+  return !(std::abs(e.determinant()) >= 1e-10) || !e.allFinite();
+}
+
+// True when a real eigenvalue of the linear part lies in (-inf, cut].
+bool on_cut(const DynamicMatrix& m, double cut) {
+  const int n = static_cast<int>(m.rows()) - 1;
+  Eigen::EigenSolver<DynamicMatrix> es(m.topLeftCorner(n, n), false);
+  for (int k = 0; k < n; ++k) {
+    const std::complex<double> z = es.eigenvalues()(k);
+    if (std::abs(z.imag()) <= 1e-14 * std::max(1.0, std::abs(z)) && z.real() <= cut) return true;
+  }
+  return false;
+}
+
+Complex arccosh(const DynamicMatrix& x) {
+  const int n = static_cast<int>(x.rows());
+  const Complex xc = x.cast<std::complex<double>>();
+  const Complex id = Complex::Identity(n, n);
+  const Complex root = Complex((xc - id).sqrt()) * Complex((xc + id).sqrt());
+  return (xc + root).log();
+}
+
+Complex cosh_of(const Complex& x) { return 0.5 * (Complex(x.exp()) + Complex((-x).exp())); }
+
+}  // namespace
+
+// C(t) and S(t) as blocks of exp(t [[0, K], [I, 0]]).
+static void c_and_s(const DynamicMatrix& k, double t, DynamicMatrix* c, DynamicMatrix* s) {
+  const Eigen::Index n = k.rows();
+  DynamicMatrix b = DynamicMatrix::Zero(2 * n, 2 * n);
+  b.topRightCorner(n, n) = k;
+  b.bottomLeftCorner(n, n).setIdentity();
+  const DynamicMatrix e = (t * b).exp();
+  *c = e.topLeftCorner(n, n);
+  *s = e.bottomLeftCorner(n, n);
+}
+
+DynamicMatrix MatfunMotion::relative_pose(double t) const {
+  if (kind == 0) return Complex((t * theta).exp()).real();
+  if (kind == 1) return cosh_of(t * theta).real();
+  DynamicMatrix c, s;
+  c_and_s(acceleration, t, &c, &s);
+  return c + velocity * s;
+}
+
+DynamicMatrix MatfunMotion::vertices(double t) const {
+  const DynamicMatrix f = f0 * relative_pose(t);
+  const int n = static_cast<int>(f.rows()) - 1;
+  DynamicMatrix v(n, n + 1);
+  v.col(0) = f.block(0, n, n, 1);
+  for (int k = 1; k <= n; ++k) v.col(k) = v.col(0) + f.block(0, k - 1, n, 1);
+  return v;
+}
+
+DynamicMatrix MatfunMotion::local_acceleration() const {
+  const double factor = kind == 2 ? 4.0 : 1.0;
+  return (factor * theta * theta).real();
+}
+
+std::optional<MatfunMotion> matfun_solve(int method, const std::vector<DynamicMatrix>& poses,
+                                         std::string* why) {
+  std::vector<DynamicMatrix> frames;
+  for (const auto& p : poses) {
+    frames.push_back(frame_of(p));
+    if (degenerate(frames.back())) {
+      *why = "degenerate-pose";
+      return std::nullopt;
+    }
+  }
+  MatfunMotion m;
+  m.kind = method;
+  m.f0 = frames[0];
+  const DynamicMatrix f0_inv = frames[0].inverse();
+  if (method == 0 || method == 1) {
+    const DynamicMatrix g1 = f0_inv * frames[1];
+    if (on_cut(g1, method == 0 ? 0.0 : -1.0)) {
+      *why = "no-real-solution";
+      return std::nullopt;
+    }
+    m.theta = method == 0 ? Complex(g1.cast<std::complex<double>>().log()) : arccosh(g1);
+    return m;
+  }
+  const DynamicMatrix c = 0.5 * frames[1].inverse() * (frames[0] + frames[2]);
+  if (on_cut(c, -1.0)) {
+    *why = "no-real-solution";
+    return std::nullopt;
+  }
+  m.theta = arccosh(c);
+  m.acceleration = (4.0 * m.theta * m.theta).real();
+  DynamicMatrix c_half, s_half;
+  c_and_s(m.acceleration, 0.5, &c_half, &s_half);
+  m.velocity = (f0_inv * frames[1] - c) * s_half.inverse();
+  return m;
+}
+
+}  // namespace uam::reference

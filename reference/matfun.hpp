@@ -1,0 +1,44 @@
+// Independent reference: the three methods through Eigen's general matrix functions
+// (unsupported/Eigen/MatrixFunctions: Schur-Parlett exp, log, sqrt) on the homogeneous matrices,
+// in any dimension n, with none of the closed form's machinery:
+//   SAM       A(t) = exp(t log G1);
+//   uam-rest  A(t) = cosh(t theta),  theta = arccosh G1;
+//   uam-mid   K = 4 (arccosh c)^2, c = Fm^-1 (F0 + F1) / 2, V = (Gm - c) S(1/2)^-1 (MATH.md),
+//             A(t) = C(t) + V S(t) read off exp(t B), B = [[0, K], [I, 0]] (the thesis's
+//             first-order system, eq. 3.24: exp(t B) = [[C, K S], [S, C]]),
+// with arccosh X = log(X + sqrt(X - I) sqrt(X + I)) in complex arithmetic (the principal
+// branch, as for scalars) and existence decided by MATH.md's criteria on eigenvalues from
+// Eigen's EigenSolver.
+#pragma once
+
+#include <Eigen/Dense>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace uam::reference {
+
+using DynamicMatrix = Eigen::MatrixXd;
+
+/// A pose in n dimensions: n+1 vertices, one per column (n x (n+1)).
+struct MatfunMotion {
+  DynamicMatrix f0;                      // frame of the first pose ((n+1) x (n+1))
+  Eigen::MatrixXcd theta;                // log G1 (SAM) or arccosh G1 / arccosh c (UAM), complex
+  DynamicMatrix acceleration, velocity;  // uam-mid only: K and V
+  int kind = 0;                          // 0 sam, 1 uam-rest, 2 uam-mid
+
+  /// A(t) relative to the first pose (real part of the complex evaluation).
+  DynamicMatrix relative_pose(double t) const;
+  /// Vertex positions at t (n x (n+1)).
+  DynamicMatrix vertices(double t) const;
+  /// The local acceleration K (L^2 for a SAM).
+  DynamicMatrix local_acceleration() const;
+};
+
+/// Solves method 0 (sam), 1 (uam-rest) or 2 (uam-mid) for poses given as n x (n+1) vertex
+/// matrices; on failure returns nothing and sets *why to the reason ("no-real-solution" or
+/// "degenerate-pose").
+std::optional<MatfunMotion> matfun_solve(int method, const std::vector<DynamicMatrix>& poses,
+                                         std::string* why);
+
+}  // namespace uam::reference
