@@ -83,8 +83,11 @@ std::optional<Eigen::Matrix3d> deflation_basis(const Eigen::Matrix3d& x, double*
 // spectrum_3x3 for entries of size at most 1.
 static Spectrum spectrum_3x3_unit(const Eigen::Matrix3d& x) {
   // Shift to the traceless B = X - m I: its characteristic polynomial is y^3 + p y + q.
+  // B is itself brought to unit size (nearly scalar X: B tiny, its p^3 and q^2 underflow).
   const double m = x.trace() / 3.0;
-  const Eigen::Matrix3d b = x - m * Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d shifted = x - m * Eigen::Matrix3d::Identity();
+  const double b_scale = shifted.cwiseAbs().maxCoeff();
+  const Eigen::Matrix3d b = b_scale > 0.0 ? (shifted / b_scale).eval() : shifted;
   const double p = principal_minors(b);
   const double q = -b.determinant();
   const double disc = 0.25 * q * q + p * p * p / 27.0;
@@ -122,6 +125,7 @@ static Spectrum spectrum_3x3_unit(const Eigen::Matrix3d& x) {
     const double bound_div = std::abs(q / y0);
     if (bound_div < bound_sum) prod = -q / y0;
   }
+  if (b_scale > 0.0) y0 *= b_scale, prod *= b_scale * b_scale;
   double mu = m + y0;
   const double centre = m - 0.5 * y0;  // mean of the other two eigenvalues
   const double delta = 0.25 * y0 * y0 - prod;
