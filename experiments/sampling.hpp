@@ -2,6 +2,7 @@
 // and the stress driver.
 #pragma once
 
+#include <algorithm>
 #include <random>
 #include <string>
 #include <vector>
@@ -63,6 +64,21 @@ Hom<D> affine(const Lin<D>& linear, const Eigen::Matrix<double, D, 1>& translati
   h.template topLeftCorner<D, D>() = linear;
   h.template topRightCorner<D, 1>() = translation;
   return h;
+}
+
+/// The scale of a configuration (golden/README.md): the larger of the bounding-box diagonal of
+/// all its vertices and their largest absolute coordinate. Errors are measured relative to it.
+template <int D>
+double scale_of(const std::vector<Vertices<D>>& poses) {
+  Eigen::Matrix<double, D, 1> lo = poses[0].rowwise().minCoeff();
+  Eigen::Matrix<double, D, 1> hi = poses[0].rowwise().maxCoeff();
+  double m = 0.0;
+  for (const auto& p : poses) {
+    lo = lo.cwiseMin(p.rowwise().minCoeff());
+    hi = hi.cwiseMax(p.rowwise().maxCoeff());
+    m = std::max(m, p.cwiseAbs().maxCoeff());
+  }
+  return std::max((hi - lo).norm(), m);
 }
 
 /// Vertices of the pose F0 G, for the frame F0 of `p0` and a relative motion G.

@@ -169,19 +169,6 @@ Drawn<D> draw(std::uint64_t seed, std::int64_t index) {
 }
 
 template <int D>
-double scale_of(const std::vector<Vertices<D>>& poses) {
-  Eigen::Matrix<double, D, 1> lo = poses[0].rowwise().minCoeff(),
-                              hi = poses[0].rowwise().maxCoeff();
-  double m = 0.0;
-  for (const auto& p : poses) {
-    lo = lo.cwiseMin(p.rowwise().minCoeff());
-    hi = hi.cwiseMax(p.rowwise().maxCoeff());
-    m = std::max(m, p.cwiseAbs().maxCoeff());
-  }
-  return std::max((hi - lo).norm(), m);
-}
-
-template <int D>
 void check_one(std::uint64_t seed, std::int64_t index, Tally* tallies) {
   const Drawn<D> d = draw<D>(seed, index);
   Tally& t = tallies[static_cast<int>(d.family)];
@@ -196,7 +183,7 @@ void check_one(std::uint64_t seed, std::int64_t index, Tally* tallies) {
       t.first_failure = s.str();
     }
   };
-  const double scale = scale_of<D>(d.poses);
+  const double scale = sampling::scale_of<D>(d.poses);
   for (Method m : methods) {
     std::vector<Vertices<D>> poses = {d.poses[0], d.poses[2]};
     std::vector<double> times = {0.0, 1.0};

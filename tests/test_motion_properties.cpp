@@ -31,21 +31,6 @@ double tolerance(Regime r) {
   return r == Regime::kNearHalfTurn ? kNearHalfTurnTolerance : kTolerance;
 }
 
-// The scale of a configuration (golden/README.md): max of the bounding-box diagonal and the
-// largest absolute coordinate.
-template <int D>
-double scale_of(const std::vector<Vertices<D>>& poses) {
-  Eigen::Matrix<double, D, 1> lo = poses[0].rowwise().minCoeff(),
-                              hi = poses[0].rowwise().maxCoeff();
-  double m = 0.0;
-  for (const auto& p : poses) {
-    lo = lo.cwiseMin(p.rowwise().minCoeff());
-    hi = hi.cwiseMax(p.rowwise().maxCoeff());
-    m = std::max(m, p.cwiseAbs().maxCoeff());
-  }
-  return std::max((hi - lo).norm(), m);
-}
-
 template <int D>
 std::vector<Vertices<D>> poses_for(const sampling::Configuration<D>& c, Method m) {
   if (m == Method::kUamMid) return {c.p0, c.pm, c.p1};
@@ -85,7 +70,7 @@ TYPED_TEST(MotionPropertiesD, ReproducesTheGivenPoses) {
           continue;
         }
         ++solved;
-        const double scale = scale_of<D>(poses);
+        const double scale = sampling::scale_of<D>(poses);
         const auto times = pose_times<D>(m);
         for (std::size_t k = 0; k < times.size(); ++k) {
           const double err = (motion->vertices(times[k]) - poses[k]).cwiseAbs().maxCoeff() / scale;
@@ -191,7 +176,7 @@ TYPED_TEST(MotionPropertiesD, UamMidIsReversibleAndUamRestIsNot) {
       const auto backward = solve_uam_mid<D>(c.p1, c.pm, c.p0);
       ASSERT_EQ(forward.ok(), backward.ok()) << regime_name(r);
       if (forward) {
-        const double scale = scale_of<D>({c.p0, c.pm, c.p1});
+        const double scale = sampling::scale_of<D>({c.p0, c.pm, c.p1});
         for (double t : {-0.3, 0.1, 0.25, 0.6, 0.9, 1.4}) {
           const double err =
               (forward->vertices(t) - backward->vertices(1.0 - t)).cwiseAbs().maxCoeff() / scale;
@@ -202,7 +187,7 @@ TYPED_TEST(MotionPropertiesD, UamMidIsReversibleAndUamRestIsNot) {
       const auto rest_back = solve_uam_rest<D>(c.p1, c.p0);
       if (rest && rest_back && r != Regime::kRotation) {
         ++rest_pairs;
-        const double scale = scale_of<D>({c.p0, c.p1});
+        const double scale = sampling::scale_of<D>({c.p0, c.p1});
         const double gap =
             (rest->vertices(0.5) - rest_back->vertices(0.5)).cwiseAbs().maxCoeff() / scale;
         rest_differs += gap > 1e-6;
@@ -231,7 +216,7 @@ TYPED_TEST(MotionPropertiesD, IsAffineInvariant) {
         const auto b = solve<D>(m, mapped);
         ASSERT_EQ(a.ok(), b.ok()) << regime_name(r) << " " << method_name(m);
         if (!a) continue;
-        const double scale = scale_of<D>(mapped);
+        const double scale = sampling::scale_of<D>(mapped);
         for (double t : {-0.5, 0.2, 0.5, 0.8, 1.5}) {
           const double err = (map(a->vertices(t)) - b->vertices(t)).cwiseAbs().maxCoeff() / scale;
           ASSERT_LT(err, 10 * tolerance(r))
@@ -252,7 +237,7 @@ TYPED_TEST(MotionPropertiesD, UamMidThroughTheSamMidpointIsTheSam) {
       const Vertices<D> mid = sam->vertices(0.5);
       const auto uam = solve_uam_mid<D>(c.p0, mid, c.p1);
       ASSERT_TRUE(uam.ok()) << regime_name(r) << ": " << uam.failure().message;
-      const double scale = scale_of<D>({c.p0, c.p1});
+      const double scale = sampling::scale_of<D>({c.p0, c.p1});
       for (double t : {-0.5, 0.1, 0.3, 0.7, 1.0, 1.5})
         ASSERT_LT((uam->vertices(t) - sam->vertices(t)).cwiseAbs().maxCoeff() / scale,
                   10 * kTolerance)
