@@ -2,6 +2,8 @@
 # Builds the libFuzzer targets with clang (ASan + UBSan) into build-fuzz/ and runs each for
 # SECONDS (default 60) on a scratch copy of its seed corpus (tests/fuzz/corpus/<target>).
 # Usage: scripts/fuzz.sh [SECONDS]
+# Environment: UAM_FUZZ_SEED and UAM_FUZZ_RUNS make a run reproducible (a fixed seed and number
+# of inputs; SECONDS then only caps it), as CI uses it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -15,7 +17,10 @@ for target in eval_line solver_doubles; do
   echo "fuzz: $target for ${seconds}s"
   log="build-fuzz/$target.log"
   status=0
-  ./build-fuzz/tests/fuzz/${target}_fuzzer -max_total_time="$seconds" -print_final_stats=1 \
+  extra=()
+  [ -n "${UAM_FUZZ_SEED:-}" ] && extra+=("-seed=$UAM_FUZZ_SEED")
+  [ -n "${UAM_FUZZ_RUNS:-}" ] && extra+=("-runs=$UAM_FUZZ_RUNS")
+  ./build-fuzz/tests/fuzz/${target}_fuzzer -max_total_time="$seconds" -print_final_stats=1 "${extra[@]}" \
     -rss_limit_mb=4096 -artifact_prefix="build-fuzz/$target-" "$work" >"$log" 2>&1 || status=$?
   grep -E "^(#[0-9]+ +DONE|Done |stat::number_of_executed_units|==[0-9]+==ERROR|SUMMARY|artifact_prefix|Test unit written)" "$log" || true
   rm -rf "$work"

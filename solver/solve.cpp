@@ -127,15 +127,33 @@ Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
   return Motion<D>::accelerated_through_midpoint(f0, k, v, gm, g1);
 }
 
+namespace {
+
+// A motion is returned only if it reaches its own poses in range: with entries of G1 or K far
+// beyond the square root of the largest double (poses whose edges differ in length by 1e100 and
+// more) the evaluation itself overflows, and that is reported instead of an Inf or NaN pose.
+template <int D>
+Result<Motion<D>> checked(Result<Motion<D>> motion, Method m) {
+  if (!motion) return motion;
+  for (double t : {0.5, 1.0})
+    if ((t == 1.0 || m == Method::kUamMid) && !motion->relative_pose(t).allFinite())
+      return Failure{Reason::kInvalidInput,
+                     "the motion overflows double precision at t = " + std::to_string(t) +
+                         ": the poses differ in size by more than its range"};
+  return motion;
+}
+
+}  // namespace
+
 template <int D>
 Result<Motion<D>> solve(Method m, const std::vector<Vertices<D>>& poses) {
   switch (m) {
     case Method::kSam:
-      return solve_sam<D>(poses.at(0), poses.at(1));
+      return checked<D>(solve_sam<D>(poses.at(0), poses.at(1)), m);
     case Method::kUamRest:
-      return solve_uam_rest<D>(poses.at(0), poses.at(1));
+      return checked<D>(solve_uam_rest<D>(poses.at(0), poses.at(1)), m);
     case Method::kUamMid:
-      return solve_uam_mid<D>(poses.at(0), poses.at(1), poses.at(2));
+      return checked<D>(solve_uam_mid<D>(poses.at(0), poses.at(1), poses.at(2)), m);
   }
   return Failure{Reason::kInvalidInput, "unknown method"};
 }

@@ -35,7 +35,9 @@ template <int D>
 Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
                                 const Vertices<D>& p1);
 
-/// Dispatch on the method: `poses` holds pose_count(m) poses.
+/// Dispatch on the method: `poses` holds pose_count(m) poses. A motion is returned only if it
+/// reaches its own poses (t = 1, and 1/2 for uam-mid) within double range; otherwise the
+/// failure is invalid-input naming the overflow.
 template <int D>
 Result<Motion<D>> solve(Method m, const std::vector<Vertices<D>>& poses);
 
