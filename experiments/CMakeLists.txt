@@ -2,7 +2,8 @@
 add_library(uam_experiments demo.cpp eval.cpp output.cpp sampling.cpp stress.cpp svg.cpp)
 target_include_directories(uam_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(uam_experiments PUBLIC uam::solver nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(uam_experiments PUBLIC uam::solver uam::reference nlohmann_json::nlohmann_json
+                                             Threads::Threads
                                       PRIVATE uam_warnings)
 
 add_executable(uam main.cpp)

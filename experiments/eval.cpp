@@ -7,6 +7,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "reference/matfun.hpp"
 #include "solver/solve.hpp"
 
 namespace uam {
@@ -44,13 +45,21 @@ double finite_number(const json& v, const std::string& where) {
   return x;
 }
 
+// Largest dimension the general ("matfun") solver accepts.
+constexpr int kMaxGeneralDimension = 16;
+
 // Dimension of a pose: its number of points minus one, checked against its points' lengths.
-int pose_dimension(const json& pose, const std::string& where) {
+// The closed form takes D = 2 or 3, the general solver 1 <= D <= kMaxGeneralDimension.
+int pose_dimension(const json& pose, const std::string& where, bool general) {
   if (!pose.is_array() || pose.empty()) throw InputError{where + " is not a list of points"};
   const int d = static_cast<int>(pose.size()) - 1;
-  if (d != 2 && d != 3)
+  if (!general && d != 2 && d != 3)
     throw InputError{where + " has " + std::to_string(pose.size()) +
                      " points; a pose has 3 (2D triangle) or 4 (3D tetrahedron)"};
+  if (general && (d < 1 || d > kMaxGeneralDimension))
+    throw InputError{where + " has " + std::to_string(pose.size()) +
+                     " points; the matfun solver takes 2 to " +
+                     std::to_string(kMaxGeneralDimension + 1)};
   for (std::size_t i = 0; i < pose.size(); ++i)
     if (!pose[i].is_array() || static_cast<int>(pose[i].size()) != d)
       throw InputError{where + " point " + std::to_string(i) + " is not a list of " +
@@ -107,6 +116,52 @@ std::string answer(const std::string& id, Method method, const json& poses,
   return out;
 }
 
+// The same answer through the general matrix-function path (reference/matfun.hpp), any D.
+std::string general_answer(const std::string& id, Method method, const json& poses, int d,
+                           const std::vector<double>& times, bool* exists) {
+  std::vector<reference::DynamicMatrix> vs;
+  for (std::size_t p = 0; p < poses.size(); ++p) {
+    reference::DynamicMatrix v(d, d + 1);
+    for (int i = 0; i <= d; ++i)
+      for (int k = 0; k < d; ++k)
+        v(k, i) = finite_number(poses[p][i][k], "pose " + std::to_string(p) + " point " +
+                                                    std::to_string(i) + " coordinate " +
+                                                    std::to_string(k));
+    vs.push_back(v);
+  }
+  std::string why;
+  const auto motion = reference::matfun_solve(static_cast<int>(method), vs, &why);
+  if (!motion)
+    return failure_line(id, why.c_str(),
+                        why == "degenerate-pose"
+                            ? "a pose is degenerate (its vertices do not span the space)"
+                            : "a real eigenvalue lies on the branch cut of the method "
+                              "(matfun solver)");
+  std::string out = "{\"id\":" + id + ",\"exists\":true,\"frames\":[";
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const reference::DynamicMatrix v = motion->vertices(times[i]);
+    if (!v.allFinite()) {
+      std::ostringstream msg;
+      msg.precision(17);
+      msg << "the pose at t = " << times[i] << " is beyond the range of double precision";
+      throw InputError{msg.str()};
+    }
+    out += i ? ",[" : "[";
+    for (int p = 0; p <= d; ++p) {
+      out += p ? ",[" : "[";
+      for (int k = 0; k < d; ++k) {
+        if (k) out += ',';
+        append_number(out, v(k, p));
+      }
+      out += ']';
+    }
+    out += ']';
+  }
+  out += "]}";
+  *exists = true;
+  return out;
+}
+
 }  // namespace
 
 std::string eval_line(const std::string& line, bool* invalid, bool* exists) {
@@ -136,6 +191,12 @@ std::string eval_line(const std::string& line, bool* invalid, bool* exists) {
       method = Method::kUamMid;
     else
       throw InputError{"unknown method \"" + name + "\" (expected sam, uam-rest or uam-mid)"};
+    bool general = false;  // "solver": "closed-form" (default) or "matfun"
+    if (in.contains("solver")) {
+      if (!in["solver"].is_string() || (in["solver"] != "closed-form" && in["solver"] != "matfun"))
+        throw InputError{"field \"solver\" must be \"closed-form\" or \"matfun\""};
+      general = in["solver"] == "matfun";
+    }
     if (!in.contains("poses") || !in["poses"].is_array())
       throw InputError{"field \"poses\" is missing or not a list"};
     const json& poses = in["poses"];
@@ -143,9 +204,9 @@ std::string eval_line(const std::string& line, bool* invalid, bool* exists) {
     if (poses.size() != want)
       throw InputError{"method " + name + " takes " + std::to_string(want) + " poses, got " +
                        std::to_string(poses.size())};
-    const int d = pose_dimension(poses[0], "pose 0");
+    const int d = pose_dimension(poses[0], "pose 0", general);
     for (std::size_t p = 1; p < poses.size(); ++p)
-      if (pose_dimension(poses[p], "pose " + std::to_string(p)) != d)
+      if (pose_dimension(poses[p], "pose " + std::to_string(p), general) != d)
         throw InputError{"pose " + std::to_string(p) + " is not " + std::to_string(d) +
                          "D like pose 0 (mixed dimensions)"};
     if (!in.contains("times") || !in["times"].is_array())
@@ -153,8 +214,9 @@ std::string eval_line(const std::string& line, bool* invalid, bool* exists) {
     std::vector<double> times;
     for (std::size_t i = 0; i < in["times"].size(); ++i)
       times.push_back(finite_number(in["times"][i], "times[" + std::to_string(i) + "]"));
-    std::string out = d == 2 ? answer<2>(id, method, poses, times, exists)
-                             : answer<3>(id, method, poses, times, exists);
+    std::string out = general  ? general_answer(id, method, poses, d, times, exists)
+                      : d == 2 ? answer<2>(id, method, poses, times, exists)
+                               : answer<3>(id, method, poses, times, exists);
     return out;
   } catch (const InputError& e) {
     *invalid = true;

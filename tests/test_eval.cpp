@@ -143,6 +143,37 @@ TEST(Eval, UnknownFieldsAreIgnoredAndIdsOfAnyTypeAreEchoed) {
   EXPECT_NEAR(a[0]["frames"][0][1][0].get<double>(), std::sqrt(2.0), 1e-15);  // 2^(1/2)
 }
 
+// "solver": "matfun" routes a case through Eigen's general matrix functions (any dimension);
+// in 2D it agrees with the closed form, in 4D it meets its poses.
+TEST(Eval, MatfunSolverAgreesInTwoDimensionsAndRunsInFour) {
+  const std::string poses = std::string("[") + kTriangle + "," + kMid + "," + kMoved + "]";
+  const std::string in =
+      case_line("closed", "uam-mid", poses, "[0.3, 0.8]") +
+      R"({"id": "general", "solver": "matfun", "method": "uam-mid", "poses": )" + poses +
+      R"(, "times": [0.3, 0.8]})"
+      "\n" +
+      R"({"id": "4d", "solver": "matfun", "method": "sam", "poses": [[[0,0,0,0],[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]], [[1,0,0,0],[1,1,0,0],[0,1,0.2,0],[1,0,1,0],[1,0,0,1.5]]], "times": [0, 1]})"
+      "\n"
+      R"({"id": "bad", "solver": "schur", "method": "sam", "poses": [], "times": []})"
+      "\n";
+  const auto r = testing::run_process(testing::uam_binary() + " eval", in);
+  EXPECT_EQ(r.exit_status, 2);  // the last line is invalid
+  const auto a = answers(r.out);
+  ASSERT_EQ(a.size(), 4u);
+  ASSERT_TRUE(a[0]["exists"].get<bool>());
+  ASSERT_TRUE(a[1]["exists"].get<bool>()) << a[1].dump();
+  for (int t = 0; t < 2; ++t)
+    for (int v = 0; v < 3; ++v)
+      for (int k = 0; k < 2; ++k)
+        EXPECT_NEAR(a[0]["frames"][t][v][k].get<double>(), a[1]["frames"][t][v][k].get<double>(),
+                    1e-11);
+  ASSERT_TRUE(a[2]["exists"].get<bool>()) << a[2].dump();
+  EXPECT_EQ(a[2]["frames"][1].size(), 5u);
+  EXPECT_NEAR(a[2]["frames"][1][4][3].get<double>(), 1.5, 1e-12);  // P1 reached in 4D
+  EXPECT_EQ(a[3]["reason"], "invalid-input");
+  EXPECT_NE(a[3]["message"].get<std::string>().find("\"solver\""), std::string::npos);
+}
+
 TEST(Eval, BadCommandLineIsAnErrorWithHelp) {
   const auto r = testing::run_process(testing::uam_binary() + " eval --no-such-flag 2>&1", "");
   EXPECT_NE(r.exit_status, 0);
