@@ -22,7 +22,9 @@ Result<Hom<D>> world_from_local(const Vertices<D>& pose, const std::string& name
     finite = finite && std::isfinite(length);
     unit_edges.col(k) /= length > 0.0 ? length : 1.0;
   }
-  if (!finite) return Failure{Reason::kInvalidInput, name + " has an edge too long to represent"};
+  if (!finite)
+    return Failure{Reason::kInvalidInput,
+                   name + " has an edge whose length overflows double precision"};
   const double normalised = std::abs(unit_edges.determinant());
   if (!(normalised >= thresholds::kDegeneratePose)) {
     std::ostringstream msg;
