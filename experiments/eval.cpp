@@ -78,6 +78,34 @@ Vertices<D> read_pose(const json& pose, const std::string& where) {
   return v;
 }
 
+// The answer line of an existing motion: its vertices (a D x (D+1) matrix per time, from
+// `vertices_at`) to 17 digits; a pose beyond double range makes the line invalid input.
+template <class VerticesAt>
+std::string motion_line(const std::string& id, const std::vector<double>& times,
+                        VerticesAt vertices_at) {
+  std::string out = "{\"id\":" + id + ",\"exists\":true,\"frames\":[";
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const auto v = vertices_at(times[i]);
+    if (!v.allFinite()) {
+      std::ostringstream msg;
+      msg.precision(17);
+      msg << "the pose at t = " << times[i] << " is beyond the range of double precision";
+      throw InputError{msg.str()};
+    }
+    out += i ? ",[" : "[";
+    for (Eigen::Index p = 0; p < v.cols(); ++p) {
+      out += p ? ",[" : "[";
+      for (Eigen::Index k = 0; k < v.rows(); ++k) {
+        if (k) out += ',';
+        append_number(out, v(k, p));
+      }
+      out += ']';
+    }
+    out += ']';
+  }
+  return out + "]}";
+}
+
 template <int D>
 std::string answer(const std::string& id, Method method, const json& poses,
                    const std::vector<double>& times, bool* exists) {
@@ -91,28 +119,8 @@ std::string answer(const std::string& id, Method method, const json& poses,
   if (!motion)
     return failure_line(id, reason_name(motion.failure().reason), motion.failure().message);
 
-  std::string out = "{\"id\":" + id + ",\"exists\":true,\"frames\":[";
-  for (std::size_t i = 0; i < times.size(); ++i) {
-    const Vertices<D> v = motion->vertices(times[i]);
-    if (!v.allFinite()) {
-      std::ostringstream msg;
-      msg.precision(17);
-      msg << "the pose at t = " << times[i] << " is beyond the range of double precision";
-      throw InputError{msg.str()};
-    }
-    out += i ? ",[" : "[";
-    for (int p = 0; p <= D; ++p) {
-      out += p ? ",[" : "[";
-      for (int k = 0; k < D; ++k) {
-        if (k) out += ',';
-        append_number(out, v(k, p));
-      }
-      out += ']';
-    }
-    out += ']';
-  }
-  out += "]}";
-  *exists = true;
+  std::string out = motion_line(id, times, [&](double t) { return motion->vertices(t); });
+  *exists = true;  // only once every frame is in range
   return out;
 }
 
@@ -137,28 +145,8 @@ std::string general_answer(const std::string& id, Method method, const json& pos
                             ? "a pose is degenerate (its vertices do not span the space)"
                             : "a real eigenvalue lies on the branch cut of the method "
                               "(matfun solver)");
-  std::string out = "{\"id\":" + id + ",\"exists\":true,\"frames\":[";
-  for (std::size_t i = 0; i < times.size(); ++i) {
-    const reference::DynamicMatrix v = motion->vertices(times[i]);
-    if (!v.allFinite()) {
-      std::ostringstream msg;
-      msg.precision(17);
-      msg << "the pose at t = " << times[i] << " is beyond the range of double precision";
-      throw InputError{msg.str()};
-    }
-    out += i ? ",[" : "[";
-    for (int p = 0; p <= d; ++p) {
-      out += p ? ",[" : "[";
-      for (int k = 0; k < d; ++k) {
-        if (k) out += ',';
-        append_number(out, v(k, p));
-      }
-      out += ']';
-    }
-    out += ']';
-  }
-  out += "]}";
-  *exists = true;
+  std::string out = motion_line(id, times, [&](double t) { return motion->vertices(t); });
+  *exists = true;  // only once every frame is in range
   return out;
 }
 
