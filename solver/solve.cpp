@@ -132,11 +132,12 @@ namespace {
 // A motion is returned only if it reaches its own poses in range: with entries of G1 or K far
 // beyond the square root of the largest double (poses whose edges differ in length by 1e100 and
 // more) the evaluation itself overflows, and that is reported instead of an Inf or NaN pose.
+// The world vertices are checked, not A(t) alone: F0 A(t) can overflow where A(t) does not.
 template <int D>
 Result<Motion<D>> checked(Result<Motion<D>> motion, Method m) {
   if (!motion) return motion;
-  for (double t : {0.5, 1.0})
-    if ((t == 1.0 || m == Method::kUamMid) && !motion->relative_pose(t).allFinite())
+  for (double t : {0.0, 0.5, 1.0})
+    if ((t != 0.5 || m == Method::kUamMid) && !motion->vertices(t).allFinite())
       return Failure{Reason::kInvalidInput,
                      "the motion overflows double precision at t = " + std::to_string(t) +
                          ": the poses differ in size by more than its range"};

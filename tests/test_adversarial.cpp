@@ -141,5 +141,22 @@ TEST(Adversarial, NearlyDegeneratePoses) {
   }
 }
 
+// A fuzzer finding: A(1) is finite but F0 A(1) is not (edges of 1e-155 and 1e120 in one pose).
+// The solver must report the overflow, not return a motion whose own poses are Inf.
+TEST(Adversarial, WorldVerticesOverflowIsReportedNotReturned) {
+  Vertices<2> p0, p1;
+  p0 << 1.3733054474012876e-300, 1.161019713e-315, 5.164499756173817e+120,  //
+      2.210985859145582e-155, 0.0, 5.695865972306766e+120;
+  p1 << 2.28933901177537e-309, 2.37625595937331e-309, 5.164499756173817e+120,  //
+      5.164499756173817e+120, 0.0, 2.28933901177537e-309;
+  const auto r = solve<2>(Method::kSam, {p0, p1});
+  if (r.ok()) {
+    EXPECT_TRUE(r->vertices(1.0).allFinite());
+  } else {
+    EXPECT_EQ(r.failure().reason, Reason::kInvalidInput);
+    EXPECT_NE(r.failure().message.find("overflow"), std::string::npos) << r.failure().message;
+  }
+}
+
 }  // namespace
 }  // namespace uam
