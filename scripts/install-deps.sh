@@ -11,6 +11,8 @@ packages=(
   libbenchmark-dev   # bench
   nlohmann-json3-dev # JSON Lines I/O of `uam eval`
   libcli11-dev       # command line of `uam`
+  libmpfr-dev libmpfrc++-dev  # high-precision reference (mpreal with Eigen)
+  libcairo2-dev      # PNG figures
   clang-14 libclang-rt-14-dev  # libFuzzer targets (scripts/fuzz.sh)
 )
 missing=()

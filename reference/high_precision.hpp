@@ -1,0 +1,54 @@
+// Independent reference at high precision (MPFR through mpreal, 128 bits or more): the motion
+// is the root of its own defining equations, found by Newton's method on MPFR numbers with
+// Eigen's MatrixFunctions exp (scaling and squaring on mpreal) as the only matrix function:
+//   SAM       exp(L) = G1                                   (unknown L),
+//   uam-rest  C(1) = G1, V = 0                              (unknown K),
+//   uam-mid   C(1/2) + V S(1/2) = Gm,  C(1) + V S(1) = G1   (unknowns K and V),
+// with C(t), S(t) read off exp(t [[0, K], [I, 0]]) = [[C, K S], [S, C]] (thesis eq. 3.24).
+// Neither the closed form nor the doubling formula is used: the start is the double-precision
+// MatrixFunctions reference (reference/matfun.hpp), which also decides existence (the branch
+// is the principal one because Newton starts on it), and convergence is verified by the
+// residual at the working precision. Any dimension n.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reference/matfun.hpp"
+
+namespace uam::reference {
+
+/// Working precision of the tests' ground truth: 256 bits (77 digits) leaves the Newton
+/// iteration's finite-difference Jacobian (step 2^-128) accurate to far beyond double.
+constexpr int kDefaultPrecisionBits = 128;
+
+class HighPrecisionMotion {
+ public:
+  struct State;
+  explicit HighPrecisionMotion(std::shared_ptr<const State> state) : state_(std::move(state)) {}
+
+  /// Vertices at t (n x (n+1)), evaluated at the working precision and rounded to double.
+  DynamicMatrix vertices(double t) const;
+  /// K = A^-1 A'' (L^2 for a SAM) and V = A'(0) (L for a SAM), rounded to double.
+  DynamicMatrix local_acceleration() const;
+  DynamicMatrix initial_velocity() const;
+  /// Worst misfit of the motion to its poses, in units of the relative motion, at the working
+  /// precision (a number near 2^-bits when Newton converged).
+  double residual() const;
+  int newton_iterations() const;
+
+ private:
+  std::shared_ptr<const State> state_;
+};
+
+/// Solves method 0 (sam), 1 (uam-rest) or 2 (uam-mid) at `bits` of precision. On failure
+/// returns nothing and sets *why: "degenerate-pose" / "no-real-solution" (from the double
+/// reference's criteria) or "no-convergence" (Newton did not reach the working precision).
+std::optional<HighPrecisionMotion> high_precision_solve(int method,
+                                                        const std::vector<DynamicMatrix>& poses,
+                                                        std::string* why,
+                                                        int bits = kDefaultPrecisionBits);
+
+}  // namespace uam::reference
