@@ -1,15 +1,17 @@
 # Independent numeric references (they never call the closed form they check).
 find_package(Boost QUIET)
 uam_require(Boost_FOUND libboost-dev)
+find_package(Ceres QUIET)
+uam_require(Ceres_FOUND libceres-dev)
 find_package(PkgConfig QUIET)
 uam_require(PKG_CONFIG_FOUND pkg-config)
 pkg_check_modules(MPFR QUIET IMPORTED_TARGET mpfr)
 uam_require(MPFR_FOUND libmpfr-dev)
 find_path(MPREAL_INCLUDE_DIR mpreal.h)
 uam_require(MPREAL_INCLUDE_DIR libmpfrc++-dev)
-add_library(uam_reference high_precision.cpp matfun.cpp ode.cpp)
+add_library(uam_reference high_precision.cpp least_squares.cpp matfun.cpp ode.cpp)
 add_library(uam::reference ALIAS uam_reference)
 target_include_directories(uam_reference PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(uam_reference SYSTEM PRIVATE ${MPREAL_INCLUDE_DIR})
-target_link_libraries(uam_reference PUBLIC Eigen3::Eigen Boost::boost PRIVATE PkgConfig::MPFR gmp
+target_link_libraries(uam_reference PUBLIC Eigen3::Eigen Boost::boost PRIVATE Ceres::ceres PkgConfig::MPFR gmp
                                                                           uam_warnings)

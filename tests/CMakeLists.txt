@@ -13,6 +13,7 @@ add_executable(uam_tests
   test_golden.cpp
   test_motion_properties.cpp
   test_reference_high_precision.cpp
+  test_reference_least_squares.cpp
   test_reference_matfun.cpp
   test_reference_ode.cpp
   test_spectrum.cpp)

@@ -1,0 +1,55 @@
+// Independent reference: a Ceres least-squares fit of the local acceleration K and initial
+// velocity V to the poses, with automatic differentiation through a power-series evaluation of
+// the motion (never the closed form):
+//   A(t) = C(t) + V S(t),  C(t) = sum_k (t^2 K)^k / (2k)!,  S(t) = t sum_k (t^2 K)^k / (2k+1)!,
+// summed on t / 2^j with |t^2 K / 4^j| <= 1 and doubled back with C(2t) = 2 C(t)^2 - I,
+// S(2t) = 2 C(t) S(t) (cosh and sinh doubling). Residuals: A(1) - G1 (uam-rest, V held at 0),
+// or A(1/2) - Gm and A(1) - G1 (uam-mid), top rows. The default start is the parabola through
+// the poses; a caller may pass its own (e.g. the closed form's answer). A multistart mode
+// collects the distinct solutions from random starts (MATH.md: other branches exist), each
+// confirmed by the ODE reference.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "solver/types.hpp"
+
+namespace uam::reference {
+
+/// A fit is converged when the worst misfit to the poses is below this, in units of the
+/// relative motion: the power series are exact to ~1e-16, so a true root leaves ~1e-15.
+constexpr double kFitConverged = 1e-12;
+
+template <int D>
+struct Fit {
+  bool converged = false;
+  Hom<D> k = Hom<D>::Zero(), v = Hom<D>::Zero();
+  double misfit = 0.0;  // worst |A(t_i) - G_i| over the fitted poses
+  int iterations = 0;
+  std::string report;  // why it did not converge (Ceres's termination message), else empty
+};
+
+/// Fits method 1 (uam-rest: poses P0, P1) or 2 (uam-mid: poses P0, Pm, P1). Starts from
+/// (*start_k, *start_v) when given, else from the parabola through the poses:
+/// K = 4 (I - 2 Gm + G1), V = 4 Gm - 3 I - G1 (uam-rest: K = 2 (G1 - I)).
+template <int D>
+Fit<D> fit_motion(int method, const std::vector<Vertices<D>>& poses,
+                  const Hom<D>* start_k = nullptr, const Hom<D>* start_v = nullptr);
+
+/// A distinct solution found by multistart, with its check against the ODE reference.
+template <int D>
+struct Branch {
+  Fit<D> fit;
+  double ode_misfit = 0.0;  // worst |A_ode(t_i) - G_i|, A_ode integrated from K, V
+  int found = 0;            // how many starts reached it
+};
+
+/// Runs `starts` fits from random starts (fixed seed; K's linear part of random size up to
+/// (4 pi)^2 so that branches with extra turns are reachable) and returns the distinct converged
+/// solutions, smallest |K| first.
+template <int D>
+std::vector<Branch<D>> multistart(int method, const std::vector<Vertices<D>>& poses, int starts,
+                                  unsigned seed);
+
+}  // namespace uam::reference
