@@ -16,7 +16,9 @@ add_executable(uam_tests
   test_reference_least_squares.cpp
   test_reference_matfun.cpp
   test_reference_ode.cpp
-  test_spectrum.cpp)
+  test_spectrum.cpp
+  test_thesis_errata.cpp
+  test_thesis_transcription.cpp)
 target_link_libraries(uam_tests PRIVATE uam_test_support uam_experiments uam::reference GTest::gtest_main quadmath
                                         uam_warnings)
 target_compile_definitions(uam_tests PRIVATE UAM_GOLDEN_DIR="${UAM_GOLDEN_DIR}")

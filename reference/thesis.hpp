@@ -1,0 +1,67 @@
+// The thesis's own 2D closed form for a UAM from rest (case 1, sec. 3.4), transcribed as
+// printed in complex arithmetic, as the thesis computes it, to compare with the robust closed
+// form and to map where the printed formulas break down (docs/thesis-errata.md).
+//
+// Notation (thesis eqs. 3.14-3.26): A(t) = [[a, b, c], [d, e, f], [0, 0, 1]]; the rows of the
+// linear part obey r'' = r [[c1, c3], [c2, c4]] (so K's linear block is M^T, MATH.md) and the
+// translation (c, f)'' = L(t) (c5, c6). G1 = [[a11, a12, tx], [a21, a22, ty], [0, 0, 1]].
+//   s = sqrt((a11 - a22)^2 + 4 a12 a21),
+//   lambda1 = acosh((a11 + a22 + s) / 2)              (3.45)
+//   lambda3 = acosh((a11 + a22 - s) / 2)              (3.48)
+//   x = (lambda1^2 + lambda3^2) / 2, y = sqrt(dc) = (lambda1^2 - lambda3^2) / 2   (3.49, 3.50)
+//   c2 = 2 a21 y / s (3.41), c3 = c2 a12 / a21 (3.33), z = (a11 - a22) c2 / (2 a21) (3.32)
+//   c1 = x + z, c4 = x - z                             (3.51, 3.52)
+//   a(t) ... e(t) from 3.61-3.64, c(t), f(t) from 3.59-3.60 with the double integrals
+//   3.69-3.72 and (c5, c6, S1..S4) from the 6 x 6 system c'(0) = f'(0) = 0, c(0) = f(0) = 0,
+//   c(1) = tx, f(1) = ty (end of sec. 3.4).
+#pragma once
+
+#include <complex>
+#include <string>
+
+#include "solver/types.hpp"
+
+namespace uam::reference {
+
+/// Where a printed formula divides by zero or leaves the reals, with the equation's number.
+struct ThesisBreakdown {
+  std::string equation;  // e.g. "3.33"
+  std::string reason;    // e.g. "a21 = 0"
+};
+
+class ThesisCase1 {
+ public:
+  /// Transcribes the thesis for poses P0, P1; check ok() before evaluating.
+  ThesisCase1(const Vertices<2>& p0, const Vertices<2>& p1);
+
+  bool ok() const { return breakdown_.equation.empty(); }
+  const ThesisBreakdown& breakdown() const { return breakdown_; }
+  /// The real part of the thesis's A(t) (relative to P0) and its vertices.
+  Hom<2> relative_pose(double t) const;
+  Vertices<2> vertices(double t) const;
+  /// K = [[c1, c3, c5], [c2, c4, c6], [0, 0, 0]] (real part) and the largest imaginary part of
+  /// any of its entries (the thesis's answer is real only when that is negligible).
+  Hom<2> local_acceleration() const;
+  double imaginary_part() const { return imaginary_; }
+
+ private:
+  using C = std::complex<double>;
+  // a(t), b(t), d(t), e(t) (3.61-3.64) and the double integrals (3.69-3.72).
+  C a(double t) const;
+  C b(double t) const;
+  C d(double t) const;
+  C e(double t) const;
+  C a2(double t) const;
+  C b2(double t) const;
+  C d2(double t) const;
+  C e2(double t) const;
+  bool fail(const char* equation, const char* reason);
+
+  Hom<2> f0_;
+  C c1_, c2_, c3_, c4_, c5_, c6_, z_, y_, l1_, l3_;
+  C s1_, s2_, s3_, s4_;
+  double imaginary_ = 0.0;
+  ThesisBreakdown breakdown_;
+};
+
+}  // namespace uam::reference
