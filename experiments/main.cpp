@@ -1,11 +1,13 @@
 // `uam`: the one command of the project. Subcommands:
 //   eval  JSON Lines in, one answer per line out (experiments/eval.hpp)
+//   crosscheck  the closed form against every independent reference (experiments/crosscheck.hpp)
 //   demo  the default experiment: built-in configurations through every method, written as
 //         CSV / JSON with SVG figures (experiments/demo.hpp)
 #include <CLI/CLI.hpp>
 #include <fstream>
 #include <iostream>
 
+#include "experiments/crosscheck.hpp"
 #include "experiments/demo.hpp"
 #include "experiments/eval.hpp"
 #include "experiments/stress.hpp"
@@ -54,6 +56,23 @@ int main(int argc, char** argv) {
                     "print configuration INDEX of the run as `uam eval` lines (one per method) "
                     "instead of running");
 
+  auto* crosscheck = app.add_subcommand(
+      "crosscheck",
+      "Run built-in configurations (every regime, 2D and 3D, fixed seed) through the closed "
+      "form and each independent reference: the thesis's printed formulas, Boost.Odeint, the "
+      "Ceres fit, Eigen MatrixFunctions and MPFR. Prints a table per pair (existence "
+      "agreement, worst pose error, cost per case); exit 1 if any pair disagrees.");
+  uam::CrosscheckOptions cross;
+  crosscheck
+      ->add_option("-n,--per-regime", cross.per_regime, "configurations per regime and dimension")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  crosscheck->add_option("--seed", cross.seed, "random seed")->capture_default_str();
+  crosscheck->add_option("--json", cross.json_path, "also write the report as JSON to this file");
+  crosscheck->add_flag(
+      "--no-mpfr", [&](std::int64_t) { cross.high_precision = false; },
+      "leave out the MPFR path (the slowest reference)");
+
   CLI11_PARSE(app, argc, argv);
 
   if (*eval) {
@@ -87,5 +106,6 @@ int main(int argc, char** argv) {
   }
   if (*demo) return uam::run_demo(demo_options, std::cout, std::cerr);
   if (*check) return uam::run_stress(stress, std::cout, std::cerr);
+  if (*crosscheck) return uam::run_crosscheck(cross, std::cout, std::cerr);
   return 0;
 }

@@ -34,6 +34,7 @@ ThesisCase1::ThesisCase1(const Vertices<2>& p0, const Vertices<2>& p1) {
   const Hom<2> g1 = f0_.inverse() * frame_of(p1);
   const C a11 = g1(0, 0), a12 = g1(0, 1), a21 = g1(1, 0), a22 = g1(1, 1);
   const C s = std::sqrt((a11 - a22) * (a11 - a22) + 4.0 * a12 * a21);
+  s_ = s;
   if (s == 0.0) {
     fail("3.41", "(a11 - a22)^2 + 4 a12 a21 = 0 (a repeated eigenvalue)");
     return;

@@ -16,6 +16,7 @@
 //   c(1) = tx, f(1) = ty (end of sec. 3.4).
 #pragma once
 
+#include <algorithm>
 #include <complex>
 #include <string>
 
@@ -43,6 +44,12 @@ class ThesisCase1 {
   /// any of its entries (the thesis's answer is real only when that is negligible).
   Hom<2> local_acceleration() const;
   double imaginary_part() const { return imaginary_; }
+  /// min(|lambda1|^2, |lambda3|^2): the double integrals 3.69-3.72 divide by it, so the printed
+  /// formulas lose digits like eps over it (docs/thesis-errata.md).
+  double smallest_lambda_squared() const { return std::min(std::norm(l1_), std::norm(l3_)); }
+  /// |s| = |sqrt((a11 - a22)^2 + 4 a12 a21)|: 3.41 divides by it; at a defective G1 (a shear)
+  /// rounding leaves it at ~sqrt(eps) and the printed formulas lose digits like eps / |s|.
+  double discriminant_root() const { return std::abs(s_); }
 
  private:
   using C = std::complex<double>;
@@ -58,7 +65,7 @@ class ThesisCase1 {
   bool fail(const char* equation, const char* reason);
 
   Hom<2> f0_;
-  C c1_, c2_, c3_, c4_, c5_, c6_, z_, y_, l1_, l3_;
+  C c1_, c2_, c3_, c4_, c5_, c6_, z_, y_, l1_, l3_, s_;
   C s1_, s2_, s3_, s4_;
   double imaginary_ = 0.0;
   ThesisBreakdown breakdown_;

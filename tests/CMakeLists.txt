@@ -7,6 +7,7 @@ target_compile_definitions(uam_test_support PRIVATE UAM_BINARY="$<TARGET_FILE:ua
 
 add_executable(uam_tests
   test_adversarial.cpp
+  test_crosscheck.cpp
   test_divided_differences.cpp
   test_eval.cpp
   test_existence.cpp

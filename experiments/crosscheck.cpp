@@ -1,0 +1,321 @@
+#include "experiments/crosscheck.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <vector>
+
+#include "experiments/output.hpp"
+#include "experiments/sampling.hpp"
+#include "reference/high_precision.hpp"
+#include "reference/least_squares.hpp"
+#include "reference/matfun.hpp"
+#include "reference/ode.hpp"
+#include "reference/thesis.hpp"
+#include "solver/solve.hpp"
+
+namespace uam {
+
+namespace {
+
+enum Reference { kThesis, kOde, kCeres, kMatfun, kMatfunConfluent, kMpfr, kReferences };
+const char* const kReferenceNames[] = {"thesis (printed, 2D uam-rest)", "odeint (RKF78, 1e-13)",
+                                       "ceres (parabola start)",        "eigen matrixfunctions",
+                                       "  (confluent spectra)*",        "mpfr (128 bits)"};
+// Worst pose disagreement a pair may show, relative to the configuration's scale, on these
+// regimes (near-half-turn and scale extremes included). The closed form is within 1e-13 of
+// the MPFR truth (tests/test_reference_high_precision.cpp); each bar is the reference's own
+// accuracy, per unit of the case's conditioning (below): the printed formulas lose eps /
+// lambda^2 near an eigenvalue 1 (docs/thesis-errata.md: 4e-12 at lambda^2 = 2e-4), so their
+// bar is scaled by 1e-4 / lambda^2 as well; odeint at tolerance 1e-13 over t <= 1; a converged
+// fit misfits its poses by up to 1e-12 (kFitConverged), amplified from K to the poses;
+// Schur-Parlett loses digits on clusters and near the identity (1e-11 seen on uniform
+// scalings) and has no answer on Jordan blocks (sqrt of a nilpotent matrix: counted as
+// "ref failed", not as a disagreement).
+constexpr double kTolerance[kReferences] = {1e-11, 1e-10, 1e-9, 1e-9, 1e-9, 1e-12};
+constexpr double kTimes[] = {0.25, 0.5, 0.75, 1.0};
+
+struct Pair {
+  std::int64_t cases = 0, both_exist = 0, neither = 0, disagree = 0, failures = 0;
+  std::int64_t reference_failed = 0;  // the reference gave no usable answer (listed, not a fail)
+  double worst = 0.0, seconds = 0.0;
+  std::string worst_case;
+};
+
+double per_case(const Pair& p) { return static_cast<double>(std::max<std::int64_t>(1, p.cases)); }
+
+template <int D>
+double pose_error(const std::vector<Vertices<D>>& poses, const Motion<D>& closed,
+                  const auto& vertices_at) {
+  const double scale = sampling::scale_of<D>(poses);
+  double w = 0.0;
+  for (double t : kTimes) {
+    const Vertices<D> v = vertices_at(t);
+    const double e = (v - closed.vertices(t)).cwiseAbs().maxCoeff() / scale;
+    w = std::max(w, std::isfinite(e) ? e : HUGE_VAL);
+  }
+  return w;
+}
+
+// The conditioning of the method's matrix function at this configuration: 1 / the distance of
+// the eigenvalues of G1 (sam, uam-rest) or c (uam-mid) to the cut (-inf, 0] or (-inf, -1]. The
+// Frechet derivative of log or arccosh grows like it (the divided difference across a
+// conjugate pair straddling the cut), so rounding the poses alone moves any answer by
+// eps times it; every pair's tolerance is scaled by it.
+//
+// Also whether the spectrum is confluent for Eigen's general path: an eigenvalue of the linear
+// part within kConfluent of 1 (it meets the homogeneous 1) or of another eigenvalue. There its
+// arccosh takes sqrt(X - I), ill-conditioned or nonexistent (a Jordan block at 1; every 3D
+// rotation has the eigenvalue 1), and Schur-Parlett loses digits on clusters
+// (tests/test_reference_matfun.cpp), so it is not a valid reference: such cases get their
+// own row, shown but not counted as failures of the closed form.
+constexpr double kConfluent = 1e-2;
+
+struct Conditioning {
+  double kappa = 1.0;
+  bool confluent = false;
+};
+
+template <int D>
+Conditioning conditioning(Method m, const std::vector<Vertices<D>>& poses) {
+  const auto f0 = world_from_local<D>(poses.front(), "P0");
+  const auto f1 = world_from_local<D>(poses.back(), "P1");
+  if (!f0 || !f1) return {};
+  Hom<D> x = relative_motion<D>(*f0, *f1);
+  if (m == Method::kUamMid) {
+    const auto fm = world_from_local<D>(poses[1], "Pm");
+    if (!fm) return {};
+    x = 0.5 * relative_motion<D>(*f0, *fm).inverse() * (Hom<D>::Identity() + x);
+  }
+  const double cut = m == Method::kSam ? 0.0 : -1.0;
+  const Eigen::Matrix<double, D, D> lin = x.template topLeftCorner<D, D>();
+  const auto eig = Eigen::EigenSolver<Eigen::Matrix<double, D, D>>(lin, false).eigenvalues();
+  double dist = HUGE_VAL;
+  Conditioning c;
+  for (int i = 0; i < D; ++i) {
+    const std::complex<double> mu = eig(i);
+    dist = std::min(dist, mu.real() <= cut ? std::abs(mu.imag()) : std::abs(mu - cut));
+    c.confluent = c.confluent || std::abs(mu - 1.0) < kConfluent;
+    for (int j = 0; j < i; ++j) c.confluent = c.confluent || std::abs(mu - eig(j)) < kConfluent;
+  }
+  c.kappa = std::max(1.0, 1.0 / std::max(dist, 1e-300));
+  return c;
+}
+
+template <int D>
+void check_config(const sampling::Configuration<D>& c, int index, bool high_precision,
+                  std::array<Pair, kReferences>* pairs, Pair* closed_cost) {
+  using clock = std::chrono::steady_clock;
+  const Method methods[] = {Method::kSam, Method::kUamRest, Method::kUamMid};
+  for (int m = 0; m < 3; ++m) {
+    std::vector<Vertices<D>> poses = {c.p0, c.p1};
+    if (m == 2) poses = {c.p0, c.pm, c.p1};
+    const auto t0 = clock::now();
+    const auto closed = solve<D>(methods[m], poses);
+    closed_cost->seconds += std::chrono::duration<double>(clock::now() - t0).count();
+    ++closed_cost->cases;
+    const std::string label = std::string(sampling::regime_name(c.regime)) + " " +
+                              std::to_string(D) + "D #" + std::to_string(index) + " " +
+                              method_name(methods[m]);
+    const Conditioning cond = conditioning<D>(methods[m], poses);
+    const double kappa = cond.kappa;
+    auto record = [&](Reference r, bool exists, double seconds, auto vertices_at,
+                      double extra_conditioning = 1.0) {
+      Pair& p = (*pairs)[r];
+      ++p.cases;
+      p.seconds += seconds;
+      if (exists != closed.ok()) {
+        ++p.disagree;
+        ++p.failures;
+        if (p.worst_case.empty()) p.worst_case = label + " (existence)";
+        return;
+      }
+      if (!exists) {
+        ++p.neither;
+        return;
+      }
+      ++p.both_exist;
+      const double e = pose_error<D>(poses, *closed, vertices_at);
+      if (!std::isfinite(e)) {
+        ++p.reference_failed;
+        return;
+      }
+      // Worst error per unit of the case's tolerance scaling, so that rows compare.
+      const double scaled = e / (kappa * extra_conditioning);
+      if (scaled > p.worst) {
+        p.worst = scaled;
+        p.worst_case = label;
+      }
+      if (!(scaled <= kTolerance[r])) ++p.failures;
+    };
+    const std::vector<reference::DynamicMatrix> dyn(poses.begin(), poses.end());
+
+    if constexpr (D == 2) {
+      if (m == 1) {
+        const auto s = clock::now();
+        const reference::ThesisCase1 thesis(c.p0, c.p1);
+        const double secs = std::chrono::duration<double>(clock::now() - s).count();
+        // The printed formulas answer only where they are defined and real; elsewhere they
+        // are counted as not existing (docs/thesis-errata.md lists why).
+        const bool real = thesis.ok() && thesis.imaginary_part() <= 1e-8;
+        if (!thesis.ok() && closed.ok()) {
+          ++(*pairs)[kThesis].cases;
+          ++(*pairs)[kThesis].reference_failed;
+        } else {
+          record(
+              kThesis, real, secs, [&](double t) { return thesis.vertices(t); },
+              std::max({1.0, 1e-4 / thesis.smallest_lambda_squared(),
+                        1e-3 / thesis.discriminant_root()}));
+        }
+      }
+    }
+    if (closed.ok()) {
+      const auto s = clock::now();
+      const auto path = reference::integrate_motion<D>(
+          closed->local_acceleration(), closed->initial_velocity(),
+          {kTimes[0], kTimes[1], kTimes[2], kTimes[3]}, reference::OdeOptions{});
+      const double secs = std::chrono::duration<double>(clock::now() - s).count();
+      record(kOde, true, secs, [&](double t) {
+        const int i = static_cast<int>(std::lround(t * 4.0)) - 1;
+        return vertices_of<D>(Hom<D>(closed->world_from_local0() * path[i]));
+      });
+    }
+    if (m > 0) {
+      const auto s = clock::now();
+      const auto fit = reference::fit_motion<D>(m, poses);
+      std::vector<Hom<D>> path;
+      if (fit.converged)
+        path = reference::integrate_motion<D>(fit.k, fit.v,
+                                              {kTimes[0], kTimes[1], kTimes[2], kTimes[3]}, {});
+      const double secs = std::chrono::duration<double>(clock::now() - s).count();
+      const Hom<D> f0 = closed.ok() ? closed->world_from_local0() : Hom<D>::Identity();
+      record(kCeres, fit.converged, secs, [&](double t) {
+        const int i = static_cast<int>(std::lround(t * 4.0)) - 1;
+        return vertices_of<D>(Hom<D>(f0 * path[i]));
+      });
+    }
+    {
+      std::string why;
+      const auto s = clock::now();
+      const auto ref = reference::matfun_solve(m, dyn, &why);
+      const double secs = std::chrono::duration<double>(clock::now() - s).count();
+      record(cond.confluent ? kMatfunConfluent : kMatfun, ref.has_value(), secs,
+             [&](double t) { return Vertices<D>(ref->vertices(t)); });
+    }
+    if (high_precision) {
+      std::string why;
+      const auto s = clock::now();
+      const auto ref = reference::high_precision_solve(m, dyn, &why);
+      const double secs = std::chrono::duration<double>(clock::now() - s).count();
+      if (why == "no-convergence") {
+        ++(*pairs)[kMpfr].cases;
+        ++(*pairs)[kMpfr].reference_failed;
+      } else
+        record(kMpfr, ref.has_value(), secs,
+               [&](double t) { return Vertices<D>(ref->vertices(t)); });
+    }
+  }
+}
+
+}  // namespace
+
+int run_crosscheck(const CrosscheckOptions& options, std::ostream& out, std::ostream& err) {
+  std::array<Pair, kReferences> pairs{};
+  Pair closed_cost;
+  const auto& regimes = sampling::all_regimes();
+  const int total = static_cast<int>(regimes.size()) * 2 * options.per_regime;
+  const auto start = std::chrono::steady_clock::now();
+  int done = 0;
+  double next_report = 0.0;  // seconds: progress at most once a second
+  for (int d = 2; d <= 3; ++d)
+    for (std::size_t r = 0; r < regimes.size(); ++r) {
+      const unsigned seed = static_cast<unsigned>(options.seed * 1000 + 10 * r + d);
+      sampling::ConfigurationSampler<2> s2(seed);
+      sampling::ConfigurationSampler<3> s3(seed);
+      for (int i = 0; i < options.per_regime; ++i) {
+        if (d == 2)
+          check_config<2>(s2.sample(regimes[r]), i, options.high_precision, &pairs, &closed_cost);
+        else
+          check_config<3>(s3.sample(regimes[r]), i, options.high_precision, &pairs, &closed_cost);
+        ++done;
+        const double secs =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (secs >= next_report || done == total) {
+          next_report = secs + 1.0;
+          err << "\r[crosscheck] " << done << " / " << total << " configurations, "
+              << static_cast<int>(secs) << " s" << std::flush;
+        }
+      }
+    }
+  const double secs =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  err << "\n";
+
+  out << "crosscheck: " << total << " configurations (" << options.per_regime
+      << " per regime and dimension, seed " << options.seed << ") x sam, uam-rest, uam-mid, "
+      << secs << " s\n";
+  char head[300];
+  std::snprintf(head, sizeof head, "%-32s %6s %6s %7s %8s %10s %12s %10s %12s %5s\n",
+                "closed form vs", "cases", "both", "neither", "disagree", "ref-failed",
+                "worst error", "tolerance", "cost/case", "pass");
+  out << head;
+  nlohmann::json json = {
+      {"configurations", total},
+      {"per_regime", options.per_regime},
+      {"seed", options.seed},
+      {"seconds", secs},
+      {"closed_form_seconds_per_case", closed_cost.seconds / per_case(closed_cost)},
+      {"pairs", nlohmann::json::array()}};
+  std::int64_t failures = 0;
+  for (int r = 0; r < kReferences; ++r) {
+    const Pair& p = pairs[r];
+    if (r == kMpfr && !options.high_precision) continue;
+    const double cost = p.seconds / per_case(p);
+    char line[300];
+    std::snprintf(
+        line, sizeof line, "%-32s %6lld %6lld %7lld %8lld %10lld %12.3e %10.0e %9.1f us %5s\n",
+        kReferenceNames[r], static_cast<long long>(p.cases), static_cast<long long>(p.both_exist),
+        static_cast<long long>(p.neither), static_cast<long long>(p.disagree),
+        static_cast<long long>(p.reference_failed), p.worst, kTolerance[r], cost * 1e6,
+        r == kMatfunConfluent ? "n/a"
+        : p.failures == 0     ? "yes"
+                              : "NO");
+    out << line;
+    if (p.failures) out << "    " << p.failures << " failed; worst: " << p.worst_case << "\n";
+    if (r != kMatfunConfluent) failures += p.failures;
+    json["pairs"].push_back({{"reference", kReferenceNames[r]},
+                             {"cases", p.cases},
+                             {"both_exist", p.both_exist},
+                             {"neither_exists", p.neither},
+                             {"existence_disagreements", p.disagree},
+                             {"reference_failed", p.reference_failed},
+                             {"worst_pose_error", p.worst},
+                             {"worst_case", p.worst_case},
+                             {"tolerance", kTolerance[r]},
+                             {"seconds_per_case", cost},
+                             {"failures", p.failures}});
+  }
+  out << "(worst error: relative to the configuration's scale, per unit of the case's "
+         "conditioning 1 / distance of the eigenvalues to the cut; ref-failed: the reference "
+         "gave no finite answer where the closed form has one; *: an eigenvalue within 1e-2 of "
+         "1 or of another, where the general path is not a valid reference and its errors are "
+         "shown but not counted)\n";
+  char line[200];
+  std::snprintf(line, sizeof line, "closed form itself: %.1f us per case\n",
+                1e6 * closed_cost.seconds / per_case(closed_cost));
+  out << line;
+  if (!options.json_path.empty()) {
+    std::string error;
+    if (!write_file_atomically(options.json_path, json.dump(2) + "\n", &error)) {
+      err << "uam crosscheck: " << error << "\n";
+      return 1;
+    }
+  }
+  return failures == 0 ? 0 : 1;
+}
+
+}  // namespace uam

@@ -1,0 +1,39 @@
+// `uam crosscheck` as a user runs it: every pair that is a pass criterion passes on a small
+// built-in set, the JSON report names each pair, and bad flags are an error.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/process.hpp"
+
+namespace uam {
+namespace {
+
+TEST(Crosscheck, SmallDefaultSetPassesAndWritesEveryPairAsJson) {
+  const std::string json_path = ::testing::TempDir() + "crosscheck.json";
+  std::remove(json_path.c_str());
+  const auto r = testing::run_process(
+      testing::uam_binary() + " crosscheck -n 3 --seed 5 --json " + json_path + " 2>/dev/null", "");
+  EXPECT_EQ(r.exit_status, 0) << r.out;
+  EXPECT_NE(r.out.find("odeint"), std::string::npos) << r.out;
+  std::ifstream in(json_path);
+  ASSERT_TRUE(in.good());
+  const auto report = nlohmann::json::parse(in);
+  EXPECT_EQ(report["configurations"], 3 * 9 * 2);
+  ASSERT_EQ(report["pairs"].size(), 6u);
+  for (const auto& p : report["pairs"]) {
+    EXPECT_GT(p["cases"].get<int>(), 0) << p["reference"];
+    EXPECT_EQ(p["existence_disagreements"].get<int>(), 0) << p["reference"];
+  }
+}
+
+TEST(Crosscheck, BadSizeIsAnError) {
+  const auto r = testing::run_process(testing::uam_binary() + " crosscheck -n 0 2>&1", "");
+  EXPECT_NE(r.exit_status, 0);
+  EXPECT_NE(r.out.find("per-regime"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace uam
