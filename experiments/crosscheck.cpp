@@ -22,10 +22,14 @@ namespace uam {
 
 namespace {
 
-enum Reference { kThesis, kOde, kCeres, kMatfun, kMatfunConfluent, kMpfr, kReferences };
-const char* const kReferenceNames[] = {"thesis (printed, 2D uam-rest)", "odeint (RKF78, 1e-13)",
-                                       "ceres (parabola start)",        "eigen matrixfunctions",
-                                       "  (confluent spectra)*",        "mpfr (128 bits)"};
+enum Reference { kThesis, kThesisMid, kOde, kCeres, kMatfun, kMatfunConfluent, kMpfr, kReferences };
+const char* const kReferenceNames[] = {"thesis case 1 (2D uam-rest)",
+                                       "thesis case 2 (2D uam-mid)**",
+                                       "odeint (RKF78, 1e-13)",
+                                       "ceres (parabola start)",
+                                       "eigen matrixfunctions",
+                                       "  (confluent spectra)*",
+                                       "mpfr (128 bits)"};
 // Worst pose disagreement a pair may show, relative to the configuration's scale, on these
 // regimes (near-half-turn and scale extremes included). The closed form is within 1e-13 of
 // the MPFR truth (tests/test_reference_high_precision.cpp); each bar is the reference's own
@@ -36,7 +40,7 @@ const char* const kReferenceNames[] = {"thesis (printed, 2D uam-rest)", "odeint 
 // Schur-Parlett loses digits on clusters and near the identity (1e-11 seen on uniform
 // scalings) and has no answer on Jordan blocks (sqrt of a nilpotent matrix: counted as
 // "ref failed", not as a disagreement).
-constexpr double kTolerance[kReferences] = {1e-11, 1e-10, 1e-9, 1e-9, 1e-9, 1e-12};
+constexpr double kTolerance[kReferences] = {1e-11, 1e-11, 1e-10, 1e-9, 1e-9, 1e-9, 1e-12};
 constexpr double kTimes[] = {0.25, 0.5, 0.75, 1.0};
 
 struct Pair {
@@ -173,6 +177,20 @@ void check_config(const sampling::Configuration<D>& c, int index, bool high_prec
         }
       }
     }
+    if constexpr (D == 2) {
+      if (m == 2) {
+        const auto s = clock::now();
+        const reference::ThesisCase2 thesis(c.p0, c.pm, c.p1, reference::Printing::kCorrected);
+        const double secs = std::chrono::duration<double>(clock::now() - s).count();
+        const bool real = thesis.ok() && thesis.imaginary_part() <= 1e-8;
+        if (!thesis.ok() && closed.ok()) {
+          ++(*pairs)[kThesisMid].cases;
+          ++(*pairs)[kThesisMid].reference_failed;
+        } else {
+          record(kThesisMid, real, secs, [&](double t) { return thesis.vertices(t); });
+        }
+      }
+    }
     if (closed.ok()) {
       const auto s = clock::now();
       const auto path = reference::integrate_motion<D>(
@@ -275,18 +293,19 @@ int run_crosscheck(const CrosscheckOptions& options, std::ostream& out, std::ost
     const Pair& p = pairs[r];
     if (r == kMpfr && !options.high_precision) continue;
     const double cost = p.seconds / per_case(p);
+    const bool study = r == kMatfunConfluent || r == kThesis || r == kThesisMid;
     char line[300];
     std::snprintf(
         line, sizeof line, "%-32s %6lld %6lld %7lld %8lld %10lld %12.3e %10.0e %9.1f us %5s\n",
         kReferenceNames[r], static_cast<long long>(p.cases), static_cast<long long>(p.both_exist),
         static_cast<long long>(p.neither), static_cast<long long>(p.disagree),
         static_cast<long long>(p.reference_failed), p.worst, kTolerance[r], cost * 1e6,
-        r == kMatfunConfluent ? "n/a"
-        : p.failures == 0     ? "yes"
-                              : "NO");
+        study             ? "n/a"
+        : p.failures == 0 ? "yes"
+                          : "NO");
     out << line;
     if (p.failures) out << "    " << p.failures << " failed; worst: " << p.worst_case << "\n";
-    if (r != kMatfunConfluent) failures += p.failures;
+    if (!study) failures += p.failures;
     json["pairs"].push_back({{"reference", kReferenceNames[r]},
                              {"cases", p.cases},
                              {"both_exist", p.both_exist},
@@ -297,13 +316,16 @@ int run_crosscheck(const CrosscheckOptions& options, std::ostream& out, std::ost
                              {"worst_case", p.worst_case},
                              {"tolerance", kTolerance[r]},
                              {"seconds_per_case", cost},
-                             {"failures", p.failures}});
+                             {"failures", p.failures},
+                             {"pass_criterion", !study}});
   }
   out << "(worst error: relative to the configuration's scale, per unit of the case's "
          "conditioning 1 / distance of the eigenvalues to the cut; ref-failed: the reference "
          "gave no finite answer where the closed form has one; *: an eigenvalue within 1e-2 of "
          "1 or of another, where the general path is not a valid reference and its errors are "
-         "shown but not counted)\n";
+         "shown but not counted; the thesis rows are a study of the printed formulas "
+         "(docs/thesis-errata.md), not a pass criterion; **: with its errata corrected, since as "
+         "printed it misses the poses)\n";
   char line[200];
   std::snprintf(line, sizeof line, "closed form itself: %.1f us per case\n",
                 1e6 * closed_cost.seconds / per_case(closed_cost));

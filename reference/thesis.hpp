@@ -71,4 +71,41 @@ class ThesisCase1 {
   ThesisBreakdown breakdown_;
 };
 
+/// Which reading of chapter 5 to transcribe: exactly as printed, or with the errata of
+/// docs/thesis-errata.md corrected (5.67's last term, 5.112's sqrt(dc)).
+enum class Printing { kAsPrinted, kCorrected };
+
+/// The thesis's 2D UAM through an intermediate pose at t = 1/2 (ch. 5), in its own route:
+/// P1, P2, P3 (5.57-5.59); the quadratics 5.62, 5.63 for u = (sqrt(dc) - z) / c2 and
+/// v = (sqrt(dc) - z) / c3 (the roots paired so that they describe one eigen-direction, which
+/// the thesis leaves open); r1, r2 (5.64, 5.65); lambda1, lambda3 (5.78-5.90, 5.95-5.109);
+/// sqrt(dc) (5.112); c1 .. c4 (5.110, 5.111); the initial velocity from 5.66-5.69; a(t) .. e(t)
+/// from 5.21-5.24; the translation from 5.117-5.138 with its 6 x 6 system at t = 0, 1/2, 1.
+class ThesisCase2 {
+ public:
+  ThesisCase2(const Vertices<2>& p0, const Vertices<2>& pm, const Vertices<2>& p1,
+              Printing printing);
+
+  bool ok() const { return breakdown_.equation.empty(); }
+  const ThesisBreakdown& breakdown() const { return breakdown_; }
+  Hom<2> relative_pose(double t) const;
+  Vertices<2> vertices(double t) const;
+  /// The largest imaginary part of the coefficients (real answers only where negligible).
+  double imaginary_part() const { return imaginary_; }
+
+ private:
+  using C = std::complex<double>;
+  bool fail(const char* equation, const char* reason);
+  // a(t), b(t), d(t), e(t) (5.21-5.24) and their double integrals (5.119-5.122).
+  void linear(double t, C* a, C* b, C* d, C* e) const;
+  void double_integrals(double t, C* a, C* b, C* d, C* e) const;
+
+  Hom<2> f0_;
+  C c2_, c3_, y_, z_, l1_, l3_, u_, v_;
+  C ap_, bp_, dp_, ep_;  // a'(0), b'(0), d'(0), e'(0)
+  C c5_, c6_, s1_, s2_, s3_, s4_;
+  double imaginary_ = 0.0;
+  ThesisBreakdown breakdown_;
+};
+
 }  // namespace uam::reference

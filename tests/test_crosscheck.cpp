@@ -22,10 +22,13 @@ TEST(Crosscheck, SmallDefaultSetPassesAndWritesEveryPairAsJson) {
   ASSERT_TRUE(in.good());
   const auto report = nlohmann::json::parse(in);
   EXPECT_EQ(report["configurations"], 3 * 9 * 2);
-  ASSERT_EQ(report["pairs"].size(), 6u);
+  ASSERT_EQ(report["pairs"].size(), 7u);
   for (const auto& p : report["pairs"]) {
     EXPECT_GT(p["cases"].get<int>(), 0) << p["reference"];
-    EXPECT_EQ(p["existence_disagreements"].get<int>(), 0) << p["reference"];
+    if (p["pass_criterion"].get<bool>()) {
+      EXPECT_EQ(p["existence_disagreements"].get<int>(), 0) << p["reference"];
+      EXPECT_EQ(p["failures"].get<int>(), 0) << p["reference"];
+    }
   }
 }
 

@@ -98,6 +98,39 @@ C root(const Truth& q, double sign) {
   return sign * std::sqrt((q.a11 - q.a22) * (q.a11 - q.a22) + 4.0 * q.a12 * q.a21);
 }
 
+// The elimination of ch. 5 (5.57-5.65, 5.78-5.80, 5.95-5.97), as printed.
+C p1(const Truth& q) { return q.m11 * q.a21 - (q.a11 + 1.0) * q.m21; }
+C p2(const Truth& q) { return (q.a22 + 1.0) * q.m12 - q.m22 * q.a12; }
+C p3(const Truth& q) {
+  return (q.a11 + 1.0) * q.m22 + q.a12 * q.m21 - (q.a22 + 1.0) * q.m11 - q.a21 * q.m12;
+}
+C r1(const Truth& q) {
+  const C w = q.c2 / (q.y + q.z);
+  return (q.m11 + q.m12 * w) / (q.a11 + q.a12 * w + 1.0);
+}
+C r2(const Truth& q) {
+  const C w = q.c2 / (q.y - q.z);
+  return (q.m11 - q.m12 * w) / (q.a11 - q.a12 * w + 1.0);
+}
+struct Abc {
+  C a, b, c;
+};
+Abc abc1(const Truth& q) {  // 5.78-5.80
+  const C r = r1(q);
+  return {2.0 * q.y / q.c2 * r, 2.0 * q.y / q.c2,
+          4.0 * q.y / q.c2 * (q.a11 * r - q.m11) +
+              4.0 * q.y / q.c3 * (q.a12 * r - q.m12) * (q.y - q.z) / q.c2};
+}
+Abc abc3(const Truth& q) {  // 5.95-5.97
+  const C r = r2(q);
+  return {2.0 * q.y / q.c2 * r, 2.0 * q.y / q.c2,
+          4.0 * q.y / q.c2 * (q.a11 * r - q.m11) -
+              4.0 * q.y / q.c3 * (q.a12 * r - q.m12) * (q.y + q.z) / q.c2};
+}
+C cosh_half(const Abc& k) {
+  return (4.0 * k.a * k.a + 4.0 * k.b * k.b - k.c * k.c) / (8.0 * k.a * k.b);
+}
+
 // The printed equations that hold.
 std::vector<Equation> holding() {
   constexpr double t = Truth::kT;
@@ -231,6 +264,50 @@ std::vector<Equation> holding() {
          const C w = q.c3 / (q.y - q.z);
          return (q.a22 + q.a21 * w + 1.0) / (q.m22 + q.m21 * w);
        }},
+      {"5.42", false,
+       [](const Truth& q) {
+         return ((q.a22 + 1.0) * q.m12 - q.m22 * q.a12) * (q.y - q.z) / q.c3 +
+                (-(q.a11 + 1.0) * q.m21 + q.a21 * q.m11) * (q.y + q.z) / q.c2;
+       },
+       [](const Truth& q) { return p3(q); }},
+      {"5.60", false, [](const Truth& q) { return -p3(q); },
+       [](const Truth& q) { return p1(q) * (q.y - q.z) / q.c2 + p2(q) * (q.y + q.z) / q.c3; }},
+      {"5.61", false, [](const Truth& q) { return p3(q); },
+       [](const Truth& q) { return p2(q) * (q.y - q.z) / q.c3 + p1(q) * (q.y + q.z) / q.c2; }},
+      {"5.64", false, [](const Truth& q) { return r1(q); },
+       [](const Truth& q) { return q.O(q.l1, 0.5) / q.O(q.l1, 1); }},
+      {"5.65", false, [](const Truth& q) { return r2(q); },
+       [](const Truth& q) { return q.O(q.l3, 0.5) / q.O(q.l3, 1); }},
+      {"5.66", false, [](const Truth& q) { return 4.0 * q.a11 * q.y / q.c2; },
+       [](const Truth& q) {
+         return q.ap * ((q.y + q.z) / q.c2 * q.O(q.l1, 1) / q.l1 +
+                        (q.y - q.z) / q.c2 * q.O(q.l3, 1) / q.l3) +
+                q.bp * (q.O(q.l1, 1) / q.l1 - q.O(q.l3, 1) / q.l3) +
+                (q.y + q.z) / q.c2 * q.E(q.l1, 1) + (q.y - q.z) / q.c2 * q.E(q.l3, 1);
+       }},
+      {"5.68", false, [](const Truth& q) { return 4.0 * q.a12 * q.y / q.c3; },
+       [](const Truth& q) {
+         return q.ap * (q.O(q.l1, 1) / q.l1 - q.O(q.l3, 1) / q.l3) +
+                q.bp * ((q.y - q.z) / q.c3 * q.O(q.l1, 1) / q.l1 +
+                        (q.y + q.z) / q.c3 * q.O(q.l3, 1) / q.l3) +
+                (q.E(q.l1, 1) - q.E(q.l3, 1));
+       }},
+      {"5.69", false, [](const Truth& q) { return 4.0 * q.a21 * q.y / q.c2; },
+       [](const Truth& q) {
+         return q.ep * (q.O(q.l1, 1) / q.l1 - q.O(q.l3, 1) / q.l3) +
+                q.dp * ((q.y + q.z) / q.c2 * q.O(q.l1, 1) / q.l1 +
+                        (q.y - q.z) / q.c2 * q.O(q.l3, 1) / q.l3) +
+                (q.E(q.l1, 1) - q.E(q.l3, 1));
+       }},
+      {"5.76", false,
+       [](const Truth& q) {
+         return q.E(q.l1, 1) * 2.0 * q.y / q.c2 * r1(q) - q.E(q.l1, 0.5) * 2.0 * q.y / q.c2;
+       },
+       [](const Truth& q) { return abc1(q).c; }},
+      {"5.89", false, [](const Truth& q) { return std::cosh(q.l1 / 2.0); },
+       [](const Truth& q) { return cosh_half(abc1(q)); }},
+      {"5.108", false, [](const Truth& q) { return std::cosh(q.l3 / 2.0); },
+       [](const Truth& q) { return cosh_half(abc3(q)); }},
       {"5.50", false, [](const Truth& q) { return q.O(q.l3, 1) / q.O(q.l3, 0.5); },
        [](const Truth& q) {
          const C w = q.c2 / (q.y - q.z);
@@ -286,6 +363,35 @@ std::vector<Erratum> errata() {
           return q.ap * q.O(q.l1, 0.5) / q.l1 + q.bp * q.O(q.l1, 0.5) / q.l1 * w + q.E(q.l1, 0.5);
         },
         [](const Truth& q) { return 2.0 * (q.m11 + q.m12 * q.c2 / (q.y + q.z)); }}},
+      // The second elimination: the second term is printed over c2; 5.60, which it is said to
+      // give, has c3, and holds.
+      {{"5.56", false,
+        [](const Truth& q) {
+          return (q.m11 * q.a21 - (q.a11 + 1.0) * q.m21) * (q.y - q.z) / q.c2 +
+                 ((q.a22 + 1.0) * q.m12 - q.a12 * q.m22) * (q.y + q.z) / q.c2;
+        },
+        [](const Truth& q) { return -p3(q); }},
+       {"5.56", false,
+        [](const Truth& q) {
+          return (q.m11 * q.a21 - (q.a11 + 1.0) * q.m21) * (q.y - q.z) / q.c2 +
+                 ((q.a22 + 1.0) * q.m12 - q.a12 * q.m22) * (q.y + q.z) / q.c3;
+        },
+        [](const Truth& q) { return -p3(q); }}},
+      // 5.26 divided by c3 keeps its misprint: the last term is (sqrt(dc) + z) / c3 E(l3, 1).
+      {{"5.67", false, [](const Truth& q) { return 4.0 * q.a22 * q.y / q.c3; },
+        [](const Truth& q) {
+          return q.ep * ((q.y - q.z) / q.c3 * q.O(q.l1, 1) / q.l1 +
+                         (q.y + q.z) / q.c3 * q.O(q.l3, 1) / q.l3) +
+                 q.dp * (q.O(q.l1, 1) / q.l1 - q.O(q.l3, 1) / q.l3) +
+                 (q.y - q.z) / q.c3 * q.E(q.l1, 1) + (q.y - q.z) / q.c3 * q.E(q.l3, 1);
+        }},
+       {"5.67", false, [](const Truth& q) { return 4.0 * q.a22 * q.y / q.c3; },
+        [](const Truth& q) {
+          return q.ep * ((q.y - q.z) / q.c3 * q.O(q.l1, 1) / q.l1 +
+                         (q.y + q.z) / q.c3 * q.O(q.l3, 1) / q.l3) +
+                 q.dp * (q.O(q.l1, 1) / q.l1 - q.O(q.l3, 1) / q.l3) +
+                 (q.y - q.z) / q.c3 * q.E(q.l1, 1) + (q.y + q.z) / q.c3 * q.E(q.l3, 1);
+        }}},
       // sqrt(dc) from lambda1, lambda3: printed (lambda1 - lambda3) / 2; from 5.110-5.111 it is
       // (lambda1^2 - lambda3^2) / 2 (the thesis's own 3.50).
       {{"5.112", false, [](const Truth& q) { return q.y; },

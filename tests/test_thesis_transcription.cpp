@@ -2,6 +2,7 @@
 // form: agreement wherever they are defined, and the breakdowns docs/thesis-errata.md lists.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <iostream>
 #include <map>
 
@@ -139,6 +140,115 @@ TEST(ThesisTranscription, Case1ReturnsComplexCoefficientsWhereNoRealUamExists) {
   const reference::ThesisCase1 thesis(unit, p1);
   ASSERT_TRUE(thesis.ok());
   EXPECT_GT(thesis.imaginary_part(), 0.1);
+}
+
+// Chapter 5's route for the UAM through an intermediate pose: with the errata corrected it agrees
+// with the robust closed form wherever its formulas are defined; exactly as printed (5.112's
+// sqrt(dc) = (lambda1 - lambda3) / 2, 5.67's last term) it does not reproduce the poses.
+TEST(ThesisTranscription, Case2AgreesWithTheRobustFormOnlyWithTheErrataCorrected) {
+  sampling::ConfigurationSampler<2> sampler(testing::test_seed() + 72);
+  int compared = 0, broken = 0, printed_off = 0;
+  double worst = 0.0, printed_best = HUGE_VAL;
+  for (int i = 0; i < 500; ++i) {
+    const auto c = sampler.sample(sampling::Regime::kGeneric);
+    const auto robust = solve<2>(Method::kUamMid, {c.p0, c.pm, c.p1});
+    const reference::ThesisCase2 corrected(c.p0, c.pm, c.p1, reference::Printing::kCorrected);
+    const reference::ThesisCase2 printed(c.p0, c.pm, c.p1, reference::Printing::kAsPrinted);
+    if (!robust) continue;
+    if (!corrected.ok()) {
+      ++broken;
+      continue;
+    }
+    ++compared;
+    const double scale = sampling::scale_of<2>({c.p0, c.pm, c.p1});
+    double err = 0.0, printed_err = 0.0;
+    for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+      err = std::max(err, (corrected.vertices(t) - robust->vertices(t)).cwiseAbs().maxCoeff());
+      if (printed.ok())
+        printed_err = std::max(printed_err,
+                               (printed.vertices(t) - robust->vertices(t)).cwiseAbs().maxCoeff());
+    }
+    worst = std::max(worst, err / scale);
+    EXPECT_LT(err / scale, kPrintedAgreement) << "#" << i;
+    EXPECT_LT(corrected.imaginary_part(), 1e-8) << "#" << i;
+    if (!printed.ok() || !(printed_err / scale < 1e-3)) ++printed_off;
+    if (printed.ok()) printed_best = std::min(printed_best, printed_err / scale);
+  }
+  std::cout << "[thesis] case 2 corrected: " << compared << " agree (worst " << worst << "), "
+            << broken << " break down; as printed: " << printed_off << " of " << compared
+            << " miss the poses by more than 1e-3 of the scale (closest " << printed_best << ")\n";
+  EXPECT_GT(compared, 400);
+  EXPECT_GT(printed_off, compared * 9 / 10);
+}
+
+// Case 2's breakdowns: P1 = P2 = 0 whenever G1 and Gm are both diagonal (an anisotropic
+// scaling motion: 5.62 has no quadratic to solve), and complex answers where no real UAM
+// exists (an eigenvalue of c below -1).
+TEST(ThesisTranscription, Case2BreaksDownOnDiagonalMotionsAndGoesComplexWithoutARealUam) {
+  const Vertices<2> unit = (Vertices<2>() << 0, 1, 0, 0, 0, 1).finished();
+  const Vertices<2> pm = moved_unit(Eigen::Vector2d(1.5, 2.0).asDiagonal().toDenseMatrix());
+  const Vertices<2> p1 = moved_unit(Eigen::Vector2d(2.0, 3.0).asDiagonal().toDenseMatrix());
+  ASSERT_TRUE(solve<2>(Method::kUamMid, {unit, pm, p1}).ok());
+  const reference::ThesisCase2 diagonal(unit, pm, p1, reference::Printing::kCorrected);
+  EXPECT_FALSE(diagonal.ok());
+  EXPECT_EQ(diagonal.breakdown().equation, "5.62") << diagonal.breakdown().reason;
+
+  // c = Gm^-1 (I + G1) / 2 with an eigenvalue near -1.5: Gm near I, G1 with eigenvalues -4
+  // and -0.5.
+  Eigen::Matrix2d p, gm, g1;
+  p << 1, 1, 1, 2;
+  gm << 1.0, 0.1, 0.05, 1.0;
+  g1 = p * Eigen::Vector2d(-4.0, -0.5).asDiagonal() * p.inverse();
+  const Vertices<2> q = moved_unit(gm), f = moved_unit(g1);
+  ASSERT_FALSE(solve<2>(Method::kUamMid, {unit, q, f}).ok());
+  const reference::ThesisCase2 complex_answer(unit, q, f, reference::Printing::kCorrected);
+  ASSERT_TRUE(complex_answer.ok()) << complex_answer.breakdown().reason;
+  EXPECT_GT(complex_answer.imaginary_part(), 1e-3);
+}
+
+// Where case 2 (errata corrected) fails, by sampled regime: breakdowns (no answer), existence
+// disagreements and pose errors above 1e-9 of the scale against the robust form. Printed for
+// docs/thesis-errata.md; asserted where the route is sound (generic motions, similarities,
+// extreme scales) and where it cannot answer at all (pure translations: P1 = P2 = 0).
+TEST(ThesisTranscription, Case2FailureRegionsBySampledRegime) {
+  for (sampling::Regime r : sampling::all_regimes()) {
+    sampling::ConfigurationSampler<2> sampler(testing::test_seed() + 73);
+    int both = 0, breakdowns = 0, disagree = 0, off = 0;
+    double worst = 0.0;
+    for (int i = 0; i < 400; ++i) {
+      const auto c = sampler.sample(r);
+      const auto robust = solve<2>(Method::kUamMid, {c.p0, c.pm, c.p1});
+      const reference::ThesisCase2 t(c.p0, c.pm, c.p1, reference::Printing::kCorrected);
+      if (!t.ok()) {
+        breakdowns += robust.ok();
+        continue;
+      }
+      const bool real = t.imaginary_part() <= 1e-8;
+      if (real != robust.ok()) {
+        ++disagree;
+        continue;
+      }
+      if (!real) continue;
+      ++both;
+      const double scale = sampling::scale_of<2>({c.p0, c.pm, c.p1});
+      double e = 0.0;
+      for (double tt : {0.25, 0.5, 0.75, 1.0})
+        e = std::max(e, (t.vertices(tt) - robust->vertices(tt)).cwiseAbs().maxCoeff() / scale);
+      off += !(e < 1e-9);
+      worst = std::max(worst, e);
+    }
+    std::printf(
+        "[thesis] case 2 %-17s agree %3d, break down %3d, existence differs %3d, "
+        "error > 1e-9 %3d, worst %.2e\n",
+        sampling::regime_name(r), both, breakdowns, disagree, off, worst);
+    using sampling::Regime;
+    if (r == Regime::kGeneric || r == Regime::kRotationScaling || r == Regime::kScaleExtremes) {
+      EXPECT_EQ(disagree + off + breakdowns, 0) << sampling::regime_name(r);
+    }
+    if (r == Regime::kTranslation) {
+      EXPECT_EQ(breakdowns, 400);
+    }
+  }
 }
 
 }  // namespace
