@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 cxx=$(command -v clang++-14 || command -v clang++)
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DUAM_BUILD_FUZZERS=ON -DUAM_BUILD_TESTS=OFF >/dev/null
+  -DUAM_BUILD_FUZZERS=ON -DUAM_BUILD_TESTS=OFF -DUAM_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-fuzz -j"$(nproc)" --target eval_line_fuzzer solver_doubles_fuzzer
 for target in eval_line solver_doubles; do
   work=$(mktemp -d)

@@ -101,6 +101,12 @@ class Motion {
     return generator_(ExpKernel(t));
   }
 
+  /// C(t) = cosh(t sqrt K) and S(t) = sinh(t sqrt K) / sqrt K of a UAM (not of a SAM): the
+  /// blocks of exp(t [[0, K], [I, 0]]) that advance its state, (A, A')(s + t) =
+  /// (A C(t) + A' S(t), A K S(t) + A' C(t)).
+  Hom<D> cosh_part(double t) const { return generator_(CoshSqrtKernel(t)); }
+  Hom<D> sinhc_part(double t) const { return generator_(SinhcSqrtKernel(t)); }
+
   /// World frame F(t) = F0 A(t) and its derivatives.
   MotionState<D> state(double t) const {
     MotionState<D> s = relative_state(t);

@@ -147,6 +147,25 @@ Result<Motion<D>> checked(Result<Motion<D>> motion, Method m) {
 }  // namespace
 
 template <int D>
+std::optional<Failure> classify(Method m, const std::vector<Vertices<D>>& poses) {
+  std::vector<const Vertices<D>*> p;
+  for (const auto& v : poses) p.push_back(&v);
+  const auto f = frames_of<D>(p);
+  if (!f) return f.failure();
+  const std::vector<Hom<D>>& fr = *f;
+  const Hom<D> x =
+      m == Method::kUamMid
+          ? Hom<D>(0.5 * (relative_motion<D>(fr[1], fr[0]) + relative_motion<D>(fr[1], fr[2])))
+          : relative_motion<D>(fr[0], fr[1]);
+  const std::string matrix = m == Method::kUamMid ? "c = Fm^-1 (F0 + F1) / 2" : "G1 = F0^-1 F1";
+  if (auto fail = out_of_range<D>(x, matrix)) return fail;
+  Spectrum linear = homogeneous_spectrum<D>(x);
+  linear.size = D;
+  return branch_cut_failure(linear, m == Method::kSam ? 0.0 : -1.0, matrix,
+                            m == Method::kSam ? "log" : "arccosh");
+}
+
+template <int D>
 Result<Motion<D>> solve(Method m, const std::vector<Vertices<D>>& poses) {
   switch (m) {
     case Method::kSam:
@@ -164,7 +183,8 @@ Result<Motion<D>> solve(Method m, const std::vector<Vertices<D>>& poses) {
   template Result<Motion<D>> solve_uam_rest<D>(const Vertices<D>&, const Vertices<D>&); \
   template Result<Motion<D>> solve_uam_mid<D>(const Vertices<D>&, const Vertices<D>&,   \
                                               const Vertices<D>&);                      \
-  template Result<Motion<D>> solve<D>(Method, const std::vector<Vertices<D>>&);
+  template Result<Motion<D>> solve<D>(Method, const std::vector<Vertices<D>>&);         \
+  template std::optional<Failure> classify<D>(Method, const std::vector<Vertices<D>>&);
 UAM_INSTANTIATE(2)
 UAM_INSTANTIATE(3)
 #undef UAM_INSTANTIATE

@@ -2,6 +2,7 @@
 // intermediate pose at t = 1/2 (thesis sec. 3.5, ch. 5), in 2D and 3D.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,12 @@ Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1);
 template <int D>
 Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
                                 const Vertices<D>& p1);
+
+/// Existence alone, without building the motion: the failure solve() reports for a degenerate
+/// pose or an eigenvalue of G1 (or c) on the method's branch cut (MATH.md), or nothing. (Range
+/// failures that only building the motion finds are not predicted.)
+template <int D>
+std::optional<Failure> classify(Method m, const std::vector<Vertices<D>>& poses);
 
 /// Dispatch on the method: `poses` holds pose_count(m) poses. A motion is returned only if it
 /// reaches its own poses (t = 1, and 1/2 for uam-mid) within double range; otherwise the

@@ -11,6 +11,7 @@ add_executable(uam_tests
   test_divided_differences.cpp
   test_eval.cpp
   test_existence.cpp
+  test_frames.cpp
   test_golden.cpp
   test_motion_properties.cpp
   test_reference_high_precision.cpp

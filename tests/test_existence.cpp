@@ -209,3 +209,38 @@ TEST(Existence, PosesTooDifferentInSizeAreReported) {
 
 }  // namespace
 }  // namespace uam
+
+namespace uam {
+namespace {
+
+// classify() (existence without building the motion, used by the batch benchmark) gives the
+// same answer and reason as solve() on every sampled regime.
+template <int D>
+void classify_matches_solve(unsigned seed) {
+  sampling::ConfigurationSampler<D> sampler(seed);
+  int compared = 0;
+  for (sampling::Regime r : sampling::all_regimes())
+    for (int i = 0; i < 60; ++i) {
+      const auto c = sampler.sample(r);
+      for (Method m : {Method::kSam, Method::kUamRest, Method::kUamMid}) {
+        std::vector<Vertices<D>> poses = {c.p0, c.p1};
+        if (m == Method::kUamMid) poses = {c.p0, c.pm, c.p1};
+        const auto motion = solve<D>(m, poses);
+        const auto verdict = classify<D>(m, poses);
+        ++compared;
+        ASSERT_EQ(motion.ok(), !verdict.has_value())
+            << sampling::regime_name(r) << " #" << i << " " << method_name(m);
+        if (verdict) {
+          EXPECT_EQ(verdict->reason, motion.failure().reason);
+          EXPECT_EQ(verdict->message, motion.failure().message);
+        }
+      }
+    }
+  EXPECT_GT(compared, 1000);
+}
+
+TEST(Existence, ClassifyAgreesWithSolve2D) { classify_matches_solve<2>(testing::test_seed() + 95); }
+TEST(Existence, ClassifyAgreesWithSolve3D) { classify_matches_solve<3>(testing::test_seed() + 96); }
+
+}  // namespace
+}  // namespace uam

@@ -1,0 +1,103 @@
+// Batch: existence classification and solving for 10^6 configurations (a pool of 4096 mixed
+// regimes and methods, each solved anew), on one thread and on all cores.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <atomic>
+#include <thread>
+
+#include "bench/inputs.hpp"
+
+namespace uam::bench {
+namespace {
+
+constexpr std::int64_t kBatch = 1000000;
+constexpr Method kMethods[] = {Method::kSam, Method::kUamRest, Method::kUamMid};
+
+template <int D>
+struct Pool {
+  std::vector<Method> methods;
+  std::vector<std::vector<Vertices<D>>> poses;
+};
+
+template <int D>
+const Pool<D>& pool() {
+  static const Pool<D> p = [] {
+    Pool<D> out;
+    sampling::ConfigurationSampler<D> sampler(4242u + D);
+    const auto& regimes = sampling::all_regimes();
+    for (int i = 0; i < 4096; ++i) {
+      const auto c = sampler.sample(regimes[i % regimes.size()]);
+      const Method m = kMethods[(i / regimes.size()) % 3];
+      out.methods.push_back(m);
+      out.poses.push_back(m == Method::kUamMid ? std::vector<Vertices<D>>{c.p0, c.pm, c.p1}
+                                               : std::vector<Vertices<D>>{c.p0, c.p1});
+    }
+    return out;
+  }();
+  return p;
+}
+
+template <int D, bool kSolve>
+void BM_Batch(benchmark::State& state) {
+  const Pool<D>& p = pool<D>();
+  const int threads = state.range(0) == 0
+                          ? std::max(1, static_cast<int>(std::thread::hardware_concurrency()))
+                          : static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    std::atomic<std::int64_t> exist{0};
+    auto work = [&](int id) {
+      std::int64_t local = 0;
+      for (std::int64_t i = id; i < kBatch; i += threads) {
+        const std::size_t k = static_cast<std::size_t>(i) % p.poses.size();
+        if constexpr (kSolve) {
+          local += solve<D>(p.methods[k], p.poses[k]).ok();
+        } else {
+          local += !classify<D>(p.methods[k], p.poses[k]).has_value();
+        }
+      }
+      exist += local;
+    };
+    std::vector<std::thread> pool_threads;
+    for (int t = 1; t < threads; ++t) pool_threads.emplace_back(work, t);
+    work(0);
+    for (auto& t : pool_threads) t.join();
+    benchmark::DoNotOptimize(exist.load());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kBatch);
+  state.SetLabel(std::to_string(threads) + " threads");
+}
+
+BENCHMARK(BM_Batch<2, false>)
+    ->Arg(1)
+    ->Arg(0)
+    ->Name("batch-classify/2d")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+BENCHMARK(BM_Batch<3, false>)
+    ->Arg(1)
+    ->Arg(0)
+    ->Name("batch-classify/3d")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+BENCHMARK(BM_Batch<2, true>)
+    ->Arg(1)
+    ->Arg(0)
+    ->Name("batch-solve/2d")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+BENCHMARK(BM_Batch<3, true>)
+    ->Arg(1)
+    ->Arg(0)
+    ->Name("batch-solve/3d")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
+}  // namespace
+}  // namespace uam::bench
+
+BENCHMARK_MAIN();

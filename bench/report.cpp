@@ -1,0 +1,121 @@
+// uam_bench_report BENCH.json: the ratio table of docs/performance.md from one run of
+// `uam_bench --benchmark_out=BENCH.json`: each of the targets as measured/target/met,
+// and the per-regime extremes, as Markdown. Exit 1 when the JSON lacks a benchmark it needs.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+std::map<std::string, double> times_ns;     // benchmark name -> time per iteration (ns)
+std::map<std::string, std::string> labels;  // benchmark name -> its label (method, regime)
+
+double ns(const std::string& name) {
+  const auto it = times_ns.find(name);
+  if (it == times_ns.end()) {
+    std::cerr << "uam_bench_report: no benchmark named '" << name << "' in the JSON\n";
+    std::exit(1);
+  }
+  return it->second;
+}
+
+void row(const std::string& what, double measured, const std::string& unit, double target,
+         bool at_least) {
+  const bool met = at_least ? measured >= target : measured <= target;
+  std::printf("| %s | %.3g%s | %s %.3g%s | %s |\n", what.c_str(), measured, unit.c_str(),
+              at_least ? ">=" : "<=", target, unit.c_str(), met ? "yes" : "**no**");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::cerr
+        << "usage: uam_bench_report BENCH.json  (from uam_bench --benchmark_out=BENCH.json)\n";
+    return 2;
+  }
+  std::ifstream in(argv[1]);
+  if (!in) {
+    std::cerr << "uam_bench_report: cannot open '" << argv[1] << "'\n";
+    return 2;
+  }
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    std::cerr << "uam_bench_report: '" << argv[1] << "' is not benchmark JSON: " << e.what()
+              << "\n";
+    return 2;
+  }
+  const std::map<std::string, double> unit = {{"ns", 1.0}, {"us", 1e3}, {"ms", 1e6}, {"s", 1e9}};
+  for (const auto& b : j.at("benchmarks")) {
+    if (b.value("run_type", "iteration") != "iteration") continue;
+    const std::string name = b.at("name");
+    const std::string key = name.substr(0, name.find("/real_time"));
+    const double scale = unit.at(b.value("time_unit", "ns"));
+    const bool real = name.find("/real_time") != std::string::npos;
+    times_ns[key] =
+        (real ? b.at("real_time").get<double>() : b.at("cpu_time").get<double>()) * scale;
+    labels[key] = b.value("label", "");
+  }
+  const auto& ctx = j.at("context");
+  std::printf("Run: %s, %d CPUs at %.0f MHz, %s build of the benchmark library, %s\n\n",
+              ctx.value("host_name", "?").c_str(), ctx.value("num_cpus", 0),
+              ctx.value("mhz_per_cpu", 0.0), ctx.value("library_build_type", "?").c_str(),
+              ctx.value("date", "?").c_str());
+  const char* methods[] = {"sam", "uam-rest", "uam-mid"};
+  std::printf("| ratio (generic inputs) | measured | target | met |\n|---|---|---|---|\n");
+  row("2D uam-mid solve: MatrixFunctions / closed form",
+      ns("matfun-solve/2d/2") / ns("solve/2d/2/0"), "x", 50, true);
+  row("2D uam-mid solve: Ceres fit / closed form", ns("ceres-fit/2d/2") / ns("solve/2d/2/0"), "x",
+      1000, true);
+  for (int m = 0; m < 3; ++m)
+    row(std::string("2D ") + methods[m] + " A(1): odeint (rtol 1e-12) / closed form",
+        ns("odeint-to-1/2d/" + std::to_string(m)) / ns("evaluate-at-1/2d/" + std::to_string(m)),
+        "x", 300, true);
+  for (int m = 0; m < 3; ++m)
+    row(std::string("2D ") + methods[m] + " evaluate / floor (4 of cosh, sinh, cos, sin)",
+        ns("evaluate/2d/" + std::to_string(m) + "/0") / ns("floor/evaluate"), "x", 3, false);
+  for (int d = 2; d <= 3; ++d)
+    for (int m = 0; m < 3; ++m)
+      row(std::to_string(d) + "D " + methods[m] + " sampling 10^6 frames, per frame",
+          ns("frames/" + std::to_string(d) + "d/" + std::to_string(m) + "/1000000") / 1e6, " ns",
+          10, false);
+  for (int m = 0; m < 3; ++m)
+    row(std::string("3D / 2D solve, ") + methods[m],
+        ns("solve/3d/" + std::to_string(m) + "/0") / ns("solve/2d/" + std::to_string(m) + "/0"),
+        "x", 5, false);
+
+  // The slowest regime of each method: the averages above cannot hide it.
+  std::printf(
+      "\n| slowest regime | solve 2D | solve 3D | evaluate 2D | evaluate 3D |\n"
+      "|---|---|---|---|---|\n");
+  for (int m = 0; m < 3; ++m) {
+    std::printf("| %s |", methods[m]);
+    for (const char* what : {"solve/2d/", "solve/3d/", "evaluate/2d/", "evaluate/3d/"}) {
+      double worst = 0.0, generic = 0.0;
+      std::string worst_label;
+      for (int r = 0; r < 9; ++r) {
+        const std::string name = what + std::to_string(m) + "/" + std::to_string(r);
+        const double t = ns(name);
+        if (r == 0) generic = t;
+        if (t > worst) {
+          worst = t;
+          worst_label = labels[name];
+        }
+      }
+      const std::string regime = worst_label.substr(worst_label.find(' ') + 1);
+      std::printf(" %.0f ns (%s; generic %.0f) |", worst, regime.c_str(), generic);
+    }
+    std::printf("\n");
+  }
+  std::printf("\n| batch of 10^6 | 1 thread | all cores |\n|---|---|---|\n");
+  for (const char* b :
+       {"batch-classify/2d", "batch-classify/3d", "batch-solve/2d", "batch-solve/3d"})
+    std::printf("| %s | %.0f ms | %.0f ms |\n", b, ns(std::string(b) + "/1/iterations:1") / 1e6,
+                ns(std::string(b) + "/0/iterations:1") / 1e6);
+  return 0;
+}

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Runs the Google Benchmark suites and turns the JSON into the ratio table of
+# docs/performance.md. Usage: scripts/bench.sh [MIN_TIME_SECONDS]   (default 0.2)
+# Writes results/bench.json and results/performance-table.md. CI runs it with a tiny minimum
+# time only to keep every benchmark compiling and running; timings are never asserted.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+min_time=${1:-0.2}
+scripts/build.sh
+mkdir -p results
+./build/uam_bench --benchmark_min_time="$min_time" --benchmark_out=results/bench.json.tmp \
+  --benchmark_out_format=json
+mv results/bench.json.tmp results/bench.json
+./build/uam_bench_report results/bench.json > results/performance-table.md.tmp
+mv results/performance-table.md.tmp results/performance-table.md
+cat results/performance-table.md
