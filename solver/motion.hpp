@@ -14,6 +14,9 @@
 // F(t) = F0 A(t), with F0 the frame of the first pose.
 #pragma once
 
+#include <optional>
+
+#include "solver/eigen_basis.hpp"
 #include "solver/kernels.hpp"
 #include "solver/matrix_function.hpp"
 #include "solver/pose.hpp"
@@ -47,6 +50,13 @@ class Motion {
     m.midpoint_ = true;
     m.gm_ = gm;
     m.g1_ = g1;
+    // The fast path adds C and V S; where they cancel (a nearly flat intermediate pose) only
+    // the midpoint forms are accurate.
+    if (m.basis_) {
+      const double gamma = std::max(m.cancellation(0.5) / gm.cwiseAbs().maxCoeff(),
+                                    m.cancellation(1.0) / g1.cwiseAbs().maxCoeff());
+      if (!(gamma <= thresholds::kMaxCancellation)) m.basis_.reset();
+    }
     return m;
   }
 
@@ -90,6 +100,7 @@ class Motion {
     return s;
   }
   Hom<D> relative_pose(double t) const {
+    if (basis_) return basis_pose(t);
     if (!steady_ && midpoint_) {
       if (t <= 0.5)
         return gm_ * generator_(SinhRatioKernel(t, 0.5, false)) -
@@ -123,12 +134,76 @@ class Motion {
   Vertices<D> vertex_accelerations(double t) const { return vertices_of<D>(state(t).acceleration); }
 
  private:
+  using CMat = typename EigenBasis<D>::CMat;
+
   Motion(const Hom<D>& f0, const Hom<D>& k, const Hom<D>& v, const Hom<D>& generator, bool steady)
       : f0_(f0),
         k_(k),
         v_(v),
         steady_(steady),
-        generator_(generator, homogeneous_spectrum<D>(generator)) {}
+        generator_(generator, homogeneous_spectrum<D>(generator)) {
+    basis_ = eigen_basis<D>(generator, generator_.spectrum());
+    if (basis_ && !steady_) {
+      for (int i = 0; i <= D; ++i) root_[i] = std::sqrt(basis_->value[i]);
+      vp_ = v_.template cast<cplx>() * basis_->p;
+    }
+  }
+
+  // cosh(t w) and sinh(t w) / w (t at w = 0): one complex exponential, or csinh where
+  // e^{tw} - e^{-tw} would cancel.
+  static void cosh_sinhc(cplx w, double t, cplx* c, cplx* s) {
+    const cplx z = t * w;
+    if (std::abs(z) < 0.5) {
+      *c = std::cosh(z);
+      *s = w == cplx(0.0) ? cplx(t) : std::sinh(z) / w;
+      return;
+    }
+    const cplx e = std::exp(z), inv = 1.0 / e;
+    *c = 0.5 * (e + inv);
+    *s = 0.5 * (e - inv) / w;
+  }
+
+  // A(t) = P diag(e^{t lambda}) P^-1 (SAM) or (P diag(C) + V P diag(S)) P^-1 (UAM).
+  // The corner (eigenvalue 0) contributes exp(0) = 1, or C = 1 and S = t; a conjugate pair
+  // (node 1 = conj node 0, column 1 = conj column 0) needs one transcendental evaluation.
+  Hom<D> basis_pose(double t) const {
+    CMat m;
+    const bool pair = generator_.spectrum().has_pair;
+    for (int i = 0; i <= D; ++i) {
+      if (i == D) {
+        if (steady_) {
+          m.col(i) = basis_->p.col(i);
+        } else {
+          m.col(i) = basis_->p.col(i) + vp_.col(i) * t;
+        }
+      } else if (i == 1 && pair) {
+        m.col(1) = m.col(0).conjugate();
+      } else if (steady_) {
+        m.col(i) = basis_->p.col(i) * std::exp(t * basis_->value[i]);
+      } else {
+        cplx c, s;
+        cosh_sinhc(root_[i], t, &c, &s);
+        m.col(i) = basis_->p.col(i) * c + vp_.col(i) * s;
+      }
+    }
+    Hom<D> a = (m * basis_->p_inv).real();
+    a.row(D).setZero();
+    a(D, D) = 1.0;
+    return a;
+  }
+
+  // max(|C(t)|, |V S(t)|) (largest entries): how much C + V S cancels against |A(t)|.
+  double cancellation(double t) const {
+    CMat c = CMat::Zero(), s = CMat::Zero();
+    for (int i = 0; i <= D; ++i) {
+      cplx ci, si;
+      cosh_sinhc(root_[i], t, &ci, &si);
+      c.col(i) = basis_->p.col(i) * ci;
+      s.col(i) = vp_.col(i) * si;
+    }
+    return std::max((c * basis_->p_inv).cwiseAbs().maxCoeff(),
+                    (s * basis_->p_inv).cwiseAbs().maxCoeff());
+  }
 
   Hom<D> f0_;
   Hom<D> k_;
@@ -136,6 +211,11 @@ class Motion {
   bool steady_;
   HomogeneousFunction<D> generator_;  // functions of L (SAM) or of K (UAM)
   bool midpoint_ = false;             // evaluated in the midpoint form
+  // The eigenvector fast path (eigen_basis.hpp), when well conditioned: A(t) from one complex
+  // exponential per eigenvalue. root_: square roots of K's eigenvalues; vp_ = V P.
+  std::optional<EigenBasis<D>> basis_;
+  std::array<cplx, D + 1> root_{};
+  CMat vp_ = CMat::Zero();
   Hom<D> gm_ = Hom<D>::Zero(), g1_ = Hom<D>::Zero();
 };
 

@@ -37,4 +37,17 @@ inline constexpr int kMaxTaylorOrder = 64;
 /// |t^2 u| stays below this: their series terms peak near 45 times the result, losing < 2 digits.
 inline constexpr double kEntireSeriesAtZero = 32.0;
 
+// The eigenvector fast path of motion evaluation (eigen_basis.hpp) rounds like
+// eps kappa(P) gamma, kappa(P) = |P| |P^-1| (infinity norm) of the eigenvector matrix and gamma
+// the cancellation of C + V S at the poses; it is used only where kappa(P) <= kMaxBasisCondition
+// and gamma <= kMaxCancellation, so that the bound stays at 512 eps = 1.1e-13 of the poses'
+// scale, the bar of the high-precision tests (observed errors are far below the bound; the
+// divided-difference path is used everywhere else: clusters, Jordan blocks, near-flat
+// intermediate poses). With unit columns, kappa(P) of generic 2D generators has median 13
+// (uam-mid 19) and 90th percentile 62 (116): about 90% (80%) take the fast path.
+inline constexpr double kMaxBasisCondition = 64.0;
+inline constexpr double kMaxCancellation = 8.0;
+// A computed eigenvector is accepted when |X v - lambda v| <= kBasisResidual eps |X| |v|.
+inline constexpr double kBasisResidual = 64.0;
+
 }  // namespace uam::thresholds
