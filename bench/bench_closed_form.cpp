@@ -71,7 +71,7 @@ void BM_SampleFrames(benchmark::State& state) {
   const Method method = kMethods[state.range(0)];
   const auto set = motion_set<D>(method, sampling::Regime::kGeneric);
   const auto n = static_cast<std::size_t>(state.range(1));
-  std::vector<Hom<D>> frames(n);
+  std::vector<Hom<D>> frames(n, Hom<D>::Zero());  // pages touched before timing
   std::size_t i = 0;
   for (auto _ : state) {
     uniform_frames<D>(set[i], 0.0, 1.0, n, frames.data());
