@@ -1,16 +1,17 @@
-// The eigenvectors of a homogeneous generator X = [[M, t], [0, 0]] (L of a SAM, K of a UAM) in
-// closed form, for fast evaluation of f(s X) = P f(s Lambda) P^-1 where they are well
-// conditioned: one transcendental per eigenvalue (pair) instead of divided differences.
+// The eigenvectors of a homogeneous X = [[M, t], [0, c]] (G1 or c with corner 1, L or K with
+// corner 0) in closed form, for f(X) = P f(Lambda) P^-1 where they are well conditioned: one
+// scalar function value per eigenvalue (pair) instead of divided differences.
 //   eigenvalue lambda of M:  [v; 0] with v from (M - lambda I): in 2D the larger of
 //                            (m01, lambda - m00) and (lambda - m11, m10); in 3D the largest
 //                            cross product of two rows;
-//   the corner 0:            [-M^-1 t; 1].
+//   the corner c:            [-(M - c I)^-1 t; 1].
 // Accepted only when every residual is at rounding level and kappa(P) is small
 // (thresholds.hpp); otherwise the caller keeps the divided-difference path.
 #pragma once
 
 #include <optional>
 
+#include "solver/kernels.hpp"
 #include "solver/spectrum.hpp"
 #include "solver/thresholds.hpp"
 
@@ -29,7 +30,7 @@ std::optional<EigenBasis<D>> eigen_basis(const Hom<D>& x, const Spectrum& s) {
   using CVec = Eigen::Matrix<cplx, D, 1>;
   const Lin<D> m = x.template topLeftCorner<D, D>();
   const double x_norm = x.cwiseAbs().rowwise().sum().maxCoeff();
-  if (!(x_norm > 0.0) || !std::isfinite(x_norm) || x(D, D) != 0.0) return std::nullopt;
+  if (!(x_norm > 0.0) || !std::isfinite(x_norm)) return std::nullopt;
   EigenBasis<D> b;
   b.p = CMat::Zero();
   for (int k = 0; k < D; ++k) {
@@ -60,20 +61,36 @@ std::optional<EigenBasis<D>> eigen_basis(const Hom<D>& x, const Spectrum& s) {
     b.p.template block<D, 1>(0, k) = v;
     b.value[k] = lambda;
   }
-  // The corner's eigenvector [-M^-1 t; 1].
-  const Eigen::FullPivLU<Lin<D>> lu(m);
+  // The corner's eigenvector [-(M - c I)^-1 t; 1].
+  const Eigen::FullPivLU<Lin<D>> lu(m - x(D, D) * Lin<D>::Identity());
   if (!lu.isInvertible()) return std::nullopt;
   const Eigen::Matrix<double, D, 1> u = -lu.solve(x.template topRightCorner<D, 1>());
   if (!u.allFinite()) return std::nullopt;
   b.p.template block<D, 1>(0, D) = u.template cast<cplx>();
   b.p(D, D) = 1.0;
   b.p.col(D) /= std::max(1.0, u.cwiseAbs().maxCoeff());  // unit columns: kappa is scale-aware
-  b.value[D] = 0.0;
+  b.value[D] = x(D, D);
   b.p_inv = b.p.inverse();
+  // A repeated eigenvalue can give the same eigenvector twice: P is singular and its computed
+  // inverse non-finite (whose NaNs a max would skip) or not an inverse at all.
+  if (!b.p_inv.allFinite()) return std::nullopt;
+  if (!((b.p * b.p_inv - CMat::Identity()).cwiseAbs().maxCoeff() <= 1e-12)) return std::nullopt;
   const double kappa =
       b.p.cwiseAbs().rowwise().sum().maxCoeff() * b.p_inv.cwiseAbs().rowwise().sum().maxCoeff();
   if (!(kappa <= thresholds::kMaxBasisCondition)) return std::nullopt;
   return b;
+}
+
+/// Re(P diag(f(lambda)) P^-1) with the last row exactly [0 .. 0, f(corner)]: f(X) on the
+/// basis (the principal branch where f has one; the caller has checked the cut).
+template <int D>
+Hom<D> apply(const EigenBasis<D>& b, const Kernel& f) {
+  typename EigenBasis<D>::CMat m;
+  for (int i = 0; i <= D; ++i) m.col(i) = b.p.col(i) * f.value(b.value[i]);
+  Hom<D> r = (m * b.p_inv).real();
+  r.row(D).setZero();
+  r(D, D) = f.value(b.value[D]).real();
+  return r;
 }
 
 }  // namespace uam

@@ -35,18 +35,23 @@ template <int D>
 class Motion {
  public:
   /// The steady motion A(t) = exp(t L) from the frame F0 (L: homogeneous, corner 0).
-  static Motion steady(const Hom<D>& world_from_local0, const Hom<D>& log_motion) {
-    return Motion(world_from_local0, log_motion * log_motion, log_motion, log_motion, true);
+  /// `fast`: whether the eigenvector path may be used (false when the poses are poorly
+  /// conditioned, thresholds::kMaxFastFrameCondition).
+  static Motion steady(const Hom<D>& world_from_local0, const Hom<D>& log_motion,
+                       bool fast = true) {
+    return Motion(world_from_local0, log_motion * log_motion, log_motion, log_motion, true, fast);
   }
   /// The uniformly accelerated motion with A(0) = I, A'(0) = V, A'' = A K from the frame F0.
-  static Motion accelerated(const Hom<D>& world_from_local0, const Hom<D>& k, const Hom<D>& v) {
-    return Motion(world_from_local0, k, v, k, false);
+  static Motion accelerated(const Hom<D>& world_from_local0, const Hom<D>& k, const Hom<D>& v,
+                            bool fast = true) {
+    return Motion(world_from_local0, k, v, k, false, fast);
   }
   /// The same motion when it passes through Gm at t = 1/2 and G1 at t = 1 (evaluated in the
   /// cancellation-free midpoint forms above).
   static Motion accelerated_through_midpoint(const Hom<D>& world_from_local0, const Hom<D>& k,
-                                             const Hom<D>& v, const Hom<D>& gm, const Hom<D>& g1) {
-    Motion m(world_from_local0, k, v, k, false);
+                                             const Hom<D>& v, const Hom<D>& gm, const Hom<D>& g1,
+                                             bool fast = true) {
+    Motion m(world_from_local0, k, v, k, false, fast);
     m.midpoint_ = true;
     m.gm_ = gm;
     m.g1_ = g1;
@@ -136,13 +141,15 @@ class Motion {
  private:
   using CMat = typename EigenBasis<D>::CMat;
 
-  Motion(const Hom<D>& f0, const Hom<D>& k, const Hom<D>& v, const Hom<D>& generator, bool steady)
+  Motion(const Hom<D>& f0, const Hom<D>& k, const Hom<D>& v, const Hom<D>& generator, bool steady,
+         bool fast)
       : f0_(f0),
         k_(k),
         v_(v),
         steady_(steady),
         generator_(generator, homogeneous_spectrum<D>(generator)) {
-    basis_ = eigen_basis<D>(generator, generator_.spectrum());
+    if (fast && frame_condition<D>(f0_) <= thresholds::kMaxFastFrameCondition)
+      basis_ = eigen_basis<D>(generator, generator_.spectrum());
     if (basis_ && !steady_) {
       for (int i = 0; i <= D; ++i) root_[i] = std::sqrt(basis_->value[i]);
       vp_ = v_.template cast<cplx>() * basis_->p;

@@ -1,6 +1,7 @@
 // Poses (triangles, tetrahedra) and their homogeneous frames.
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include "solver/result.hpp"
@@ -31,6 +32,16 @@ Hom<D> relative_motion(const Hom<D>& from, const Hom<D>& to) {
   g.template topRightCorner<D, 1>() =
       from_inv * (to.template topRightCorner<D, 1>() - from.template topRightCorner<D, 1>());
   return g;
+}
+
+/// cond_F(E) = |E|_F |E^-1|_F of the linear part E of a frame (infinite when singular).
+template <int D>
+double frame_condition(const Hom<D>& frame) {
+  const Lin<D> e = frame.template topLeftCorner<D, D>();
+  const double det = e.determinant();
+  if (!(std::abs(det) > 0.0) || !std::isfinite(det)) return HUGE_VAL;
+  const double c = e.norm() * e.inverse().norm();
+  return std::isfinite(c) ? c : HUGE_VAL;
 }
 
 /// Vertices of the frame F: p0 = translation column, pk = p0 + k-th linear column.

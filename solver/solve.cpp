@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "solver/existence.hpp"
+#include "solver/thresholds.hpp"
 
 namespace uam {
 
@@ -79,6 +80,15 @@ Result<std::vector<Hom<D>>> frames_of(const std::vector<const Vertices<D>*>& pos
   return frames;
 }
 
+// Whether every frame is well enough conditioned for the eigenvector evaluation path
+// (thresholds::kMaxFastFrameCondition).
+template <int D>
+bool well_shaped(const std::vector<Hom<D>>& frames) {
+  for (const auto& f : frames)
+    if (!(frame_condition<D>(f) <= thresholds::kMaxFastFrameCondition)) return false;
+  return true;
+}
+
 }  // namespace
 
 template <int D>
@@ -88,7 +98,7 @@ Result<Motion<D>> solve_sam(const Vertices<D>& p0, const Vertices<D>& p1) {
   const auto l = principal_function<D>(relative_motion<D>((*f)[0], (*f)[1]), LogKernel(), 0.0,
                                        "G1 = F0^-1 F1", "log");
   if (!l) return l.failure();
-  return Motion<D>::steady((*f)[0], *l);
+  return Motion<D>::steady((*f)[0], *l, well_shaped<D>(*f));
 }
 
 template <int D>
@@ -98,7 +108,7 @@ Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1) {
   const auto k = principal_function<D>(relative_motion<D>((*f)[0], (*f)[1]), AcoshSquaredKernel(),
                                        -1.0, "G1 = F0^-1 F1", "arccosh");
   if (!k) return k.failure();
-  return Motion<D>::accelerated((*f)[0], *k, Hom<D>::Zero());
+  return Motion<D>::accelerated((*f)[0], *k, Hom<D>::Zero(), well_shaped<D>(*f));
 }
 
 template <int D>
@@ -124,7 +134,7 @@ Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
   if (auto fail = out_of_range<D>(v, "the initial velocity V")) return *fail;
   const Hom<D> g1 = relative_motion<D>(f0, f1);
   if (auto fail = out_of_range<D>(g1, "G1 = F0^-1 F1")) return *fail;
-  return Motion<D>::accelerated_through_midpoint(f0, k, v, gm, g1);
+  return Motion<D>::accelerated_through_midpoint(f0, k, v, gm, g1, well_shaped<D>(*f));
 }
 
 namespace {

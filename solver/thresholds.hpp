@@ -47,6 +47,12 @@ inline constexpr double kEntireSeriesAtZero = 32.0;
 // (uam-mid 19) and 90th percentile 62 (116): about 90% (80%) take the fast path.
 inline constexpr double kMaxBasisCondition = 64.0;
 inline constexpr double kMaxCancellation = 8.0;
+// The eigenvector paths also carry the frames' own conditioning into the world vertices (a
+// nearly flat pose makes G1, c and K large in the directions the frame then shrinks): they are
+// used only when every frame involved has cond_F(E) = |E|_F |E^-1|_F <= kMaxFastFrameCondition,
+// so flat and needle-like poses keep the divided-difference path and its measured accuracy
+// (the stress test's near-degenerate family, docs/reliability.md).
+inline constexpr double kMaxFastFrameCondition = 1e2;
 // A computed eigenvector is accepted when |X v - lambda v| <= kBasisResidual eps |X| |v|.
 inline constexpr double kBasisResidual = 64.0;
 
