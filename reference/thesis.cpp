@@ -17,6 +17,15 @@ Hom<2> frame_of(const Vertices<2>& p) {
   return f;
 }
 
+// The vertices of a frame: the origin and the origin plus each edge.
+Vertices<2> vertices_of_frame(const Hom<2>& f) {
+  Vertices<2> v;
+  v.col(0) = f.block<2, 1>(0, 2);
+  v.col(1) = v.col(0) + f.block<2, 1>(0, 0);
+  v.col(2) = v.col(0) + f.block<2, 1>(0, 1);
+  return v;
+}
+
 // e^{t l} + e^{-t l}, as printed.
 C even(C l, double t) { return std::exp(t * l) + std::exp(-t * l); }
 
@@ -131,12 +140,7 @@ Hom<2> ThesisCase1::relative_pose(double t) const {
 }
 
 Vertices<2> ThesisCase1::vertices(double t) const {
-  const Hom<2> f = f0_ * relative_pose(t);
-  Vertices<2> v;
-  v.col(0) = f.block<2, 1>(0, 2);
-  v.col(1) = v.col(0) + f.block<2, 1>(0, 0);
-  v.col(2) = v.col(0) + f.block<2, 1>(0, 1);
-  return v;
+  return vertices_of_frame(f0_ * relative_pose(t));
 }
 
 Hom<2> ThesisCase1::local_acceleration() const {
@@ -320,12 +324,7 @@ Hom<2> ThesisCase2::relative_pose(double t) const {
 }
 
 Vertices<2> ThesisCase2::vertices(double t) const {
-  const Hom<2> f = f0_ * relative_pose(t);
-  Vertices<2> v;
-  v.col(0) = f.block<2, 1>(0, 2);
-  v.col(1) = v.col(0) + f.block<2, 1>(0, 0);
-  v.col(2) = v.col(0) + f.block<2, 1>(0, 1);
-  return v;
+  return vertices_of_frame(f0_ * relative_pose(t));
 }
 
 }  // namespace uam::reference
