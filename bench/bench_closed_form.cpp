@@ -38,29 +38,15 @@ void BM_Solve(benchmark::State& state) {
 // A(t) relative to the first pose, at times spread over [0, 1].
 template <int D>
 void BM_Evaluate(benchmark::State& state) {
-  const auto set = motion_set<D>(kMethods[state.range(0)], regime_at(state.range(1)));
-  std::size_t i = 0;
-  double t = 0.0;
-  for (auto _ : state) {
-    auto a = set[i].relative_pose(t);
-    benchmark::DoNotOptimize(a);
-    if (++i == set.size()) i = 0;
-    t = t > 1.0 ? 0.0 : t + 0.0137;
-  }
+  cycle_with_times(state, motion_set<D>(kMethods[state.range(0)], regime_at(state.range(1))),
+                   [](const Motion<D>& m, double t) { return m.relative_pose(t); });
   label(state);
 }
 
 template <int D>
 void BM_Vertices(benchmark::State& state) {
-  const auto set = motion_set<D>(kMethods[state.range(0)], regime_at(state.range(1)));
-  std::size_t i = 0;
-  double t = 0.0;
-  for (auto _ : state) {
-    auto v = set[i].vertices(t);
-    benchmark::DoNotOptimize(v);
-    if (++i == set.size()) i = 0;
-    t = t > 1.0 ? 0.0 : t + 0.0137;
-  }
+  cycle_with_times(state, motion_set<D>(kMethods[state.range(0)], regime_at(state.range(1))),
+                   [](const Motion<D>& m, double t) { return m.vertices(t); });
   label(state);
 }
 

@@ -44,14 +44,9 @@ void BM_MatfunEvaluate(benchmark::State& state) {
   std::string why;
   for (const auto& poses : dynamic_set<D>(kMethods[m]))
     if (auto r = reference::matfun_solve(m, poses, &why)) motions.push_back(*r);
-  std::size_t i = 0;
-  double t = 0.0;
-  for (auto _ : state) {
-    auto a = motions[i].relative_pose(t);
-    benchmark::DoNotOptimize(a);
-    if (++i == motions.size()) i = 0;
-    t = t > 1.0 ? 0.0 : t + 0.0137;
-  }
+  cycle_with_times(state, motions, [](const reference::MatfunMotion& mm, double t) {
+    return reference::DynamicMatrix(mm.relative_pose(t));
+  });
   state.SetLabel(method_name(kMethods[m]));
 }
 
@@ -139,14 +134,8 @@ void BM_ThesisCase2Evaluate(benchmark::State& state) {
   std::vector<reference::ThesisCase2> set;
   for (const auto& p : pose_set<2>(Method::kUamMid, sampling::Regime::kGeneric))
     set.emplace_back(p[0], p[1], p[2], reference::Printing::kCorrected);
-  std::size_t i = 0;
-  double t = 0.0;
-  for (auto _ : state) {
-    auto a = set[i].relative_pose(t);
-    benchmark::DoNotOptimize(a);
-    if (++i == set.size()) i = 0;
-    t = t > 1.0 ? 0.0 : t + 0.0137;
-  }
+  cycle_with_times(state, set,
+                   [](const reference::ThesisCase2& c, double t) { return c.relative_pose(t); });
 }
 
 BENCHMARK(BM_MatfunSolve<2>)->DenseRange(0, 2)->Name("matfun-solve/2d");

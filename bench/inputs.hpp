@@ -2,6 +2,8 @@
 // its own row instead of hiding in an average.
 #pragma once
 
+#include <benchmark/benchmark.h>
+
 #include <vector>
 
 #include "experiments/sampling.hpp"
@@ -20,6 +22,20 @@ std::vector<std::vector<Vertices<D>>> pose_set(Method m, sampling::Regime regime
 /// Their motions.
 template <int D>
 std::vector<Motion<D>> motion_set(Method m, sampling::Regime regime);
+
+/// The benchmark loop over a set: each iteration calls f(element, t) on the next element, with
+/// t stepping through [0, 1] so that no single time is measured.
+template <typename Set, typename F>
+void cycle_with_times(benchmark::State& state, const Set& set, F f) {
+  std::size_t i = 0;
+  double t = 0.0;
+  for (auto _ : state) {
+    auto r = f(set[i], t);
+    benchmark::DoNotOptimize(r);
+    if (++i == set.size()) i = 0;
+    t = t > 1.0 ? 0.0 : t + 0.0137;
+  }
+}
 
 /// The regime of a benchmark argument (its index in sampling::all_regimes()).
 inline sampling::Regime regime_at(long index) { return sampling::all_regimes().at(index); }

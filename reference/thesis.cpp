@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <optional>
 
 namespace uam::reference {
 
@@ -15,6 +16,14 @@ Hom<2> frame_of(const Vertices<2>& p) {
   f.block<2, 1>(0, 1) = p.col(2) - p.col(0);
   f.block<2, 1>(0, 2) = p.col(0);
   return f;
+}
+
+// The 6 x 6 translation system's solution (c5, c6, S1, S2, S3, S4), or nothing when singular.
+std::optional<Eigen::Matrix<C, 6, 1>> solve_translation(const Eigen::Matrix<C, 6, 6>& m,
+                                                        const Eigen::Matrix<C, 6, 1>& rhs) {
+  const Eigen::FullPivLU<Eigen::Matrix<C, 6, 6>> lu(m);
+  if (!lu.isInvertible()) return std::nullopt;
+  return Eigen::Matrix<C, 6, 1>(lu.solve(rhs));
 }
 
 // The vertices of a frame: the origin and the origin plus each edge.
@@ -82,18 +91,17 @@ ThesisCase1::ThesisCase1(const Vertices<2>& p0, const Vertices<2>& p1) {
   m.row(5) << d2(1), e2(1), 0.0, 0.0, 1.0, 1.0;  // f(1) = ty
   rhs(4) = g1(0, 2);
   rhs(5) = g1(1, 2);
-  const Eigen::FullPivLU<Eigen::Matrix<C, 6, 6>> lu(m);
-  if (!lu.isInvertible()) {
+  const auto u = solve_translation(m, rhs);
+  if (!u) {
     fail("3.59", "the 6 x 6 translation system is singular");
     return;
   }
-  const Eigen::Matrix<C, 6, 1> u = lu.solve(rhs);
-  c5_ = u(0);
-  c6_ = u(1);
-  s1_ = u(2);
-  s2_ = u(3);
-  s3_ = u(4);
-  s4_ = u(5);
+  c5_ = (*u)(0);
+  c6_ = (*u)(1);
+  s1_ = (*u)(2);
+  s2_ = (*u)(3);
+  s3_ = (*u)(4);
+  s4_ = (*u)(5);
   for (C v : {c1_, c2_, c3_, c4_, c5_, c6_}) {
     if (!finite(v)) {
       fail("3.41", "a non-finite coefficient");
@@ -241,18 +249,17 @@ ThesisCase2::ThesisCase2(const Vertices<2>& p0, const Vertices<2>& pm, const Ver
     m.row(3 + i) << d2, e2, 0.0, 0.0, times[i], 1.0;
   }
   rhs << 0.0, gm(0, 2), g1(0, 2), 0.0, gm(1, 2), g1(1, 2);
-  const Eigen::FullPivLU<Eigen::Matrix<C, 6, 6>> lu(m);
-  if (!lu.isInvertible()) {
+  const auto u = solve_translation(m, rhs);
+  if (!u) {
     fail("5.117", "the 6 x 6 translation system is singular");
     return;
   }
-  const Eigen::Matrix<C, 6, 1> w = lu.solve(rhs);
-  c5_ = w(0);
-  c6_ = w(1);
-  s1_ = w(2);
-  s2_ = w(3);
-  s3_ = w(4);
-  s4_ = w(5);
+  c5_ = (*u)(0);
+  c6_ = (*u)(1);
+  s1_ = (*u)(2);
+  s2_ = (*u)(3);
+  s3_ = (*u)(4);
+  s4_ = (*u)(5);
   for (C q : {c2_, c3_, z_, l1_ * l1_ + l3_ * l3_, ap_, bp_, dp_, ep_, c5_, c6_}) {
     if (!finite(q)) {
       fail("5.66", "a non-finite coefficient");
