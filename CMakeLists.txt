@@ -48,6 +48,7 @@ if(UAM_SANITIZE OR UAM_BUILD_FUZZERS)
 endif()
 
 add_subdirectory(solver)
+add_subdirectory(comparison)
 add_subdirectory(reference)
 add_subdirectory(experiments)
 option(UAM_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)

@@ -1,8 +1,8 @@
 # Experiment drivers behind the one `uam` command.
-add_library(uam_experiments crosscheck.cpp demo.cpp eval.cpp output.cpp sampling.cpp stress.cpp svg.cpp)
+add_library(uam_experiments crosscheck.cpp demo.cpp eval.cpp measures.cpp output.cpp sampling.cpp stress.cpp svg.cpp)
 target_include_directories(uam_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(uam_experiments PUBLIC uam::solver uam::reference nlohmann_json::nlohmann_json
+target_link_libraries(uam_experiments PUBLIC uam::solver uam::comparison uam::reference nlohmann_json::nlohmann_json
                                              Threads::Threads
                                       PRIVATE uam_warnings)
 

@@ -7,6 +7,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "comparison/catalog.hpp"
 #include "reference/matfun.hpp"
 #include "solver/solve.hpp"
 
@@ -124,6 +125,28 @@ std::string answer(const std::string& id, Method method, const json& poses,
   return out;
 }
 
+// The answer of a comparison motion (comparison/catalog.hpp), defined on t in [0, 1].
+template <int D>
+std::string comparison_answer(const std::string& id, const std::string& name, const json& poses,
+                              const std::vector<double>& times, bool* exists) {
+  std::vector<Vertices<D>> vs;
+  for (std::size_t p = 0; p < poses.size(); ++p)
+    vs.push_back(read_pose<D>(poses[p], "pose " + std::to_string(p)));
+  for (std::size_t i = 0; i < times.size(); ++i)
+    if (!(times[i] >= 0.0 && times[i] <= 1.0))
+      throw InputError{"times[" + std::to_string(i) + "]: the comparison motion " + name +
+                       " is defined on [0, 1] only"};
+  const auto motion = make_motion<D>(name, vs);
+  if (!motion && motion.failure().reason == Reason::kInvalidInput)
+    throw InputError{motion.failure().message};
+  if (!motion)
+    return failure_line(id, reason_name(motion.failure().reason), motion.failure().message);
+  std::string out =
+      motion_line(id, times, [&](double t) { return vertices_of<D>((*motion)->pose(t)); });
+  *exists = true;
+  return out;
+}
+
 // The same answer through the general matrix-function path (reference/matfun.hpp), any D.
 std::string general_answer(const std::string& id, Method method, const json& poses, int d,
                            const std::vector<double>& times, bool* exists) {
@@ -170,28 +193,33 @@ std::string eval_line(const std::string& line, bool* invalid, bool* exists) {
     if (!in.contains("method") || !in["method"].is_string())
       throw InputError{"field \"method\" is missing or not a string"};
     const std::string name = in["method"].get<std::string>();
-    Method method;
-    if (name == "sam")
-      method = Method::kSam;
-    else if (name == "uam-rest")
-      method = Method::kUamRest;
-    else if (name == "uam-mid")
-      method = Method::kUamMid;
-    else
-      throw InputError{"unknown method \"" + name + "\" (expected sam, uam-rest or uam-mid)"};
+    const MotionKind* kind = find_motion_kind(name);
+    if (!kind) {
+      std::string known;
+      for (const auto& k : motion_kinds()) known += (known.empty() ? "" : ", ") + k.name;
+      throw InputError{"unknown method \"" + name + "\" (expected one of " + known + ")"};
+    }
+    const Method method = name == "sam"        ? Method::kSam
+                          : name == "uam-rest" ? Method::kUamRest
+                                               : Method::kUamMid;  // (closed forms only)
     bool general = false;  // "solver": "closed-form" (default) or "matfun"
     if (in.contains("solver")) {
       if (!in["solver"].is_string() || (in["solver"] != "closed-form" && in["solver"] != "matfun"))
         throw InputError{"field \"solver\" must be \"closed-form\" or \"matfun\""};
       general = in["solver"] == "matfun";
+      if (general && !kind->closed_form)
+        throw InputError{"the matfun solver takes sam, uam-rest and uam-mid only"};
     }
     if (!in.contains("poses") || !in["poses"].is_array())
       throw InputError{"field \"poses\" is missing or not a list"};
     const json& poses = in["poses"];
-    const std::size_t want = static_cast<std::size_t>(pose_count(method));
-    if (poses.size() != want)
-      throw InputError{"method " + name + " takes " + std::to_string(want) + " poses, got " +
-                       std::to_string(poses.size())};
+    const int n = static_cast<int>(poses.size());
+    if (n < kind->min_poses || (kind->max_poses >= 0 && n > kind->max_poses))
+      throw InputError{"method " + name + " takes " +
+                       (kind->max_poses == kind->min_poses
+                            ? std::to_string(kind->min_poses)
+                            : "at least " + std::to_string(kind->min_poses)) +
+                       " poses, got " + std::to_string(n)};
     const int d = pose_dimension(poses[0], "pose 0", general);
     for (std::size_t p = 1; p < poses.size(); ++p)
       if (pose_dimension(poses[p], "pose " + std::to_string(p), general) != d)
@@ -202,6 +230,9 @@ std::string eval_line(const std::string& line, bool* invalid, bool* exists) {
     std::vector<double> times;
     for (std::size_t i = 0; i < in["times"].size(); ++i)
       times.push_back(finite_number(in["times"][i], "times[" + std::to_string(i) + "]"));
+    if (!kind->closed_form)
+      return d == 2 ? comparison_answer<2>(id, name, poses, times, exists)
+                    : comparison_answer<3>(id, name, poses, times, exists);
     std::string out = general  ? general_answer(id, method, poses, d, times, exists)
                       : d == 2 ? answer<2>(id, method, poses, times, exists)
                                : answer<3>(id, method, poses, times, exists);

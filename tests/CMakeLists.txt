@@ -7,12 +7,14 @@ target_compile_definitions(uam_test_support PRIVATE UAM_BINARY="$<TARGET_FILE:ua
 
 add_executable(uam_tests
   test_adversarial.cpp
+  test_comparison_motions.cpp
   test_crosscheck.cpp
   test_divided_differences.cpp
   test_eval.cpp
   test_existence.cpp
   test_frames.cpp
   test_golden.cpp
+  test_measures.cpp
   test_motion_properties.cpp
   test_reference_high_precision.cpp
   test_reference_least_squares.cpp

@@ -107,6 +107,12 @@ TEST(Eval, MalformedLinesGetInvalidInputAndTheRestIsAnswered) {
        "\"times\""},
       {R"({"id": "v", "method": "sam", "poses": [[[0,0],[1,0],[0,1]],[[0,0],[1,0,5],[0,1]]], "times": [0]})",
        "point 1"},
+      {R"({"id": "w", "method": "polyuam", "poses": [[[0,0],[1,0],[0,1]],[[0,0],[1,0],[0,1]],[[0,0],[1,0],[0,1]]], "times": [0]})",
+       "at least 4 poses"},
+      {R"({"id": "x", "method": "lerp", "poses": [[[0,0],[1,0],[0,1]],[[0,0],[1,0],[0,1]]], "times": [1.5]})",
+       "defined on [0, 1]"},
+      {R"({"id": "y", "method": "bisam", "solver": "matfun", "poses": [[[0,0],[1,0],[0,1]],[[0,0],[1,0],[0,1]],[[0,0],[1,0],[0,1]]], "times": [0]})",
+       "matfun solver takes"},
       {"", "not valid JSON"},
       // Found by the eval_line fuzzer: invalid UTF-8 echoed in the parser's message made the
       // JSON writer throw and `uam eval` abort.
@@ -172,6 +178,27 @@ TEST(Eval, MatfunSolverAgreesInTwoDimensionsAndRunsInFour) {
   EXPECT_NEAR(a[2]["frames"][1][4][3].get<double>(), 1.5, 1e-12);  // P1 reached in 4D
   EXPECT_EQ(a[3]["reason"], "invalid-input");
   EXPECT_NE(a[3]["message"].get<std::string>().find("\"solver\""), std::string::npos);
+}
+
+// Every comparison motion is a method of `uam eval`: its frames are the motion's poses.
+TEST(Eval, ComparisonMotionsAnswerThroughTheSameContract) {
+  const std::string four =
+      "[[[0,0],[1,0],[0,1]], [[1,0.5],[1.5,1.2],[0.4,1.1]], [[2,2],[2,3],[1,2]], "
+      "[[3,1],[4,1],[3,2]]]";
+  const std::string in = case_line("a", "polyuam", four, "[0, 0.5, 1]") +
+                         case_line("b", "lerp", "[[[0,0],[1,0],[0,1]], [[2,0],[4,0],[2,2]]]",
+                                   "[0.5]") +
+                         case_line("c", "polar", "[[[0,0],[1,0],[0,1]], [[0,0],[-1,0],[0,1]]]");
+  const auto r = testing::run_process(testing::uam_binary() + " eval", in);
+  EXPECT_EQ(r.exit_status, 0);
+  const auto a = answers(r.out);
+  ASSERT_EQ(a.size(), 3u);
+  ASSERT_TRUE(a[0]["exists"].get<bool>());
+  EXPECT_NEAR(a[0]["frames"][2][1][0].get<double>(), 4.0, 1e-12);  // P3 at t = 1
+  ASSERT_TRUE(a[1]["exists"].get<bool>());
+  EXPECT_EQ(a[1]["frames"][0][1][0].get<double>(), 2.5);  // (1 + 4) / 2
+  EXPECT_FALSE(a[2]["exists"].get<bool>());  // a mirror image
+  EXPECT_EQ(a[2]["reason"], "no-real-solution");
 }
 
 TEST(Eval, BadCommandLineIsAnErrorWithHelp) {

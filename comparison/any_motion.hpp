@@ -1,0 +1,57 @@
+// The one interface of every motion the experiments compare: the closed-form SAM and UAMs and
+// the comparison motions (lerp, polar, alexa, bisam, polysam, polyuam). A motion is a world
+// frame F(t) for t in [0, 1], made of smooth pieces between knots; each piece's formula may be
+// evaluated a little beyond its interval, so that finite differences never straddle a knot.
+#pragma once
+
+#include <algorithm>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "solver/motion.hpp"
+
+namespace uam {
+
+template <int D>
+class AnyMotion {
+ public:
+  virtual ~AnyMotion() = default;
+
+  /// The method's name, as `uam eval` and the drivers spell it.
+  virtual std::string name() const = 0;
+  /// Knot times 0 = k_0 < k_1 < ... < k_n = 1: the motion is smooth (C-infinity) inside each
+  /// piece [k_i, k_i+1]; its derivatives may jump at the inner knots.
+  virtual std::vector<double> knots() const { return {0.0, 1.0}; }
+  /// The world frame from piece `piece`'s formula, also just outside its interval.
+  virtual Hom<D> piece_pose(int piece, double t) const = 0;
+  /// F(t), F'(t), F''(t) in closed form, where the motion has them (else finite differences).
+  virtual std::optional<MotionState<D>> analytic_state(double) const { return std::nullopt; }
+
+  /// The piece that holds t (the left one at an inner knot).
+  int piece_of(double t) const {
+    const std::vector<double> k = knots();
+    const auto it = std::lower_bound(k.begin() + 1, k.end() - 1, t);
+    return static_cast<int>(it - (k.begin() + 1));
+  }
+  /// The world frame F(t).
+  Hom<D> pose(double t) const { return piece_pose(piece_of(t), t); }
+};
+
+/// A closed-form motion (sam, uam-rest, uam-mid) behind the common interface.
+template <int D>
+class ClosedFormMotion final : public AnyMotion<D> {
+ public:
+  ClosedFormMotion(std::string name, Motion<D> motion)
+      : name_(std::move(name)), motion_(std::move(motion)) {}
+  std::string name() const override { return name_; }
+  Hom<D> piece_pose(int, double t) const override { return motion_.pose(t); }
+  std::optional<MotionState<D>> analytic_state(double t) const override { return motion_.state(t); }
+  const Motion<D>& motion() const { return motion_; }
+
+ private:
+  std::string name_;
+  Motion<D> motion_;
+};
+
+}  // namespace uam

@@ -1,0 +1,68 @@
+#include "comparison/catalog.hpp"
+
+#include "comparison/matrix_interpolation.hpp"
+#include "comparison/polyuam.hpp"
+#include "comparison/sam_splines.hpp"
+#include "solver/solve.hpp"
+
+namespace uam {
+
+const std::vector<MotionKind>& motion_kinds() {
+  static const std::vector<MotionKind> kinds = {
+      {"sam", 2, 2, true, "steady affine motion G1^t"},
+      {"uam-rest", 2, 2, true, "UAM from rest, cosh(t arccosh G1) (thesis case 1)"},
+      {"uam-mid", 3, 3, true, "UAM through a pose at t = 1/2 (thesis case 2)"},
+      {"lerp", 2, 2, false, "linear interpolation of the frames"},
+      {"polar", 2, 2, false, "polar decomposition: rotation by angle, stretch linearly"},
+      {"alexa", 2, 2, false, "exp((1 - t) log F0 + t log F1)"},
+      {"bisam", 3, 3, false, "two quadratic SAM Bezier spans (thesis sec. 3.6)"},
+      {"polysam", 2, -1, false, "piecewise SAM through consecutive poses"},
+      {"polysam-four-point", 2, -1, false, "polysam through SAM four-point subdivision"},
+      {"polyuam", 4, -1, false, "blended UAMs over consecutive triples (thesis ch. 6)"},
+  };
+  return kinds;
+}
+
+const MotionKind* find_motion_kind(const std::string& name) {
+  for (const auto& k : motion_kinds())
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
+template <int D>
+Result<std::shared_ptr<const AnyMotion<D>>> make_motion(const std::string& name,
+                                                        const std::vector<Vertices<D>>& poses) {
+  using Ptr = std::shared_ptr<const AnyMotion<D>>;
+  const MotionKind* kind = find_motion_kind(name);
+  if (!kind) return Failure{Reason::kInvalidInput, "unknown method '" + name + "'"};
+  const int n = static_cast<int>(poses.size());
+  if (n < kind->min_poses || (kind->max_poses >= 0 && n > kind->max_poses))
+    return Failure{
+        Reason::kInvalidInput,
+        name + " takes " +
+            (kind->max_poses == kind->min_poses ? std::to_string(kind->min_poses)
+                                                : "at least " + std::to_string(kind->min_poses)) +
+            " poses, got " + std::to_string(n)};
+  if (kind->closed_form) {
+    const Method m = name == "sam"        ? Method::kSam
+                     : name == "uam-rest" ? Method::kUamRest
+                                          : Method::kUamMid;
+    auto motion = solve<D>(m, poses);
+    if (!motion) return motion.failure();
+    return Ptr(std::make_shared<ClosedFormMotion<D>>(name, std::move(motion.value())));
+  }
+  if (name == "lerp") return make_lerp<D>(poses[0], poses[1]);
+  if (name == "polar") return make_polar<D>(poses[0], poses[1]);
+  if (name == "alexa") return make_alexa<D>(poses[0], poses[1]);
+  if (name == "bisam") return make_bisam<D>(poses[0], poses[1], poses[2]);
+  if (name == "polysam") return make_polysam<D>(poses);
+  if (name == "polysam-four-point") return make_polysam_four_point<D>(poses);
+  return make_polyuam<D>(poses);
+}
+
+template Result<std::shared_ptr<const AnyMotion<2>>> make_motion<2>(
+    const std::string&, const std::vector<Vertices<2>>&);
+template Result<std::shared_ptr<const AnyMotion<3>>> make_motion<3>(
+    const std::string&, const std::vector<Vertices<3>>&);
+
+}  // namespace uam
