@@ -1,6 +1,8 @@
 // `uam`: the one command of the project. Subcommands:
 //   eval  JSON Lines in, one answer per line out (experiments/eval.hpp)
 //   crosscheck  the closed form against every independent reference (experiments/crosscheck.hpp)
+//   map   existence maps over slices of configuration space, and Monte-Carlo existence
+//         frequencies (experiments/existence_map.hpp)
 //   demo  the default experiment: built-in configurations through every method, written as
 //         CSV / JSON with SVG figures (experiments/demo.hpp)
 #include <CLI/CLI.hpp>
@@ -10,6 +12,7 @@
 #include "experiments/crosscheck.hpp"
 #include "experiments/demo.hpp"
 #include "experiments/eval.hpp"
+#include "experiments/existence_map.hpp"
 #include "experiments/stress.hpp"
 
 int main(int argc, char** argv) {
@@ -73,6 +76,43 @@ int main(int argc, char** argv) {
       "--no-mpfr", [&](std::int64_t) { cross.high_precision = false; },
       "leave out the MPFR path (the slowest reference)");
 
+  std::string slice_help = "slices to map (default: all):";
+  for (const auto& [name, what] : uam::map_slices()) slice_help += "\n  " + name + ": " + what;
+  std::string dist_help = "distribution of the Monte-Carlo configurations:";
+  for (const auto& [name, what] : uam::monte_carlo_distributions())
+    dist_help += "\n  " + name + ": " + what;
+  auto* map = app.add_subcommand(
+      "map",
+      "Existence maps: over 2D slices of configuration space, classify every cell for sam, "
+      "uam-rest, uam-mid and bisam (exists / no-real-solution / degenerate / near-branch-point), "
+      "draw the analytic boundary of MATH.md over the heatmap, check every cell away from the "
+      "boundary against it and confirm a sample with the Ceres / ODE references. Writes "
+      "map-<slice>.csv, .png, .svg and map.json; exit 1 if a cell disagrees.\n"
+      "With --monte-carlo N: instead, the fraction of N random configurations (2D and 3D) where "
+      "each method has no real solution, with 95% confidence intervals (monte-carlo.csv/json).");
+  uam::MapOptions map_options;
+  uam::MonteCarloOptions mc_options;
+  std::vector<int> grid;
+  map->add_option("-o,--out", map_options.out_dir, "results folder")->capture_default_str();
+  map->add_option("--slice", map_options.slices, slice_help);
+  map->add_option("--grid", grid, "cells along x and y (default 161 121)")
+      ->expected(2)
+      ->check(CLI::Range(4, 4000));
+  map->add_option("--confirm", map_options.confirm,
+                  "cells per slice and method confirmed by a reference")
+      ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
+  map->add_option("--seed", map_options.seed, "random seed (reference cells, Monte-Carlo)")
+      ->capture_default_str();
+  map->add_option("--threads", map_options.threads, "worker threads (0: all cores)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  map->add_option("--monte-carlo", mc_options.samples,
+                  "run the Monte-Carlo mode on N configurations per dimension")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 40));
+  map->add_option("--distribution", mc_options.distribution, dist_help)->capture_default_str();
+  map->add_flag("-q,--quiet", map_options.quiet, "no progress lines on stderr");
+
   CLI11_PARSE(app, argc, argv);
 
   if (*eval) {
@@ -103,6 +143,17 @@ int main(int argc, char** argv) {
       return 1;
     }
     return s.invalid > 0 ? 2 : 0;
+  }
+  if (*map) {
+    if (grid.size() == 2) map_options.nx = grid[0], map_options.ny = grid[1];
+    if (mc_options.samples > 0) {
+      mc_options.out_dir = map_options.out_dir;
+      mc_options.seed = map_options.seed;
+      mc_options.threads = map_options.threads;
+      mc_options.quiet = map_options.quiet;
+      return uam::run_monte_carlo(mc_options, std::cout, std::cerr);
+    }
+    return uam::run_map(map_options, std::cout, std::cerr);
   }
   if (*demo) return uam::run_demo(demo_options, std::cout, std::cerr);
   if (*check) return uam::run_stress(stress, std::cout, std::cerr);

@@ -12,6 +12,7 @@ add_executable(uam_tests
   test_divided_differences.cpp
   test_eval.cpp
   test_existence.cpp
+  test_existence_map.cpp
   test_frames.cpp
   test_golden.cpp
   test_measures.cpp
