@@ -13,6 +13,7 @@
 #include "experiments/demo.hpp"
 #include "experiments/eval.hpp"
 #include "experiments/existence_map.hpp"
+#include "experiments/property_suite.hpp"
 #include "experiments/stress.hpp"
 
 int main(int argc, char** argv) {
@@ -42,22 +43,35 @@ int main(int argc, char** argv) {
 
   auto* check = app.add_subcommand(
       "check",
-      "Robustness checks. --stress N: N random configurations in every regime and at "
+      "Property suite (default): the thesis's claims on N random configurations per sampling "
+      "regime (fixed seed) and named adversarial sets, for sam, uam-rest, uam-mid and, measured "
+      "alongside, every comparison motion: boundary conditions, constant local acceleration, "
+      "zero unsteadiness, affine invariance, reversibility, SAM = UAM at the SAM's midpoint, "
+      "rigid/similar inputs, flips, cusps, and the SAM of rigid 3D poses against the screw "
+      "motion. Prints a table with worst values; exit 1 if a claimed property fails.\n"
+      "--stress N: instead, robustness on N random configurations in every regime and at "
       "every scale (1e-300 .. 1e300), near branch points and degenerate poses, through "
       "every method; fails (exit 1) on a crash-free but wrong answer: NaN/Inf, a "
       "non-existence without reason, or boundary poses missed beyond tolerance.");
   uam::StressOptions stress;
-  check->add_option("--stress", stress.configurations, "number of random configurations")
-      ->required()
+  stress.configurations = 0;
+  uam::PropertyOptions properties;
+  check
+      ->add_option("-n,--configurations", properties.configurations,
+                   "property suite: configurations per sampling regime and dimension")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  check->add_option("--stress", stress.configurations, "run the stress check on N configurations")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 40));
   check->add_option("--seed", stress.seed, "random seed")->capture_default_str();
-  check->add_option("--threads", stress.threads, "worker threads (0: all cores)")
+  check->add_option("--threads", stress.threads, "worker threads of --stress (0: all cores)")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
   check->add_option("--json", stress.json_path, "also write the report as JSON to this file");
   check->add_option("--replay", stress.replay,
-                    "print configuration INDEX of the run as `uam eval` lines (one per method) "
-                    "instead of running");
+                    "with --stress: print configuration INDEX of the run as `uam eval` lines "
+                    "(one per method) instead of running");
+  check->add_flag("-q,--quiet", properties.quiet, "no progress lines on stderr");
 
   auto* crosscheck = app.add_subcommand(
       "crosscheck",
@@ -156,7 +170,16 @@ int main(int argc, char** argv) {
     return uam::run_map(map_options, std::cout, std::cerr);
   }
   if (*demo) return uam::run_demo(demo_options, std::cout, std::cerr);
-  if (*check) return uam::run_stress(stress, std::cout, std::cerr);
+  if (*check) {
+    if (stress.configurations > 0) return uam::run_stress(stress, std::cout, std::cerr);
+    if (stress.replay >= 0) {
+      std::cerr << "uam check: --replay needs --stress\n";
+      return 2;
+    }
+    properties.seed = static_cast<unsigned>(stress.seed);
+    properties.json_path = stress.json_path;
+    return uam::run_check(properties, std::cout, std::cerr);
+  }
   if (*crosscheck) return uam::run_crosscheck(cross, std::cout, std::cerr);
   return 0;
 }

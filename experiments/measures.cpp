@@ -125,6 +125,15 @@ MotionMeasures measure_motion(const AnyMotion<D>& motion, int samples_per_piece,
     if (i > 0 && (s.volume > 0) != (samples[i - 1].volume > 0)) ++out.volume_sign_changes;
   }
 
+  double largest_volume = 0.0;
+  for (const auto& s : samples) largest_volume = std::max(largest_volume, std::abs(s.volume));
+  for (std::size_t i = 1; i + 1 < samples.size(); ++i) {
+    const double v = std::abs(samples[i].volume);
+    if (v <= std::abs(samples[i - 1].volume) && v < std::abs(samples[i + 1].volume) &&
+        v < kNearZeroVolumeFraction * largest_volume)
+      ++out.volume_zero_touches;
+  }
+
   for (int v = 0; v <= D; ++v) {
     VertexMeasures vm;
     double mean_speed = 0.0;

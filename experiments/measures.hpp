@@ -25,6 +25,10 @@ inline constexpr int kDefaultSamplesPerPiece = 200;
 /// A speed minimum is a cusp when the velocity reverses across it and the speed there is below
 /// this fraction of the vertex's mean speed (a reversal at full speed is a sampling artefact).
 inline constexpr double kCuspSpeedFraction = 0.05;
+/// A local minimum of |signed volume| below this fraction of its largest value is counted as the
+/// pose passing through (or touching) zero volume: sampled at n points a simple zero leaves
+/// |V| ~ |V'| / (2n), far below it, while a pose that merely narrows stays above.
+inline constexpr double kNearZeroVolumeFraction = 1e-2;
 
 struct VertexMeasures {
   double arc_length = 0.0;
@@ -46,6 +50,7 @@ struct MotionMeasures {
   std::vector<VertexMeasures> vertices;
   double min_signed_volume = 0.0, max_signed_volume = 0.0;
   int volume_sign_changes = 0;  // flips
+  int volume_zero_touches = 0;  // near-zero minima of |volume| (sign changes and touches)
   double rigidity_deviation = 0.0, similarity_deviation = 0.0;
   bool finite = true;  // every sampled F, F', F'' finite
 };

@@ -17,6 +17,7 @@ add_executable(uam_tests
   test_golden.cpp
   test_measures.cpp
   test_motion_properties.cpp
+  test_property_suite.cpp
   test_reference_high_precision.cpp
   test_reference_least_squares.cpp
   test_reference_matfun.cpp
@@ -32,3 +33,6 @@ gtest_discover_tests(uam_tests DISCOVERY_TIMEOUT 60)
 
 # The stress driver as a user runs it: every family must pass on 20000 configurations.
 add_test(NAME StressCheck.TwentyThousandConfigurations COMMAND uam check --stress 20000 --seed 7)
+
+# The property suite as a user runs it: its default set must pass.
+add_test(NAME PropertySuite.DefaultRun COMMAND uam check --quiet)
