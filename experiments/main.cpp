@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "experiments/compare.hpp"
 #include "experiments/crosscheck.hpp"
 #include "experiments/demo.hpp"
 #include "experiments/eval.hpp"
@@ -127,6 +128,21 @@ int main(int argc, char** argv) {
   map->add_option("--distribution", mc_options.distribution, dist_help)->capture_default_str();
   map->add_flag("-q,--quiet", map_options.quiet, "no progress lines on stderr");
 
+  std::string config_help = "configurations to compare (default: all):";
+  for (const auto& n : uam::compare_configuration_names()) config_help += " " + n;
+  auto* compare = app.add_subcommand(
+      "compare",
+      "Every motion (sam, uam-rest, uam-mid, lerp, polar, alexa, bisam, polysam, "
+      "polysam-four-point, polyuam) side by side on named configurations: local-acceleration "
+      "constancy, unsteadiness, vertex arc length, speed, curvature, cusps, flips, rigidity, as a "
+      "table (stdout, compare.csv, compare.json) and a figure per configuration.");
+  uam::CompareOptions compare_options;
+  compare->add_option("-o,--out", compare_options.out_dir, "results folder")->capture_default_str();
+  compare->add_option("--configuration", compare_options.configurations, config_help);
+  compare->add_option("--samples", compare_options.samples, "measure samples per smooth piece")
+      ->check(CLI::Range(8, 100000))
+      ->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
 
   if (*eval) {
@@ -169,6 +185,7 @@ int main(int argc, char** argv) {
     }
     return uam::run_map(map_options, std::cout, std::cerr);
   }
+  if (*compare) return uam::run_compare(compare_options, std::cout, std::cerr);
   if (*demo) return uam::run_demo(demo_options, std::cout, std::cerr);
   if (*check) {
     if (stress.configurations > 0) return uam::run_stress(stress, std::cout, std::cerr);

@@ -7,6 +7,7 @@ target_compile_definitions(uam_test_support PRIVATE UAM_BINARY="$<TARGET_FILE:ua
 
 add_executable(uam_tests
   test_adversarial.cpp
+  test_compare.cpp
   test_comparison_motions.cpp
   test_crosscheck.cpp
   test_divided_differences.cpp
