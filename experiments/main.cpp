@@ -14,6 +14,7 @@
 #include "experiments/demo.hpp"
 #include "experiments/eval.hpp"
 #include "experiments/existence_map.hpp"
+#include "experiments/figures.hpp"
 #include "experiments/property_suite.hpp"
 #include "experiments/stress.hpp"
 
@@ -143,6 +144,17 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(8, 100000))
       ->capture_default_str();
 
+  std::string figure_help = "figures to draw (default: all):";
+  for (const auto& [name, title] : uam::figure_list()) figure_help += "\n  " + name + ": " + title;
+  auto* figure = app.add_subcommand(
+      "figure",
+      "Draw the thesis's figures (3.4, 3.7, 3.8, 3.11, 3.14-3.17, 4.3/4.4, 6.2) and a 3D "
+      "side-by-side from built-in configurations, as PNG and SVG with measured captions "
+      "(figures.json).");
+  uam::FigureOptions figure_options;
+  figure->add_option("-o,--out", figure_options.out_dir, "figures folder")->capture_default_str();
+  figure->add_option("--only", figure_options.only, figure_help);
+
   CLI11_PARSE(app, argc, argv);
 
   if (*eval) {
@@ -185,6 +197,7 @@ int main(int argc, char** argv) {
     }
     return uam::run_map(map_options, std::cout, std::cerr);
   }
+  if (*figure) return uam::run_figures(figure_options, std::cout, std::cerr);
   if (*compare) return uam::run_compare(compare_options, std::cout, std::cerr);
   if (*demo) return uam::run_demo(demo_options, std::cout, std::cerr);
   if (*check) {

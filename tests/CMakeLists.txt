@@ -14,6 +14,7 @@ add_executable(uam_tests
   test_eval.cpp
   test_existence.cpp
   test_existence_map.cpp
+  test_figures.cpp
   test_frames.cpp
   test_golden.cpp
   test_measures.cpp
