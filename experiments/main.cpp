@@ -3,6 +3,9 @@
 //   crosscheck  the closed form against every independent reference (experiments/crosscheck.hpp)
 //   map   existence maps over slices of configuration space, and Monte-Carlo existence
 //         frequencies (experiments/existence_map.hpp)
+//   experiments  the default experiment set (experiments/default_set.hpp)
+//   check  the property suite, or --stress (experiments/property_suite.hpp, stress.hpp)
+//   compare, figure  every motion side by side; the thesis's figures
 //   demo  the default experiment: built-in configurations through every method, written as
 //         CSV / JSON with SVG figures (experiments/demo.hpp)
 #include <CLI/CLI.hpp>
@@ -11,6 +14,7 @@
 
 #include "experiments/compare.hpp"
 #include "experiments/crosscheck.hpp"
+#include "experiments/default_set.hpp"
 #include "experiments/demo.hpp"
 #include "experiments/eval.hpp"
 #include "experiments/existence_map.hpp"
@@ -155,6 +159,26 @@ int main(int argc, char** argv) {
   figure->add_option("-o,--out", figure_options.out_dir, "figures folder")->capture_default_str();
   figure->add_option("--only", figure_options.only, figure_help);
 
+  auto* experiments = app.add_subcommand(
+      "experiments",
+      "The default experiment set (the README's main command): existence maps and Monte-Carlo "
+      "frequencies (map/), the property suite (check.txt), every motion compared (compare/), the "
+      "thesis's figures (figures/) and trajectories (demo/), with index.md saying where to look. "
+      "Exit 1 if a check fails.");
+  uam::ExperimentSetOptions set_options;
+  experiments->add_option("-o,--out", set_options.out_dir, "results folder")->capture_default_str();
+  experiments
+      ->add_option("--monte-carlo", set_options.monte_carlo,
+                   "Monte-Carlo configurations per dimension and distribution")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 40))
+      ->capture_default_str();
+  experiments
+      ->add_option("--check-configurations", set_options.check_configurations,
+                   "property-suite configurations per regime")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  experiments->add_flag("-q,--quiet", set_options.quiet, "no progress lines on stderr");
+
   CLI11_PARSE(app, argc, argv);
 
   if (*eval) {
@@ -197,6 +221,7 @@ int main(int argc, char** argv) {
     }
     return uam::run_map(map_options, std::cout, std::cerr);
   }
+  if (*experiments) return uam::run_experiment_set(set_options, std::cout, std::cerr);
   if (*figure) return uam::run_figures(figure_options, std::cout, std::cerr);
   if (*compare) return uam::run_compare(compare_options, std::cout, std::cerr);
   if (*demo) return uam::run_demo(demo_options, std::cout, std::cerr);

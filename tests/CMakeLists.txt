@@ -38,3 +38,8 @@ add_test(NAME StressCheck.TwentyThousandConfigurations COMMAND uam check --stres
 
 # The property suite as a user runs it: its default set must pass.
 add_test(NAME PropertySuite.DefaultRun COMMAND uam check --quiet)
+
+# The README's main experiment, smaller: every part runs and every check passes.
+add_test(NAME DefaultExperimentSet.RunsEveryPart
+         COMMAND uam experiments --quiet --monte-carlo 2000 --check-configurations 5
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/default-set)

@@ -1,0 +1,127 @@
+#include "experiments/default_set.hpp"
+
+#include <chrono>
+#include <ostream>
+#include <sstream>
+
+#include "experiments/compare.hpp"
+#include "experiments/demo.hpp"
+#include "experiments/existence_map.hpp"
+#include "experiments/figures.hpp"
+#include "experiments/output.hpp"
+#include "experiments/property_suite.hpp"
+
+namespace uam {
+
+int run_experiment_set(const ExperimentSetOptions& o, std::ostream& out, std::ostream& err) {
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::to_string(std::chrono::duration_cast<std::chrono::seconds>(
+                              std::chrono::steady_clock::now() - start)
+                              .count()) +
+           " s";
+  };
+  int worst = 0;
+  std::ostringstream index;
+  index << "# uam default experiment set\n\nEvery file below was written by `uam experiments --out "
+        << o.out_dir << "`.\n\n";
+  auto step = [&](const std::string& what, int status) {
+    out << "[" << elapsed() << "] " << what
+        << (status == 0 ? ": ok" : ": FAILED (exit " + std::to_string(status) + ")") << "\n"
+        << std::flush;
+    worst = std::max(worst, status);
+  };
+
+  // Existence maps and Monte-Carlo frequencies.
+  {
+    std::ostringstream log;
+    MapOptions m;
+    m.out_dir = o.out_dir + "/map";
+    m.quiet = o.quiet;
+    step("existence maps", run_map(m, log, err));
+    for (const char* dist : {"uniform-vertices", "near-rigid"}) {
+      MonteCarloOptions mc;
+      mc.out_dir = o.out_dir + "/map/" + dist;
+      mc.samples = o.monte_carlo;
+      mc.distribution = dist;
+      mc.quiet = o.quiet;
+      step(std::string("Monte-Carlo existence frequencies (") + dist + ")",
+           run_monte_carlo(mc, log, err));
+    }
+    std::string error;
+    if (!write_file_atomically(o.out_dir + "/map/map.txt", log.str(), &error)) {
+      err << "uam experiments: " << error << "\n";
+      return 2;
+    }
+    index
+        << "## Existence maps: `map/`\n\n- `map-<slice>.png` / `.svg`: one heatmap per slice and "
+           "method (exists / no-real-solution / degenerate / near-branch-point), the analytic "
+           "boundary of MATH.md in black, reference-confirmed cells as dots;\n- `map-<slice>.csv`: "
+           "every cell; `map.json`: counts, disagreements (must be 0) and reference verdicts;\n"
+           "- `<distribution>/monte-carlo.csv` / `.json`: how often each method has no real "
+           "solution, with 95% intervals;\n- `map.txt`: the printed summary.\n\n";
+  }
+  // The property suite.
+  {
+    std::ostringstream table;
+    PropertyOptions p;
+    p.configurations = o.check_configurations;
+    p.json_path = o.out_dir + "/check.json";
+    p.quiet = true;
+    const auto rows = run_properties(p, MotionFactories::standard(), err);
+    const int s = report_properties(rows, p, table, err);
+    std::string error;
+    if (!write_file_atomically(o.out_dir + "/check.txt", table.str(), &error)) {
+      err << "uam experiments: " << error << "\n";
+      return 2;
+    }
+    step("property suite (check.txt)", s);
+    index
+        << "## Properties: `check.txt`, `check.json`\n\nThe thesis's claims, per property, method "
+           "and dimension, with the worst value seen and the bar; `claim = measured` rows are "
+           "reported without a claim.\n\n";
+  }
+  // Every motion side by side.
+  {
+    std::ostringstream table;
+    CompareOptions c;
+    c.out_dir = o.out_dir + "/compare";
+    const int s = run_compare(c, table, err);
+    std::string error;
+    if (s == 0 && !write_file_atomically(c.out_dir + "/compare.txt", table.str(), &error)) {
+      err << "uam experiments: " << error << "\n";
+      return 2;
+    }
+    step("comparison of the motions (compare/)", s);
+    index << "## Comparison motions: `compare/`\n\n`compare.txt` (table), `compare.csv`, "
+             "`compare.json`, and `compare-<configuration>.png` with every motion's trails.\n\n";
+  }
+  // The thesis's figures.
+  {
+    std::ostringstream list;
+    FigureOptions f;
+    f.out_dir = o.out_dir + "/figures";
+    const int s = run_figures(f, list, err);
+    step("thesis figures (figures/)", s);
+    index << "## Figures: `figures/`\n\n" << list.str() << "\n";
+  }
+  // Trajectories of the built-in configurations.
+  {
+    std::ostringstream log;
+    DemoOptions d;
+    d.out_dir = o.out_dir + "/demo";
+    step("trajectories of the built-in configurations (demo/)", run_demo(d, log, err));
+    index << "## Trajectories: `demo/`\n\n`trajectories.csv` (vertex positions, velocities, "
+             "accelerations over t), `summary.json` (K, V, boundary errors) and `figures/*.svg`.\n";
+  }
+  std::string error;
+  if (!write_file_atomically(o.out_dir + "/index.md", index.str(), &error)) {
+    err << "uam experiments: " << error << "\n";
+    return 2;
+  }
+  out << "[" << elapsed() << "] results in " << o.out_dir << "/ — start with " << o.out_dir
+      << "/index.md, " << o.out_dir << "/check.txt and " << o.out_dir << "/figures/\n";
+  return worst;
+}
+
+}  // namespace uam
