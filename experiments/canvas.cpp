@@ -210,8 +210,8 @@ std::string tick_label(double v) {
 
 }  // namespace
 
-void Axes::draw_frame(Canvas& c, const std::string& xlabel, const std::string& ylabel,
-                      int ticks) const {
+void Axes::draw_frame(Canvas& c, const std::string& xlabel, const std::string& ylabel, int ticks,
+                      bool y_ticks) const {
   c.stroke_rect(left_, top_, width_, height_, colours::kBlack, 1.0);
   const double xs = tick_step(xmin_, xmax_, ticks), ys = tick_step(ymin_, ymax_, ticks);
   for (double x = std::ceil(xmin_ / xs - 1e-9) * xs; x <= xmax_ + 1e-9 * xs; x += xs) {
@@ -219,7 +219,7 @@ void Axes::draw_frame(Canvas& c, const std::string& xlabel, const std::string& y
     c.line(p, {p.x, p.y + 4}, colours::kBlack, 1.0);
     c.text({p.x, p.y + 16}, tick_label(x), 10, 0.5);
   }
-  for (double y = std::ceil(ymin_ / ys - 1e-9) * ys; y <= ymax_ + 1e-9 * ys; y += ys) {
+  for (double y = std::ceil(ymin_ / ys - 1e-9) * ys; y_ticks && y <= ymax_ + 1e-9 * ys; y += ys) {
     const Pt p = (*this)(xmin_, y);
     c.line(p, {p.x - 4, p.y}, colours::kBlack, 1.0);
     c.text({p.x - 6, p.y + 3.5}, tick_label(y), 10, 1.0);

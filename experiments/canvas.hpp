@@ -71,8 +71,8 @@ class Axes {
   double width() const { return width_; }
   double height() const { return height_; }
   /// Frame, ticks (about `ticks` per axis) and axis labels.
-  void draw_frame(Canvas& c, const std::string& xlabel, const std::string& ylabel,
-                  int ticks = 5) const;
+  void draw_frame(Canvas& c, const std::string& xlabel, const std::string& ylabel, int ticks = 5,
+                  bool y_ticks = true) const;
 
  private:
   double left_, top_, width_, height_, xmin_, xmax_, ymin_, ymax_;

@@ -66,7 +66,7 @@ int run_experiment_set(const ExperimentSetOptions& o, std::ostream& out, std::os
     std::ostringstream table;
     PropertyOptions p;
     p.configurations = o.check_configurations;
-    p.json_path = o.out_dir + "/check.json";
+    p.out_dir = o.out_dir;
     p.quiet = true;
     const auto rows = run_properties(p, MotionFactories::standard(), err);
     const int s = report_properties(rows, p, table, err);
@@ -76,10 +76,10 @@ int run_experiment_set(const ExperimentSetOptions& o, std::ostream& out, std::os
       return 2;
     }
     step("property suite (check.txt)", s);
-    index
-        << "## Properties: `check.txt`, `check.json`\n\nThe thesis's claims, per property, method "
-           "and dimension, with the worst value seen and the bar; `claim = measured` rows are "
-           "reported without a claim.\n\n";
+    index << "## Properties: `check.txt`, `check.csv`, `check.json`, `check.png`\n\nThe thesis's "
+             "claims, per property, method "
+             "and dimension, with the worst value seen and the bar; `claim = measured` rows are "
+             "reported without a claim.\n\n";
   }
   // Every motion side by side.
   {

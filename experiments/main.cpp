@@ -77,6 +77,8 @@ int main(int argc, char** argv) {
   check->add_option("--replay", stress.replay,
                     "with --stress: print configuration INDEX of the run as `uam eval` lines "
                     "(one per method) instead of running");
+  check->add_option("-o,--out", properties.out_dir,
+                    "property suite: also write check.csv, check.json and check.png/.svg here");
   check->add_flag("-q,--quiet", properties.quiet, "no progress lines on stderr");
 
   auto* crosscheck = app.add_subcommand(

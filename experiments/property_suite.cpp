@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "comparison/catalog.hpp"
+#include "experiments/canvas.hpp"
 #include "experiments/measures.hpp"
 #include "experiments/output.hpp"
 #include "experiments/sampling.hpp"
@@ -96,6 +97,8 @@ class Suite {
     return method == "sam" ? Claim::kHolds : Claim::kMeasured;
   }
 
+  // One case: `violation` against that case's `bar` (bars differ by regime). The row keeps the
+  // case with the largest violation / bar, and that case's bar.
   void record(const std::string& property, const std::string& method, double bar, double violation,
               const std::string& where) {
     const auto key = std::make_pair(property, method);
@@ -108,18 +111,22 @@ class Suite {
       row.claim = claim_of(property, method);
       row.bar = bar;
       row.smallest = HUGE_VAL;
+      row.smallest_ratio = HUGE_VAL;
       it = rows_.emplace(key, row).first;
       order_.push_back(key);
     }
     PropertyRow& row = it->second;
     if (!std::isfinite(violation)) violation = HUGE_VAL;  // NaN or Inf breaks any property
     ++row.cases;
-    if (violation > row.bar) ++row.violations;
-    if (violation >= row.worst) {
+    if (violation > bar) ++row.violations;
+    const double ratio = violation / bar;
+    if (ratio >= row.worst_ratio) {
+      row.worst_ratio = ratio;
       row.worst = violation;
+      row.bar = bar;
       row.worst_case = where;
     }
-    row.smallest = std::min(row.smallest, violation);
+    if (ratio < row.smallest_ratio) row.smallest_ratio = ratio, row.smallest = violation;
   }
 
   std::vector<Vertices<D>> poses_for(const std::string& name,
@@ -317,6 +324,41 @@ const char* claim_name(Claim c) {
   return c == Claim::kHolds ? "holds" : c == Claim::kFails ? "fails" : "measured";
 }
 
+// One dot per claimed row at log10(worst / bar): a "holds" row passes left of 0, a "fails" row
+// right of it (its smallest violation is shown for those).
+bool draw_check(const std::vector<PropertyRow>& rows, const std::string& stem, std::string* error) {
+  std::vector<const PropertyRow*> claimed;
+  for (const auto& r : rows)
+    if (r.claim != Claim::kMeasured) claimed.push_back(&r);
+  const double row_h = 15, left = 330, width = 420, top = 60;
+  Canvas c(left + width + 40, top + row_h * static_cast<double>(claimed.size()) + 70);
+  c.text({14, 24}, "uam check: each claimed property, log10(worst value / bar)", 14);
+  c.text({14, 42},
+         "holds: must lie left of 0 (blue); fails (the thesis says it does not hold): "
+         "the smallest violation, right of 0 (orange); red: the claim is broken",
+         10.5, 0.0, colours::kGrey);
+  const Axes ax(left, top, width, row_h * static_cast<double>(claimed.size()), -17, 8, 0,
+                static_cast<double>(claimed.size()));
+  c.fill_rect(ax(0, 0).x, top, ax(8, 0).x - ax(0, 0).x, row_h * static_cast<double>(claimed.size()),
+              {0.98, 0.92, 0.9});
+  for (std::size_t i = 0; i < claimed.size(); ++i) {
+    const PropertyRow& r = *claimed[i];
+    const double y = static_cast<double>(claimed.size() - i) - 0.5;
+    const double ratio = r.claim == Claim::kHolds ? r.worst_ratio : r.smallest_ratio;
+    const double x = std::clamp(ratio > 0 ? std::log10(ratio) : -17.0, -17.0, 8.0);
+    const Colour col = !r.pass                    ? colours::kRed
+                       : r.claim == Claim::kHolds ? colours::kBlue
+                                                  : colours::kOrange;
+    c.line(ax(-17, y), ax(8, y), colours::kLightGrey, 0.5);
+    c.circle(ax(x, y), 4, col);
+    c.text({left - 8, ax(0, y).y + 4},
+           r.property + "  " + r.method + "  " + std::to_string(r.dimension) + "D", 10.5, 1.0);
+  }
+  c.line(ax(0, 0), ax(0, static_cast<double>(claimed.size())), colours::kBlack, 1.2);
+  ax.draw_frame(c, "log10(worst / bar)", "", 5, false);
+  return c.save(stem, error);
+}
+
 }  // namespace
 
 std::vector<PropertyRow> run_properties(const PropertyOptions& options,
@@ -373,16 +415,31 @@ int report_properties(const std::vector<PropertyRow>& rows, const PropertyOption
     out << "every claimed property holds (" << rows.size() << " rows, " << options.configurations
         << " configurations per regime, seed " << options.seed << ")\n";
   }
-  if (!options.json_path.empty()) {
-    std::string error;
-    const nlohmann::json doc = {{"configurations_per_regime", options.configurations},
-                                {"seed", options.seed},
-                                {"fails_fraction", kFailsFraction},
-                                {"rows", j}};
-    if (!write_file_atomically(options.json_path, doc.dump(2) + "\n", &error)) {
+  const nlohmann::json doc = {{"configurations_per_regime", options.configurations},
+                              {"seed", options.seed},
+                              {"fails_fraction", kFailsFraction},
+                              {"rows", j}};
+  std::string error;
+  if (!options.json_path.empty() &&
+      !write_file_atomically(options.json_path, doc.dump(2) + "\n", &error)) {
+    err << "uam check: " << error << "\n";
+    return 2;
+  }
+  if (!options.out_dir.empty()) {
+    std::ostringstream csv;
+    csv.precision(17);
+    csv << "property,method,dimension,claim,cases,above_bar,worst,smallest,bar,pass,worst_case\n";
+    for (const PropertyRow& r : rows)
+      csv << r.property << ',' << r.method << ',' << r.dimension << ',' << claim_name(r.claim)
+          << ',' << r.cases << ',' << r.violations << ',' << r.worst << ',' << r.smallest << ','
+          << r.bar << ',' << (r.pass ? "true" : "false") << ",\"" << r.worst_case << "\"\n";
+    if (!write_file_atomically(options.out_dir + "/check.csv", csv.str(), &error) ||
+        !write_file_atomically(options.out_dir + "/check.json", doc.dump(2) + "\n", &error) ||
+        !draw_check(rows, options.out_dir + "/check", &error)) {
       err << "uam check: " << error << "\n";
       return 2;
     }
+    out << "wrote " << options.out_dir << "/check.csv, check.json, check.png, check.svg\n";
   }
   return failures ? 1 : 0;
 }

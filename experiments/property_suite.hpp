@@ -37,12 +37,13 @@ struct PropertyRow {
   std::string property, method;
   int dimension = 2;
   Claim claim = Claim::kMeasured;
-  double bar = 0.0;        // violation above which a case breaks the property
-  long cases = 0;          // cases measured
-  long violations = 0;     // cases above the bar
-  double worst = 0.0;      // largest violation
-  double smallest = 0.0;   // smallest violation
-  std::string worst_case;  // where the largest violation was seen
+  double bar = 0.0;       // the bar of the worst case (bars differ by regime)
+  long cases = 0;         // cases measured
+  long violations = 0;    // cases above the bar
+  double worst = 0.0;     // largest violation
+  double smallest = 0.0;  // smallest violation
+  double worst_ratio = 0.0, smallest_ratio = 0.0;  // largest / smallest violation over its bar
+  std::string worst_case;                          // where the largest violation was seen
   bool pass = true;
 };
 
@@ -50,6 +51,7 @@ struct PropertyOptions {
   int configurations = 40;  // per sampling regime and dimension
   unsigned seed = 1;
   std::string json_path;  // also write the table as JSON
+  std::string out_dir;    // also write check.csv, check.json and check.png / .svg there
   bool quiet = false;
 };
 
