@@ -19,17 +19,11 @@
 #include "solver/eigen_basis.hpp"
 #include "solver/kernels.hpp"
 #include "solver/matrix_function.hpp"
+#include "solver/motion_state.hpp"
+#include "solver/pencil_motion.hpp"
 #include "solver/pose.hpp"
 
 namespace uam {
-
-/// A(t) and its first two time derivatives.
-template <int D>
-struct MotionState {
-  Hom<D> pose;          // A(t)
-  Hom<D> velocity;      // A'(t)
-  Hom<D> acceleration;  // A''(t)
-};
 
 template <int D>
 class Motion {
@@ -125,13 +119,19 @@ class Motion {
 
   /// World frame F(t) = F0 A(t) and its derivatives.
   MotionState<D> state(double t) const {
+    if (pencil_) return pencil_->state(t);
     MotionState<D> s = relative_state(t);
     s.pose = f0_ * s.pose;
     s.velocity = f0_ * s.velocity;
     s.acceleration = f0_ * s.acceleration;
     return s;
   }
-  Hom<D> pose(double t) const { return f0_ * relative_pose(t); }
+  Hom<D> pose(double t) const { return pencil_ ? pencil_->pose(t) : f0_ * relative_pose(t); }
+
+  /// World frames from the pencil (F1, F0) for a nearly flat first pose (pencil_motion.hpp):
+  /// pose() and state() then use it; the relative forms keep the divided differences.
+  void use_pencil(PencilMotion<D> p) { pencil_ = std::move(p); }
+  bool uses_pencil() const { return pencil_.has_value(); }
   /// Vertex positions at t (column k: vertex k).
   Vertices<D> vertices(double t) const { return vertices_of<D>(pose(t)); }
   /// Vertex velocities and accelerations at t.
@@ -221,6 +221,7 @@ class Motion {
   // The eigenvector fast path (eigen_basis.hpp), when well conditioned: A(t) from one complex
   // exponential per eigenvalue. root_: square roots of K's eigenvalues; vp_ = V P.
   std::optional<EigenBasis<D>> basis_;
+  std::optional<PencilMotion<D>> pencil_;
   std::array<cplx, D + 1> root_{};
   CMat vp_ = CMat::Zero();
   Hom<D> gm_ = Hom<D>::Zero(), g1_ = Hom<D>::Zero();

@@ -37,7 +37,11 @@ Hom<D> relative_motion(const Hom<D>& from, const Hom<D>& to) {
 /// cond_F(E) = |E|_F |E^-1|_F of the linear part E of a frame (infinite when singular).
 template <int D>
 double frame_condition(const Hom<D>& frame) {
-  const Lin<D> e = frame.template topLeftCorner<D, D>();
+  // At unit size (cond_F is scale-invariant): the determinant of a pose of size 1e-237 would
+  // underflow to 0 and call it singular.
+  const double size = frame.template topLeftCorner<D, D>().cwiseAbs().maxCoeff();
+  if (!(size > 0.0) || !std::isfinite(size)) return HUGE_VAL;
+  const Lin<D> e = frame.template topLeftCorner<D, D>() / size;
   const double det = e.determinant();
   if (!(std::abs(det) > 0.0) || !std::isfinite(det)) return HUGE_VAL;
   const double c = e.norm() * e.inverse().norm();

@@ -98,7 +98,10 @@ Result<Motion<D>> solve_sam(const Vertices<D>& p0, const Vertices<D>& p1) {
   const auto l = principal_function<D>(relative_motion<D>((*f)[0], (*f)[1]), LogKernel(), 0.0,
                                        "G1 = F0^-1 F1", "log");
   if (!l) return l.failure();
-  return Motion<D>::steady((*f)[0], *l, well_shaped<D>(*f));
+  Motion<D> m = Motion<D>::steady((*f)[0], *l, well_shaped<D>(*f));
+  if (frame_condition<D>((*f)[0]) > thresholds::kFlatFirstPose)
+    if (auto p = PencilMotion<D>::build((*f)[0], (*f)[1], true)) m.use_pencil(*p);
+  return m;
 }
 
 template <int D>
@@ -108,7 +111,10 @@ Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1) {
   const auto k = principal_function<D>(relative_motion<D>((*f)[0], (*f)[1]), AcoshSquaredKernel(),
                                        -1.0, "G1 = F0^-1 F1", "arccosh");
   if (!k) return k.failure();
-  return Motion<D>::accelerated((*f)[0], *k, Hom<D>::Zero(), well_shaped<D>(*f));
+  Motion<D> m = Motion<D>::accelerated((*f)[0], *k, Hom<D>::Zero(), well_shaped<D>(*f));
+  if (frame_condition<D>((*f)[0]) > thresholds::kFlatFirstPose)
+    if (auto p = PencilMotion<D>::build((*f)[0], (*f)[1], false)) m.use_pencil(*p);
+  return m;
 }
 
 template <int D>

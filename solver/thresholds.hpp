@@ -53,6 +53,18 @@ inline constexpr double kMaxCancellation = 8.0;
 // so flat and needle-like poses keep the divided-difference path and its measured accuracy
 // (the stress test's near-degenerate family, docs/reliability.md).
 inline constexpr double kMaxFastFrameCondition = 1e2;
+// The pencil path for a nearly flat first pose (pencil_motion.hpp) is tried when cond_F(E0)
+// exceeds kFlatFirstPose (below it the divided differences keep their eps / h accuracy: the
+// stress runs' failures began at cond ~1e7), and accepted when it reproduces both poses within
+// kPencilBoundary eps cond_F(E0) of their size: the accuracy that conditioning allows.
+inline constexpr double kFlatFirstPose = 1e4;
+inline constexpr double kPencilBoundary = 64.0;
+// Its eigenvectors X may be far from orthogonal: a flat P0 whose flat direction turns gives a
+// complex pair of size ~1/sqrt(h) whose eigenvectors both lie near that direction (kappa(X)
+// ~1e4 at h = 4e-8). Each column is formed from F1 where its eigenvalue is large, so the error
+// is ~kappa(X) eps of the poses' size (2e-10 at the bar below), far inside eps cond_F(E0).
+inline constexpr double kMaxPencilBasisCondition = 1e6;
+
 // A computed eigenvector is accepted when |X v - lambda v| <= kBasisResidual eps |X| |v|.
 inline constexpr double kBasisResidual = 64.0;
 

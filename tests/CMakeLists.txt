@@ -15,6 +15,7 @@ add_executable(uam_tests
   test_existence.cpp
   test_existence_map.cpp
   test_figures.cpp
+  test_flat_first_pose.cpp
   test_frames.cpp
   test_golden.cpp
   test_measures.cpp
