@@ -141,6 +141,16 @@ std::string comparison_answer(const std::string& id, const std::string& name, co
     throw InputError{motion.failure().message};
   if (!motion)
     return failure_line(id, reason_name(motion.failure().reason), motion.failure().message);
+  // bisam's inner SAM is checked at sample times only (comparison/sam_splines.hpp): a time
+  // between them where it does not exist gives no real pose.
+  for (double t : times)
+    if (!(*motion)->pose(t).allFinite()) {
+      std::ostringstream msg;
+      msg.precision(17);
+      msg << name << " has no real pose at t = " << t
+          << " (an inner SAM of its construction does not exist there)";
+      return failure_line(id, "no-real-solution", msg.str());
+    }
   std::string out =
       motion_line(id, times, [&](double t) { return vertices_of<D>((*motion)->pose(t)); });
   *exists = true;
