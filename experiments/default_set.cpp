@@ -37,6 +37,8 @@ int run_experiment_set(const ExperimentSetOptions& o, std::ostream& out, std::os
     std::ostringstream log;
     MapOptions m;
     m.out_dir = o.out_dir + "/map";
+    m.nx = o.map_nx;
+    m.ny = o.map_ny;
     m.quiet = o.quiet;
     step("existence maps", run_map(m, log, err));
     for (const char* dist : {"uniform-vertices", "near-rigid"}) {

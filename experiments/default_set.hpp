@@ -15,6 +15,7 @@ struct ExperimentSetOptions {
   std::string out_dir = "results";
   std::int64_t monte_carlo = 20000;  // configurations per dimension and distribution
   int check_configurations = 40;
+  int map_nx = 161, map_ny = 121;  // existence-map cells per axis
   bool quiet = false;
 };
 

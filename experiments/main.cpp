@@ -179,6 +179,10 @@ int main(int argc, char** argv) {
                    "property-suite configurations per regime")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
+  std::vector<int> set_grid;
+  experiments->add_option("--grid", set_grid, "existence-map cells along x and y (default 161 121)")
+      ->expected(2)
+      ->check(CLI::Range(4, 4000));
   experiments->add_flag("-q,--quiet", set_options.quiet, "no progress lines on stderr");
 
   CLI11_PARSE(app, argc, argv);
@@ -223,7 +227,10 @@ int main(int argc, char** argv) {
     }
     return uam::run_map(map_options, std::cout, std::cerr);
   }
-  if (*experiments) return uam::run_experiment_set(set_options, std::cout, std::cerr);
+  if (*experiments) {
+    if (set_grid.size() == 2) set_options.map_nx = set_grid[0], set_options.map_ny = set_grid[1];
+    return uam::run_experiment_set(set_options, std::cout, std::cerr);
+  }
   if (*figure) return uam::run_figures(figure_options, std::cout, std::cerr);
   if (*compare) return uam::run_compare(compare_options, std::cout, std::cerr);
   if (*demo) return uam::run_demo(demo_options, std::cout, std::cerr);

@@ -158,11 +158,14 @@ std::optional<PencilMotion<D>> PencilMotion<D>::build(const Hom<D>& f0, const Ho
   m.lambda_[D] = 1.0;
   m.theta_[D] = 0.0;
   m.x_inv_ = x.inverse();
-  if (!m.x_inv_.allFinite() || !((x * m.x_inv_ - CMat::Identity()).cwiseAbs().maxCoeff() <= 1e-12))
-    return std::nullopt;
+  if (!m.x_inv_.allFinite()) return std::nullopt;
   const double kappa =
       x.cwiseAbs().rowwise().sum().maxCoeff() * m.x_inv_.cwiseAbs().rowwise().sum().maxCoeff();
   if (!(kappa <= thresholds::kMaxPencilBasisCondition)) return std::nullopt;
+  // An inverse to the accuracy its condition allows (a singular X gives garbage, not this).
+  if (!((x * m.x_inv_ - CMat::Identity()).cwiseAbs().maxCoeff() <=
+        thresholds::kBasisResidual * thresholds::kEps * kappa))
+    return std::nullopt;
   for (int i = 0; i <= D; ++i) {
     m.from_f1_[i] = std::abs(m.lambda_[i]) > 1.0;
     m.columns_.col(i) = (m.from_f1_[i] ? f1 : f0).template cast<cplx>() * x.col(i);

@@ -42,5 +42,8 @@ add_test(NAME PropertySuite.DefaultRun COMMAND uam check --quiet)
 
 # The README's main experiment, smaller: every part runs and every check passes.
 add_test(NAME DefaultExperimentSet.RunsEveryPart
-         COMMAND uam experiments --quiet --monte-carlo 2000 --check-configurations 5
+         COMMAND uam experiments --quiet --monte-carlo 2000 --check-configurations 5 --grid 40 30
                  --out ${CMAKE_CURRENT_BINARY_DIR}/default-set)
+# The full default runs of the drivers take minutes under the sanitizers, whose build runs the
+# same code through the small gtest cases instead (scripts/test-sanitizers.sh skips "long").
+set_tests_properties(PropertySuite.DefaultRun DefaultExperimentSet.RunsEveryPart PROPERTIES LABELS long)
