@@ -1,14 +1,10 @@
 // Truncated power series in one complex variable: the Taylor coefficients of a function about a
 // centre, propagated through +, *, /, powers and exp. Used only for the Taylor coefficients
 // that clustered eigenvalues need (solver/kernels.cpp); cost O(order^2) per operation.
-// Coefficients live in a fixed array (no allocation; the order never exceeds
-// thresholds::kMaxTaylorOrder), and the inner products multiply complex numbers by hand: the
-// operator* of std::complex calls the IEEE-complete __muldc3, which dominated the solve time.
 #pragma once
 
-#include <array>
+#include <vector>
 
-#include "solver/thresholds.hpp"
 #include "solver/types.hpp"
 
 namespace uam {
@@ -16,10 +12,7 @@ namespace uam {
 class Jet {
  public:
   /// The series c + 0 eps + ... to `order` (coefficients 0..order).
-  Jet(int order, cplx c) : n_(order) {
-    for (int k = 1; k <= order; ++k) a_[k] = 0.0;
-    a_[0] = c;
-  }
+  Jet(int order, cplx c) : a_(order + 1, cplx(0.0)) { a_[0] = c; }
   /// The identity centred at `c`: c + eps.
   static Jet variable(int order, cplx c) {
     Jet j(order, c);
@@ -27,7 +20,7 @@ class Jet {
     return j;
   }
 
-  int order() const { return n_; }
+  int order() const { return static_cast<int>(a_.size()) - 1; }
   cplx operator[](int k) const { return a_[k]; }
   cplx& operator[](int k) { return a_[k]; }
 
@@ -40,25 +33,22 @@ class Jet {
     return x;
   }
   friend Jet operator*(cplx s, Jet x) {
-    for (int k = 0; k <= x.n_; ++k) x.a_[k] = mul(s, x.a_[k]);
+    for (auto& v : x.a_) v *= s;
     return x;
   }
   friend Jet operator*(const Jet& x, const Jet& y) {
     Jet r(x.order(), 0.0);
-    for (int k = 0; k <= x.order(); ++k) {
-      double re = 0.0, im = 0.0;
-      for (int i = 0; i <= k; ++i) fma_into(x.a_[i], y.a_[k - i], &re, &im);
-      r.a_[k] = cplx(re, im);
-    }
+    for (int k = 0; k <= x.order(); ++k)
+      for (int i = 0; i <= k; ++i) r.a_[k] += x.a_[i] * y.a_[k - i];
     return r;
   }
   /// x / y, requires y[0] != 0.
   friend Jet operator/(const Jet& x, const Jet& y) {
     Jet r(x.order(), 0.0);
     for (int k = 0; k <= x.order(); ++k) {
-      double re = 0.0, im = 0.0;
-      for (int i = 1; i <= k; ++i) fma_into(y.a_[i], r.a_[k - i], &re, &im);
-      r.a_[k] = (x.a_[k] - cplx(re, im)) / y.a_[0];
+      cplx v = x.a_[k];
+      for (int i = 1; i <= k; ++i) v -= y.a_[i] * r.a_[k - i];
+      r.a_[k] = v / y.a_[0];
     }
     return r;
   }
@@ -67,9 +57,9 @@ class Jet {
   friend Jet pow(const Jet& x, double alpha) {
     Jet r(x.order(), std::pow(x.a_[0], alpha));
     for (int k = 1; k <= x.order(); ++k) {
-      double re = 0.0, im = 0.0;
-      for (int i = 1; i <= k; ++i) fma_into((alpha * i - (k - i)) * x.a_[i], r.a_[k - i], &re, &im);
-      r.a_[k] = cplx(re, im) / (double(k) * x.a_[0]);
+      cplx v = 0.0;
+      for (int i = 1; i <= k; ++i) v += (alpha * i - (k - i)) * x.a_[i] * r.a_[k - i];
+      r.a_[k] = v / (double(k) * x.a_[0]);
     }
     return r;
   }
@@ -77,9 +67,9 @@ class Jet {
   friend Jet exp(const Jet& x) {
     Jet r(x.order(), std::exp(x.a_[0]));
     for (int k = 1; k <= x.order(); ++k) {
-      double re = 0.0, im = 0.0;
-      for (int i = 1; i <= k; ++i) fma_into(double(i) * x.a_[i], r.a_[k - i], &re, &im);
-      r.a_[k] = cplx(re, im) / double(k);
+      cplx v = 0.0;
+      for (int i = 1; i <= k; ++i) v += double(i) * x.a_[i] * r.a_[k - i];
+      r.a_[k] = v / double(k);
     }
     return r;
   }
@@ -91,18 +81,7 @@ class Jet {
   }
 
  private:
-  static cplx mul(cplx a, cplx b) {
-    return cplx(a.real() * b.real() - a.imag() * b.imag(),
-                a.real() * b.imag() + a.imag() * b.real());
-  }
-  // (re, im) += a b, the plain formula (finite inputs: no IEEE infinity recovery needed).
-  static void fma_into(cplx a, cplx b, double* re, double* im) {
-    *re += a.real() * b.real() - a.imag() * b.imag();
-    *im += a.real() * b.imag() + a.imag() * b.real();
-  }
-
-  int n_;
-  std::array<cplx, thresholds::kMaxTaylorOrder + 1> a_;
+  std::vector<cplx> a_;
 };
 
 }  // namespace uam
