@@ -185,10 +185,10 @@ TEST(Eval, ComparisonMotionsAnswerThroughTheSameContract) {
   const std::string four =
       "[[[0,0],[1,0],[0,1]], [[1,0.5],[1.5,1.2],[0.4,1.1]], [[2,2],[2,3],[1,2]], "
       "[[3,1],[4,1],[3,2]]]";
-  const std::string in = case_line("a", "polyuam", four, "[0, 0.5, 1]") +
-                         case_line("b", "lerp", "[[[0,0],[1,0],[0,1]], [[2,0],[4,0],[2,2]]]",
-                                   "[0.5]") +
-                         case_line("c", "polar", "[[[0,0],[1,0],[0,1]], [[0,0],[-1,0],[0,1]]]");
+  const std::string in =
+      case_line("a", "polyuam", four, "[0, 0.5, 1]") +
+      case_line("b", "lerp", "[[[0,0],[1,0],[0,1]], [[2,0],[4,0],[2,2]]]", "[0.5]") +
+      case_line("c", "polar", "[[[0,0],[1,0],[0,1]], [[0,0],[-1,0],[0,1]]]");
   const auto r = testing::run_process(testing::uam_binary() + " eval", in);
   EXPECT_EQ(r.exit_status, 0);
   const auto a = answers(r.out);
@@ -197,7 +197,7 @@ TEST(Eval, ComparisonMotionsAnswerThroughTheSameContract) {
   EXPECT_NEAR(a[0]["frames"][2][1][0].get<double>(), 4.0, 1e-12);  // P3 at t = 1
   ASSERT_TRUE(a[1]["exists"].get<bool>());
   EXPECT_EQ(a[1]["frames"][0][1][0].get<double>(), 2.5);  // (1 + 4) / 2
-  EXPECT_FALSE(a[2]["exists"].get<bool>());  // a mirror image
+  EXPECT_FALSE(a[2]["exists"].get<bool>());               // a mirror image
   EXPECT_EQ(a[2]["reason"], "no-real-solution");
 }
 
