@@ -109,8 +109,6 @@ void draw_motion(Canvas& c, const Axes& ax, const AnyMotion<D>& m, Colour colour
   }
 }
 
-template Pt view_of<2>(const Eigen::Vector2d&);
-template Pt view_of<3>(const Eigen::Vector3d&);
 template std::array<double, 4> view_bounds<2>(const std::vector<const AnyMotion<2>*>&,
                                               const std::vector<Vertices<2>>&);
 template std::array<double, 4> view_bounds<3>(const std::vector<const AnyMotion<3>*>&,
