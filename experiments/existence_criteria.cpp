@@ -3,6 +3,8 @@
 #include <array>
 #include <cmath>
 
+#include "solver/thresholds.hpp"
+
 namespace uam {
 
 const char* cell_class_name(CellClass c) {
@@ -44,7 +46,8 @@ Eigen::Matrix2d edges(const Vertices<2>& p) {
 // (solver/thresholds.hpp kDegeneratePose, the definition of a degenerate pose in the README).
 bool degenerate(const Vertices<2>& p) {
   const Eigen::Matrix2d e = edges(p);
-  return !(std::abs(e.determinant()) >= 1e-10 * e.col(0).norm() * e.col(1).norm());
+  return !(std::abs(e.determinant()) >=
+           thresholds::kDegeneratePose * e.col(0).norm() * e.col(1).norm());
 }
 
 // The class of "no real eigenvalue of m in (-inf, cut]" with branch point `cut`.

@@ -533,10 +533,7 @@ std::vector<Vertices<D>> draw_configuration(const std::string& dist, std::mt1993
     Eigen::Matrix<double, D, 1> t;
     for (int i = 0; i < D; ++i) t(i) = n(rng);
     const Hom<D> g = sampling::affine<D>(s.rotation(s.uniform(-kPi, kPi)) * stretch, t);
-    Vertices<D> next;
-    for (int i = 0; i <= D; ++i)
-      next.col(i) = (g * p.back().col(i).homogeneous()).template head<D>();
-    p.push_back(next);
+    p.push_back(sampling::transformed<D>(g, p.back()));
   }
   return p;  // P0, Pm, P1 (sam, uam-rest: P0 and P1 = p[2])
 }

@@ -167,11 +167,7 @@ class Suite {
         sampler_.rotation(sampler_.uniform(-3.0, 3.0)) * sampler_.perturbed_identity(0.3),
         Eigen::Matrix<double, D, 1>::Constant(sampler_.uniform(-1.0, 1.0) * scale));
     std::vector<Vertices<D>> moved_poses;
-    for (const auto& p : poses) {
-      Vertices<D> q;
-      for (int k = 0; k <= D; ++k) q.col(k) = (w * p.col(k).homogeneous()).template head<D>();
-      moved_poses.push_back(q);
-    }
+    for (const auto& p : poses) moved_poses.push_back(sampling::transformed<D>(w, p));
     if (const auto mw = make_(name, moved_poses)) {
       double err = 0.0;
       for (double t : kTimes)
@@ -233,13 +229,10 @@ class Suite {
       const double s = std::exp(sampler_.uniform(-1.0, 1.0));
       for (const bool similar : {false, true}) {
         const Hom<D> w = sampling::affine<D>(similar ? Lin<D>(s * r) : r, t);
-        Vertices<D> p1;
-        for (int k = 0; k <= D; ++k) p1.col(k) = (w * p0.col(k).homogeneous()).template head<D>();
+        const Vertices<D> p1 = sampling::transformed<D>(w, p0);
         const Hom<D> half = sampling::affine<D>(sampler_.rotation(sampler_.uniform(-1.0, 1.0)),
                                                 Eigen::Matrix<double, D, 1>::Constant(0.3));
-        Vertices<D> pm;
-        for (int k = 0; k <= D; ++k)
-          pm.col(k) = (half * p0.col(k).homogeneous()).template head<D>();
+        const Vertices<D> pm = sampling::transformed<D>(half, p0);
         const std::string where =
             std::string(similar ? "similar" : "rigid") + " #" + std::to_string(i);
         for (const MotionKind& kind : motion_kinds()) {
@@ -266,8 +259,7 @@ class Suite {
       const Hom<D> w = sampling::affine<D>(
           sampler_.rotation(sampler_.uniform(-3.0, 3.0)),
           Eigen::Matrix<double, D, 1>(sampler_.normal(), sampler_.normal(), sampler_.normal()));
-      Vertices<D> p1;
-      for (int k = 0; k <= D; ++k) p1.col(k) = (w * p0.col(k).homogeneous()).template head<D>();
+      const Vertices<D> p1 = sampling::transformed<D>(w, p0);
       const auto sam = make_("sam", {p0, p1});
       const auto f0 = world_from_local<D>(p0, "P0"), f1 = world_from_local<D>(p1, "P1");
       if (!sam || !f0 || !f1) continue;

@@ -81,6 +81,14 @@ double scale_of(const std::vector<Vertices<D>>& poses) {
   return std::max((hi - lo).norm(), m);
 }
 
+/// The vertices of `p` mapped by the world affinity `w` (cf. moved(), which applies G in the
+/// local frame of a pose).
+template <int D>
+Vertices<D> transformed(const Hom<D>& w, const Vertices<D>& p) {
+  return ((w.template topLeftCorner<D, D>() * p).colwise() + w.template topRightCorner<D, 1>())
+      .eval();
+}
+
 /// Vertices of the pose F0 G, for the frame F0 of `p0` and a relative motion G.
 template <int D>
 Vertices<D> moved(const Vertices<D>& p0, const Hom<D>& g);
