@@ -21,7 +21,8 @@ template <int D>
 struct EigenBasis {
   using CMat = Eigen::Matrix<cplx, D + 1, D + 1>;
   CMat p, p_inv;                  // X = P diag(value) P^-1
-  std::array<cplx, D + 1> value;  // value[D] = 0, the corner
+  std::array<cplx, D + 1> value;  // value[D]: the corner
+  bool pair = false;              // value[1] = conj value[0], column 1 = conj column 0
 };
 
 template <int D>
@@ -32,6 +33,7 @@ std::optional<EigenBasis<D>> eigen_basis(const Hom<D>& x, const Spectrum& s) {
   const double x_norm = x.cwiseAbs().rowwise().sum().maxCoeff();
   if (!(x_norm > 0.0) || !std::isfinite(x_norm)) return std::nullopt;
   EigenBasis<D> b;
+  b.pair = s.has_pair;
   b.p = CMat::Zero();
   for (int k = 0; k < D; ++k) {
     const cplx lambda = s.node[k];

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "solver/existence.hpp"
+#include "solver/hyperbolic.hpp"
 #include "solver/thresholds.hpp"
 
 namespace uam {
@@ -45,12 +46,11 @@ std::optional<Failure> out_of_range(const Hom<D>& m, const std::string& what) {
                      "its range"};
 }
 
-// The principal f(X) of a homogeneous X (corner 1) whose f has the branch cut (-inf, cut_end],
-// or the failure naming the eigenvalue on the cut. The result's corner is f(1) = 0 (log and
-// arccosh^2 both vanish at 1).
+// The spectrum of a homogeneous X (corner 1) whose function f has the branch cut
+// (-inf, cut_end], or the failure naming the eigenvalue on the cut.
 template <int D>
-Result<Hom<D>> principal_function(const Hom<D>& x, const Kernel& f, double cut_end,
-                                  const std::string& matrix, const std::string& function) {
+Result<Spectrum> spectrum_off_cut(const Hom<D>& x, double cut_end, const std::string& matrix,
+                                  const std::string& function) {
   if (auto fail = out_of_range<D>(x, matrix)) return *fail;
   const Spectrum s = homogeneous_spectrum<D>(x);
   for (int k = 0; k < s.size; ++k)
@@ -61,6 +61,14 @@ Result<Hom<D>> principal_function(const Hom<D>& x, const Kernel& f, double cut_e
   Spectrum linear = s;
   linear.size = D;
   if (auto fail = branch_cut_failure(linear, cut_end, matrix, function)) return *fail;
+  return s;
+}
+
+// The principal f(X) by divided differences on the spectrum s of X (spectrum_off_cut). The
+// result's corner is f(1) = 0 (log and arccosh^2 both vanish at 1).
+template <int D>
+Result<Hom<D>> principal_function(const Hom<D>& x, const Spectrum& s, const Kernel& f,
+                                  const std::string& matrix, const std::string& function) {
   const Hom<D> fx = with_last_row<D>(HomogeneousFunction<D>(x, s)(f), 0.0);
   if (auto fail = out_of_range<D>(fx, function + " of " + matrix)) return *fail;
   return fx;
@@ -69,10 +77,14 @@ Result<Hom<D>> principal_function(const Hom<D>& x, const Kernel& f, double cut_e
 // Frames of the poses, or the first failure (names: "pose 0", "pose 1", ...).
 template <int D>
 Result<std::vector<Hom<D>>> frames_of(const std::vector<const Vertices<D>*>& poses) {
+  static const std::string kPairNames[] = {"pose 0", "pose 1"};
+  static const std::string kTripleNames[] = {"pose 0", "pose 1 (the intermediate pose)", "pose 2"};
   std::vector<Hom<D>> frames;
+  frames.reserve(poses.size());
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    std::string name = "pose " + std::to_string(i);
-    if (poses.size() == 3 && i == 1) name += " (the intermediate pose)";
+    const std::string name = poses.size() == 2   ? kPairNames[i]
+                             : poses.size() == 3 ? kTripleNames[i]
+                                                 : "pose " + std::to_string(i);
     auto f = world_from_local<D>(*poses[i], name);
     if (!f) return f.failure();
     frames.push_back(*f);
@@ -89,18 +101,49 @@ bool well_shaped(const std::vector<Hom<D>>& frames) {
   return true;
 }
 
+// The eigenbasis of X = G1 or c, with X's eigenvalues on its diagonal, where the eigenvector
+// path applies (every frame well shaped, the basis well conditioned: eigen_basis.hpp): then
+// log X and arccosh X are P diag(log lambda) P^-1 and P diag(arccosh lambda) P^-1, one scalar
+// function per eigenvalue (pair), and the motion is evaluated on the same basis.
+template <int D>
+std::optional<EigenBasis<D>> relative_basis(const Hom<D>& x, const Spectrum& s,
+                                            const std::vector<Hom<D>>& frames) {
+  if (!well_shaped<D>(frames)) return std::nullopt;
+  return eigen_basis<D>(x, s);
+}
+
+// theta_i = arccosh lambda_i (principal, Re >= 0) of the basis's eigenvalues; the corner's
+// lambda = 1 gives theta = 0 exactly.
+template <int D>
+std::array<cplx, D + 1> principal_acosh(const EigenBasis<D>& b) {
+  std::array<cplx, D + 1> theta;
+  for (int i = 0; i <= D; ++i) theta[i] = hyperbolic::principal_acosh(b.value[i]);
+  return theta;
+}
+
 }  // namespace
 
 template <int D>
 Result<Motion<D>> solve_sam(const Vertices<D>& p0, const Vertices<D>& p1) {
   const auto f = frames_of<D>({&p0, &p1});
   if (!f) return f.failure();
-  const auto l = principal_function<D>(relative_motion<D>((*f)[0], (*f)[1]), LogKernel(), 0.0,
-                                       "G1 = F0^-1 F1", "log");
+  const Hom<D>&f0 = (*f)[0], &f1 = (*f)[1];
+  const Hom<D> g1 = relative_motion<D>(f0, f1);
+  const std::string matrix = "G1 = F0^-1 F1";
+  const auto s = spectrum_off_cut<D>(g1, 0.0, matrix, "log");
+  if (!s) return s.failure();
+  if (auto b = relative_basis<D>(g1, *s, *f)) {
+    for (cplx& z : b->value) z = LogKernel().value(z);
+    b->value[D] = 0.0;  // log of the corner 1
+    Motion<D> m = Motion<D>::steady_on(f0, *b);
+    if (auto fail = out_of_range<D>(m.local_velocity(), "log of " + matrix)) return *fail;
+    return m;
+  }
+  const auto l = principal_function<D>(g1, *s, LogKernel(), matrix, "log");
   if (!l) return l.failure();
-  Motion<D> m = Motion<D>::steady((*f)[0], *l, well_shaped<D>(*f));
-  if (frame_condition<D>((*f)[0]) > thresholds::kFlatFirstPose)
-    if (auto p = PencilMotion<D>::build((*f)[0], (*f)[1], true)) m.use_pencil(*p);
+  Motion<D> m = Motion<D>::steady(f0, *l, false);
+  if (frame_condition<D>(f0) > thresholds::kFlatFirstPose)
+    if (auto p = PencilMotion<D>::build(f0, f1, true)) m.use_pencil(*p);
   return m;
 }
 
@@ -108,12 +151,24 @@ template <int D>
 Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1) {
   const auto f = frames_of<D>({&p0, &p1});
   if (!f) return f.failure();
-  const auto k = principal_function<D>(relative_motion<D>((*f)[0], (*f)[1]), AcoshSquaredKernel(),
-                                       -1.0, "G1 = F0^-1 F1", "arccosh");
+  const Hom<D>&f0 = (*f)[0], &f1 = (*f)[1];
+  const Hom<D> g1 = relative_motion<D>(f0, f1);
+  const std::string matrix = "G1 = F0^-1 F1";
+  const auto s = spectrum_off_cut<D>(g1, -1.0, matrix, "arccosh");
+  if (!s) return s.failure();
+  if (auto b = relative_basis<D>(g1, *s, *f)) {
+    // K = arccosh(G1)^2: eigenvalues theta_i^2, roots theta_i.
+    const std::array<cplx, D + 1> theta = principal_acosh<D>(*b);
+    for (int i = 0; i <= D; ++i) b->value[i] = theta[i] * theta[i];
+    Motion<D> m = Motion<D>::from_rest_on(f0, *b, theta);
+    if (auto fail = out_of_range<D>(m.local_acceleration(), "arccosh of " + matrix)) return *fail;
+    return m;
+  }
+  const auto k = principal_function<D>(g1, *s, AcoshSquaredKernel(), matrix, "arccosh");
   if (!k) return k.failure();
-  Motion<D> m = Motion<D>::accelerated((*f)[0], *k, Hom<D>::Zero(), well_shaped<D>(*f));
-  if (frame_condition<D>((*f)[0]) > thresholds::kFlatFirstPose)
-    if (auto p = PencilMotion<D>::build((*f)[0], (*f)[1], false)) m.use_pencil(*p);
+  Motion<D> m = Motion<D>::accelerated(f0, *k, Hom<D>::Zero(), false);
+  if (frame_condition<D>(f0) > thresholds::kFlatFirstPose)
+    if (auto p = PencilMotion<D>::build(f0, f1, false)) m.use_pencil(*p);
   return m;
 }
 
@@ -126,21 +181,35 @@ Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
   // c = Fm^-1 (F0 + F1) / 2 = (Gm0 + Gm1) / 2 with Gmk = Fm^-1 Fk: both relative motions
   // difference their origins first (relative_motion).
   const Hom<D> c = 0.5 * (relative_motion<D>(fm, f0) + relative_motion<D>(fm, f1));
-  const auto theta2 =
-      principal_function<D>(c, AcoshSquaredKernel(), -1.0, "c = Fm^-1 (F0 + F1) / 2", "arccosh");
+  const std::string matrix = "c = Fm^-1 (F0 + F1) / 2";
+  const auto s = spectrum_off_cut<D>(c, -1.0, matrix, "arccosh");
+  if (!s) return s.failure();
+  const Hom<D> gm = relative_motion<D>(f0, fm);
+  if (auto fail = out_of_range<D>(gm, "Gm = F0^-1 Fm")) return *fail;
+  const Hom<D> g1 = relative_motion<D>(f0, f1);
+  if (auto fail = out_of_range<D>(g1, "G1 = F0^-1 F1")) return *fail;
+  if (auto b = relative_basis<D>(c, *s, *f)) {
+    // K = 4 arccosh(c)^2: eigenvalues (2 theta_i)^2, roots 2 theta_i.
+    std::array<cplx, D + 1> root = principal_acosh<D>(*b);
+    for (int i = 0; i <= D; ++i) {
+      root[i] *= 2.0;
+      b->value[i] = root[i] * root[i];
+    }
+    Motion<D> m = Motion<D>::through_midpoint_on(f0, *b, root, gm, g1);
+    if (auto fail = out_of_range<D>(m.local_acceleration(), "arccosh of " + matrix)) return *fail;
+    if (auto fail = out_of_range<D>(m.initial_velocity(), "the initial velocity V")) return *fail;
+    return m;
+  }
+  const auto theta2 = principal_function<D>(c, *s, AcoshSquaredKernel(), matrix, "arccosh");
   if (!theta2) return theta2.failure();
   const Hom<D> k = 4.0 * *theta2;
   // V = A'(0) = (Gm - c) S(1/2)^-1 = Gm R'(0) - R'(-1/2), R'(a) = sqrt K cosh(a sqrt K) /
   // sinh(sqrt K / 2) (motion.hpp), with no inverse of S(1/2).
   const HomogeneousFunction<D> of_k(k, homogeneous_spectrum<D>(k));
-  const Hom<D> gm = relative_motion<D>(f0, fm);
-  if (auto fail = out_of_range<D>(gm, "Gm = F0^-1 Fm")) return *fail;
   const Hom<D> v = with_last_row<D>(
       gm * of_k(SinhRatioKernel(0.0, 0.5, true)) - of_k(SinhRatioKernel(-0.5, 0.5, true)), 0.0);
   if (auto fail = out_of_range<D>(v, "the initial velocity V")) return *fail;
-  const Hom<D> g1 = relative_motion<D>(f0, f1);
-  if (auto fail = out_of_range<D>(g1, "G1 = F0^-1 F1")) return *fail;
-  return Motion<D>::accelerated_through_midpoint(f0, k, v, gm, g1, well_shaped<D>(*f));
+  return Motion<D>::accelerated_through_midpoint(f0, k, v, gm, g1, false);
 }
 
 namespace {

@@ -37,7 +37,7 @@ inline constexpr int kMaxTaylorOrder = 64;
 /// |t^2 u| stays below this: their series terms peak near 45 times the result, losing < 2 digits.
 inline constexpr double kEntireSeriesAtZero = 32.0;
 
-// The eigenvector fast path of motion evaluation (eigen_basis.hpp) rounds like
+// The eigenvector path of solving and evaluation (eigen_basis.hpp) rounds like
 // eps kappa(P) gamma, kappa(P) = |P| |P^-1| (infinity norm) of the eigenvector matrix and gamma
 // the cancellation of C + V S at the poses; it is used only where kappa(P) <= kMaxBasisCondition
 // and gamma <= kMaxCancellation, so that the bound stays at 512 eps = 1.1e-13 of the poses'
