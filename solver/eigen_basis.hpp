@@ -1,17 +1,22 @@
-// The eigenvectors of a homogeneous X = [[M, t], [0, c]] (G1 or c with corner 1, L or K with
-// corner 0) in closed form, for f(X) = P f(Lambda) P^-1 where they are well conditioned: one
-// scalar function value per eigenvalue (pair) instead of divided differences.
-//   eigenvalue lambda of M:  [v; 0] with v from (M - lambda I): in 2D the larger of
+// The eigenvectors of the linear block M of a homogeneous X = [[M, x], [0, corner]] in closed
+// form, for functions of X through one scalar function value per eigenvalue (pair):
+//   f(X) = [[Q f(Lambda) Q^-1, Q f[Lambda, corner] Q^-1 x], [0, f(corner)]]
+// (MATH.md, divided-difference structure of homogeneous matrices; hyperbolic.hpp's Lifted
+// pairs). Only M's eigenvectors enter, so an eigenvalue of M near the corner (a motion that
+// nearly fixes a direction) costs nothing in conditioning.
+//   eigenvalue lambda of M:  v from the rows of (M - lambda I): in 2D the larger of
 //                            (m01, lambda - m00) and (lambda - m11, m10); in 3D the largest
 //                            cross product of two rows;
-//   the corner c:            [-(M - c I)^-1 t; 1].
-// Accepted only when every residual is at rounding level and kappa(P) is small
-// (thresholds.hpp); otherwise the caller keeps the divided-difference path.
+//   M = tau I up to rounding: Q = I (f(M) = f(tau) I for a matrix within
+//                            kBasisResidual eps |M| of M).
+// Accepted only when every residual is at rounding level and kappa(Q) is small (thresholds.hpp);
+// otherwise the caller keeps the divided-difference path.
 #pragma once
 
+#include <array>
 #include <optional>
 
-#include "solver/kernels.hpp"
+#include "solver/hyperbolic.hpp"
 #include "solver/spectrum.hpp"
 #include "solver/thresholds.hpp"
 
@@ -19,30 +24,40 @@ namespace uam {
 
 template <int D>
 struct EigenBasis {
-  using CMat = Eigen::Matrix<cplx, D + 1, D + 1>;
-  CMat p, p_inv;                  // X = P diag(value) P^-1
-  std::array<cplx, D + 1> value;  // value[D]: the corner
-  bool pair = false;              // value[1] = conj value[0], column 1 = conj column 0
+  using CLin = Eigen::Matrix<cplx, D, D>;
+  using CVec = Eigen::Matrix<cplx, D, 1>;
+  CLin q, q_inv;                // M = Q diag(value) Q^-1
+  std::array<cplx, D> value{};  // the eigenvalues of M
+  bool pair = false;            // value[1] = conj value[0], column 1 = conj column 0
 };
 
+/// The eigenbasis of the DxD block M, given its eigenvalues (the first D nodes of s).
 template <int D>
-std::optional<EigenBasis<D>> eigen_basis(const Hom<D>& x, const Spectrum& s) {
-  using CMat = typename EigenBasis<D>::CMat;
-  using CVec = Eigen::Matrix<cplx, D, 1>;
-  const Lin<D> m = x.template topLeftCorner<D, D>();
-  const double x_norm = x.cwiseAbs().rowwise().sum().maxCoeff();
-  if (!(x_norm > 0.0) || !std::isfinite(x_norm)) return std::nullopt;
+std::optional<EigenBasis<D>> eigen_basis(const Lin<D>& m, const Spectrum& s) {
+  using CLin = typename EigenBasis<D>::CLin;
+  using CVec = typename EigenBasis<D>::CVec;
+  const double m_norm = m.cwiseAbs().rowwise().sum().maxCoeff();
+  if (!(m_norm > 0.0) || !std::isfinite(m_norm)) return std::nullopt;
+  const double residual_bar = thresholds::kBasisResidual * thresholds::kEps * m_norm;
   EigenBasis<D> b;
   b.pair = s.has_pair;
-  b.p = CMat::Zero();
+  // Nearly scalar M (a similarity's c, a pure translation's G1): any basis is an eigenbasis of
+  // the scalar matrix tau I within rounding of M.
+  const double tau = m.trace() / D;
+  if ((m - tau * Lin<D>::Identity()).cwiseAbs().rowwise().sum().maxCoeff() <= residual_bar) {
+    b.q = b.q_inv = CLin::Identity();
+    b.value.fill(tau);
+    b.pair = false;
+    return b;
+  }
+  const CLin mc = m.template cast<cplx>();
   for (int k = 0; k < D; ++k) {
     const cplx lambda = s.node[k];
-    const Eigen::Matrix<cplx, D, D> n =
-        m.template cast<cplx>() - lambda * Eigen::Matrix<cplx, D, D>::Identity();
+    const CLin n = mc - lambda * CLin::Identity();
     CVec v;
     if constexpr (D == 2) {
       const CVec a(n(0, 1), -n(0, 0)), c(-n(1, 1), n(1, 0));
-      v = a.cwiseAbs().maxCoeff() >= c.cwiseAbs().maxCoeff() ? a : c;
+      v = a.cwiseAbs2().maxCoeff() >= c.cwiseAbs2().maxCoeff() ? a : c;
     } else {
       // The bilinear cross product (Eigen's cross() conjugates complex vectors): r . v = 0.
       auto cross = [](const CVec& a, const CVec& c) {
@@ -52,47 +67,77 @@ std::optional<EigenBasis<D>> eigen_basis(const Hom<D>& x, const Spectrum& s) {
       const CVec r0 = n.row(0).transpose(), r1 = n.row(1).transpose(), r2 = n.row(2).transpose();
       const CVec c01 = cross(r0, r1), c02 = cross(r0, r2), c12 = cross(r1, r2);
       v = c01;
-      if (c02.cwiseAbs().maxCoeff() > v.cwiseAbs().maxCoeff()) v = c02;
-      if (c12.cwiseAbs().maxCoeff() > v.cwiseAbs().maxCoeff()) v = c12;
+      if (c02.cwiseAbs2().maxCoeff() > v.cwiseAbs2().maxCoeff()) v = c02;
+      if (c12.cwiseAbs2().maxCoeff() > v.cwiseAbs2().maxCoeff()) v = c12;
     }
-    const double size = v.cwiseAbs().maxCoeff();
+    const double size = std::sqrt(v.cwiseAbs2().maxCoeff());
     if (!(size > 0.0) || !std::isfinite(size)) return std::nullopt;
     v /= size;
-    const double residual = (m.template cast<cplx>() * v - lambda * v).cwiseAbs().maxCoeff();
-    if (!(residual <= thresholds::kBasisResidual * thresholds::kEps * x_norm)) return std::nullopt;
-    b.p.template block<D, 1>(0, k) = v;
+    if (!((n * v).cwiseAbs().maxCoeff() <= residual_bar)) return std::nullopt;
+    b.q.col(k) = v;
     b.value[k] = lambda;
   }
-  // The corner's eigenvector [-(M - c I)^-1 t; 1].
-  const Eigen::FullPivLU<Lin<D>> lu(m - x(D, D) * Lin<D>::Identity());
-  if (!lu.isInvertible()) return std::nullopt;
-  const Eigen::Matrix<double, D, 1> u = -lu.solve(x.template topRightCorner<D, 1>());
-  if (!u.allFinite()) return std::nullopt;
-  b.p.template block<D, 1>(0, D) = u.template cast<cplx>();
-  b.p(D, D) = 1.0;
-  b.p.col(D) /= std::max(1.0, u.cwiseAbs().maxCoeff());  // unit columns: kappa is scale-aware
-  b.value[D] = x(D, D);
-  b.p_inv = b.p.inverse();
-  // A repeated eigenvalue can give the same eigenvector twice: P is singular and its computed
+  b.q_inv = b.q.inverse();
+  // A repeated eigenvalue can give the same eigenvector twice: Q is singular and its computed
   // inverse non-finite (whose NaNs a max would skip) or not an inverse at all.
-  if (!b.p_inv.allFinite()) return std::nullopt;
-  if (!((b.p * b.p_inv - CMat::Identity()).cwiseAbs().maxCoeff() <= 1e-12)) return std::nullopt;
+  if (!b.q_inv.allFinite()) return std::nullopt;
+  if (!((b.q * b.q_inv - CLin::Identity()).cwiseAbs().maxCoeff() <= 1e-12)) return std::nullopt;
   const double kappa =
-      b.p.cwiseAbs().rowwise().sum().maxCoeff() * b.p_inv.cwiseAbs().rowwise().sum().maxCoeff();
+      b.q.cwiseAbs().rowwise().sum().maxCoeff() * b.q_inv.cwiseAbs().rowwise().sum().maxCoeff();
   if (!(kappa <= thresholds::kMaxBasisCondition)) return std::nullopt;
   return b;
 }
 
-/// Re(P diag(f(lambda)) P^-1) with the last row exactly [0 .. 0, f(corner)]: f(X) on the
-/// basis (the principal branch where f has one; the caller has checked the cut).
+/// f of a homogeneous matrix X = [[M, x], [0, corner]] on the basis, as its spectral sum
+///   f(X) = [[sum_i f(k_i) E_i, sum_i f[k_i, corner] t_i], [0, f(corner)]],
+///   E_i = q_i p_i^T (q_i: column i of Q, p_i: row i of Q^-1),  t_i = q_i y_i,  y = Q^-1 x,
+/// kept as real and imaginary parts, so that one evaluation is a few real multiply-adds per
+/// eigenvalue; a conjugate pair contributes 2 Re(f(k_0) E_0) and its second member is skipped.
 template <int D>
-Hom<D> apply(const EigenBasis<D>& b, const Kernel& f) {
-  typename EigenBasis<D>::CMat m;
-  for (int i = 0; i <= D; ++i) m.col(i) = b.p.col(i) * f.value(b.value[i]);
-  Hom<D> r = (m * b.p_inv).real();
-  r.row(D).setZero();
-  r(D, D) = f.value(b.value[D]).real();
-  return r;
-}
+class SpectralSum {
+ public:
+  SpectralSum() = default;
+  SpectralSum(const EigenBasis<D>& b, const typename EigenBasis<D>::CVec& y) {
+    for (int i = 0; i < D; ++i) {
+      if (i == 1 && b.pair) continue;
+      const double weight = i == 0 && b.pair ? 2.0 : 1.0;
+      const Eigen::Matrix<cplx, D, D> e = weight * b.q.col(i) * b.q_inv.row(i);
+      const Eigen::Matrix<cplx, D, 1> t = weight * b.q.col(i) * y(i);
+      Term& term = terms_[count_++];
+      term.eigenvalue = i;
+      term.e_re = e.real();
+      term.e_im = e.imag();
+      term.t_re = t.real();
+      term.t_im = t.imag();
+    }
+  }
+
+  /// Eigenvalue indices whose Lifted pair operator() reads.
+  int size() const { return count_; }
+  int eigenvalue(int term) const { return terms_[term].eigenvalue; }
+
+  /// f(X) from f[i] = {f(k_i), f[k_i, corner]} (read only at the terms' eigenvalues).
+  Hom<D> operator()(const std::array<hyperbolic::Lifted, D>& f, double corner) const {
+    Hom<D> r = Hom<D>::Zero();
+    for (int j = 0; j < count_; ++j) {
+      const Term& term = terms_[j];
+      const hyperbolic::Lifted& v = f[term.eigenvalue];
+      r.template topLeftCorner<D, D>() += v.value.real() * term.e_re - v.value.imag() * term.e_im;
+      r.template topRightCorner<D, 1>() +=
+          v.over_node.real() * term.t_re - v.over_node.imag() * term.t_im;
+    }
+    r(D, D) = corner;
+    return r;
+  }
+
+ private:
+  struct Term {
+    int eigenvalue = 0;
+    Lin<D> e_re, e_im;
+    Eigen::Matrix<double, D, 1> t_re, t_im;
+  };
+  std::array<Term, D> terms_{};
+  int count_ = 0;
+};
 
 }  // namespace uam

@@ -1,17 +1,29 @@
-// Scalar functions of one eigenvalue that the eigenvector paths (eigen_basis.hpp) apply on the
-// diagonal: the principal arccosh of an eigenvalue of G1 or c, and the hyperbolic functions of
-// a root w = sqrt(k) of an eigenvalue k of K that build A(t) (motion.hpp, MATH.md):
-//   C(t) = cosh(t w),  S(t) = sinh(t w) / w,
-//   R(a) = sinh(a w) / sinh(w / 2),  R'(a) = w cosh(a w) / sinh(w / 2)   (uam-mid, t = a).
-// All are even in w, so the sign of the root never matters.
+// Scalar functions of one eigenvalue that the eigenvector path (eigen_basis.hpp) puts on the
+// diagonal. A homogeneous generator X = [[M, x], [0, 0]] (L or K) has
+//   f(X) = [[f(M), f[M, 0] x], [0, f(0)]],   f[k, 0] = (f(k) - f(0)) / k   (MATH.md),
+// so each function comes as a Lifted pair: its value f(k) at an eigenvalue k of M and its
+// divided difference with the corner eigenvalue 0. The functions of a UAM are written in a root
+// w = sqrt(k) and are even in w (its sign never matters):
+//   C(t) = cosh(t w),  S(t) = sinh(t w) / w,  k S(t) = w sinh(t w),
+//   R(a) = sinh(a w) / sinh(w / 2),  R'(a) = w cosh(a w) / sinh(w / 2)   (uam-mid, motion.hpp);
+// a SAM's is exp(t l) at an eigenvalue l of L. Where |t w| <= kSeriesReach the divided
+// differences (and values) are power series with no cancellation, beyond it the direct
+// quotients lose at most a digit.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <complex>
 
 #include "solver/types.hpp"
 
 namespace uam::hyperbolic {
+
+/// f(k) and f[k, 0] = (f(k) - f(0)) / k.
+struct Lifted {
+  cplx value;
+  cplx over_node;
+};
 
 /// arccosh z with Re >= 0 (the principal branch, cut (-inf, -1] excluded by the caller): on
 /// [1, inf) in the log1p form accurate near 1, on [-1, 1) i acos z, elsewhere std::acosh.
@@ -27,47 +39,148 @@ inline cplx principal_acosh(cplx z) {
   return std::acosh(z);
 }
 
-/// cosh(t w) and sinh(t w) / w (t at w = 0): one complex exponential, or csinh where
-/// e^{tw} - e^{-tw} would cancel.
-inline void cosh_sinhc(cplx w, double t, cplx* c, cplx* s) {
-  if (w == cplx(0.0)) {
-    *c = 1.0;
-    *s = t;
-    return;
+/// Up to this |z| (the L1 size |Re z| + |Im z|) the series below are summed: their terms
+/// z^2j / (2j + 2)! fall below eps of the first by j = 12, and a direct (cosh z - 1) / z^2
+/// would cancel one digit at |z| = 2 and all of them as z -> 0.
+inline constexpr double kSeriesReach = 2.0;
+inline constexpr int kSeriesTerms = 12;
+
+namespace detail {
+// c_j = 1 / (2j + offset)!, j < kSeriesTerms.
+constexpr std::array<double, kSeriesTerms> even_coefficients(int offset) {
+  std::array<double, kSeriesTerms> c{};
+  double factorial = 1.0;
+  for (int i = 2; i <= offset; ++i) factorial *= i;
+  for (int j = 0; j < kSeriesTerms; ++j) {
+    c[j] = 1.0 / factorial;
+    factorial *= double(2 * j + offset + 1) * double(2 * j + offset + 2);
   }
+  return c;
+}
+inline constexpr std::array<double, kSeriesTerms> kCoshExcess = even_coefficients(2);
+inline constexpr std::array<double, kSeriesTerms> kSinhcExcess = even_coefficients(3);
+
+inline double size(cplx z) { return std::abs(z.real()) + std::abs(z.imag()); }
+// sum_j c_j u^j by Horner's rule, |u| <= kSeriesReach^2 = 4, with the terms the size of u
+// needs: the last one dropped, u^n / (2n + 2)!, is below eps / 8 of the first (n = 8 for
+// |u| <= 1/4, 10 for |u| <= 1, 12 for |u| <= 4).
+inline cplx horner(const std::array<double, kSeriesTerms>& c, cplx u) {
+  const double s = size(u);
+  const int n = s <= 0.25 ? 8 : s <= 1.0 ? 10 : kSeriesTerms;
+  cplx sum = c[n - 1];
+  for (int j = n - 2; j >= 0; --j) sum = sum * u + c[j];
+  return sum;
+}
+}  // namespace detail
+
+/// gamma(z) = (cosh z - 1) / z^2 = sum z^2j / (2j + 2)!  (1/2 at 0).
+inline cplx cosh_excess(cplx z) {
+  if (detail::size(z) <= kSeriesReach) return detail::horner(detail::kCoshExcess, z * z);
+  return (std::cosh(z) - 1.0) / (z * z);
+}
+/// sigma(z) = (sinh z / z - 1) / z^2 = sum z^2j / (2j + 3)!  (1/6 at 0).
+inline cplx sinhc_excess(cplx z) {
+  if (detail::size(z) <= kSeriesReach) return detail::horner(detail::kSinhcExcess, z * z);
+  return (std::sinh(z) / z - 1.0) / (z * z);
+}
+/// sinh z / z (1 at 0).
+inline cplx sinhc(cplx z) {
+  if (detail::size(z) <= kSeriesReach) return 1.0 + z * z * detail::horner(detail::kSinhcExcess, z * z);
+  return std::sinh(z) / z;
+}
+
+/// exp(t l) and (exp(t l) - 1) / l = t (e^z - 1) / z, z = t l; the quotient by
+/// e^z - 1 = 2 e^{z/2} sinh(z / 2), free of cancellation.
+inline Lifted exp_lifted(cplx l, double t) {
+  const cplx z = t * l;
+  if (detail::size(z) <= kSeriesReach) {
+    const cplx half = std::exp(0.5 * z);
+    return {half * half, t * half * sinhc(0.5 * z)};
+  }
+  const cplx e = std::exp(z);
+  return {e, (e - 1.0) / l};
+}
+
+/// C(t) = cosh(t w) and (C - 1) / w^2 = t^2 gamma(t w). (`value` - 1 is w^2 `over_node`, the
+/// form uniform_frames needs: its three-term recurrence amplifies the error of C(h) - I.)
+inline Lifted cosh_lifted(cplx w, double t) {
   const cplx z = t * w;
-  if (std::abs(z.real()) + std::abs(z.imag()) < 0.5) {
-    *c = std::cosh(z);
-    *s = std::sinh(z) / w;
-    return;
-  }
-  const cplx e = std::exp(z), inv = 1.0 / e;
-  *c = 0.5 * (e + inv);
-  *s = 0.5 * (e - inv) / w;
+  const cplx g = t * t * cosh_excess(z);
+  return {detail::size(z) <= kSeriesReach ? 1.0 + w * w * g : std::cosh(z), g};
+}
+/// S(t) = sinh(t w) / w and (S - t) / w^2 = t^3 sigma(t w).
+inline Lifted sinhc_lifted(cplx w, double t) {
+  const cplx z = t * w;
+  return {t * sinhc(z), t * t * t * sinhc_excess(z)};
+}
+/// k S(t) = w sinh(t w) and its quotient by k, S(t) (k S vanishes at k = 0).
+inline Lifted k_sinhc_lifted(cplx w, double t) {
+  const cplx s = t * sinhc(t * w);
+  return {w * w * s, s};
 }
 
 /// Beyond this real part of w, sinh(w / 2) and sinh(a w) are formed from e^{-w} (no overflow;
-/// e^{-32} = 1.3e-14 keeps 1 - e^{-w} free of cancellation). Below it csinh of each is
-/// accurate to a few ulps, so their ratio is too, down to w -> 0.
+/// 1 - e^{-w} is then free of cancellation).
 inline constexpr double kExponentialForm = 64.0;
 
-/// R(a) = sinh(a w) / sinh(w / 2) (2a at w = 0), |R| <= 1 for |a| <= 1/2 and Re w >= 0.
-inline cplx sinh_ratio(double a, cplx w) {
-  if (w.real() < 0.0) w = -w;
-  if (w == cplx(0.0)) return 2.0 * a;
-  if (w.real() <= kExponentialForm) return std::sinh(a * w) / std::sinh(0.5 * w);
-  const double b = std::abs(a);
-  const cplx r = std::exp((b - 0.5) * w) * (1.0 - std::exp(-2.0 * b * w)) / (1.0 - std::exp(-w));
-  return a < 0.0 ? -r : r;
+/// What R(a) and R'(a) need of a root w, whatever a: computed once per motion.
+struct RatioRoot {
+  cplx w, w2, inv_w2;           // Re w >= 0
+  bool series = true;           // |w| <= kSeriesReach
+  cplx quarter_sigma_half;      // sigma(w / 2) / 4
+  cplx inv_sinhc_half;          // 1 / sinhc(w / 2)
+  cplx inv_sinh_half;           // 1 / sinh(w / 2), Re w <= kExponentialForm
+};
+
+inline RatioRoot ratio_root(cplx w) {
+  RatioRoot r;
+  r.w = w.real() < 0.0 ? -w : w;
+  r.w2 = r.w * r.w;
+  r.series = detail::size(r.w) <= kSeriesReach;
+  if (r.series) {
+    r.quarter_sigma_half = 0.25 * sinhc_excess(0.5 * r.w);
+    r.inv_sinhc_half = 1.0 / sinhc(0.5 * r.w);
+  } else {
+    r.inv_w2 = 1.0 / r.w2;
+    if (r.w.real() <= kExponentialForm) r.inv_sinh_half = 1.0 / std::sinh(0.5 * r.w);
+  }
+  return r;
 }
 
-/// R'(a) = w cosh(a w) / sinh(w / 2) (2 at w = 0): the t-derivative of R.
-inline cplx sinh_ratio_derivative(double a, cplx w) {
-  if (w.real() < 0.0) w = -w;
-  if (w == cplx(0.0)) return 2.0;
-  if (w.real() <= kExponentialForm) return w * std::cosh(a * w) / std::sinh(0.5 * w);
-  const double b = std::abs(a);
-  return w * std::exp((b - 0.5) * w) * (1.0 + std::exp(-2.0 * b * w)) / (1.0 - std::exp(-w));
+/// R(a) = sinh(a w) / sinh(w / 2) (2a at w = 0, |R| <= 1 for |a| <= 1/2) and
+/// (R - 2a) / w^2 = 2a (a^2 sigma(a w) - sigma(w / 2) / 4) / sinhc(w / 2) near 0.
+inline Lifted ratio_lifted(double a, const RatioRoot& r) {
+  if (r.series) {
+    const cplx g = 2.0 * a * (a * a * sinhc_excess(a * r.w) - r.quarter_sigma_half) * r.inv_sinhc_half;
+    return {2.0 * a + r.w2 * g, g};
+  }
+  cplx v;
+  if (r.w.real() <= kExponentialForm) {
+    v = std::sinh(a * r.w) * r.inv_sinh_half;
+  } else {
+    const double b = std::abs(a);
+    v = std::exp((b - 0.5) * r.w) * (1.0 - std::exp(-2.0 * b * r.w)) / (1.0 - std::exp(-r.w));
+    if (a < 0.0) v = -v;
+  }
+  return {v, (v - 2.0 * a) * r.inv_w2};
+}
+
+/// R'(a) = w cosh(a w) / sinh(w / 2) (2 at w = 0) and (R' - 2) / w^2 =
+/// 2 (a^2 gamma(a w) - sigma(w / 2) / 4) / sinhc(w / 2) near 0.
+inline Lifted ratio_derivative_lifted(double a, const RatioRoot& r) {
+  if (r.series) {
+    const cplx g = 2.0 * (a * a * cosh_excess(a * r.w) - r.quarter_sigma_half) * r.inv_sinhc_half;
+    return {2.0 + r.w2 * g, g};
+  }
+  cplx v;
+  if (r.w.real() <= kExponentialForm) {
+    v = r.w * std::cosh(a * r.w) * r.inv_sinh_half;
+  } else {
+    const double b = std::abs(a);
+    v = r.w * std::exp((b - 0.5) * r.w) * (1.0 + std::exp(-2.0 * b * r.w)) /
+        (1.0 - std::exp(-r.w));
+  }
+  return {v, (v - 2.0) * r.inv_w2};
 }
 
 }  // namespace uam::hyperbolic

@@ -10,10 +10,10 @@
 //        C + V S cancels from |c|^2 (from e^|sqrt K| in general); these forms only from
 //        |R| <= 1, and need no inverse of S(1/2);
 //   SAM: A(t) = exp(t L), A' = A L, A'' = A L^2 (so K = L^2, V = L).
-// Two evaluation paths: on a well-conditioned eigenbasis of the generator (L or K, the same as
-// that of G1 or c), X = P diag(lambda) P^-1, one scalar function per eigenvalue (pair)
-// (eigen_basis.hpp, hyperbolic.hpp); elsewhere divided differences of entire kernels of the
-// generator (matrix_function.hpp), so no square root of K is ever formed. World frames are
+// Two evaluation paths: on a well-conditioned eigenbasis of the generator's linear block (L or
+// K; the same as that of G1 or c), one scalar function and its divided difference with the
+// corner per eigenvalue (pair) (eigen_basis.hpp, hyperbolic.hpp); elsewhere divided differences
+// of entire kernels of the generator (matrix_function.hpp), so no square root of K is formed. World frames are
 // F(t) = F0 A(t), with F0 the frame of the first pose.
 #pragma once
 
@@ -32,7 +32,7 @@ namespace uam {
 template <int D>
 class Motion {
  public:
-  using CMat = typename EigenBasis<D>::CMat;
+  using CVec = typename EigenBasis<D>::CVec;
 
   /// The steady motion A(t) = exp(t L) from the frame F0 (L: homogeneous, corner 0).
   /// `fast`: whether the eigenvector path may be used (false when the poses are poorly
@@ -61,37 +61,37 @@ class Motion {
     return m;
   }
 
-  /// The SAM on an eigenbasis of L (basis.value: the eigenvalues log lambda_i of L).
-  static Motion steady_on(const Hom<D>& world_from_local0, const EigenBasis<D>& basis) {
-    const Hom<D> l = on_basis(basis, basis.value, 0.0);
+  /// The SAM on an eigenbasis of L's linear block (basis.value: its eigenvalues log lambda_i;
+  /// y = Q^-1 times L's translation column).
+  static Motion steady_on(const Hom<D>& world_from_local0, const EigenBasis<D>& basis,
+                          const CVec& y) {
+    const Hom<D> l = generator_on(basis, y);
     Motion m(world_from_local0, l * l, l, true);
     m.basis_ = basis;
+    m.sum_ = SpectralSum<D>(basis, y);
     return m;
   }
-  /// The UAM from rest on an eigenbasis of K (basis.value: its eigenvalues k_i, `root`: a
-  /// square root w_i of each): K = P diag(k) P^-1, V = 0.
+  /// The UAM from rest on an eigenbasis of K's linear block (basis.value: its eigenvalues k_i,
+  /// `root`: a square root w_i of each; y = Q^-1 times K's translation column), V = 0.
   static Motion from_rest_on(const Hom<D>& world_from_local0, const EigenBasis<D>& basis,
-                             const std::array<cplx, D + 1>& root) {
-    Motion m(world_from_local0, on_basis(basis, basis.value, 0.0), Hom<D>::Zero(), false);
+                             const CVec& y, const std::array<cplx, D>& root) {
+    Motion m(world_from_local0, generator_on(basis, y), Hom<D>::Zero(), false);
     m.basis_ = basis;
-    m.root_ = root;
+    m.sum_ = SpectralSum<D>(basis, y);
+    m.set_roots(root);
     return m;
   }
-  /// The UAM through Gm at t = 1/2 and G1 at t = 1 on an eigenbasis of K, with
+  /// The UAM through Gm at t = 1/2 and G1 at t = 1 on an eigenbasis of K's linear block, with
   /// V = A'(0) = Gm R'(0) - R'(-1/2) (no inverse of S(1/2)).
   static Motion through_midpoint_on(const Hom<D>& world_from_local0, const EigenBasis<D>& basis,
-                                    const std::array<cplx, D + 1>& root, const Hom<D>& gm,
-                                    const Hom<D>& g1) {
-    Motion m(world_from_local0, on_basis(basis, basis.value, 0.0), Hom<D>::Zero(), false);
+                                    const CVec& y, const std::array<cplx, D>& root,
+                                    const Hom<D>& gm, const Hom<D>& g1) {
+    Motion m(world_from_local0, generator_on(basis, y), Hom<D>::Zero(), false);
     m.basis_ = basis;
-    m.root_ = root;
+    m.sum_ = SpectralSum<D>(basis, y);
+    m.set_roots(root);
     m.set_midpoint(gm, g1);
-    CMat a, b;
-    for (int i = 0; i <= D; ++i) {
-      a.col(i) = m.gmp_.col(i) * hyperbolic::sinh_ratio_derivative(0.0, root[i]);
-      b.col(i) = basis.p.col(i) * hyperbolic::sinh_ratio_derivative(-0.5, root[i]);
-    }
-    m.v_ = real_part(CMat(a - b), basis, 0.0);
+    m.v_ = with_zero_last_row(Hom<D>(gm * m.ratio_derivative(0.0) - m.ratio_derivative(-0.5)));
     return m;
   }
 
@@ -159,29 +159,19 @@ class Motion {
   /// (A C(t) + A' S(t), A K S(t) + A' C(t)).
   Hom<D> cosh_part(double t) const {
     if (!basis_) return (*generator_)(CoshSqrtKernel(t));
-    // I + P diag(cosh(t w) - 1) P^-1, cosh z - 1 = 2 sinh^2(z / 2): the three-term recurrence of
-    // uniform_frames (frames.hpp) amplifies the error of C(h) - I = O(h^2), which this form
-    // keeps relative (P diag(cosh) P^-1 would leave kappa eps of I in it).
-    CMat m;
-    for_each_column(
-        [&](int i) {
-          const cplx half = std::sinh(0.5 * t * root_[i]);
-          return CVec(basis_->p.col(i) * (2.0 * half * half));
-        },
-        &m);
-    return Hom<D>(real_part(m, *basis_, 0.0) + Hom<D>::Identity());
+    // I + (C - I) with C - 1 = w^2 (C - 1) / w^2: the three-term recurrence of uniform_frames
+    // (frames.hpp) amplifies the error of C(h) - I = O(h^2), which this form keeps relative.
+    return Hom<D>(lifted(
+                      [&](int i) {
+                        const hyperbolic::Lifted c = hyperbolic::cosh_lifted(root_[i], t);
+                        return hyperbolic::Lifted{root_[i] * root_[i] * c.over_node, c.over_node};
+                      },
+                      0.0) +
+                  Hom<D>::Identity());
   }
   Hom<D> sinhc_part(double t) const {
     if (!basis_) return (*generator_)(SinhcSqrtKernel(t));
-    CMat m;
-    for_each_column(
-        [&](int i) {
-          cplx c, s;
-          hyperbolic::cosh_sinhc(root_[i], t, &c, &s);
-          return CVec(basis_->p.col(i) * s);
-        },
-        &m);
-    return real_part(m, *basis_, t);  // S(t) = t at the corner eigenvalue 0
+    return lifted([&](int i) { return hyperbolic::sinhc_lifted(root_[i], t); }, t);
   }
 
   /// World frame F(t) = F0 A(t) and its derivatives.
@@ -206,20 +196,28 @@ class Motion {
   Vertices<D> vertex_accelerations(double t) const { return vertices_of<D>(state(t).acceleration); }
 
  private:
-  using CVec = Eigen::Matrix<cplx, D + 1, 1>;
-
   Motion(const Hom<D>& f0, const Hom<D>& k, const Hom<D>& v, bool steady)
       : f0_(f0), k_(k), v_(v), steady_(steady) {}
+
+  static Hom<D> with_zero_last_row(Hom<D> m) {
+    m.row(D).setZero();
+    return m;
+  }
+  // The generator [[Q diag(value) Q^-1, Q y], [0, 0]] (f(k) = k: f[k, 0] = 1).
+  static Hom<D> generator_on(const EigenBasis<D>& b, const CVec& y) {
+    std::array<hyperbolic::Lifted, D> f;
+    for (int i = 0; i < D; ++i) f[i] = {b.value[i], 1.0};
+    return SpectralSum<D>(b, y)(f, 0.0);
+  }
+  void set_roots(const std::array<cplx, D>& root) {
+    root_ = root;
+    for (int i = 0; i < D; ++i) ratio_root_[i] = hyperbolic::ratio_root(root[i]);
+  }
 
   void set_midpoint(const Hom<D>& gm, const Hom<D>& g1) {
     midpoint_ = true;
     gm_ = gm;
     g1_ = g1;
-    if (basis_) set_midpoint_basis();
-  }
-  void set_midpoint_basis() {
-    gmp_ = gm_.template cast<cplx>() * basis_->p;
-    g1p_ = g1_.template cast<cplx>() * basis_->p;
   }
 
   // The divided-difference path for the generator (L or K), and its eigenbasis as well where
@@ -227,82 +225,61 @@ class Motion {
   void use_divided_differences(const Hom<D>& generator, bool fast) {
     generator_.emplace(generator, homogeneous_spectrum<D>(generator));
     if (fast && frame_condition<D>(f0_) <= thresholds::kMaxFastFrameCondition)
-      basis_ = eigen_basis<D>(generator, generator_->spectrum());
+      basis_ = eigen_basis<D>(generator.template topLeftCorner<D, D>(), generator_->spectrum());
     if (!basis_) return;
-    if (steady_) return;
-    for (int i = 0; i <= D; ++i) root_[i] = std::sqrt(basis_->value[i]);
-    vp_ = v_.template cast<cplx>() * basis_->p;
-    if (midpoint_) set_midpoint_basis();
+    sum_ = SpectralSum<D>(
+        *basis_, basis_->q_inv * generator.template topRightCorner<D, 1>().template cast<cplx>());
+    std::array<cplx, D> root;
+    for (int i = 0; i < D; ++i) root[i] = std::sqrt(basis_->value[i]);
+    set_roots(root);
   }
 
-  // Re(M P^-1) with the last row exactly [0 .. 0, corner].
-  static Hom<D> real_part(const CMat& m, const EigenBasis<D>& b, double corner) {
-    Hom<D> r = (m * b.p_inv).real();
-    r.row(D).setZero();
-    r(D, D) = corner;
-    return r;
-  }
-  // P diag(f) P^-1 (real, last row [0 .. 0, corner]).
-  static Hom<D> on_basis(const EigenBasis<D>& b, const std::array<cplx, D + 1>& f, double corner) {
-    CMat m;
-    for (int i = 0; i <= D; ++i) m.col(i) = b.p.col(i) * f[i];
-    return real_part(m, b, corner);
-  }
-
-  // m.col(i) = column(i) for every i, with the column of a conjugate pair's second eigenvalue
-  // (node 1 = conj node 0, column 1 = conj column 0) taken as the conjugate of the first.
+  // f of the generator on the basis, f(i) giving the Lifted pair of eigenvalue i (evaluated
+  // only where the spectral sum reads it: once per conjugate pair).
   template <class F>
-  void for_each_column(F column, CMat* m) const {
-    for (int i = 0; i <= D; ++i)
-      m->col(i) = i == 1 && basis_->pair ? CVec(m->col(0).conjugate()) : column(i);
+  Hom<D> lifted(F f, double corner) const {
+    std::array<hyperbolic::Lifted, D> v;
+    for (int j = 0; j < sum_.size(); ++j) v[sum_.eigenvalue(j)] = f(sum_.eigenvalue(j));
+    return sum_(v, corner);
+  }
+  // R(a) = sinh(a sqrt K) / sinh(sqrt K / 2) and R'(a) on the basis (corners 2a and 2).
+  Hom<D> ratio(double a) const {
+    return lifted([&](int i) { return hyperbolic::ratio_lifted(a, ratio_root_[i]); }, 2.0 * a);
+  }
+  Hom<D> ratio_derivative(double a) const {
+    return lifted([&](int i) { return hyperbolic::ratio_derivative_lifted(a, ratio_root_[i]); }, 2.0);
   }
 
-  // A(t) = P diag(e^{t lambda}) P^-1 (SAM), (P diag(C) + V P diag(S)) P^-1 (UAM), or the
-  // midpoint forms (Gm P diag(R(t)) - P diag(R(t - 1/2))) P^-1 and
-  // (G1 P diag(R(t - 1/2)) - Gm P diag(R(t - 1))) P^-1.
+  // A(t): exp(t L) (SAM), C + V S (UAM), or the midpoint forms Gm R(t) - R(t - 1/2) and
+  // G1 R(t - 1/2) - Gm R(t - 1).
   Hom<D> basis_pose(double t) const {
-    CMat m;
-    const bool first = t <= 0.5;
-    const double a0 = first ? t : t - 0.5, a1 = a0 - 0.5;
-    const CMat& lead = first ? gmp_ : g1p_;
-    const CMat& trail = first ? basis_->p : gmp_;
-    for_each_column(
-        [&](int i) -> CVec {
-          if (steady_)
-            return basis_->value[i] == cplx(0.0)
-                       ? CVec(basis_->p.col(i))
-                       : CVec(basis_->p.col(i) * std::exp(t * basis_->value[i]));
-          if (midpoint_)
-            return lead.col(i) * hyperbolic::sinh_ratio(a0, root_[i]) -
-                   trail.col(i) * hyperbolic::sinh_ratio(a1, root_[i]);
-          cplx c, s;
-          hyperbolic::cosh_sinhc(root_[i], t, &c, &s);
-          return basis_->p.col(i) * c + vp_col(i) * s;
-        },
-        &m);
-    return real_part(m, *basis_, 1.0);
+    Hom<D> a;
+    if (steady_) {
+      a = lifted([&](int i) { return hyperbolic::exp_lifted(basis_->value[i], t); }, 1.0);
+    } else if (midpoint_) {
+      a = t <= 0.5 ? Hom<D>(gm_ * ratio(t) - ratio(t - 0.5))
+                   : Hom<D>(g1_ * ratio(t - 0.5) - gm_ * ratio(t - 1.0));
+    } else {
+      a = lifted([&](int i) { return hyperbolic::cosh_lifted(root_[i], t); }, 1.0);
+      if (!v_.isZero())
+        a += v_ * lifted([&](int i) { return hyperbolic::sinhc_lifted(root_[i], t); }, t);
+    }
+    a.row(D).setZero();
+    a(D, D) = 1.0;
+    return a;
   }
-  // A'(t) of a UAM: (K P diag(S) + V P diag(C)) P^-1, or the derivatives of the midpoint forms.
+  // A'(t) of a UAM: K S + V C, or the derivatives of the midpoint forms.
   Hom<D> basis_velocity(double t) const {
-    CMat m;
-    const bool first = t <= 0.5;
-    const double a0 = first ? t : t - 0.5, a1 = a0 - 0.5;
-    const CMat& lead = first ? gmp_ : g1p_;
-    const CMat& trail = first ? basis_->p : gmp_;
-    for_each_column(
-        [&](int i) -> CVec {
-          if (midpoint_)
-            return lead.col(i) * hyperbolic::sinh_ratio_derivative(a0, root_[i]) -
-                   trail.col(i) * hyperbolic::sinh_ratio_derivative(a1, root_[i]);
-          cplx c, s;
-          hyperbolic::cosh_sinhc(root_[i], t, &c, &s);
-          return basis_->p.col(i) * (basis_->value[i] * s) + vp_col(i) * c;
-        },
-        &m);
-    return real_part(m, *basis_, 0.0);
+    Hom<D> v;
+    if (midpoint_) {
+      v = t <= 0.5 ? Hom<D>(gm_ * ratio_derivative(t) - ratio_derivative(t - 0.5))
+                   : Hom<D>(g1_ * ratio_derivative(t - 0.5) - gm_ * ratio_derivative(t - 1.0));
+    } else {
+      v = lifted([&](int i) { return hyperbolic::k_sinhc_lifted(root_[i], t); }, 0.0);
+      if (!v_.isZero()) v += v_ * cosh_part(t);
+    }
+    return with_zero_last_row(v);
   }
-  // Column i of V P (zero from rest and on the midpoint forms, which do not use it).
-  auto vp_col(int i) const { return vp_.col(i); }
 
   Hom<D> f0_;
   Hom<D> k_;
@@ -312,11 +289,12 @@ class Motion {
   Hom<D> gm_ = Hom<D>::Zero(), g1_ = Hom<D>::Zero();
   // The divided-difference path: functions of L (SAM) or of K (UAM).
   std::optional<HomogeneousFunction<D>> generator_;
-  // The eigenvector path (eigen_basis.hpp): root_, square roots of K's eigenvalues;
+  // The eigenvector path (eigen_basis.hpp): the basis of the generator's linear block, its
+  // spectral sum, root_: square roots of K's eigenvalues (and what R(a) needs of them).
   std::optional<EigenBasis<D>> basis_;
-  std::array<cplx, D + 1> root_{};
-  // vp_ = V P; gmp_ = Gm P, g1p_ = G1 P for the midpoint forms.
-  CMat vp_ = CMat::Zero(), gmp_ = CMat::Zero(), g1p_ = CMat::Zero();
+  SpectralSum<D> sum_;
+  std::array<cplx, D> root_{};
+  std::array<hyperbolic::RatioRoot, D> ratio_root_{};
   std::optional<PencilMotion<D>> pencil_;
 };
 

@@ -101,24 +101,31 @@ bool well_shaped(const std::vector<Hom<D>>& frames) {
   return true;
 }
 
-// The eigenbasis of X = G1 or c, with X's eigenvalues on its diagonal, where the eigenvector
-// path applies (every frame well shaped, the basis well conditioned: eigen_basis.hpp): then
-// log X and arccosh X are P diag(log lambda) P^-1 and P diag(arccosh lambda) P^-1, one scalar
-// function per eigenvalue (pair), and the motion is evaluated on the same basis.
+// The eigenbasis of the linear block of X = G1 or c (its eigenvalues lambda_i on the diagonal)
+// where the eigenvector path applies: every frame well shaped, the basis well conditioned
+// (eigen_basis.hpp).
 template <int D>
 std::optional<EigenBasis<D>> relative_basis(const Hom<D>& x, const Spectrum& s,
                                             const std::vector<Hom<D>>& frames) {
   if (!well_shaped<D>(frames)) return std::nullopt;
-  return eigen_basis<D>(x, s);
+  return eigen_basis<D>(x.template topLeftCorner<D, D>(), s);
 }
 
-// theta_i = arccosh lambda_i (principal, Re >= 0) of the basis's eigenvalues; the corner's
-// lambda = 1 gives theta = 0 exactly.
-template <int D>
-std::array<cplx, D + 1> principal_acosh(const EigenBasis<D>& b) {
-  std::array<cplx, D + 1> theta;
-  for (int i = 0; i <= D; ++i) theta[i] = hyperbolic::principal_acosh(b.value[i]);
-  return theta;
+// A principal function f of X = [[M, u], [0, 1]] on the basis: f(X) = [[Q diag(f(lambda))
+// Q^-1, Q y], [0, f(1) = 0]] with y_i = f[lambda_i, 1] (Q^-1 u)_i, f[lambda, 1] =
+// f(lambda) / (lambda - 1) (lambda - 1 is exact near 1, f(lambda) accurate there) and
+// f'(1) at lambda = 1. Overwrites b.value with f(lambda_i) and returns y.
+template <int D, class F>
+typename EigenBasis<D>::CVec function_on_basis(EigenBasis<D>* b, const Hom<D>& x, F f,
+                                               double derivative_at_one) {
+  typename EigenBasis<D>::CVec y =
+      b->q_inv * x.template topRightCorner<D, 1>().template cast<cplx>();
+  for (int i = 0; i < D; ++i) {
+    const cplx lambda = b->value[i];
+    b->value[i] = f(i, lambda);
+    y(i) *= lambda == cplx(1.0) ? cplx(derivative_at_one) : b->value[i] / (lambda - 1.0);
+  }
+  return y;
 }
 
 }  // namespace
@@ -133,9 +140,9 @@ Result<Motion<D>> solve_sam(const Vertices<D>& p0, const Vertices<D>& p1) {
   const auto s = spectrum_off_cut<D>(g1, 0.0, matrix, "log");
   if (!s) return s.failure();
   if (auto b = relative_basis<D>(g1, *s, *f)) {
-    for (cplx& z : b->value) z = LogKernel().value(z);
-    b->value[D] = 0.0;  // log of the corner 1
-    Motion<D> m = Motion<D>::steady_on(f0, *b);
+    const auto y = function_on_basis<D>(
+        &*b, g1, [](int, cplx z) { return LogKernel().value(z); }, 1.0);
+    Motion<D> m = Motion<D>::steady_on(f0, *b, y);
     if (auto fail = out_of_range<D>(m.local_velocity(), "log of " + matrix)) return *fail;
     return m;
   }
@@ -158,9 +165,13 @@ Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1) {
   if (!s) return s.failure();
   if (auto b = relative_basis<D>(g1, *s, *f)) {
     // K = arccosh(G1)^2: eigenvalues theta_i^2, roots theta_i.
-    const std::array<cplx, D + 1> theta = principal_acosh<D>(*b);
-    for (int i = 0; i <= D; ++i) b->value[i] = theta[i] * theta[i];
-    Motion<D> m = Motion<D>::from_rest_on(f0, *b, theta);
+    std::array<cplx, D> theta;
+    for (int i = 0; i < D; ++i) theta[i] = hyperbolic::principal_acosh(b->value[i]);
+    const auto y = function_on_basis<D>(
+        &*b, g1,
+        [&](int i, cplx) { return theta[i] * theta[i]; },
+        2.0);
+    Motion<D> m = Motion<D>::from_rest_on(f0, *b, y, theta);
     if (auto fail = out_of_range<D>(m.local_acceleration(), "arccosh of " + matrix)) return *fail;
     return m;
   }
@@ -190,12 +201,13 @@ Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
   if (auto fail = out_of_range<D>(g1, "G1 = F0^-1 F1")) return *fail;
   if (auto b = relative_basis<D>(c, *s, *f)) {
     // K = 4 arccosh(c)^2: eigenvalues (2 theta_i)^2, roots 2 theta_i.
-    std::array<cplx, D + 1> root = principal_acosh<D>(*b);
-    for (int i = 0; i <= D; ++i) {
-      root[i] *= 2.0;
-      b->value[i] = root[i] * root[i];
-    }
-    Motion<D> m = Motion<D>::through_midpoint_on(f0, *b, root, gm, g1);
+    std::array<cplx, D> root;
+    for (int i = 0; i < D; ++i) root[i] = 2.0 * hyperbolic::principal_acosh(b->value[i]);
+    const auto y = function_on_basis<D>(
+        &*b, c,
+        [&](int i, cplx) { return root[i] * root[i]; },
+        8.0);
+    Motion<D> m = Motion<D>::through_midpoint_on(f0, *b, y, root, gm, g1);
     if (auto fail = out_of_range<D>(m.local_acceleration(), "arccosh of " + matrix)) return *fail;
     if (auto fail = out_of_range<D>(m.initial_velocity(), "the initial velocity V")) return *fail;
     return m;
@@ -221,11 +233,14 @@ namespace {
 template <int D>
 Result<Motion<D>> checked(Result<Motion<D>> motion, Method m) {
   if (!motion) return motion;
-  for (double t : {0.0, 0.5, 1.0})
-    if ((t != 0.5 || m == Method::kUamMid) && !motion->vertices(t).allFinite())
+  for (double t : {0.0, 0.5, 1.0}) {
+    if (t == 0.5 && m != Method::kUamMid) continue;
+    if (t == 0.0 && motion->uses_eigenbasis()) continue;  // A(0) = I exactly there
+    if (!motion->vertices(t).allFinite())
       return Failure{Reason::kInvalidInput,
                      "the motion overflows double precision at t = " + std::to_string(t) +
                          ": the poses differ in size by more than its range"};
+  }
   return motion;
 }
 
