@@ -22,6 +22,12 @@
 
 namespace uam {
 
+// |re| + |im| entrywise (within sqrt 2 of the modulus, without its hypot).
+template <class M>
+auto l1_abs(const M& m) {
+  return m.real().cwiseAbs() + m.imag().cwiseAbs();
+}
+
 template <int D>
 struct EigenBasis {
   using CLin = Eigen::Matrix<cplx, D, D>;
@@ -57,7 +63,7 @@ std::optional<EigenBasis<D>> eigen_basis(const Lin<D>& m, const Spectrum& s) {
     CVec v;
     if constexpr (D == 2) {
       const CVec a(n(0, 1), -n(0, 0)), c(-n(1, 1), n(1, 0));
-      v = a.cwiseAbs2().maxCoeff() >= c.cwiseAbs2().maxCoeff() ? a : c;
+      v = l1_abs(a).maxCoeff() >= l1_abs(c).maxCoeff() ? a : c;
     } else {
       // The bilinear cross product (Eigen's cross() conjugates complex vectors): r . v = 0.
       auto cross = [](const CVec& a, const CVec& c) {
@@ -67,13 +73,13 @@ std::optional<EigenBasis<D>> eigen_basis(const Lin<D>& m, const Spectrum& s) {
       const CVec r0 = n.row(0).transpose(), r1 = n.row(1).transpose(), r2 = n.row(2).transpose();
       const CVec c01 = cross(r0, r1), c02 = cross(r0, r2), c12 = cross(r1, r2);
       v = c01;
-      if (c02.cwiseAbs2().maxCoeff() > v.cwiseAbs2().maxCoeff()) v = c02;
-      if (c12.cwiseAbs2().maxCoeff() > v.cwiseAbs2().maxCoeff()) v = c12;
+      if (l1_abs(c02).maxCoeff() > l1_abs(v).maxCoeff()) v = c02;
+      if (l1_abs(c12).maxCoeff() > l1_abs(v).maxCoeff()) v = c12;
     }
-    const double size = std::sqrt(v.cwiseAbs2().maxCoeff());
+    const double size = l1_abs(v).maxCoeff();
     if (!(size > 0.0) || !std::isfinite(size)) return std::nullopt;
     v /= size;
-    if (!((n * v).cwiseAbs().maxCoeff() <= residual_bar)) return std::nullopt;
+    if (!(l1_abs(CVec(n * v)).maxCoeff() <= residual_bar)) return std::nullopt;
     b.q.col(k) = v;
     b.value[k] = lambda;
   }
@@ -81,9 +87,10 @@ std::optional<EigenBasis<D>> eigen_basis(const Lin<D>& m, const Spectrum& s) {
   // A repeated eigenvalue can give the same eigenvector twice: Q is singular and its computed
   // inverse non-finite (whose NaNs a max would skip) or not an inverse at all.
   if (!b.q_inv.allFinite()) return std::nullopt;
-  if (!((b.q * b.q_inv - CLin::Identity()).cwiseAbs().maxCoeff() <= 1e-12)) return std::nullopt;
+  if (!(l1_abs(CLin(b.q * b.q_inv - CLin::Identity())).maxCoeff() <= 1e-12)) return std::nullopt;
+  // kappa(Q) in the infinity norm of the entries' |re| + |im| (at most twice the true one).
   const double kappa =
-      b.q.cwiseAbs().rowwise().sum().maxCoeff() * b.q_inv.cwiseAbs().rowwise().sum().maxCoeff();
+      l1_abs(b.q).rowwise().sum().maxCoeff() * l1_abs(b.q_inv).rowwise().sum().maxCoeff();
   if (!(kappa <= thresholds::kMaxBasisCondition)) return std::nullopt;
   return b;
 }

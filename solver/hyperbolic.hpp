@@ -85,7 +85,8 @@ inline cplx sinhc_excess(cplx z) {
 }
 /// sinh z / z (1 at 0).
 inline cplx sinhc(cplx z) {
-  if (detail::size(z) <= kSeriesReach) return 1.0 + z * z * detail::horner(detail::kSinhcExcess, z * z);
+  if (detail::size(z) <= kSeriesReach)
+    return 1.0 + z * z * detail::horner(detail::kSinhcExcess, z * z);
   return std::sinh(z) / z;
 }
 
@@ -125,11 +126,11 @@ inline constexpr double kExponentialForm = 64.0;
 
 /// What R(a) and R'(a) need of a root w, whatever a: computed once per motion.
 struct RatioRoot {
-  cplx w, w2, inv_w2;           // Re w >= 0
-  bool series = true;           // |w| <= kSeriesReach
-  cplx quarter_sigma_half;      // sigma(w / 2) / 4
-  cplx inv_sinhc_half;          // 1 / sinhc(w / 2)
-  cplx inv_sinh_half;           // 1 / sinh(w / 2), Re w <= kExponentialForm
+  cplx w, w2, inv_w2;       // Re w >= 0
+  bool series = true;       // |w| <= kSeriesReach
+  cplx quarter_sigma_half;  // sigma(w / 2) / 4
+  cplx inv_sinhc_half;      // 1 / sinhc(w / 2)
+  cplx inv_sinh_half;       // 1 / sinh(w / 2), Re w <= kExponentialForm
 };
 
 inline RatioRoot ratio_root(cplx w) {
@@ -151,7 +152,8 @@ inline RatioRoot ratio_root(cplx w) {
 /// (R - 2a) / w^2 = 2a (a^2 sigma(a w) - sigma(w / 2) / 4) / sinhc(w / 2) near 0.
 inline Lifted ratio_lifted(double a, const RatioRoot& r) {
   if (r.series) {
-    const cplx g = 2.0 * a * (a * a * sinhc_excess(a * r.w) - r.quarter_sigma_half) * r.inv_sinhc_half;
+    const cplx g =
+        2.0 * a * (a * a * sinhc_excess(a * r.w) - r.quarter_sigma_half) * r.inv_sinhc_half;
     return {2.0 * a + r.w2 * g, g};
   }
   cplx v;
@@ -177,8 +179,7 @@ inline Lifted ratio_derivative_lifted(double a, const RatioRoot& r) {
     v = r.w * std::cosh(a * r.w) * r.inv_sinh_half;
   } else {
     const double b = std::abs(a);
-    v = r.w * std::exp((b - 0.5) * r.w) * (1.0 + std::exp(-2.0 * b * r.w)) /
-        (1.0 - std::exp(-r.w));
+    v = r.w * std::exp((b - 0.5) * r.w) * (1.0 + std::exp(-2.0 * b * r.w)) / (1.0 - std::exp(-r.w));
   }
   return {v, (v - 2.0) * r.inv_w2};
 }

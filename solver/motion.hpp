@@ -13,8 +13,8 @@
 // Two evaluation paths: on a well-conditioned eigenbasis of the generator's linear block (L or
 // K; the same as that of G1 or c), one scalar function and its divided difference with the
 // corner per eigenvalue (pair) (eigen_basis.hpp, hyperbolic.hpp); elsewhere divided differences
-// of entire kernels of the generator (matrix_function.hpp), so no square root of K is formed. World frames are
-// F(t) = F0 A(t), with F0 the frame of the first pose.
+// of entire kernels of the generator (matrix_function.hpp), so no square root of K is formed. World
+// frames are F(t) = F0 A(t), with F0 the frame of the first pose.
 #pragma once
 
 #include <optional>
@@ -65,19 +65,21 @@ class Motion {
   /// y = Q^-1 times L's translation column).
   static Motion steady_on(const Hom<D>& world_from_local0, const EigenBasis<D>& basis,
                           const CVec& y) {
-    const Hom<D> l = generator_on(basis, y);
+    const SpectralSum<D> sum(basis, y);
+    const Hom<D> l = generator_on(basis, sum);
     Motion m(world_from_local0, l * l, l, true);
     m.basis_ = basis;
-    m.sum_ = SpectralSum<D>(basis, y);
+    m.sum_ = sum;
     return m;
   }
   /// The UAM from rest on an eigenbasis of K's linear block (basis.value: its eigenvalues k_i,
   /// `root`: a square root w_i of each; y = Q^-1 times K's translation column), V = 0.
   static Motion from_rest_on(const Hom<D>& world_from_local0, const EigenBasis<D>& basis,
                              const CVec& y, const std::array<cplx, D>& root) {
-    Motion m(world_from_local0, generator_on(basis, y), Hom<D>::Zero(), false);
+    const SpectralSum<D> sum(basis, y);
+    Motion m(world_from_local0, generator_on(basis, sum), Hom<D>::Zero(), false);
     m.basis_ = basis;
-    m.sum_ = SpectralSum<D>(basis, y);
+    m.sum_ = sum;
     m.set_roots(root);
     return m;
   }
@@ -86,9 +88,10 @@ class Motion {
   static Motion through_midpoint_on(const Hom<D>& world_from_local0, const EigenBasis<D>& basis,
                                     const CVec& y, const std::array<cplx, D>& root,
                                     const Hom<D>& gm, const Hom<D>& g1) {
-    Motion m(world_from_local0, generator_on(basis, y), Hom<D>::Zero(), false);
+    const SpectralSum<D> sum(basis, y);
+    Motion m(world_from_local0, generator_on(basis, sum), Hom<D>::Zero(), false);
     m.basis_ = basis;
-    m.sum_ = SpectralSum<D>(basis, y);
+    m.sum_ = sum;
     m.set_roots(root);
     m.set_midpoint(gm, g1);
     m.v_ = with_zero_last_row(Hom<D>(gm * m.ratio_derivative(0.0) - m.ratio_derivative(-0.5)));
@@ -204,10 +207,10 @@ class Motion {
     return m;
   }
   // The generator [[Q diag(value) Q^-1, Q y], [0, 0]] (f(k) = k: f[k, 0] = 1).
-  static Hom<D> generator_on(const EigenBasis<D>& b, const CVec& y) {
+  static Hom<D> generator_on(const EigenBasis<D>& b, const SpectralSum<D>& sum) {
     std::array<hyperbolic::Lifted, D> f;
     for (int i = 0; i < D; ++i) f[i] = {b.value[i], 1.0};
-    return SpectralSum<D>(b, y)(f, 0.0);
+    return sum(f, 0.0);
   }
   void set_roots(const std::array<cplx, D>& root) {
     root_ = root;
@@ -247,7 +250,8 @@ class Motion {
     return lifted([&](int i) { return hyperbolic::ratio_lifted(a, ratio_root_[i]); }, 2.0 * a);
   }
   Hom<D> ratio_derivative(double a) const {
-    return lifted([&](int i) { return hyperbolic::ratio_derivative_lifted(a, ratio_root_[i]); }, 2.0);
+    return lifted([&](int i) { return hyperbolic::ratio_derivative_lifted(a, ratio_root_[i]); },
+                  2.0);
   }
 
   // A(t): exp(t L) (SAM), C + V S (UAM), or the midpoint forms Gm R(t) - R(t - 1/2) and

@@ -168,9 +168,7 @@ Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1) {
     std::array<cplx, D> theta;
     for (int i = 0; i < D; ++i) theta[i] = hyperbolic::principal_acosh(b->value[i]);
     const auto y = function_on_basis<D>(
-        &*b, g1,
-        [&](int i, cplx) { return theta[i] * theta[i]; },
-        2.0);
+        &*b, g1, [&](int i, cplx) { return theta[i] * theta[i]; }, 2.0);
     Motion<D> m = Motion<D>::from_rest_on(f0, *b, y, theta);
     if (auto fail = out_of_range<D>(m.local_acceleration(), "arccosh of " + matrix)) return *fail;
     return m;
@@ -204,9 +202,7 @@ Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
     std::array<cplx, D> root;
     for (int i = 0; i < D; ++i) root[i] = 2.0 * hyperbolic::principal_acosh(b->value[i]);
     const auto y = function_on_basis<D>(
-        &*b, c,
-        [&](int i, cplx) { return root[i] * root[i]; },
-        8.0);
+        &*b, c, [&](int i, cplx) { return root[i] * root[i]; }, 8.0);
     Motion<D> m = Motion<D>::through_midpoint_on(f0, *b, y, root, gm, g1);
     if (auto fail = out_of_range<D>(m.local_acceleration(), "arccosh of " + matrix)) return *fail;
     if (auto fail = out_of_range<D>(m.initial_velocity(), "the initial velocity V")) return *fail;

@@ -37,22 +37,23 @@ inline constexpr int kMaxTaylorOrder = 64;
 /// |t^2 u| stays below this: their series terms peak near 45 times the result, losing < 2 digits.
 inline constexpr double kEntireSeriesAtZero = 32.0;
 
-// The eigenvector path of solving and evaluation (eigen_basis.hpp) rounds like
-// eps kappa(P) gamma, kappa(P) = |P| |P^-1| (infinity norm) of the eigenvector matrix and gamma
-// the cancellation of C + V S at the poses; it is used only where kappa(P) <= kMaxBasisCondition
-// and gamma <= kMaxCancellation, so that the bound stays at 512 eps = 1.1e-13 of the poses'
-// scale, the bar of the high-precision tests (observed errors are far below the bound; the
-// divided-difference path is used everywhere else: clusters, Jordan blocks, near-flat
-// intermediate poses). With unit columns, kappa(P) of generic 2D generators has median 13
-// (uam-mid 19) and 90th percentile 62 (116): about 90% (80%) take the fast path.
+// The eigenvector path of solving and evaluation (eigen_basis.hpp) rounds like eps kappa(Q)^2
+// of the generator's linear block (f(M) = Q f(Lambda) Q^-1, |f(Lambda)| <= kappa |f(M)|), with
+// kappa(Q) = |Q| |Q^-1| in the infinity norm of the unit-column eigenvector matrix (entries
+// measured as |re| + |im|). It is used only where kappa(Q) <= kMaxBasisCondition, so that the
+// bound stays near 512 eps = 1.1e-13 of the poses' scale, the bar of the high-precision tests
+// (observed: <= 4.5e-15 on their 2959 generic motions); the divided-difference path is used
+// everywhere else (Jordan blocks, nearly equal eigenvalues of a non-normal block). Only the
+// linear block's eigenvectors enter, so an eigenvalue near the homogeneous 1 costs nothing.
 inline constexpr double kMaxBasisCondition = 64.0;
-inline constexpr double kMaxCancellation = 8.0;
-// The eigenvector paths also carry the frames' own conditioning into the world vertices (a
-// nearly flat pose makes G1, c and K large in the directions the frame then shrinks): they are
+// The eigenvector path also carries the frames' own conditioning into the world vertices (a
+// nearly flat pose makes G1, c and K large in the directions the frame then shrinks): it is
 // used only when every frame involved has cond_F(E) = |E|_F |E^-1|_F <= kMaxFastFrameCondition,
 // so flat and needle-like poses keep the divided-difference path and its measured accuracy
-// (the stress test's near-degenerate family, docs/reliability.md).
-inline constexpr double kMaxFastFrameCondition = 1e2;
+// (the stress test's near-degenerate family, docs/reliability.md). At 1e3 (1e2 before the
+// linear-block basis) the stress run of 10^6 configurations and the high-precision tests give
+// the same worst errors as at 1e2, and every generic 2D benchmark input takes the fast path.
+inline constexpr double kMaxFastFrameCondition = 1e3;
 // The pencil path for a nearly flat first pose (pencil_motion.hpp) is tried when cond_F(E0)
 // exceeds kFlatFirstPose (below it the divided differences keep their eps / h accuracy: the
 // stress runs' failures began at cond ~1e7), and accepted when it reproduces both poses within
