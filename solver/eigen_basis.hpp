@@ -103,7 +103,6 @@ std::optional<EigenBasis<D>> eigen_basis(const Lin<D>& m, const Spectrum& s) {
 template <int D>
 class SpectralSum {
  public:
-  SpectralSum() = default;
   SpectralSum(const EigenBasis<D>& b, const typename EigenBasis<D>::CVec& y) {
     for (int i = 0; i < D; ++i) {
       if (i == 1 && b.pair) continue;

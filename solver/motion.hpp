@@ -65,21 +65,13 @@ class Motion {
   /// y = Q^-1 times L's translation column).
   static Motion steady_on(const Hom<D>& world_from_local0, const EigenBasis<D>& basis,
                           const CVec& y) {
-    const SpectralSum<D> sum(basis, y);
-    const Hom<D> l = generator_on(basis, sum);
-    Motion m(world_from_local0, l * l, l, true);
-    m.basis_ = basis;
-    m.sum_ = sum;
-    return m;
+    return on_basis(world_from_local0, basis, y, true);
   }
   /// The UAM from rest on an eigenbasis of K's linear block (basis.value: its eigenvalues k_i,
   /// `root`: a square root w_i of each; y = Q^-1 times K's translation column), V = 0.
   static Motion from_rest_on(const Hom<D>& world_from_local0, const EigenBasis<D>& basis,
                              const CVec& y, const std::array<cplx, D>& root) {
-    const SpectralSum<D> sum(basis, y);
-    Motion m(world_from_local0, generator_on(basis, sum), Hom<D>::Zero(), false);
-    m.basis_ = basis;
-    m.sum_ = sum;
+    Motion m = on_basis(world_from_local0, basis, y, false);
     m.set_roots(root);
     return m;
   }
@@ -88,11 +80,7 @@ class Motion {
   static Motion through_midpoint_on(const Hom<D>& world_from_local0, const EigenBasis<D>& basis,
                                     const CVec& y, const std::array<cplx, D>& root,
                                     const Hom<D>& gm, const Hom<D>& g1) {
-    const SpectralSum<D> sum(basis, y);
-    Motion m(world_from_local0, generator_on(basis, sum), Hom<D>::Zero(), false);
-    m.basis_ = basis;
-    m.sum_ = sum;
-    m.set_roots(root);
+    Motion m = from_rest_on(world_from_local0, basis, y, root);
     m.set_midpoint(gm, g1);
     m.v_ = with_zero_last_row(Hom<D>(gm * m.ratio_derivative(0.0) - m.ratio_derivative(-0.5)));
     return m;
@@ -100,7 +88,7 @@ class Motion {
 
   bool is_steady() const { return steady_; }
   /// Whether evaluation uses the eigenbasis (else divided differences or the pencil).
-  bool uses_eigenbasis() const { return basis_.has_value() && !pencil_; }
+  bool uses_eigenbasis() const { return sum_.has_value() && !pencil_; }
   /// Frame of the first pose, F0.
   const Hom<D>& world_from_local0() const { return f0_; }
   /// The constant local acceleration K = A^-1 A'' (L^2 for a SAM).
@@ -121,7 +109,7 @@ class Motion {
       s.acceleration = s.velocity * v_;
       return s;
     }
-    if (basis_) {
+    if (sum_) {
       s.pose = basis_pose(t);
       s.velocity = basis_velocity(t);
     } else if (midpoint_) {
@@ -145,7 +133,7 @@ class Motion {
     return s;
   }
   Hom<D> relative_pose(double t) const {
-    if (basis_) return basis_pose(t);
+    if (sum_) return basis_pose(t);
     if (!steady_ && midpoint_) {
       if (t <= 0.5)
         return gm_ * (*generator_)(SinhRatioKernel(t, 0.5, false)) -
@@ -161,7 +149,7 @@ class Motion {
   /// blocks of exp(t [[0, K], [I, 0]]) that advance its state, (A, A')(s + t) =
   /// (A C(t) + A' S(t), A K S(t) + A' C(t)).
   Hom<D> cosh_part(double t) const {
-    if (!basis_) return (*generator_)(CoshSqrtKernel(t));
+    if (!sum_) return (*generator_)(CoshSqrtKernel(t));
     // I + (C - I) with C - 1 = w^2 (C - 1) / w^2: the three-term recurrence of uniform_frames
     // (frames.hpp) amplifies the error of C(h) - I = O(h^2), which this form keeps relative.
     return Hom<D>(lifted(
@@ -173,7 +161,7 @@ class Motion {
                   Hom<D>::Identity());
   }
   Hom<D> sinhc_part(double t) const {
-    if (!basis_) return (*generator_)(SinhcSqrtKernel(t));
+    if (!sum_) return (*generator_)(SinhcSqrtKernel(t));
     return lifted([&](int i) { return hyperbolic::sinhc_lifted(root_[i], t); }, t);
   }
 
@@ -206,11 +194,17 @@ class Motion {
     m.row(D).setZero();
     return m;
   }
-  // The generator [[Q diag(value) Q^-1, Q y], [0, 0]] (f(k) = k: f[k, 0] = 1).
-  static Hom<D> generator_on(const EigenBasis<D>& b, const SpectralSum<D>& sum) {
+  // The motion whose generator is [[Q diag(value) Q^-1, Q y], [0, 0]] (f(k) = k: f[k, 0] = 1):
+  // L (steady; K = L^2, V = L) or K (V = 0 until the caller sets it).
+  static Motion on_basis(const Hom<D>& f0, const EigenBasis<D>& b, const CVec& y, bool steady) {
+    const SpectralSum<D> sum(b, y);
     std::array<hyperbolic::Lifted, D> f;
     for (int i = 0; i < D; ++i) f[i] = {b.value[i], 1.0};
-    return sum(f, 0.0);
+    const Hom<D> x = sum(f, 0.0);
+    Motion m(f0, steady ? Hom<D>(x * x) : x, steady ? x : Hom<D>::Zero(), steady);
+    m.sum_ = sum;
+    m.value_ = b.value;
+    return m;
   }
   void set_roots(const std::array<cplx, D>& root) {
     root_ = root;
@@ -227,13 +221,14 @@ class Motion {
   // that is well conditioned and the first pose is well shaped.
   void use_divided_differences(const Hom<D>& generator, bool fast) {
     generator_.emplace(generator, homogeneous_spectrum<D>(generator));
-    if (fast && frame_condition<D>(f0_) <= thresholds::kMaxFastFrameCondition)
-      basis_ = eigen_basis<D>(generator.template topLeftCorner<D, D>(), generator_->spectrum());
-    if (!basis_) return;
+    if (!fast || !(frame_condition<D>(f0_) <= thresholds::kMaxFastFrameCondition)) return;
+    const auto b = eigen_basis<D>(generator.template topLeftCorner<D, D>(), generator_->spectrum());
+    if (!b) return;
     sum_ = SpectralSum<D>(
-        *basis_, basis_->q_inv * generator.template topRightCorner<D, 1>().template cast<cplx>());
+        *b, b->q_inv * generator.template topRightCorner<D, 1>().template cast<cplx>());
+    value_ = b->value;
     std::array<cplx, D> root;
-    for (int i = 0; i < D; ++i) root[i] = std::sqrt(basis_->value[i]);
+    for (int i = 0; i < D; ++i) root[i] = std::sqrt(b->value[i]);
     set_roots(root);
   }
 
@@ -242,8 +237,8 @@ class Motion {
   template <class F>
   Hom<D> lifted(F f, double corner) const {
     std::array<hyperbolic::Lifted, D> v;
-    for (int j = 0; j < sum_.size(); ++j) v[sum_.eigenvalue(j)] = f(sum_.eigenvalue(j));
-    return sum_(v, corner);
+    for (int j = 0; j < sum_->size(); ++j) v[sum_->eigenvalue(j)] = f(sum_->eigenvalue(j));
+    return (*sum_)(v, corner);
   }
   // R(a) = sinh(a sqrt K) / sinh(sqrt K / 2) and R'(a) on the basis (corners 2a and 2).
   Hom<D> ratio(double a) const {
@@ -259,7 +254,7 @@ class Motion {
   Hom<D> basis_pose(double t) const {
     Hom<D> a;
     if (steady_) {
-      a = lifted([&](int i) { return hyperbolic::exp_lifted(basis_->value[i], t); }, 1.0);
+      a = lifted([&](int i) { return hyperbolic::exp_lifted(value_[i], t); }, 1.0);
     } else if (midpoint_) {
       a = t <= 0.5 ? Hom<D>(gm_ * ratio(t) - ratio(t - 0.5))
                    : Hom<D>(g1_ * ratio(t - 0.5) - gm_ * ratio(t - 1.0));
@@ -293,10 +288,11 @@ class Motion {
   Hom<D> gm_ = Hom<D>::Zero(), g1_ = Hom<D>::Zero();
   // The divided-difference path: functions of L (SAM) or of K (UAM).
   std::optional<HomogeneousFunction<D>> generator_;
-  // The eigenvector path (eigen_basis.hpp): the basis of the generator's linear block, its
-  // spectral sum, root_: square roots of K's eigenvalues (and what R(a) needs of them).
-  std::optional<EigenBasis<D>> basis_;
-  SpectralSum<D> sum_;
+  // The eigenvector path (eigen_basis.hpp): the spectral sum on the basis of the generator's
+  // linear block, its eigenvalues value_, root_: their square roots for K (and what R(a) needs
+  // of them).
+  std::optional<SpectralSum<D>> sum_;
+  std::array<cplx, D> value_{};
   std::array<cplx, D> root_{};
   std::array<hyperbolic::RatioRoot, D> ratio_root_{};
   std::optional<PencilMotion<D>> pencil_;
