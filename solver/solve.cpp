@@ -82,9 +82,11 @@ Result<std::vector<Hom<D>>> frames_of(const std::vector<const Vertices<D>*>& pos
   std::vector<Hom<D>> frames;
   frames.reserve(poses.size());
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    const std::string name = poses.size() == 2   ? kPairNames[i]
-                             : poses.size() == 3 ? kTripleNames[i]
-                                                 : "pose " + std::to_string(i);
+    // A reference to the fixed names: no string is built for the usual two or three poses.
+    const std::string other = poses.size() > 3 ? "pose " + std::to_string(i) : std::string();
+    const std::string& name = poses.size() == 2   ? kPairNames[i]
+                              : poses.size() == 3 ? kTripleNames[i]
+                                                  : other;
     auto f = world_from_local<D>(*poses[i], name);
     if (!f) return f.failure();
     frames.push_back(*f);
@@ -92,7 +94,7 @@ Result<std::vector<Hom<D>>> frames_of(const std::vector<const Vertices<D>*>& pos
   return frames;
 }
 
-// Whether every frame is well enough conditioned for the eigenvector evaluation path
+// Whether every frame is well enough conditioned for the eigenvector path
 // (thresholds::kMaxFastFrameCondition).
 template <int D>
 bool well_shaped(const std::vector<Hom<D>>& frames) {
