@@ -150,7 +150,10 @@ inline RatioRoot ratio_root(cplx w) {
 
 /// R(a) = sinh(a w) / sinh(w / 2) (2a at w = 0, |R| <= 1 for |a| <= 1/2) and
 /// (R - 2a) / w^2 = 2a (a^2 sigma(a w) - sigma(w / 2) / 4) / sinhc(w / 2) near 0.
+/// Exact at the poses' times a = 0, +-1/2: R = 2a, (R - 2a) / w^2 = 0 (so A(1/2) = Gm and
+/// A(1) = G1 up to the spectral sum's rounding).
 inline Lifted ratio_lifted(double a, const RatioRoot& r) {
+  if (a == 0.0 || std::abs(a) == 0.5) return {2.0 * a, 0.0};
   if (r.series) {
     const cplx g =
         2.0 * a * (a * a * sinhc_excess(a * r.w) - r.quarter_sigma_half) * r.inv_sinhc_half;
