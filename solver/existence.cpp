@@ -21,7 +21,7 @@ const char* reason_name(Reason r) {
 }
 
 std::optional<Failure> branch_cut_failure(const Spectrum& linear, double cut_end,
-                                          const std::string& matrix, const std::string& function) {
+                                          std::string_view matrix, std::string_view function) {
   for (int k = 0; k < linear.size; ++k) {
     const cplx z = linear.node[k];
     const double scale = std::max(1.0, std::abs(z));

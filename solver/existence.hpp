@@ -2,7 +2,7 @@
 #pragma once
 
 #include <optional>
-#include <string>
+#include <string_view>
 
 #include "solver/result.hpp"
 #include "solver/spectrum.hpp"
@@ -14,6 +14,6 @@ namespace uam {
 /// An eigenvalue at cut_end = -1 itself is the branch point (a half turn): reported as such.
 /// Returns the failure naming the eigenvalue and the cut, or nothing when the motion exists.
 std::optional<Failure> branch_cut_failure(const Spectrum& linear, double cut_end,
-                                          const std::string& matrix, const std::string& function);
+                                          std::string_view matrix, std::string_view function);
 
 }  // namespace uam

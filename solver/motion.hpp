@@ -206,9 +206,11 @@ class Motion {
     m.value_ = b.value;
     return m;
   }
+  // (What R(a) needs is formed only at the eigenvalues the spectral sum reads.)
   void set_roots(const std::array<cplx, D>& root) {
     root_ = root;
-    for (int i = 0; i < D; ++i) ratio_root_[i] = hyperbolic::ratio_root(root[i]);
+    for (int j = 0; j < sum_->size(); ++j)
+      ratio_root_[sum_->eigenvalue(j)] = hyperbolic::ratio_root(root[sum_->eigenvalue(j)]);
   }
 
   void set_midpoint(const Hom<D>& gm, const Hom<D>& g1) {

@@ -8,23 +8,24 @@
 namespace uam {
 
 template <int D>
-Result<Hom<D>> world_from_local(const Vertices<D>& pose, const std::string& name) {
+Result<Hom<D>> world_from_local(const Vertices<D>& pose, std::string_view name) {
   if (!pose.allFinite())
-    return Failure{Reason::kInvalidInput, name + " has a non-finite coordinate"};
+    return Failure{Reason::kInvalidInput, std::string(name) + " has a non-finite coordinate"};
   Hom<D> f = Hom<D>::Identity();
   for (int k = 1; k <= D; ++k) f.template block<D, 1>(0, k - 1) = pose.col(k) - pose.col(0);
   f.template topRightCorner<D, 1>() = pose.col(0);
-  // Normalise each edge first, so that neither tiny nor huge poses under- or overflow.
-  Lin<D> unit_edges = f.template topLeftCorner<D, D>();
-  bool finite = f.allFinite();
-  for (int k = 0; k < D; ++k) {
-    const double length = unit_edges.col(k).stableNorm();
-    finite = finite && std::isfinite(length);
-    unit_edges.col(k) /= length > 0.0 ? length : 1.0;
-  }
-  if (!finite)
+  // Each edge to unit length, scaled by its largest entry first (|e| / max_i |e_i| lies in
+  // [1, sqrt D]), so that neither tiny nor huge poses under- or overflow.
+  if (!f.allFinite())
     return Failure{Reason::kInvalidInput,
-                   name + " has an edge whose length overflows double precision"};
+                   std::string(name) + " has an edge whose length overflows double precision"};
+  Lin<D> unit_edges = f.template topLeftCorner<D, D>();
+  for (int k = 0; k < D; ++k) {
+    const double largest = unit_edges.col(k).cwiseAbs().maxCoeff();
+    if (!(largest > 0.0)) continue;  // coincident vertices: det 0 below
+    unit_edges.col(k) /= largest;
+    unit_edges.col(k) /= unit_edges.col(k).norm();
+  }
   const double normalised = std::abs(unit_edges.determinant());
   if (!(normalised >= thresholds::kDegeneratePose)) {
     std::ostringstream msg;
@@ -36,7 +37,7 @@ Result<Hom<D>> world_from_local(const Vertices<D>& pose, const std::string& name
   return f;
 }
 
-template Result<Hom<2>> world_from_local<2>(const Vertices<2>&, const std::string&);
-template Result<Hom<3>> world_from_local<3>(const Vertices<3>&, const std::string&);
+template Result<Hom<2>> world_from_local<2>(const Vertices<2>&, std::string_view);
+template Result<Hom<3>> world_from_local<3>(const Vertices<3>&, std::string_view);
 
 }  // namespace uam

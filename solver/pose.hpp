@@ -2,7 +2,7 @@
 #pragma once
 
 #include <cmath>
-#include <string>
+#include <string_view>
 
 #include "solver/result.hpp"
 #include "solver/types.hpp"
@@ -15,7 +15,7 @@ namespace uam {
 /// normalised volume |det E| / prod |e_i| is below thresholds::kDegeneratePose (collinear or
 /// coplanar vertices, or coincident ones), judged independently of the pose's size.
 template <int D>
-Result<Hom<D>> world_from_local(const Vertices<D>& pose, const std::string& name);
+Result<Hom<D>> world_from_local(const Vertices<D>& pose, std::string_view name);
 
 /// The relative motion G = Fa^-1 Fb = [[Ea^-1 Eb, Ea^-1 (ob - oa)], [0, 1]] of two frames
 /// (E: linear part, o: origin). Differencing the origins first keeps the digits of poses far

@@ -1,8 +1,11 @@
 #include "solver/solve.hpp"
 
+#include <array>
 #include <cmath>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "solver/existence.hpp"
@@ -27,6 +30,10 @@ int pose_count(Method m) { return m == Method::kUamMid ? 3 : 2; }
 
 namespace {
 
+// The matrices whose function a motion is, as failures name them.
+constexpr std::string_view kG1Name = "G1 = F0^-1 F1";
+constexpr std::string_view kCName = "c = Fm^-1 (F0 + F1) / 2";
+
 // Clears rounding from the last row of a homogeneous matrix: it is exactly [0 .. 0, corner].
 template <int D>
 Hom<D> with_last_row(Hom<D> m, double corner) {
@@ -36,12 +43,14 @@ Hom<D> with_last_row(Hom<D> m, double corner) {
 }
 
 // A relative motion (or a function of one) whose entries overflow: poses whose sizes differ by
-// more than the range of double precision (e.g. subnormal against unit coordinates).
+// more than the range of double precision (e.g. subnormal against unit coordinates). `what`
+// names the matrix, or (with `of`) the function of the matrix `of`.
 template <int D>
-std::optional<Failure> out_of_range(const Hom<D>& m, const std::string& what) {
+std::optional<Failure> out_of_range(const Hom<D>& m, std::string_view what,
+                                    std::string_view of = {}) {
   if (m.allFinite()) return std::nullopt;
   return Failure{Reason::kInvalidInput,
-                 what +
+                 std::string(what) + (of.empty() ? "" : " of " + std::string(of)) +
                      " overflows double precision: the poses differ in size by more than "
                      "its range"};
 }
@@ -49,13 +58,13 @@ std::optional<Failure> out_of_range(const Hom<D>& m, const std::string& what) {
 // The spectrum of a homogeneous X (corner 1) whose function f has the branch cut
 // (-inf, cut_end], or the failure naming the eigenvalue on the cut.
 template <int D>
-Result<Spectrum> spectrum_off_cut(const Hom<D>& x, double cut_end, const std::string& matrix,
-                                  const std::string& function) {
+Result<Spectrum> spectrum_off_cut(const Hom<D>& x, double cut_end, std::string_view matrix,
+                                  std::string_view function) {
   if (auto fail = out_of_range<D>(x, matrix)) return *fail;
   const Spectrum s = homogeneous_spectrum<D>(x);
   for (int k = 0; k < s.size; ++k)
     if (!std::isfinite(s.node[k].real()) || !std::isfinite(s.node[k].imag()))
-      return Failure{Reason::kInvalidInput, "the eigenvalues of " + matrix +
+      return Failure{Reason::kInvalidInput, "the eigenvalues of " + std::string(matrix) +
                                                 " overflow double precision: the poses differ "
                                                 "in size by more than its range"};
   Spectrum linear = s;
@@ -68,28 +77,23 @@ Result<Spectrum> spectrum_off_cut(const Hom<D>& x, double cut_end, const std::st
 // result's corner is f(1) = 0 (log and arccosh^2 both vanish at 1).
 template <int D>
 Result<Hom<D>> principal_function(const Hom<D>& x, const Spectrum& s, const Kernel& f,
-                                  const std::string& matrix, const std::string& function) {
+                                  std::string_view matrix, std::string_view function) {
   const Hom<D> fx = with_last_row<D>(HomogeneousFunction<D>(x, s)(f), 0.0);
-  if (auto fail = out_of_range<D>(fx, function + " of " + matrix)) return *fail;
+  if (auto fail = out_of_range<D>(fx, function, matrix)) return *fail;
   return fx;
 }
 
-// Frames of the poses, or the first failure (names: "pose 0", "pose 1", ...).
-template <int D>
-Result<std::vector<Hom<D>>> frames_of(const std::vector<const Vertices<D>*>& poses) {
-  static const std::string kPairNames[] = {"pose 0", "pose 1"};
-  static const std::string kTripleNames[] = {"pose 0", "pose 1 (the intermediate pose)", "pose 2"};
-  std::vector<Hom<D>> frames;
-  frames.reserve(poses.size());
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    // A reference to the fixed names: no string is built for the usual two or three poses.
-    const std::string other = poses.size() > 3 ? "pose " + std::to_string(i) : std::string();
-    const std::string& name = poses.size() == 2   ? kPairNames[i]
-                              : poses.size() == 3 ? kTripleNames[i]
-                                                  : other;
-    auto f = world_from_local<D>(*poses[i], name);
+// Frames of the two or three poses, or the first failure (names: "pose 0", "pose 1", ...).
+template <int D, std::size_t N>
+Result<std::array<Hom<D>, N>> frames_of(const std::array<const Vertices<D>*, N>& poses) {
+  static_assert(N == 2 || N == 3);
+  constexpr std::string_view kPair[] = {"pose 0", "pose 1"};
+  constexpr std::string_view kTriple[] = {"pose 0", "pose 1 (the intermediate pose)", "pose 2"};
+  std::array<Hom<D>, N> frames;
+  for (std::size_t i = 0; i < N; ++i) {
+    auto f = world_from_local<D>(*poses[i], N == 2 ? kPair[i] : kTriple[i]);
     if (!f) return f.failure();
-    frames.push_back(*f);
+    frames[i] = *f;
   }
   return frames;
 }
@@ -97,7 +101,7 @@ Result<std::vector<Hom<D>>> frames_of(const std::vector<const Vertices<D>*>& pos
 // Whether every frame is well enough conditioned for the eigenvector path
 // (thresholds::kMaxFastFrameCondition).
 template <int D>
-bool well_shaped(const std::vector<Hom<D>>& frames) {
+bool well_shaped(std::span<const Hom<D>> frames) {
   for (const auto& f : frames)
     if (!(frame_condition<D>(f) <= thresholds::kMaxFastFrameCondition)) return false;
   return true;
@@ -108,9 +112,18 @@ bool well_shaped(const std::vector<Hom<D>>& frames) {
 // (eigen_basis.hpp).
 template <int D>
 std::optional<EigenBasis<D>> relative_basis(const Hom<D>& x, const Spectrum& s,
-                                            const std::vector<Hom<D>>& frames) {
+                                            std::span<const Hom<D>> frames) {
   if (!well_shaped<D>(frames)) return std::nullopt;
   return eigen_basis<D>(x.template topLeftCorner<D, D>(), s);
+}
+
+// f(lambda_i) at the basis' eigenvalues, one evaluation per conjugate pair (f real on the real
+// axis: f(conj lambda) = conj f(lambda)).
+template <int D, class F>
+std::array<cplx, D> at_eigenvalues(const EigenBasis<D>& b, F f) {
+  std::array<cplx, D> r;
+  for (int i = 0; i < D; ++i) r[i] = i == 1 && b.pair ? std::conj(r[0]) : f(b.value[i]);
+  return r;
 }
 
 // A principal function f of X = [[M, u], [0, 1]] on the basis: f(X) = [[Q diag(f(lambda))
@@ -134,18 +147,18 @@ typename EigenBasis<D>::CVec function_on_basis(EigenBasis<D>* b, const Hom<D>& x
 
 template <int D>
 Result<Motion<D>> solve_sam(const Vertices<D>& p0, const Vertices<D>& p1) {
-  const auto f = frames_of<D>({&p0, &p1});
+  const auto f = frames_of<D, 2>({&p0, &p1});
   if (!f) return f.failure();
   const Hom<D>&f0 = (*f)[0], &f1 = (*f)[1];
   const Hom<D> g1 = relative_motion<D>(f0, f1);
-  const std::string matrix = "G1 = F0^-1 F1";
+  constexpr std::string_view matrix = kG1Name;
   const auto s = spectrum_off_cut<D>(g1, 0.0, matrix, "log");
   if (!s) return s.failure();
-  if (auto b = relative_basis<D>(g1, *s, *f)) {
+  if (auto b = relative_basis<D>(g1, *s, std::span<const Hom<D>>(*f))) {
     const auto y = function_on_basis<D>(
         &*b, g1, [](int, cplx z) { return LogKernel().value(z); }, 1.0);
     Motion<D> m = Motion<D>::steady_on(f0, *b, y);
-    if (auto fail = out_of_range<D>(m.local_velocity(), "log of " + matrix)) return *fail;
+    if (auto fail = out_of_range<D>(m.local_velocity(), "log", matrix)) return *fail;
     return m;
   }
   const auto l = principal_function<D>(g1, *s, LogKernel(), matrix, "log");
@@ -158,21 +171,20 @@ Result<Motion<D>> solve_sam(const Vertices<D>& p0, const Vertices<D>& p1) {
 
 template <int D>
 Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1) {
-  const auto f = frames_of<D>({&p0, &p1});
+  const auto f = frames_of<D, 2>({&p0, &p1});
   if (!f) return f.failure();
   const Hom<D>&f0 = (*f)[0], &f1 = (*f)[1];
   const Hom<D> g1 = relative_motion<D>(f0, f1);
-  const std::string matrix = "G1 = F0^-1 F1";
+  constexpr std::string_view matrix = kG1Name;
   const auto s = spectrum_off_cut<D>(g1, -1.0, matrix, "arccosh");
   if (!s) return s.failure();
-  if (auto b = relative_basis<D>(g1, *s, *f)) {
+  if (auto b = relative_basis<D>(g1, *s, std::span<const Hom<D>>(*f))) {
     // K = arccosh(G1)^2: eigenvalues theta_i^2, roots theta_i.
-    std::array<cplx, D> theta;
-    for (int i = 0; i < D; ++i) theta[i] = hyperbolic::principal_acosh(b->value[i]);
+    const std::array<cplx, D> theta = at_eigenvalues<D>(*b, hyperbolic::principal_acosh);
     const auto y = function_on_basis<D>(
         &*b, g1, [&](int i, cplx) { return theta[i] * theta[i]; }, 2.0);
     Motion<D> m = Motion<D>::from_rest_on(f0, *b, y, theta);
-    if (auto fail = out_of_range<D>(m.local_acceleration(), "arccosh of " + matrix)) return *fail;
+    if (auto fail = out_of_range<D>(m.local_acceleration(), "arccosh", matrix)) return *fail;
     return m;
   }
   const auto k = principal_function<D>(g1, *s, AcoshSquaredKernel(), matrix, "arccosh");
@@ -186,27 +198,27 @@ Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1) {
 template <int D>
 Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
                                 const Vertices<D>& p1) {
-  const auto f = frames_of<D>({&p0, &pm, &p1});
+  const auto f = frames_of<D, 3>({&p0, &pm, &p1});
   if (!f) return f.failure();
   const Hom<D>&f0 = (*f)[0], &fm = (*f)[1], &f1 = (*f)[2];
   // c = Fm^-1 (F0 + F1) / 2 = (Gm0 + Gm1) / 2 with Gmk = Fm^-1 Fk: both relative motions
   // difference their origins first (relative_motion).
   const Hom<D> c = 0.5 * (relative_motion<D>(fm, f0) + relative_motion<D>(fm, f1));
-  const std::string matrix = "c = Fm^-1 (F0 + F1) / 2";
+  constexpr std::string_view matrix = kCName;
   const auto s = spectrum_off_cut<D>(c, -1.0, matrix, "arccosh");
   if (!s) return s.failure();
   const Hom<D> gm = relative_motion<D>(f0, fm);
   if (auto fail = out_of_range<D>(gm, "Gm = F0^-1 Fm")) return *fail;
   const Hom<D> g1 = relative_motion<D>(f0, f1);
   if (auto fail = out_of_range<D>(g1, "G1 = F0^-1 F1")) return *fail;
-  if (auto b = relative_basis<D>(c, *s, *f)) {
+  if (auto b = relative_basis<D>(c, *s, std::span<const Hom<D>>(*f))) {
     // K = 4 arccosh(c)^2: eigenvalues (2 theta_i)^2, roots 2 theta_i.
-    std::array<cplx, D> root;
-    for (int i = 0; i < D; ++i) root[i] = 2.0 * hyperbolic::principal_acosh(b->value[i]);
+    const std::array<cplx, D> root =
+        at_eigenvalues<D>(*b, [](cplx z) { return 2.0 * hyperbolic::principal_acosh(z); });
     const auto y = function_on_basis<D>(
         &*b, c, [&](int i, cplx) { return root[i] * root[i]; }, 8.0);
     Motion<D> m = Motion<D>::through_midpoint_on(f0, *b, y, root, gm, g1);
-    if (auto fail = out_of_range<D>(m.local_acceleration(), "arccosh of " + matrix)) return *fail;
+    if (auto fail = out_of_range<D>(m.local_acceleration(), "arccosh", matrix)) return *fail;
     if (auto fail = out_of_range<D>(m.initial_velocity(), "the initial velocity V")) return *fail;
     return m;
   }
@@ -246,16 +258,17 @@ Result<Motion<D>> checked(Result<Motion<D>> motion, Method m) {
 
 template <int D>
 std::optional<Failure> classify(Method m, const std::vector<Vertices<D>>& poses) {
-  std::vector<const Vertices<D>*> p;
-  for (const auto& v : poses) p.push_back(&v);
-  const auto f = frames_of<D>(p);
-  if (!f) return f.failure();
-  const std::vector<Hom<D>>& fr = *f;
-  const Hom<D> x =
-      m == Method::kUamMid
-          ? Hom<D>(0.5 * (relative_motion<D>(fr[1], fr[0]) + relative_motion<D>(fr[1], fr[2])))
-          : relative_motion<D>(fr[0], fr[1]);
-  const std::string matrix = m == Method::kUamMid ? "c = Fm^-1 (F0 + F1) / 2" : "G1 = F0^-1 F1";
+  Hom<D> x;
+  if (m == Method::kUamMid) {
+    const auto f = frames_of<D, 3>({&poses.at(0), &poses.at(1), &poses.at(2)});
+    if (!f) return f.failure();
+    x = 0.5 * (relative_motion<D>((*f)[1], (*f)[0]) + relative_motion<D>((*f)[1], (*f)[2]));
+  } else {
+    const auto f = frames_of<D, 2>({&poses.at(0), &poses.at(1)});
+    if (!f) return f.failure();
+    x = relative_motion<D>((*f)[0], (*f)[1]);
+  }
+  const std::string_view matrix = m == Method::kUamMid ? kCName : kG1Name;
   if (auto fail = out_of_range<D>(x, matrix)) return fail;
   Spectrum linear = homogeneous_spectrum<D>(x);
   linear.size = D;
