@@ -5,8 +5,9 @@
 // pairs). Only M's eigenvectors enter, so an eigenvalue of M near the corner (a motion that
 // nearly fixes a direction) costs nothing in conditioning.
 //   eigenvalue lambda of M:  v from the rows of (M - lambda I): in 2D the larger of
-//                            (m01, lambda - m00) and (lambda - m11, m10); in 3D the largest
-//                            cross product of two rows;
+//                            (m01, lambda - m00) and (lambda - m11, m10) (one per conjugate
+//                            pair, Q^-1 in closed form); in 3D the largest cross product of
+//                            two rows;
 //   M = tau I up to rounding: Q = I (f(M) = f(tau) I for a matrix within
 //                            kBasisResidual eps |M| of M).
 // Accepted only when every residual is at rounding level and kappa(Q) is small (thresholds.hpp);
@@ -37,45 +38,78 @@ struct EigenBasis {
   bool pair = false;            // value[1] = conj value[0], column 1 = conj column 0
 };
 
-/// The eigenbasis of the DxD block M, given its eigenvalues (the first D nodes of s).
+namespace detail {
+
+// kappa(Q) in the infinity norm of the entries' |re| + |im| (at most twice the true one).
 template <int D>
-std::optional<EigenBasis<D>> eigen_basis(const Lin<D>& m, const Spectrum& s) {
-  using CLin = typename EigenBasis<D>::CLin;
-  using CVec = typename EigenBasis<D>::CVec;
-  const double m_norm = m.cwiseAbs().rowwise().sum().maxCoeff();
-  if (!(m_norm > 0.0) || !std::isfinite(m_norm)) return std::nullopt;
-  const double residual_bar = thresholds::kBasisResidual * thresholds::kEps * m_norm;
-  EigenBasis<D> b;
+double basis_condition(const EigenBasis<D>& b) {
+  return l1_abs(b.q).rowwise().sum().maxCoeff() * l1_abs(b.q_inv).rowwise().sum().maxCoeff();
+}
+
+// The 2x2 case in real arithmetic: a complex pair needs one eigenvector v (the other is conj
+// v), a real pair two real ones; Q^-1 = [[q11, -q01], [-q10, q00]] / det Q. A singular or
+// nearly singular Q (a repeated eigenvector) has det Q = 0 or a kappa beyond the bar.
+inline std::optional<EigenBasis<2>> eigen_basis_2x2(const Lin<2>& m, const Spectrum& s,
+                                                    double residual_bar) {
+  EigenBasis<2> b;
   b.pair = s.has_pair;
-  // Nearly scalar M (a similarity's c, a pure translation's G1): any basis is an eigenbasis of
-  // the scalar matrix tau I within rounding of M.
-  const double tau = m.trace() / D;
-  if ((m - tau * Lin<D>::Identity()).cwiseAbs().rowwise().sum().maxCoeff() <= residual_bar) {
-    b.q = b.q_inv = CLin::Identity();
-    b.value.fill(tau);
-    b.pair = false;
-    return b;
+  // The larger of the candidates (m01, lambda - m00) and (lambda - m11, m10), both orthogonal
+  // to a row of M - lambda I, at unit L1 size; nothing if both vanish or overflow.
+  auto eigenvector = [&](cplx lambda) -> std::optional<Eigen::Vector2cd> {
+    const Eigen::Vector2cd a(m(0, 1), lambda - m(0, 0)), c(lambda - m(1, 1), m(1, 0));
+    const double size_a = l1_abs(a).maxCoeff(), size_c = l1_abs(c).maxCoeff();
+    Eigen::Vector2cd v = size_a >= size_c ? a : c;
+    const double size = std::max(size_a, size_c);
+    if (!(size > 0.0) || !std::isfinite(size)) return std::nullopt;
+    v /= size;
+    const Eigen::Vector2cd r = m.cast<cplx>() * v - lambda * v;
+    if (!(l1_abs(r).maxCoeff() <= residual_bar)) return std::nullopt;
+    return v;
+  };
+  const auto v0 = eigenvector(s.node[0]);
+  if (!v0) return std::nullopt;
+  b.value[0] = s.node[0];
+  b.q.col(0) = *v0;
+  if (b.pair) {
+    b.value[1] = std::conj(s.node[0]);
+    b.q.col(1) = v0->conjugate();
+  } else {
+    const auto v1 = eigenvector(s.node[1]);
+    if (!v1) return std::nullopt;
+    b.value[1] = s.node[1];
+    b.q.col(1) = *v1;
   }
-  const CLin mc = m.template cast<cplx>();
-  for (int k = 0; k < D; ++k) {
+  const cplx det = b.q(0, 0) * b.q(1, 1) - b.q(0, 1) * b.q(1, 0);
+  const double det_size = std::norm(det);
+  if (!(det_size > 0.0) || !std::isfinite(det_size)) return std::nullopt;
+  const cplx inv_det = std::conj(det) / det_size;  // |det| <= 2: no overflow in norm
+  b.q_inv << b.q(1, 1), -b.q(0, 1), -b.q(1, 0), b.q(0, 0);
+  b.q_inv *= inv_det;
+  if (!b.q_inv.allFinite()) return std::nullopt;
+  if (!(basis_condition<2>(b) <= thresholds::kMaxBasisCondition)) return std::nullopt;
+  return b;
+}
+
+// The 3x3 case: each eigenvector the largest cross product of two rows of M - lambda I.
+inline std::optional<EigenBasis<3>> eigen_basis_3x3(const Lin<3>& m, const Spectrum& s,
+                                                    double residual_bar) {
+  using CLin = EigenBasis<3>::CLin;
+  using CVec = EigenBasis<3>::CVec;
+  EigenBasis<3> b;
+  b.pair = s.has_pair;
+  const CLin mc = m.cast<cplx>();
+  // The bilinear cross product (Eigen's cross() conjugates complex vectors): r . v = 0.
+  auto cross = [](const CVec& a, const CVec& c) {
+    return CVec(a(1) * c(2) - a(2) * c(1), a(2) * c(0) - a(0) * c(2), a(0) * c(1) - a(1) * c(0));
+  };
+  for (int k = 0; k < 3; ++k) {
     const cplx lambda = s.node[k];
     const CLin n = mc - lambda * CLin::Identity();
-    CVec v;
-    if constexpr (D == 2) {
-      const CVec a(n(0, 1), -n(0, 0)), c(-n(1, 1), n(1, 0));
-      v = l1_abs(a).maxCoeff() >= l1_abs(c).maxCoeff() ? a : c;
-    } else {
-      // The bilinear cross product (Eigen's cross() conjugates complex vectors): r . v = 0.
-      auto cross = [](const CVec& a, const CVec& c) {
-        return CVec(a(1) * c(2) - a(2) * c(1), a(2) * c(0) - a(0) * c(2),
-                    a(0) * c(1) - a(1) * c(0));
-      };
-      const CVec r0 = n.row(0).transpose(), r1 = n.row(1).transpose(), r2 = n.row(2).transpose();
-      const CVec c01 = cross(r0, r1), c02 = cross(r0, r2), c12 = cross(r1, r2);
-      v = c01;
-      if (l1_abs(c02).maxCoeff() > l1_abs(v).maxCoeff()) v = c02;
-      if (l1_abs(c12).maxCoeff() > l1_abs(v).maxCoeff()) v = c12;
-    }
+    const CVec r0 = n.row(0).transpose(), r1 = n.row(1).transpose(), r2 = n.row(2).transpose();
+    const CVec c01 = cross(r0, r1), c02 = cross(r0, r2), c12 = cross(r1, r2);
+    CVec v = c01;
+    if (l1_abs(c02).maxCoeff() > l1_abs(v).maxCoeff()) v = c02;
+    if (l1_abs(c12).maxCoeff() > l1_abs(v).maxCoeff()) v = c12;
     const double size = l1_abs(v).maxCoeff();
     if (!(size > 0.0) || !std::isfinite(size)) return std::nullopt;
     v /= size;
@@ -88,11 +122,33 @@ std::optional<EigenBasis<D>> eigen_basis(const Lin<D>& m, const Spectrum& s) {
   // inverse non-finite (whose NaNs a max would skip) or not an inverse at all.
   if (!b.q_inv.allFinite()) return std::nullopt;
   if (!(l1_abs(CLin(b.q * b.q_inv - CLin::Identity())).maxCoeff() <= 1e-12)) return std::nullopt;
-  // kappa(Q) in the infinity norm of the entries' |re| + |im| (at most twice the true one).
-  const double kappa =
-      l1_abs(b.q).rowwise().sum().maxCoeff() * l1_abs(b.q_inv).rowwise().sum().maxCoeff();
-  if (!(kappa <= thresholds::kMaxBasisCondition)) return std::nullopt;
+  if (!(basis_condition<3>(b) <= thresholds::kMaxBasisCondition)) return std::nullopt;
   return b;
+}
+
+}  // namespace detail
+
+/// The eigenbasis of the DxD block M, given its eigenvalues (the first D nodes of s).
+template <int D>
+std::optional<EigenBasis<D>> eigen_basis(const Lin<D>& m, const Spectrum& s) {
+  using CLin = typename EigenBasis<D>::CLin;
+  const double m_norm = m.cwiseAbs().rowwise().sum().maxCoeff();
+  if (!(m_norm > 0.0) || !std::isfinite(m_norm)) return std::nullopt;
+  const double residual_bar = thresholds::kBasisResidual * thresholds::kEps * m_norm;
+  // Nearly scalar M (a similarity's c, a pure translation's G1): any basis is an eigenbasis of
+  // the scalar matrix tau I within rounding of M.
+  const double tau = m.trace() / D;
+  if ((m - tau * Lin<D>::Identity()).cwiseAbs().rowwise().sum().maxCoeff() <= residual_bar) {
+    EigenBasis<D> b;
+    b.q = b.q_inv = CLin::Identity();
+    b.value.fill(tau);
+    return b;
+  }
+  if constexpr (D == 2) {
+    return detail::eigen_basis_2x2(m, s, residual_bar);
+  } else {
+    return detail::eigen_basis_3x3(m, s, residual_bar);
+  }
 }
 
 /// f of a homogeneous matrix X = [[M, x], [0, corner]] on the basis, as its spectral sum

@@ -17,35 +17,52 @@ namespace uam {
 template <int D>
 Result<Hom<D>> world_from_local(const Vertices<D>& pose, std::string_view name);
 
+/// What relative motions from a frame Fa need of it: Ea^-1 and the origin oa.
+template <int D>
+struct FrameInverse {
+  Lin<D> inverse_edges;
+  Eigen::Matrix<double, D, 1> origin;
+};
+
+template <int D>
+FrameInverse<D> inverse_of(const Hom<D>& frame) {
+  // Inverse of the edge matrix scaled to unit size: its determinant neither under- nor
+  // overflows for poses of size 1e-150 or 1e150.
+  const Lin<D> edges = frame.template topLeftCorner<D, D>();
+  const double size = edges.cwiseAbs().maxCoeff();
+  return {(edges / size).inverse() / size, frame.template topRightCorner<D, 1>()};
+}
+
 /// The relative motion G = Fa^-1 Fb = [[Ea^-1 Eb, Ea^-1 (ob - oa)], [0, 1]] of two frames
 /// (E: linear part, o: origin). Differencing the origins first keeps the digits of poses far
 /// from the world origin.
 template <int D>
-Hom<D> relative_motion(const Hom<D>& from, const Hom<D>& to) {
-  // Inverse of the edge matrix scaled to unit size: its determinant neither under- nor
-  // overflows for poses of size 1e-150 or 1e150.
-  const Lin<D> edges = from.template topLeftCorner<D, D>();
-  const double size = edges.cwiseAbs().maxCoeff();
-  const Lin<D> from_inv = (edges / size).inverse() / size;
+Hom<D> relative_motion(const FrameInverse<D>& from, const Hom<D>& to) {
   Hom<D> g = Hom<D>::Identity();
-  g.template topLeftCorner<D, D>() = from_inv * to.template topLeftCorner<D, D>();
+  g.template topLeftCorner<D, D>() = from.inverse_edges * to.template topLeftCorner<D, D>();
   g.template topRightCorner<D, 1>() =
-      from_inv * (to.template topRightCorner<D, 1>() - from.template topRightCorner<D, 1>());
+      from.inverse_edges * (to.template topRightCorner<D, 1>() - from.origin);
   return g;
 }
-
-/// cond_F(E) = |E|_F |E^-1|_F of the linear part E of a frame (infinite when singular).
 template <int D>
-double frame_condition(const Hom<D>& frame) {
-  // At unit size (cond_F is scale-invariant): the determinant of a pose of size 1e-237 would
-  // underflow to 0 and call it singular.
+Hom<D> relative_motion(const Hom<D>& from, const Hom<D>& to) {
+  return relative_motion<D>(inverse_of<D>(from), to);
+}
+
+/// cond_F(E) = |E|_F |E^-1|_F of the linear part E of a frame (infinite when singular), from
+/// its inverse_of().
+template <int D>
+double frame_condition(const Hom<D>& frame, const FrameInverse<D>& inverse) {
+  // At unit size (cond_F is scale-invariant): |E|_F of a pose of size 1e200 would overflow.
   const double size = frame.template topLeftCorner<D, D>().cwiseAbs().maxCoeff();
   if (!(size > 0.0) || !std::isfinite(size)) return HUGE_VAL;
-  const Lin<D> e = frame.template topLeftCorner<D, D>() / size;
-  const double det = e.determinant();
-  if (!(std::abs(det) > 0.0) || !std::isfinite(det)) return HUGE_VAL;
-  const double c = e.norm() * e.inverse().norm();
-  return std::isfinite(c) ? c : HUGE_VAL;
+  const double c =
+      (frame.template topLeftCorner<D, D>() / size).norm() * (inverse.inverse_edges * size).norm();
+  return std::isfinite(c) ? c : HUGE_VAL;  // a singular E has a non-finite inverse
+}
+template <int D>
+double frame_condition(const Hom<D>& frame) {
+  return frame_condition<D>(frame, inverse_of<D>(frame));
 }
 
 /// Vertices of the frame F: p0 = translation column, pk = p0 + k-th linear column.

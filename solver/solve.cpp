@@ -3,7 +3,6 @@
 #include <array>
 #include <cmath>
 #include <optional>
-#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -98,22 +97,24 @@ Result<std::array<Hom<D>, N>> frames_of(const std::array<const Vertices<D>*, N>&
   return frames;
 }
 
-// Whether every frame is well enough conditioned for the eigenvector path
-// (thresholds::kMaxFastFrameCondition).
-template <int D>
-bool well_shaped(std::span<const Hom<D>> frames) {
-  for (const auto& f : frames)
-    if (!(frame_condition<D>(f) <= thresholds::kMaxFastFrameCondition)) return false;
-  return true;
+// The inverses of the frames (inverse_of), for the relative motions and the frames' conditions.
+template <int D, std::size_t N>
+std::array<FrameInverse<D>, N> inverses_of(const std::array<Hom<D>, N>& frames) {
+  std::array<FrameInverse<D>, N> inv;
+  for (std::size_t i = 0; i < N; ++i) inv[i] = inverse_of<D>(frames[i]);
+  return inv;
 }
 
 // The eigenbasis of the linear block of X = G1 or c (its eigenvalues lambda_i on the diagonal)
-// where the eigenvector path applies: every frame well shaped, the basis well conditioned
-// (eigen_basis.hpp).
-template <int D>
+// where the eigenvector path applies: every frame well shaped (cond_F(E) <=
+// thresholds::kMaxFastFrameCondition), the basis well conditioned (eigen_basis.hpp).
+template <int D, std::size_t N>
 std::optional<EigenBasis<D>> relative_basis(const Hom<D>& x, const Spectrum& s,
-                                            std::span<const Hom<D>> frames) {
-  if (!well_shaped<D>(frames)) return std::nullopt;
+                                            const std::array<Hom<D>, N>& frames,
+                                            const std::array<FrameInverse<D>, N>& inverses) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (!(frame_condition<D>(frames[i], inverses[i]) <= thresholds::kMaxFastFrameCondition))
+      return std::nullopt;
   return eigen_basis<D>(x.template topLeftCorner<D, D>(), s);
 }
 
@@ -150,11 +151,12 @@ Result<Motion<D>> solve_sam(const Vertices<D>& p0, const Vertices<D>& p1) {
   const auto f = frames_of<D, 2>({&p0, &p1});
   if (!f) return f.failure();
   const Hom<D>&f0 = (*f)[0], &f1 = (*f)[1];
-  const Hom<D> g1 = relative_motion<D>(f0, f1);
+  const auto inv = inverses_of<D, 2>(*f);
+  const Hom<D> g1 = relative_motion<D>(inv[0], f1);
   constexpr std::string_view matrix = kG1Name;
   const auto s = spectrum_off_cut<D>(g1, 0.0, matrix, "log");
   if (!s) return s.failure();
-  if (auto b = relative_basis<D>(g1, *s, std::span<const Hom<D>>(*f))) {
+  if (auto b = relative_basis<D, 2>(g1, *s, *f, inv)) {
     const auto y = function_on_basis<D>(
         &*b, g1, [](int, cplx z) { return LogKernel().value(z); }, 1.0);
     Motion<D> m = Motion<D>::steady_on(f0, *b, y);
@@ -164,7 +166,7 @@ Result<Motion<D>> solve_sam(const Vertices<D>& p0, const Vertices<D>& p1) {
   const auto l = principal_function<D>(g1, *s, LogKernel(), matrix, "log");
   if (!l) return l.failure();
   Motion<D> m = Motion<D>::steady(f0, *l, false);
-  if (frame_condition<D>(f0) > thresholds::kFlatFirstPose)
+  if (frame_condition<D>(f0, inv[0]) > thresholds::kFlatFirstPose)
     if (auto p = PencilMotion<D>::build(f0, f1, true)) m.use_pencil(*p);
   return m;
 }
@@ -174,11 +176,12 @@ Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1) {
   const auto f = frames_of<D, 2>({&p0, &p1});
   if (!f) return f.failure();
   const Hom<D>&f0 = (*f)[0], &f1 = (*f)[1];
-  const Hom<D> g1 = relative_motion<D>(f0, f1);
+  const auto inv = inverses_of<D, 2>(*f);
+  const Hom<D> g1 = relative_motion<D>(inv[0], f1);
   constexpr std::string_view matrix = kG1Name;
   const auto s = spectrum_off_cut<D>(g1, -1.0, matrix, "arccosh");
   if (!s) return s.failure();
-  if (auto b = relative_basis<D>(g1, *s, std::span<const Hom<D>>(*f))) {
+  if (auto b = relative_basis<D, 2>(g1, *s, *f, inv)) {
     // K = arccosh(G1)^2: eigenvalues theta_i^2, roots theta_i.
     const std::array<cplx, D> theta = at_eigenvalues<D>(*b, hyperbolic::principal_acosh);
     const auto y = function_on_basis<D>(
@@ -190,7 +193,7 @@ Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1) {
   const auto k = principal_function<D>(g1, *s, AcoshSquaredKernel(), matrix, "arccosh");
   if (!k) return k.failure();
   Motion<D> m = Motion<D>::accelerated(f0, *k, Hom<D>::Zero(), false);
-  if (frame_condition<D>(f0) > thresholds::kFlatFirstPose)
+  if (frame_condition<D>(f0, inv[0]) > thresholds::kFlatFirstPose)
     if (auto p = PencilMotion<D>::build(f0, f1, false)) m.use_pencil(*p);
   return m;
 }
@@ -203,15 +206,16 @@ Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
   const Hom<D>&f0 = (*f)[0], &fm = (*f)[1], &f1 = (*f)[2];
   // c = Fm^-1 (F0 + F1) / 2 = (Gm0 + Gm1) / 2 with Gmk = Fm^-1 Fk: both relative motions
   // difference their origins first (relative_motion).
-  const Hom<D> c = 0.5 * (relative_motion<D>(fm, f0) + relative_motion<D>(fm, f1));
+  const auto inv = inverses_of<D, 3>(*f);
+  const Hom<D> c = 0.5 * (relative_motion<D>(inv[1], f0) + relative_motion<D>(inv[1], f1));
   constexpr std::string_view matrix = kCName;
   const auto s = spectrum_off_cut<D>(c, -1.0, matrix, "arccosh");
   if (!s) return s.failure();
-  const Hom<D> gm = relative_motion<D>(f0, fm);
+  const Hom<D> gm = relative_motion<D>(inv[0], fm);
   if (auto fail = out_of_range<D>(gm, "Gm = F0^-1 Fm")) return *fail;
-  const Hom<D> g1 = relative_motion<D>(f0, f1);
+  const Hom<D> g1 = relative_motion<D>(inv[0], f1);
   if (auto fail = out_of_range<D>(g1, "G1 = F0^-1 F1")) return *fail;
-  if (auto b = relative_basis<D>(c, *s, std::span<const Hom<D>>(*f))) {
+  if (auto b = relative_basis<D, 3>(c, *s, *f, inv)) {
     // K = 4 arccosh(c)^2: eigenvalues (2 theta_i)^2, roots 2 theta_i.
     const std::array<cplx, D> root =
         at_eigenvalues<D>(*b, [](cplx z) { return 2.0 * hyperbolic::principal_acosh(z); });
@@ -262,7 +266,8 @@ std::optional<Failure> classify(Method m, const std::vector<Vertices<D>>& poses)
   if (m == Method::kUamMid) {
     const auto f = frames_of<D, 3>({&poses.at(0), &poses.at(1), &poses.at(2)});
     if (!f) return f.failure();
-    x = 0.5 * (relative_motion<D>((*f)[1], (*f)[0]) + relative_motion<D>((*f)[1], (*f)[2]));
+    const FrameInverse<D> fm_inv = inverse_of<D>((*f)[1]);
+    x = 0.5 * (relative_motion<D>(fm_inv, (*f)[0]) + relative_motion<D>(fm_inv, (*f)[2]));
   } else {
     const auto f = frames_of<D, 2>({&poses.at(0), &poses.at(1)});
     if (!f) return f.failure();
