@@ -24,6 +24,33 @@ inline constexpr std::size_t kBlock = 32;
 inline constexpr std::size_t kAnchorBlocks = 32;
 }  // namespace frames_detail
 
+namespace frames_detail {
+// a * b - c (c ignored when kMinus is false) for frames a, c (last row [0 .. 0, 1]) and b = the
+// step exp(h L) or 2 C(h) (so that the result's last row is again [0 .. 0, 1]). In 2D only the
+// top two rows are summed, written out: the compiler keeps the six sums in registers (Eigen's
+// unvectorised 3x3 product took 2.5x as long per frame).
+template <int D, bool kMinus>
+Hom<D> top_rows(const Hom<D>& a, const Hom<D>& b, const Hom<D>& c) {
+  if constexpr (D == 3) {  // Eigen's vectorised 4x4 product is faster than the sums below
+    if constexpr (kMinus) {
+      return a * b - c;
+    } else {
+      return a * b;
+    }
+  }
+  Hom<D> r;
+  for (int col = 0; col <= D; ++col)
+    for (int row = 0; row < D; ++row) {
+      double sum = kMinus ? -c(row, col) : 0.0;
+      for (int j = 0; j <= D; ++j) sum += a(row, j) * b(j, col);
+      r(row, col) = sum;
+    }
+  r.row(D).setZero();
+  r(D, D) = 1.0;
+  return r;
+}
+}  // namespace frames_detail
+
 /// out[k] = F(t0 + k (t1 - t0) / (n - 1)) for k < n (out[0] = F(t0) when n == 1).
 template <int D>
 void uniform_frames(const Motion<D>& m, double t0, double t1, std::size_t n, Hom<D>* out) {
@@ -37,8 +64,12 @@ void uniform_frames(const Motion<D>& m, double t0, double t1, std::size_t n, Hom
   auto time = [&](std::size_t k) { return t0 + static_cast<double>(k) * h; };
   if (m.is_steady()) {
     const Hom<D> step = m.relative_pose(h);
-    for (std::size_t k = 0; k < n; ++k)
-      out[k] = k % kSteadyAnchor == 0 ? m.pose(time(k)) : Hom<D>(out[k - 1] * step);
+    for (std::size_t k0 = 0; k0 < n; k0 += kSteadyAnchor) {
+      out[k0] = m.pose(time(k0));
+      const std::size_t end = std::min(n, k0 + kSteadyAnchor);
+      for (std::size_t k = k0 + 1; k < end; ++k)
+        out[k] = top_rows<D, false>(out[k - 1], step, step);
+    }
     return;
   }
   const Hom<D> c_h = m.cosh_part(h), s_h = m.sinhc_part(h);
@@ -61,7 +92,8 @@ void uniform_frames(const Motion<D>& m, double t0, double t1, std::size_t n, Hom
     out[k0] = f;
     if (k0 + 1 < n) out[k0 + 1] = f * c_h + df * s_h;
     const std::size_t end = std::min(n, k0 + kBlock);
-    for (std::size_t k = k0 + 2; k < end; ++k) out[k] = out[k - 1] * two_c_h - out[k - 2];
+    for (std::size_t k = k0 + 2; k < end; ++k)
+      out[k] = top_rows<D, true>(out[k - 1], two_c_h, out[k - 2]);
   }
 }
 
