@@ -61,15 +61,26 @@ inline constexpr std::array<double, kSeriesTerms> kCoshExcess = even_coefficient
 inline constexpr std::array<double, kSeriesTerms> kSinhcExcess = even_coefficients(3);
 
 inline double size(cplx z) { return std::abs(z.real()) + std::abs(z.imag()); }
-// sum_j c_j u^j by Horner's rule, |u| <= kSeriesReach^2 = 4, with the terms the size of u
-// needs: the last one dropped, u^n / (2n + 2)!, is below eps / 8 of the first (n = 8 for
-// |u| <= 1/4, 10 for |u| <= 1, 12 for |u| <= 4).
+// sum_j c_j u^j, |u| <= kSeriesReach^2 = 4, with the terms the size of u needs: the last one
+// dropped, u^n / (2n + 2)!, is below eps / 8 of the first (n = 8 for |u| <= 1/4, 10 for |u| <= 1,
+// 12 for |u| <= 4). It is summed as E(u^2) + u O(u^2) (even and odd coefficients): two independent
+// Horner chains of half the length, so the sum's latency (the cost of an evaluation) halves. A real
+// u (u = t^2 k at a real eigenvalue k of the generator: w real or imaginary) is summed in real
+// arithmetic.
+template <class T>
+T horner_split(const std::array<double, kSeriesTerms>& c, int n, T u) {
+  const T v = u * u;
+  const int last_even = (n - 1) & ~1, last_odd = (n - 2) | 1;
+  T even = c[last_even], odd = c[last_odd];
+  for (int j = last_even - 2; j >= 0; j -= 2) even = even * v + c[j];
+  for (int j = last_odd - 2; j >= 1; j -= 2) odd = odd * v + c[j];
+  return even + u * odd;
+}
 inline cplx horner(const std::array<double, kSeriesTerms>& c, cplx u) {
   const double s = size(u);
   const int n = s <= 0.25 ? 8 : s <= 1.0 ? 10 : kSeriesTerms;
-  cplx sum = c[n - 1];
-  for (int j = n - 2; j >= 0; --j) sum = sum * u + c[j];
-  return sum;
+  if (u.imag() == 0.0) return horner_split<double>(c, n, u.real());
+  return horner_split<cplx>(c, n, u);
 }
 }  // namespace detail
 
