@@ -156,15 +156,20 @@ std::optional<EigenBasis<D>> eigen_basis(const Lin<D>& m, const Spectrum& s) {
 ///   E_i = q_i p_i^T (q_i: column i of Q, p_i: row i of Q^-1),  t_i = q_i y_i,  y = Q^-1 x,
 /// kept as real and imaginary parts, so that one evaluation is a few real multiply-adds per
 /// eigenvalue; a conjugate pair contributes 2 Re(f(k_0) E_0) and its second member is skipped.
+/// With a left factor G = [[G_l, g], [0, 1]] it is G f(X) (E_i -> G_l E_i, t_i -> G_l t_i and
+/// f(corner) g added to the last column), at the cost of f(X) alone.
 template <int D>
 class SpectralSum {
  public:
-  SpectralSum(const EigenBasis<D>& b, const typename EigenBasis<D>::CVec& y) {
+  SpectralSum(const EigenBasis<D>& b, const typename EigenBasis<D>::CVec& y,
+              const Hom<D>& left = Hom<D>::Identity())
+      : corner_column_(left.template topRightCorner<D, 1>()) {
+    const Eigen::Matrix<cplx, D, D> left_q = left.template topLeftCorner<D, D>() * b.q;
     for (int i = 0; i < D; ++i) {
       if (i == 1 && b.pair) continue;
       const double weight = i == 0 && b.pair ? 2.0 : 1.0;
-      const Eigen::Matrix<cplx, D, D> e = weight * b.q.col(i) * b.q_inv.row(i);
-      const Eigen::Matrix<cplx, D, 1> t = weight * b.q.col(i) * y(i);
+      const Eigen::Matrix<cplx, D, D> e = weight * left_q.col(i) * b.q_inv.row(i);
+      const Eigen::Matrix<cplx, D, 1> t = weight * left_q.col(i) * y(i);
       Term& term = terms_[count_++];
       term.eigenvalue = i;
       term.e_re = e.real();
@@ -188,6 +193,7 @@ class SpectralSum {
       r.template topRightCorner<D, 1>() +=
           v.over_node.real() * term.t_re - v.over_node.imag() * term.t_im;
     }
+    r.template topRightCorner<D, 1>() += corner * corner_column_;
     r(D, D) = corner;
     return r;
   }
@@ -200,6 +206,7 @@ class SpectralSum {
   };
   std::array<Term, D> terms_{};
   int count_ = 0;
+  Eigen::Matrix<double, D, 1> corner_column_;  // g of the left factor
 };
 
 }  // namespace uam

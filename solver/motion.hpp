@@ -82,7 +82,9 @@ class Motion {
                                     const Hom<D>& gm, const Hom<D>& g1) {
     Motion m = from_rest_on(world_from_local0, basis, y, root);
     m.set_midpoint(gm, g1);
-    m.v_ = with_zero_last_row(Hom<D>(gm * m.ratio_derivative(0.0) - m.ratio_derivative(-0.5)));
+    m.gm_sum_.emplace(basis, y, gm);
+    m.g1_sum_.emplace(basis, y, g1);
+    m.v_ = with_zero_last_row(m.midpoint_form(0.0, true));
     return m;
   }
 
@@ -237,18 +239,36 @@ class Motion {
   // f of the generator on the basis, f(i) giving the Lifted pair of eigenvalue i (evaluated
   // only where the spectral sum reads it: once per conjugate pair).
   template <class F>
-  Hom<D> lifted(F f, double corner) const {
+  std::array<hyperbolic::Lifted, D> lifted_values(F f) const {
     std::array<hyperbolic::Lifted, D> v;
     for (int j = 0; j < sum_->size(); ++j) v[sum_->eigenvalue(j)] = f(sum_->eigenvalue(j));
-    return (*sum_)(v, corner);
+    return v;
   }
-  // R(a) = sinh(a sqrt K) / sinh(sqrt K / 2) and R'(a) on the basis (corners 2a and 2).
-  Hom<D> ratio(double a) const {
-    return lifted([&](int i) { return hyperbolic::ratio_lifted(a, ratio_root_[i]); }, 2.0 * a);
+  template <class F>
+  Hom<D> lifted(F f, double corner) const {
+    return (*sum_)(lifted_values(f), corner);
   }
-  Hom<D> ratio_derivative(double a) const {
-    return lifted([&](int i) { return hyperbolic::ratio_derivative_lifted(a, ratio_root_[i]); },
-                  2.0);
+  // What R(a) = sinh(a sqrt K) / sinh(sqrt K / 2) and R'(a) are on the basis (corners 2a and
+  // 2).
+  std::array<hyperbolic::Lifted, D> ratio_values(double a) const {
+    return lifted_values([&](int i) { return hyperbolic::ratio_lifted(a, ratio_root_[i]); });
+  }
+  std::array<hyperbolic::Lifted, D> ratio_derivative_values(double a) const {
+    return lifted_values(
+        [&](int i) { return hyperbolic::ratio_derivative_lifted(a, ratio_root_[i]); });
+  }
+
+  // The midpoint forms from the spectral sums of R, Gm R and G1 R (no 3x3 product):
+  //   t <= 1/2: Gm R(t) - R(t - 1/2);   t > 1/2: G1 R(t - 1/2) - Gm R(t - 1);
+  // `derivative`: the same with R'.
+  Hom<D> midpoint_form(double t, bool derivative) const {
+    const bool first = t <= 0.5;
+    const double a0 = first ? t : t - 0.5, a1 = a0 - 0.5;
+    const SpectralSum<D>& s0 = first ? *gm_sum_ : *g1_sum_;
+    const SpectralSum<D>& s1 = first ? *sum_ : *gm_sum_;
+    if (derivative)
+      return s0(ratio_derivative_values(a0), 2.0) - s1(ratio_derivative_values(a1), 2.0);
+    return s0(ratio_values(a0), 2.0 * a0) - s1(ratio_values(a1), 2.0 * a1);
   }
 
   // A(t): exp(t L) (SAM), C + V S (UAM), or the midpoint forms Gm R(t) - R(t - 1/2) and
@@ -258,8 +278,7 @@ class Motion {
     if (steady_) {
       a = lifted([&](int i) { return hyperbolic::exp_lifted(value_[i], t); }, 1.0);
     } else if (midpoint_) {
-      a = t <= 0.5 ? Hom<D>(gm_ * ratio(t) - ratio(t - 0.5))
-                   : Hom<D>(g1_ * ratio(t - 0.5) - gm_ * ratio(t - 1.0));
+      a = midpoint_form(t, false);
     } else {
       a = lifted([&](int i) { return hyperbolic::cosh_lifted(root_[i], t); }, 1.0);
       if (!v_.isZero())
@@ -273,8 +292,7 @@ class Motion {
   Hom<D> basis_velocity(double t) const {
     Hom<D> v;
     if (midpoint_) {
-      v = t <= 0.5 ? Hom<D>(gm_ * ratio_derivative(t) - ratio_derivative(t - 0.5))
-                   : Hom<D>(g1_ * ratio_derivative(t - 0.5) - gm_ * ratio_derivative(t - 1.0));
+      v = midpoint_form(t, true);
     } else {
       v = lifted([&](int i) { return hyperbolic::k_sinhc_lifted(root_[i], t); }, 0.0);
       if (!v_.isZero()) v += v_ * cosh_part(t);
@@ -294,6 +312,7 @@ class Motion {
   // linear block, its eigenvalues value_, root_: their square roots for K (and what R(a) needs
   // of them).
   std::optional<SpectralSum<D>> sum_;
+  std::optional<SpectralSum<D>> gm_sum_, g1_sum_;  // Gm f(K), G1 f(K) (uam-mid)
   std::array<cplx, D> value_{};
   std::array<cplx, D> root_{};
   std::array<hyperbolic::RatioRoot, D> ratio_root_{};
