@@ -235,6 +235,7 @@ int main(int argc, char** argv) {
   if (*compare) return uam::run_compare(compare_options, std::cout, std::cerr);
   if (*demo) return uam::run_demo(demo_options, std::cout, std::cerr);
   if (*check) {
+    stress.quiet = properties.quiet;
     if (stress.configurations > 0) return uam::run_stress(stress, std::cout, std::cerr);
     if (stress.replay >= 0) {
       std::cerr << "uam check: --replay needs --stress\n";

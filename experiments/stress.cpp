@@ -293,7 +293,7 @@ int run_stress(const StressOptions& options, std::ostream& out, std::ostream& er
           check_one<3>(options.seed, i, per_thread[id].data());
       }
       const std::int64_t d = done.fetch_add(end - begin) + (end - begin);
-      if (id == 0) {
+      if (id == 0 && !options.quiet) {
         const double secs =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (secs < next_report) continue;
@@ -309,7 +309,8 @@ int run_stress(const StressOptions& options, std::ostream& out, std::ostream& er
   for (auto& th : pool) th.join();
   const double secs =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  err << "\r[stress] " << n << " / " << n << " configurations, " << secs << " s\n";
+  if (!options.quiet)
+    err << "\r[stress] " << n << " / " << n << " configurations, " << secs << " s\n";
 
   std::array<Tally, kFamilies> total{};
   for (const auto& pt : per_thread)

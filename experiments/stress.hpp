@@ -15,6 +15,7 @@ struct StressOptions {
   int threads = 0;           // 0: all cores
   std::string json_path;     // optional machine-readable report
   std::int64_t replay = -1;  // >= 0: print configuration `replay` as `uam eval` lines instead
+  bool quiet = false;        // no progress lines
 };
 
 /// Runs the stress test, prints a table per family (cases, motions, failures, worst boundary

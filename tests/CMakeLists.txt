@@ -37,6 +37,10 @@ gtest_discover_tests(uam_tests DISCOVERY_TIMEOUT 60)
 
 # The stress driver as a user runs it: every family must pass on 20000 configurations.
 add_test(NAME StressCheck.TwentyThousandConfigurations COMMAND uam check --stress 20000 --seed 7)
+# --quiet silences the progress lines (which start "[stress]") and nothing else.
+add_test(NAME StressCheck.QuietHasNoProgressLines COMMAND uam check --stress 3000 --quiet)
+set_tests_properties(StressCheck.QuietHasNoProgressLines PROPERTIES
+  FAIL_REGULAR_EXPRESSION "\\[stress\\]" PASS_REGULAR_EXPRESSION "PASS: 0 failed checks")
 
 # The property suite as a user runs it: its default set must pass.
 add_test(NAME PropertySuite.DefaultRun COMMAND uam check --quiet)
