@@ -1,6 +1,8 @@
 // uam_bench_report BENCH.json: the ratio table of docs/performance.md from one run of
 // `uam_bench --benchmark_out=BENCH.json`: each of the targets as measured/target/met,
-// and the per-regime extremes, as Markdown. Exit 1 when the JSON lacks a benchmark it needs.
+// and the per-regime extremes, as Markdown; of repeated benchmarks (--benchmark_repetitions)
+// the fastest repetition. Exit 1 when the JSON lacks a benchmark it needs.
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -57,8 +59,11 @@ int main(int argc, char** argv) {
     const std::string key = name.substr(0, name.find("/real_time"));
     const double scale = unit.at(b.value("time_unit", "ns"));
     const bool real = name.find("/real_time") != std::string::npos;
-    times_ns[key] =
+    const double t =
         (real ? b.at("real_time").get<double>() : b.at("cpu_time").get<double>()) * scale;
+    // Repetitions: the fastest (a shared VM's other load only ever slows a run down).
+    const auto seen = times_ns.find(key);
+    times_ns[key] = seen == times_ns.end() ? t : std::min(seen->second, t);
     labels[key] = b.value("label", "");
   }
   const auto& ctx = j.at("context");
