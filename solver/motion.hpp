@@ -228,8 +228,12 @@ class Motion {
     if (!fast || !(frame_condition<D>(f0_) <= thresholds::kMaxFastFrameCondition)) return;
     const auto b = eigen_basis<D>(generator.template topLeftCorner<D, D>(), generator_->spectrum());
     if (!b) return;
-    sum_ = SpectralSum<D>(
-        *b, b->q_inv * generator.template topRightCorner<D, 1>().template cast<cplx>());
+    const CVec y = b->q_inv * generator.template topRightCorner<D, 1>().template cast<cplx>();
+    sum_ = SpectralSum<D>(*b, y);
+    if (midpoint_) {  // set_midpoint came first: the midpoint forms' own sums
+      gm_sum_.emplace(*b, y, gm_);
+      g1_sum_.emplace(*b, y, g1_);
+    }
     value_ = b->value;
     std::array<cplx, D> root;
     for (int i = 0; i < D; ++i) root[i] = std::sqrt(b->value[i]);

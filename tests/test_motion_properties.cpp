@@ -2,7 +2,9 @@
 // random configurations in every eigen-regime (tests/sampling.hpp), in 2D and 3D.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <limits>
 
 #include "experiments/sampling.hpp"
@@ -83,6 +85,37 @@ TYPED_TEST(MotionPropertiesD, ReproducesTheGivenPoses) {
       // Every regime but the sampled ones near a cut admits most motions.
       EXPECT_GT(solved, kSamples / 4) << regime_name(r) << " " << method_name(m);
     }
+}
+
+// A uam-mid motion rebuilt from its K, V, Gm and G1 (Motion::accelerated_through_midpoint, on
+// the eigenbasis where that applies, else by divided differences) is the solved one.
+TYPED_TEST(MotionPropertiesD, MidpointMotionFromItsAccelerationIsTheSolvedOne) {
+  constexpr int D = TypeParam::value;
+  int on_basis = 0;
+  double worst[2] = {0.0, 0.0};
+  for (Regime r : all_regimes())
+    for (int i = 0; i < kSamples / 4; ++i) {
+      const auto c = this->sampler.sample(r);
+      const auto poses = poses_for<D>(c, Method::kUamMid);
+      const auto motion = solve<D>(Method::kUamMid, poses);
+      if (!motion || motion->uses_pencil()) continue;
+      const Hom<D> f0 = motion->world_from_local0();
+      const Hom<D> gm = f0.inverse() * motion->pose(0.5), g1 = f0.inverse() * motion->pose(1.0);
+      const auto rebuilt = Motion<D>::accelerated_through_midpoint(
+          f0, motion->local_acceleration(), motion->initial_velocity(), gm, g1, true);
+      on_basis += rebuilt.uses_eigenbasis();
+      const double scale = sampling::scale_of<D>(poses);
+      for (double t : {0.0, 0.2, 0.5, 0.7, 1.0}) {
+        const double err =
+            (rebuilt.vertices(t) - motion->vertices(t)).cwiseAbs().maxCoeff() / scale;
+        worst[r == Regime::kNearHalfTurn] = std::max(worst[r == Regime::kNearHalfTurn], err);
+        ASSERT_LT(err, tolerance(r)) << regime_name(r) << " sample " << i << " t=" << t;
+        ASSERT_TRUE(rebuilt.state(t).velocity.allFinite()) << regime_name(r) << " t=" << t;
+      }
+    }
+  EXPECT_GT(on_basis, 0);  // the eigenbasis path of this factory is exercised
+  std::cout << "[rebuilt uam-mid] " << D << "D: worst " << worst[0] << " (near half turn "
+            << worst[1] << "), " << on_basis << " on the eigenbasis\n";
 }
 
 // The closed-form evaluation against the power series of the same K and V in quad precision,
