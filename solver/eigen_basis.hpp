@@ -55,16 +55,19 @@ inline std::optional<EigenBasis<2>> eigen_basis_2x2(const Lin<2>& m, const Spect
   b.pair = s.has_pair;
   // The larger of the candidates (m01, lambda - m00) and (lambda - m11, m10), both orthogonal
   // to a row of M - lambda I, at unit L1 size; nothing if both vanish or overflow.
+  auto l1 = [](cplx z) { return std::abs(z.real()) + std::abs(z.imag()); };
   auto eigenvector = [&](cplx lambda) -> std::optional<Eigen::Vector2cd> {
-    const Eigen::Vector2cd a(m(0, 1), lambda - m(0, 0)), c(lambda - m(1, 1), m(1, 0));
-    const double size_a = l1_abs(a).maxCoeff(), size_c = l1_abs(c).maxCoeff();
-    Eigen::Vector2cd v = size_a >= size_c ? a : c;
+    const cplx a0 = m(0, 1), a1 = lambda - m(0, 0), c0 = lambda - m(1, 1), c1 = m(1, 0);
+    const double size_a = std::max(l1(a0), l1(a1)), size_c = std::max(l1(c0), l1(c1));
     const double size = std::max(size_a, size_c);
     if (!(size > 0.0) || !std::isfinite(size)) return std::nullopt;
-    v /= size;
-    const Eigen::Vector2cd r = m.cast<cplx>() * v - lambda * v;
-    if (!(l1_abs(r).maxCoeff() <= residual_bar)) return std::nullopt;
-    return v;
+    const double scale = 1.0 / size;  // any scale will do: within rounding of unit L1 size
+    const cplx v0 = (size_a >= size_c ? a0 : c0) * scale, v1 = (size_a >= size_c ? a1 : c1) * scale;
+    // The residual (M - lambda I) v, with M real: each product by a real entry is two.
+    const cplx r0 = m(0, 0) * v0 + m(0, 1) * v1 - lambda * v0;
+    const cplx r1 = m(1, 0) * v0 + m(1, 1) * v1 - lambda * v1;
+    if (!(std::max(l1(r0), l1(r1)) <= residual_bar)) return std::nullopt;
+    return Eigen::Vector2cd(v0, v1);
   };
   const auto v0 = eigenvector(s.node[0]);
   if (!v0) return std::nullopt;

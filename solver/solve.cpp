@@ -245,17 +245,29 @@ namespace {
 // more) the evaluation itself overflows, and that is reported instead of an Inf or NaN pose.
 // The world vertices are checked, not A(t) alone: F0 A(t) can overflow where A(t) does not.
 template <int D>
-Result<Motion<D>> checked(Result<Motion<D>> motion, Method m) {
-  if (!motion) return motion;
+std::optional<Failure> overflow_failure(const Motion<D>& motion, Method m) {
   for (double t : {0.0, 0.5, 1.0}) {
     if (t == 0.5 && m != Method::kUamMid) continue;
-    if (t == 0.0 && motion->uses_eigenbasis()) continue;  // A(0) = I exactly there
-    if (!motion->vertices(t).allFinite())
+    if (t == 0.0 && motion.uses_eigenbasis()) continue;  // A(0) = I exactly there
+    if (!motion.vertices(t).allFinite())
       return Failure{Reason::kInvalidInput,
                      "the motion overflows double precision at t = " + std::to_string(t) +
                          ": the poses differ in size by more than its range"};
   }
-  return motion;
+  return std::nullopt;
+}
+
+template <int D>
+Result<Motion<D>> unchecked_solve(Method m, const std::vector<Vertices<D>>& poses) {
+  switch (m) {
+    case Method::kSam:
+      return solve_sam<D>(poses.at(0), poses.at(1));
+    case Method::kUamRest:
+      return solve_uam_rest<D>(poses.at(0), poses.at(1));
+    case Method::kUamMid:
+      return solve_uam_mid<D>(poses.at(0), poses.at(1), poses.at(2));
+  }
+  return Failure{Reason::kInvalidInput, "unknown method"};
 }
 
 }  // namespace
@@ -283,15 +295,10 @@ std::optional<Failure> classify(Method m, const std::vector<Vertices<D>>& poses)
 
 template <int D>
 Result<Motion<D>> solve(Method m, const std::vector<Vertices<D>>& poses) {
-  switch (m) {
-    case Method::kSam:
-      return checked<D>(solve_sam<D>(poses.at(0), poses.at(1)), m);
-    case Method::kUamRest:
-      return checked<D>(solve_uam_rest<D>(poses.at(0), poses.at(1)), m);
-    case Method::kUamMid:
-      return checked<D>(solve_uam_mid<D>(poses.at(0), poses.at(1), poses.at(2)), m);
-  }
-  return Failure{Reason::kInvalidInput, "unknown method"};
+  Result<Motion<D>> r = unchecked_solve<D>(m, poses);
+  if (r)
+    if (auto fail = overflow_failure<D>(*r, m)) r = std::move(*fail);
+  return r;  // one variable returned on every path: constructed in place, never moved
 }
 
 #define UAM_INSTANTIATE(D)                                                              \
