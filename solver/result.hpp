@@ -29,7 +29,7 @@ class Result {
   // (T by reference: a Motion is a few KB, and moving it twice per solve showed in profiles.)
   Result(T&& value) : v_(std::in_place_index<0>, std::move(value)) {}  // NOLINT: implicit
   Result(const T& value) : v_(std::in_place_index<0>, value) {}        // NOLINT: implicit
-  Result(Failure failure) : v_(std::move(failure)) {}  // NOLINT: implicit by design
+  Result(Failure failure) : v_(std::move(failure)) {}                  // NOLINT: implicit by design
 
   bool ok() const { return v_.index() == 0; }
   explicit operator bool() const { return ok(); }
