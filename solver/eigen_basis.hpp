@@ -83,7 +83,7 @@ inline std::optional<EigenBasis<2>> eigen_basis_2x2(const Lin<2>& m, const Spect
     b.q.col(1) = *v1;
   }
   const cplx det = b.q(0, 0) * b.q(1, 1) - b.q(0, 1) * b.q(1, 0);
-  const double det_size = std::norm(det);
+  const double det_size = det.real() * det.real() + det.imag() * det.imag();  // no hypot
   if (!(det_size > 0.0) || !std::isfinite(det_size)) return std::nullopt;
   const cplx inv_det = std::conj(det) / det_size;  // |det| <= 2: no overflow in norm
   b.q_inv << b.q(1, 1), -b.q(0, 1), -b.q(1, 0), b.q(0, 0);

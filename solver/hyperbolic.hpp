@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <limits>
 
 #include "solver/types.hpp"
 
@@ -61,6 +62,21 @@ inline constexpr std::array<double, kSeriesTerms> kCoshExcess = even_coefficient
 inline constexpr std::array<double, kSeriesTerms> kSinhcExcess = even_coefficients(3);
 
 inline double size(cplx z) { return std::abs(z.real()) + std::abs(z.imag()); }
+}  // namespace detail
+
+/// 1 / z as conj(z) / (re^2 + im^2) where that square is a normal double (|z| between ~1e-154
+/// and ~1e154: no under- or overflow, a few ulps like the library's), else the library's
+/// division (whose scaling and Inf/NaN cases cost a call per quotient).
+inline cplx reciprocal(cplx z) {
+  const double n = z.real() * z.real() + z.imag() * z.imag();
+  if (n >= std::numeric_limits<double>::min() && n <= std::numeric_limits<double>::max()) {
+    const double inv = 1.0 / n;
+    return {z.real() * inv, -z.imag() * inv};
+  }
+  return 1.0 / z;
+}
+
+namespace detail {
 // sum_j c_j u^j, |u| <= kSeriesReach^2 = 4, with the terms the size of u needs: the last one
 // dropped, u^n / (2n + 2)!, is below eps / 8 of the first (n = 8 for |u| <= 1/4, 10 for |u| <= 1,
 // 12 for |u| <= 4). It is summed as E(u^2) + u O(u^2) (even and odd coefficients): two independent
@@ -87,18 +103,18 @@ inline cplx horner(const std::array<double, kSeriesTerms>& c, cplx u) {
 /// gamma(z) = (cosh z - 1) / z^2 = sum z^2j / (2j + 2)!  (1/2 at 0).
 inline cplx cosh_excess(cplx z) {
   if (detail::size(z) <= kSeriesReach) return detail::horner(detail::kCoshExcess, z * z);
-  return (std::cosh(z) - 1.0) / (z * z);
+  return (std::cosh(z) - 1.0) * reciprocal(z * z);
 }
 /// sigma(z) = (sinh z / z - 1) / z^2 = sum z^2j / (2j + 3)!  (1/6 at 0).
 inline cplx sinhc_excess(cplx z) {
   if (detail::size(z) <= kSeriesReach) return detail::horner(detail::kSinhcExcess, z * z);
-  return (std::sinh(z) / z - 1.0) / (z * z);
+  return (std::sinh(z) * reciprocal(z) - 1.0) * reciprocal(z * z);
 }
 /// sinh z / z (1 at 0).
 inline cplx sinhc(cplx z) {
   if (detail::size(z) <= kSeriesReach)
     return 1.0 + z * z * detail::horner(detail::kSinhcExcess, z * z);
-  return std::sinh(z) / z;
+  return std::sinh(z) * reciprocal(z);
 }
 
 /// exp(t l) and (exp(t l) - 1) / l = t (e^z - 1) / z, z = t l; the quotient by
@@ -151,10 +167,10 @@ inline RatioRoot ratio_root(cplx w) {
   r.series = detail::size(r.w) <= kSeriesReach;
   if (r.series) {
     r.quarter_sigma_half = 0.25 * sinhc_excess(0.5 * r.w);
-    r.inv_sinhc_half = 1.0 / sinhc(0.5 * r.w);
+    r.inv_sinhc_half = reciprocal(sinhc(0.5 * r.w));
   } else {
-    r.inv_w2 = 1.0 / r.w2;
-    if (r.w.real() <= kExponentialForm) r.inv_sinh_half = 1.0 / std::sinh(0.5 * r.w);
+    r.inv_w2 = reciprocal(r.w2);
+    if (r.w.real() <= kExponentialForm) r.inv_sinh_half = reciprocal(std::sinh(0.5 * r.w));
   }
   return r;
 }

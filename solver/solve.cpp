@@ -139,7 +139,8 @@ typename EigenBasis<D>::CVec function_on_basis(EigenBasis<D>* b, const Hom<D>& x
   for (int i = 0; i < D; ++i) {
     const cplx lambda = b->value[i];
     b->value[i] = f(i, lambda);
-    y(i) *= lambda == cplx(1.0) ? cplx(derivative_at_one) : b->value[i] / (lambda - 1.0);
+    y(i) *= lambda == cplx(1.0) ? cplx(derivative_at_one)
+                                : b->value[i] * hyperbolic::reciprocal(lambda - 1.0);
   }
   return y;
 }

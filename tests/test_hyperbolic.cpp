@@ -115,5 +115,19 @@ TEST(Hyperbolic, PrincipalArccoshMatchesQuadPrecisionRelatively) {
   }
 }
 
+TEST(Hyperbolic, ReciprocalIsAccurateAtEverySize) {
+  // conj(z) / |z|^2 where |z|^2 is normal, the library's division beyond (|z| below ~1e-154 or
+  // above ~1e154, where |z|^2 under- or overflows): both within a few ulps of 1 / z.
+  for (double size : {1e-300, 1e-160, 1e-154, 1e-150, 1e-3, 1.0, 3.7, 1e150, 1e154, 1e160, 1e300})
+    for (cplx dir : {cplx(1.0, 0.0), cplx(0.0, -1.0), cplx(0.6, 0.8), cplx(-1e-9, 1.0)}) {
+      const cplx z = size * dir;
+      const qcplx ref = 1 / to_q(z);
+      const cplx ours = hyperbolic::reciprocal(z);
+      ASSERT_TRUE(std::isfinite(ours.real()) && std::isfinite(ours.imag())) << z;
+      EXPECT_LE(std::abs(ours - to_d(ref)), 4.0 * 2.220446049250313e-16 * std::abs(to_d(ref)))
+          << z << ": " << ours << " vs " << to_d(ref);
+    }
+}
+
 }  // namespace
 }  // namespace uam
