@@ -14,19 +14,24 @@ Result<Hom<D>> world_from_local(const Vertices<D>& pose, std::string_view name) 
   Hom<D> f = Hom<D>::Identity();
   for (int k = 1; k <= D; ++k) f.template block<D, 1>(0, k - 1) = pose.col(k) - pose.col(0);
   f.template topRightCorner<D, 1>() = pose.col(0);
-  // Each edge to unit length, scaled by its largest entry first (|e| / max_i |e_i| lies in
-  // [1, sqrt D]), so that neither tiny nor huge poses under- or overflow.
+  // |det E| / prod |e_k| from the edges scaled by their largest entries (by an exact power of
+  // two where that entry is normal: |e| p lies in [1, 2 sqrt D]), so that neither tiny nor huge
+  // poses under- or overflow.
   if (!f.allFinite())
     return Failure{Reason::kInvalidInput,
                    std::string(name) + " has an edge whose length overflows double precision"};
-  Lin<D> unit_edges = f.template topLeftCorner<D, D>();
+  Lin<D> edges = f.template topLeftCorner<D, D>();
+  double lengths = 1.0;
   for (int k = 0; k < D; ++k) {
-    const double largest = unit_edges.col(k).cwiseAbs().maxCoeff();
+    const double largest = edges.col(k).cwiseAbs().maxCoeff();
     if (!(largest > 0.0)) continue;  // coincident vertices: det 0 below
-    unit_edges.col(k) /= largest;
-    unit_edges.col(k) /= unit_edges.col(k).norm();
+    if (const double p = power_of_two_scale(largest); p > 0.0)
+      edges.col(k) *= p;
+    else
+      edges.col(k) /= largest;
+    lengths *= edges.col(k).norm();
   }
-  const double normalised = std::abs(unit_edges.determinant());
+  const double normalised = std::abs(edges.determinant()) / lengths;
   if (!(normalised >= thresholds::kDegeneratePose)) {
     std::ostringstream msg;
     msg << name << " is degenerate: its vertices are " << (D == 2 ? "collinear" : "coplanar")

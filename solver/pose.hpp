@@ -1,7 +1,10 @@
 // Poses (triangles, tetrahedra) and their homogeneous frames.
 #pragma once
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <string_view>
 
 #include "solver/result.hpp"
@@ -17,6 +20,19 @@ namespace uam {
 template <int D>
 Result<Hom<D>> world_from_local(const Vertices<D>& pose, std::string_view name);
 
+/// The power of two p = 2^-floor(log2 x) (x p in [1, 2)) for a positive normal x, so that
+/// scaling by p is exact and costs a product; 0 when x is 0, subnormal, Inf or NaN (where
+/// callers divide by x instead: 2^1074 is not a double).
+inline double power_of_two_scale(double x) {
+  // From the exponent bits: x's biased exponent b (x in [2^(b - 1023), 2^(b - 1022))) gives p's,
+  // 2046 - b; b = 0 (0, subnormal), b >= 2046 (p = 2^-1023 is subnormal) and 2047 (Inf, NaN)
+  // have no such p. (Negative x never reaches here: callers pass sizes.)
+  const auto bits = std::bit_cast<std::uint64_t>(x);
+  const std::uint64_t biased = (bits >> 52) & 0x7ff;
+  if (biased == 0 || biased >= 2046 || x < 0.0) return 0.0;
+  return std::bit_cast<double>((2046 - biased) << 52);
+}
+
 /// What relative motions from a frame Fa need of it: Ea^-1 and the origin oa.
 template <int D>
 struct FrameInverse {
@@ -30,6 +46,8 @@ FrameInverse<D> inverse_of(const Hom<D>& frame) {
   // overflows for poses of size 1e-150 or 1e150.
   const Lin<D> edges = frame.template topLeftCorner<D, D>();
   const double size = edges.cwiseAbs().maxCoeff();
+  if (const double p = power_of_two_scale(size); p > 0.0)
+    return {(edges * p).inverse() * p, frame.template topRightCorner<D, 1>()};
   return {(edges / size).inverse() / size, frame.template topRightCorner<D, 1>()};
 }
 
@@ -56,8 +74,11 @@ double frame_condition(const Hom<D>& frame, const FrameInverse<D>& inverse) {
   // At unit size (cond_F is scale-invariant): |E|_F of a pose of size 1e200 would overflow.
   const double size = frame.template topLeftCorner<D, D>().cwiseAbs().maxCoeff();
   if (!(size > 0.0) || !std::isfinite(size)) return HUGE_VAL;
-  const double c =
-      (frame.template topLeftCorner<D, D>() / size).norm() * (inverse.inverse_edges * size).norm();
+  const double p = power_of_two_scale(size);
+  const double c = p > 0.0 ? (frame.template topLeftCorner<D, D>() * p).norm() *
+                                 (inverse.inverse_edges * (1.0 / p)).norm()
+                           : (frame.template topLeftCorner<D, D>() / size).norm() *
+                                 (inverse.inverse_edges * size).norm();
   return std::isfinite(c) ? c : HUGE_VAL;  // a singular E has a non-finite inverse
 }
 template <int D>

@@ -21,6 +21,7 @@ add_executable(uam_tests
   test_hyperbolic.cpp
   test_measures.cpp
   test_motion_properties.cpp
+  test_pose.cpp
   test_property_suite.cpp
   test_reference_high_precision.cpp
   test_reference_least_squares.cpp
