@@ -166,8 +166,9 @@ inline RatioRoot ratio_root(cplx w) {
   r.w2 = r.w * r.w;
   r.series = detail::size(r.w) <= kSeriesReach;
   if (r.series) {
-    r.quarter_sigma_half = 0.25 * sinhc_excess(0.5 * r.w);
-    r.inv_sinhc_half = reciprocal(sinhc(0.5 * r.w));
+    const cplx sigma_half = sinhc_excess(0.5 * r.w);  // sinhc(w / 2) = 1 + (w / 2)^2 sigma
+    r.quarter_sigma_half = 0.25 * sigma_half;
+    r.inv_sinhc_half = reciprocal(1.0 + r.w2 * r.quarter_sigma_half);
   } else {
     r.inv_w2 = reciprocal(r.w2);
     if (r.w.real() <= kExponentialForm) r.inv_sinh_half = reciprocal(std::sinh(0.5 * r.w));
@@ -201,7 +202,8 @@ inline Lifted ratio_lifted(double a, const RatioRoot& r) {
 /// 2 (a^2 gamma(a w) - sigma(w / 2) / 4) / sinhc(w / 2) near 0.
 inline Lifted ratio_derivative_lifted(double a, const RatioRoot& r) {
   if (r.series) {
-    const cplx g = 2.0 * (a * a * cosh_excess(a * r.w) - r.quarter_sigma_half) * r.inv_sinhc_half;
+    const cplx gamma_term = a == 0.0 ? cplx(0.0) : a * a * cosh_excess(a * r.w);
+    const cplx g = 2.0 * (gamma_term - r.quarter_sigma_half) * r.inv_sinhc_half;
     return {2.0 + r.w2 * g, g};
   }
   cplx v;
