@@ -186,19 +186,42 @@ class SpectralSum {
   int size() const { return count_; }
   int eigenvalue(int term) const { return terms_[term].eigenvalue; }
 
-  /// f(X) from f[i] = {f(k_i), f[k_i, corner]} (read only at the terms' eigenvalues).
-  Hom<D> operator()(const std::array<hyperbolic::Lifted, D>& f, double corner) const {
-    Hom<D> r = Hom<D>::Zero();
+  /// A homogeneous matrix summed in its DxD and Dx1 blocks and written once (hom()):
+  /// accumulating in the (D+1)x(D+1) matrix itself, whose columns start at odd offsets, made
+  /// each packet load wait on the stores before it.
+  struct Parts {
+    Lin<D> linear = Lin<D>::Zero();
+    Eigen::Matrix<double, D, 1> column = Eigen::Matrix<double, D, 1>::Zero();
+    double corner = 0.0;
+    Hom<D> hom() const {
+      Hom<D> r;
+      r.template topLeftCorner<D, D>() = linear;
+      r.template topRightCorner<D, 1>() = column;
+      r.row(D).setZero();
+      r(D, D) = corner;
+      return r;
+    }
+  };
+
+  /// p += sign f(X), f[i] = {f(k_i), f[k_i, corner]} (read only at the terms' eigenvalues).
+  void add_to(Parts* p, const std::array<hyperbolic::Lifted, D>& f, double corner,
+              double sign = 1.0) const {
+    p->column += (sign * corner) * corner_column_;
+    p->corner += sign * corner;
     for (int j = 0; j < count_; ++j) {
       const Term& term = terms_[j];
       const hyperbolic::Lifted& v = f[term.eigenvalue];
-      r.template topLeftCorner<D, D>() += v.value.real() * term.e_re - v.value.imag() * term.e_im;
-      r.template topRightCorner<D, 1>() +=
-          v.over_node.real() * term.t_re - v.over_node.imag() * term.t_im;
+      const cplx value = sign * v.value, over_node = sign * v.over_node;
+      p->linear += value.real() * term.e_re - value.imag() * term.e_im;
+      p->column += over_node.real() * term.t_re - over_node.imag() * term.t_im;
     }
-    r.template topRightCorner<D, 1>() += corner * corner_column_;
-    r(D, D) = corner;
-    return r;
+  }
+
+  /// f(X) from f[i] = {f(k_i), f[k_i, corner]}.
+  Hom<D> operator()(const std::array<hyperbolic::Lifted, D>& f, double corner) const {
+    Parts p;
+    add_to(&p, f, corner);
+    return p.hom();
   }
 
  private:

@@ -270,9 +270,15 @@ class Motion {
     const double a0 = first ? t : t - 0.5, a1 = a0 - 0.5;
     const SpectralSum<D>& s0 = first ? *gm_sum_ : *g1_sum_;
     const SpectralSum<D>& s1 = first ? *sum_ : *gm_sum_;
-    if (derivative)
-      return s0(ratio_derivative_values(a0), 2.0) - s1(ratio_derivative_values(a1), 2.0);
-    return s0(ratio_values(a0), 2.0 * a0) - s1(ratio_values(a1), 2.0 * a1);
+    typename SpectralSum<D>::Parts p;
+    if (derivative) {
+      s0.add_to(&p, ratio_derivative_values(a0), 2.0);
+      s1.add_to(&p, ratio_derivative_values(a1), 2.0, -1.0);
+    } else {
+      s0.add_to(&p, ratio_values(a0), 2.0 * a0);
+      s1.add_to(&p, ratio_values(a1), 2.0 * a1, -1.0);
+    }
+    return p.hom();
   }
 
   // A(t): exp(t L) (SAM), C + V S (UAM), or the midpoint forms Gm R(t) - R(t - 1/2) and
