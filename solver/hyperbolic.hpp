@@ -117,13 +117,17 @@ inline cplx sinhc(cplx z) {
   return std::sinh(z) * reciprocal(z);
 }
 
-/// exp(t l) and (exp(t l) - 1) / l = t (e^z - 1) / z, z = t l; the quotient by
-/// e^z - 1 = 2 e^{z/2} sinh(z / 2), free of cancellation.
+/// exp(t l) and (exp(t l) - 1) / l = t (e^z - 1) / z, z = t l = x + i y. Near 0, from
+///   e^z - 1 = expm1(x) cos y - 2 sin^2(y / 2) + i e^x sin y,
+/// with cos y = 1 - 2 s^2 and sin y = 2 s c (s, c: sine and cosine of y / 2): free of
+/// cancellation, one expm1 and one sine-cosine pair (no complex exp, no series).
 inline Lifted exp_lifted(cplx l, double t) {
   const cplx z = t * l;
   if (detail::size(z) <= kSeriesReach) {
-    const cplx half = std::exp(0.5 * z);
-    return {half * half, t * half * sinhc(0.5 * z)};
+    const double em = std::expm1(z.real());
+    const double s = std::sin(0.5 * z.imag()), c = std::cos(0.5 * z.imag()), s2 = 2.0 * s * s;
+    const cplx e_minus_1(em * (1.0 - s2) - s2, (em + 1.0) * 2.0 * s * c);
+    return {1.0 + e_minus_1, z == 0.0 ? cplx(t) : t * e_minus_1 * reciprocal(z)};
   }
   const cplx e = std::exp(z);
   return {e, (e - 1.0) / l};
