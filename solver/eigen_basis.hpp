@@ -55,10 +55,10 @@ inline std::optional<EigenBasis<2>> eigen_basis_2x2(const Lin<2>& m, const Spect
   b.pair = s.has_pair;
   // The larger of the candidates (m01, lambda - m00) and (lambda - m11, m10), both orthogonal
   // to a row of M - lambda I, at unit L1 size; nothing if both vanish or overflow.
-  auto l1 = [](cplx z) { return std::abs(z.real()) + std::abs(z.imag()); };
   auto eigenvector = [&](cplx lambda) -> std::optional<Eigen::Vector2cd> {
     const cplx a0 = m(0, 1), a1 = lambda - m(0, 0), c0 = lambda - m(1, 1), c1 = m(1, 0);
-    const double size_a = std::max(l1(a0), l1(a1)), size_c = std::max(l1(c0), l1(c1));
+    const double size_a = std::max(l1_size(a0), l1_size(a1)),
+                 size_c = std::max(l1_size(c0), l1_size(c1));
     const double size = std::max(size_a, size_c);
     if (!(size > 0.0) || !std::isfinite(size)) return std::nullopt;
     const double scale = 1.0 / size;  // any scale will do: within rounding of unit L1 size
@@ -66,7 +66,7 @@ inline std::optional<EigenBasis<2>> eigen_basis_2x2(const Lin<2>& m, const Spect
     // The residual (M - lambda I) v, with M real: each product by a real entry is two.
     const cplx r0 = m(0, 0) * v0 + m(0, 1) * v1 - lambda * v0;
     const cplx r1 = m(1, 0) * v0 + m(1, 1) * v1 - lambda * v1;
-    if (!(std::max(l1(r0), l1(r1)) <= residual_bar)) return std::nullopt;
+    if (!(std::max(l1_size(r0), l1_size(r1)) <= residual_bar)) return std::nullopt;
     return Eigen::Vector2cd(v0, v1);
   };
   const auto v0 = eigenvector(s.node[0]);
@@ -85,7 +85,7 @@ inline std::optional<EigenBasis<2>> eigen_basis_2x2(const Lin<2>& m, const Spect
   const cplx det = b.q(0, 0) * b.q(1, 1) - b.q(0, 1) * b.q(1, 0);
   const double det_size = det.real() * det.real() + det.imag() * det.imag();  // no hypot
   if (!(det_size > 0.0) || !std::isfinite(det_size)) return std::nullopt;
-  const cplx inv_det = std::conj(det) / det_size;  // |det| <= 2: no overflow in norm
+  const cplx inv_det = std::conj(det) / det_size;  // |det| <= 2: det_size cannot overflow
   b.q_inv << b.q(1, 1), -b.q(0, 1), -b.q(1, 0), b.q(0, 0);
   b.q_inv *= inv_det;
   if (!b.q_inv.allFinite()) return std::nullopt;
@@ -122,9 +122,9 @@ inline std::optional<EigenBasis<3>> eigen_basis_3x3(const Lin<3>& m, const Spect
   }
   b.q_inv = b.q.inverse();
   // A repeated eigenvalue can give the same eigenvector twice: Q is singular and its computed
-  // inverse non-finite (whose NaNs a max would skip) or not an inverse at all.
+  // inverse non-finite (whose NaNs a max would skip) or huge. Once kappa(Q) <= 64 the cofactor
+  // inverse is an inverse to ~kappa eps (|Q Q^-1 - I| ~ 1e-14), so kappa is the only test left.
   if (!b.q_inv.allFinite()) return std::nullopt;
-  if (!(l1_abs(CLin(b.q * b.q_inv - CLin::Identity())).maxCoeff() <= 1e-12)) return std::nullopt;
   if (!(basis_condition<3>(b) <= thresholds::kMaxBasisCondition)) return std::nullopt;
   return b;
 }

@@ -26,10 +26,9 @@ std::optional<Failure> branch_cut_failure(const Spectrum& linear, double cut_end
     const cplx z = linear.node[k];
     // Clearly off the cut, decided without a hypot: |w| >= (|re w| + |im w|) / sqrt 2 bounds
     // the distance to the cut from below and |z| <= |re z| + |im z| its scale from above.
-    const auto l1 = [](cplx w) { return std::abs(w.real()) + std::abs(w.imag()); };
     const double cut_bound =
-        z.real() > cut_end ? l1(z - cut_end) * (1.0 / std::sqrt(2.0)) : std::abs(z.imag());
-    if (cut_bound > thresholds::kCutRounding * std::max(1.0, l1(z))) continue;
+        z.real() > cut_end ? l1_size(z - cut_end) * (1.0 / std::sqrt(2.0)) : std::abs(z.imag());
+    if (cut_bound > thresholds::kCutRounding * std::max(1.0, l1_size(z))) continue;
     const double scale = std::max(1.0, std::abs(z));
     const double to_cut = z.real() > cut_end ? std::abs(z - cut_end) : std::abs(z.imag());
     const double to_end = std::abs(z - cut_end);

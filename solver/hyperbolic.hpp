@@ -60,8 +60,6 @@ constexpr std::array<double, kSeriesTerms> even_coefficients(int offset) {
 }
 inline constexpr std::array<double, kSeriesTerms> kCoshExcess = even_coefficients(2);
 inline constexpr std::array<double, kSeriesTerms> kSinhcExcess = even_coefficients(3);
-
-inline double size(cplx z) { return std::abs(z.real()) + std::abs(z.imag()); }
 }  // namespace detail
 
 /// 1 / z as conj(z) / (re^2 + im^2) where that square is a normal double (|z| between ~1e-154
@@ -93,7 +91,7 @@ T horner_split(const std::array<double, kSeriesTerms>& c, int n, T u) {
   return even + u * odd;
 }
 inline cplx horner(const std::array<double, kSeriesTerms>& c, cplx u) {
-  const double s = size(u);
+  const double s = l1_size(u);
   const int n = s <= 0.25 ? 8 : s <= 1.0 ? 10 : kSeriesTerms;
   if (u.imag() == 0.0) return horner_split<double>(c, n, u.real());
   return horner_split<cplx>(c, n, u);
@@ -102,18 +100,17 @@ inline cplx horner(const std::array<double, kSeriesTerms>& c, cplx u) {
 
 /// gamma(z) = (cosh z - 1) / z^2 = sum z^2j / (2j + 2)!  (1/2 at 0).
 inline cplx cosh_excess(cplx z) {
-  if (detail::size(z) <= kSeriesReach) return detail::horner(detail::kCoshExcess, z * z);
+  if (l1_size(z) <= kSeriesReach) return detail::horner(detail::kCoshExcess, z * z);
   return (std::cosh(z) - 1.0) * reciprocal(z * z);
 }
 /// sigma(z) = (sinh z / z - 1) / z^2 = sum z^2j / (2j + 3)!  (1/6 at 0).
 inline cplx sinhc_excess(cplx z) {
-  if (detail::size(z) <= kSeriesReach) return detail::horner(detail::kSinhcExcess, z * z);
+  if (l1_size(z) <= kSeriesReach) return detail::horner(detail::kSinhcExcess, z * z);
   return (std::sinh(z) * reciprocal(z) - 1.0) * reciprocal(z * z);
 }
 /// sinh z / z (1 at 0).
 inline cplx sinhc(cplx z) {
-  if (detail::size(z) <= kSeriesReach)
-    return 1.0 + z * z * detail::horner(detail::kSinhcExcess, z * z);
+  if (l1_size(z) <= kSeriesReach) return 1.0 + z * z * detail::horner(detail::kSinhcExcess, z * z);
   return std::sinh(z) * reciprocal(z);
 }
 
@@ -123,7 +120,7 @@ inline cplx sinhc(cplx z) {
 /// cancellation, one expm1 and one sine-cosine pair (no complex exp, no series).
 inline Lifted exp_lifted(cplx l, double t) {
   const cplx z = t * l;
-  if (detail::size(z) <= kSeriesReach) {
+  if (l1_size(z) <= kSeriesReach) {
     const double em = std::expm1(z.real());
     const double s = std::sin(0.5 * z.imag()), c = std::cos(0.5 * z.imag()), s2 = 2.0 * s * s;
     const cplx e_minus_1(em * (1.0 - s2) - s2, (em + 1.0) * 2.0 * s * c);
@@ -138,7 +135,7 @@ inline Lifted exp_lifted(cplx l, double t) {
 inline Lifted cosh_lifted(cplx w, double t) {
   const cplx z = t * w;
   const cplx g = t * t * cosh_excess(z);
-  return {detail::size(z) <= kSeriesReach ? 1.0 + w * w * g : std::cosh(z), g};
+  return {l1_size(z) <= kSeriesReach ? 1.0 + w * w * g : std::cosh(z), g};
 }
 /// S(t) = sinh(t w) / w and (S - t) / w^2 = t^3 sigma(t w).
 inline Lifted sinhc_lifted(cplx w, double t) {
@@ -168,7 +165,7 @@ inline RatioRoot ratio_root(cplx w) {
   RatioRoot r;
   r.w = w.real() < 0.0 ? -w : w;
   r.w2 = r.w * r.w;
-  r.series = detail::size(r.w) <= kSeriesReach;
+  r.series = l1_size(r.w) <= kSeriesReach;
   if (r.series) {
     const cplx sigma_half = sinhc_excess(0.5 * r.w);  // sinhc(w / 2) = 1 + (w / 2)^2 sigma
     r.quarter_sigma_half = 0.25 * sigma_half;

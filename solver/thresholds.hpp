@@ -42,7 +42,8 @@ inline constexpr double kEntireSeriesAtZero = 32.0;
 // kappa(Q) = |Q| |Q^-1| in the infinity norm of the unit-column eigenvector matrix (entries
 // measured as |re| + |im|). It is used only where kappa(Q) <= kMaxBasisCondition, so that the
 // bound stays near 512 eps = 1.1e-13 of the poses' scale, the bar of the high-precision tests
-// (observed: <= 4.5e-15 on their 2959 generic motions); the divided-difference path is used
+// (observed: <= 9.4e-15 on their ~2950 generic motions, the worst a 3D conjugate pair
+// 0.044 apart with kappa 39, 42 eps at t = 1); the divided-difference path is used
 // everywhere else (Jordan blocks, nearly equal eigenvalues of a non-normal block). Only the
 // linear block's eigenvectors enter, so an eigenvalue near the homogeneous 1 costs nothing.
 inline constexpr double kMaxBasisCondition = 64.0;

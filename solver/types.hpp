@@ -2,11 +2,15 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <complex>
 
 namespace uam {
 
 using cplx = std::complex<double>;
+
+/// |Re z| + |Im z|: within sqrt 2 of |z|, without its hypot (sizes, bounds and series reach).
+inline double l1_size(cplx z) { return std::abs(z.real()) + std::abs(z.imag()); }
 
 /// Homogeneous (D+1)x(D+1) matrix: an affine frame or a relative motion
 /// [[linear, translation], [0, corner]] (corner 1 for frames and motions, 0 for velocities).
