@@ -42,8 +42,9 @@ if(UAM_SANITIZE OR UAM_BUILD_FUZZERS)
   if(UAM_BUILD_FUZZERS)
     set(uam_sanitizers fuzzer-no-link,address,undefined)
   endif()
+  # -g1: line tables, all a report needs (full -g makes the instrumented build much slower).
   add_compile_options(-fsanitize=${uam_sanitizers} -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets with clang (ASan + UBSan) into build-fuzz/ and runs each for
+# Builds the libFuzzer targets with clang (ASan + UBSan) into build-sanitize/ and runs each for
 # SECONDS (default 60) on a scratch copy of its seed corpus (tests/fuzz/corpus/<target>).
 # Usage: scripts/fuzz.sh [SECONDS]
 # Environment: UAM_FUZZ_SEED and UAM_FUZZ_RUNS make a run reproducible (a fixed seed and number
@@ -7,25 +7,26 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
-cxx=$(command -v clang++-14 || command -v clang++)
-cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DUAM_BUILD_FUZZERS=ON -DUAM_BUILD_TESTS=OFF -DUAM_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target eval_line_fuzzer solver_doubles_fuzzer
+# The sanitized build of scripts/test-sanitizers.sh (nothing to rebuild after it).
+command -v clang++-14 >/dev/null || command -v clang++ >/dev/null ||
+  { echo "fuzz: libFuzzer needs clang++ (scripts/install-deps.sh installs clang-14)"; exit 1; }
+scripts/configure-sanitized.sh
+cmake --build build-sanitize -j"$(nproc)" --target eval_line_fuzzer solver_doubles_fuzzer
 for target in eval_line solver_doubles; do
   work=$(mktemp -d)
   cp tests/fuzz/corpus/$target/* "$work/"
   echo "fuzz: $target for ${seconds}s"
-  log="build-fuzz/$target.log"
+  log="build-sanitize/$target.log"
   status=0
   extra=()
   [ -n "${UAM_FUZZ_SEED:-}" ] && extra+=("-seed=$UAM_FUZZ_SEED")
   [ -n "${UAM_FUZZ_RUNS:-}" ] && extra+=("-runs=$UAM_FUZZ_RUNS")
-  ./build-fuzz/tests/fuzz/${target}_fuzzer -max_total_time="$seconds" -print_final_stats=1 "${extra[@]}" \
-    -rss_limit_mb=4096 -artifact_prefix="build-fuzz/$target-" "$work" >"$log" 2>&1 || status=$?
+  ./build-sanitize/tests/fuzz/${target}_fuzzer -max_total_time="$seconds" -print_final_stats=1 "${extra[@]}" \
+    -rss_limit_mb=4096 -artifact_prefix="build-sanitize/$target-" "$work" >"$log" 2>&1 || status=$?
   grep -E "^(#[0-9]+ +DONE|Done |stat::number_of_executed_units|==[0-9]+==ERROR|SUMMARY|artifact_prefix|Test unit written)" "$log" || true
   rm -rf "$work"
   if [ "$status" -ne 0 ]; then
-    echo "fuzz: $target FAILED (exit $status); the log is $log, the input build-fuzz/$target-crash-*"
+    echo "fuzz: $target FAILED (exit $status); the log is $log, the input build-sanitize/$target-crash-*"
     tail -n 40 "$log"
     exit 1
   fi

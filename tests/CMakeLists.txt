@@ -33,6 +33,13 @@ add_executable(uam_tests
 target_link_libraries(uam_tests PRIVATE uam_test_support uam_experiments uam::reference GTest::gtest_main quadmath
                                         uam_warnings)
 target_compile_definitions(uam_tests PRIVATE UAM_GOLDEN_DIR="${UAM_GOLDEN_DIR}")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # quadmath.h (the quad-precision oracles) lives in GCC's own include directory, which clang
+  # does not search: added after every other one, so that nothing else is taken from it.
+  execute_process(COMMAND gcc -print-file-name=include OUTPUT_VARIABLE uam_gcc_include
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  target_compile_options(uam_tests PRIVATE -idirafter ${uam_gcc_include})
+endif()
 add_dependencies(uam_tests uam)
 gtest_discover_tests(uam_tests DISCOVERY_TIMEOUT 60)
 
