@@ -132,15 +132,26 @@ inline Lifted exp_lifted(cplx l, double t) {
 
 /// C(t) = cosh(t w) and (C - 1) / w^2 = t^2 gamma(t w). (`value` - 1 is w^2 `over_node`, the
 /// form uniform_frames needs: its three-term recurrence amplifies the error of C(h) - I.)
+/// Beyond the series reach both come from one cosh(z) (cosh_excess's quotient).
 inline Lifted cosh_lifted(cplx w, double t) {
   const cplx z = t * w;
-  const cplx g = t * t * cosh_excess(z);
-  return {l1_size(z) <= kSeriesReach ? 1.0 + w * w * g : std::cosh(z), g};
+  if (l1_size(z) <= kSeriesReach) {
+    const cplx g = t * t * detail::horner(detail::kCoshExcess, z * z);
+    return {1.0 + w * w * g, g};
+  }
+  const cplx c = std::cosh(z);
+  return {c, t * t * (c - 1.0) * reciprocal(z * z)};
 }
-/// S(t) = sinh(t w) / w and (S - t) / w^2 = t^3 sigma(t w).
+/// S(t) = sinh(t w) / w and (S - t) / w^2 = t^3 sigma(t w); beyond the series reach both from
+/// one sinh(z) (sinhc_excess's quotient).
 inline Lifted sinhc_lifted(cplx w, double t) {
   const cplx z = t * w;
-  return {t * sinhc(z), t * t * t * sinhc_excess(z)};
+  if (l1_size(z) <= kSeriesReach) {
+    const cplx sigma = detail::horner(detail::kSinhcExcess, z * z);
+    return {t * (1.0 + z * z * sigma), t * t * t * sigma};
+  }
+  const cplx sinhc_z = std::sinh(z) * reciprocal(z);
+  return {t * sinhc_z, t * t * t * (sinhc_z - 1.0) * reciprocal(z * z)};
 }
 /// k S(t) = w sinh(t w) and its quotient by k, S(t) (k S vanishes at k = 0).
 inline Lifted k_sinhc_lifted(cplx w, double t) {
