@@ -83,14 +83,18 @@ void BM_OdeintToOne(benchmark::State& state) {
   state.SetLabel(method_name(kMethods[m]));
 }
 
-// The closed form at t = 1, the counterpart of odeint/...
+// The closed form at t = 1, the counterpart of odeint/... The time is hidden from the optimizer
+// (DoNotOptimize): a literal 1.0 let the compiler fold uam-mid's exact R(1/2) = 1, R(0) = 0
+// into the loop, a shortcut no caller with a run-time t gets.
 template <int D>
 void BM_EvaluateAtOne(benchmark::State& state) {
   const int m = static_cast<int>(state.range(0));
   const auto set = motion_set<D>(kMethods[m], sampling::Regime::kGeneric);
   std::size_t i = 0;
+  double t = 1.0;
   for (auto _ : state) {
-    auto a = set[i].relative_pose(1.0);
+    benchmark::DoNotOptimize(t);
+    auto a = set[i].relative_pose(t);
     benchmark::DoNotOptimize(a);
     if (++i == set.size()) i = 0;
   }
