@@ -1,5 +1,6 @@
 // The closed form against the high-precision reference (reference/high_precision.hpp), which
-// solves the defining equations at 128 bits (kDefaultPrecisionBits): the ground truth for the closed form's accuracy.
+// solves the defining equations at 128 bits (kDefaultPrecisionBits): the ground truth for the
+// closed form's accuracy.
 #include <gtest/gtest.h>
 
 #include <algorithm>
