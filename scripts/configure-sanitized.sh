@@ -2,7 +2,7 @@
 # Configures build-sanitize/: every target with AddressSanitizer + UndefinedBehaviorSanitizer,
 # warnings as errors, and with clang the libFuzzer targets as well. scripts/test-sanitizers.sh
 # and scripts/fuzz.sh both build in it, so CI compiles the instrumented libraries once.
-# Usage: scripts/configure-sanitized.sh   (prints nothing; run from anywhere)
+# Usage: scripts/configure-sanitized.sh   (run from anywhere; quiet but for a missing clang)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cxx=$(command -v clang++-14 || command -v clang++ || true)
