@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/pose.hpp"
 #include "solver/types.hpp"
 
 namespace uam::sampling {
@@ -66,19 +67,10 @@ Hom<D> affine(const Lin<D>& linear, const Eigen::Matrix<double, D, 1>& translati
   return h;
 }
 
-/// The scale of a configuration (golden/README.md): the larger of the bounding-box diagonal of
-/// all its vertices and their largest absolute coordinate. Errors are measured relative to it.
+/// The scale of a configuration (golden/README.md): errors are measured relative to it.
 template <int D>
 double scale_of(const std::vector<Vertices<D>>& poses) {
-  Eigen::Matrix<double, D, 1> lo = poses[0].rowwise().minCoeff();
-  Eigen::Matrix<double, D, 1> hi = poses[0].rowwise().maxCoeff();
-  double m = 0.0;
-  for (const auto& p : poses) {
-    lo = lo.cwiseMin(p.rowwise().minCoeff());
-    hi = hi.cwiseMax(p.rowwise().maxCoeff());
-    m = std::max(m, p.cwiseAbs().maxCoeff());
-  }
-  return std::max((hi - lo).norm(), m);
+  return configuration_scale<D>(poses);
 }
 
 /// The vertices of `p` mapped by the world affinity `w` (cf. moved(), which applies G in the

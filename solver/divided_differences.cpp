@@ -19,26 +19,40 @@ cplx DividedDifferences::of(unsigned subset) {
 }
 
 void DividedDifferences::find_clusters() {
+  for (int i = 0; i < s_.size; ++i) label_[i] = i, cluster_of_root_[i] = -1;
+  cluster_within((1u << s_.size) - 1u, thresholds::kClusterFraction);
+}
+
+// Single-linkage groups of the nodes in `members`: nodes closer than `fraction` of the
+// convergence radius at either. A group too wide for one series is grouped again at a quarter
+// of the fraction, so that nodes that are (nearly) equal always share a series: split apart
+// they would give the quotient 0 / 0, or lose half their digits to its cancellation.
+void DividedDifferences::cluster_within(unsigned members, double fraction) {
   const int n = s_.size;
-  for (int i = 0; i < n; ++i) label_[i] = i, cluster_of_root_[i] = -1;
-  // Union of nodes closer than a fraction of the convergence radius at either.
+  for (int i = 0; i < n; ++i)
+    if (members >> i & 1u) label_[i] = i;
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
+      if (!(members >> i & 1u) || !(members >> j & 1u)) continue;
       const double r = std::min(f_.cluster_radius(s_.node[i]), f_.cluster_radius(s_.node[j]));
-      if (std::abs(s_.node[i] - s_.node[j]) <= thresholds::kClusterFraction * r) {
+      if (std::abs(s_.node[i] - s_.node[j]) <= fraction * r) {
         const int from = label_[j], to = label_[i];
         for (int k = 0; k < n; ++k)
-          if (label_[k] == from) label_[k] = to;
+          if ((members >> k & 1u) && label_[k] == from) label_[k] = to;
       }
     }
   for (int root = 0; root < n; ++root) {
-    unsigned members = 0;
+    if (!(members >> root & 1u)) continue;
+    unsigned group = 0;
     for (int k = 0; k < n; ++k)
-      if (label_[k] == root) members |= 1u << k;
-    if (std::popcount(members) < 2) continue;
-    if (!build_cluster(root, members))
+      if ((members >> k & 1u) && label_[k] == root) group |= 1u << k;
+    if (std::popcount(group) < 2 || build_cluster(root, group)) continue;
+    if (fraction > thresholds::kMinClusterFraction) {
+      cluster_within(group, 0.25 * fraction);
+    } else {
       for (int k = 0; k < n; ++k)
-        if (members >> k & 1u) label_[k] = k;  // too wide for one series: keep them apart
+        if (group >> k & 1u) label_[k] = k;  // too wide for one series: keep them apart
+    }
   }
 }
 

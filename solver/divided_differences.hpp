@@ -32,6 +32,7 @@ class DividedDifferences {
   };
 
   void find_clusters();
+  void cluster_within(unsigned members, double fraction);
   bool build_cluster(int root, unsigned members);
   cplx compute(unsigned subset);
   cplx from_series(const Cluster& c, unsigned subset, int k) const;

@@ -16,6 +16,8 @@ const char* reason_name(Reason r) {
       return "degenerate-pose";
     case Reason::kInvalidInput:
       return "invalid-input";
+    case Reason::kIllConditioned:
+      return "ill-conditioned";
   }
   return "invalid-input";
 }

@@ -32,28 +32,29 @@ class HomogeneousFunction {
  public:
   /// Prepares the Newton basis of the linear block M of X; `s` must hold the D eigenvalues of M
   /// followed by the corner c (homogeneous_spectrum in spectrum.hpp).
-  HomogeneousFunction(const Hom<D>& x, const Spectrum& s) : x_(x), s_(s) {
+  HomogeneousFunction(const Hom<D>& x, const Spectrum& s)
+      : x_(x), s_(merged_clusters(Lin<D>(x.template topLeftCorner<D, D>()), s)) {
     if constexpr (D == 3) {
-      if (s.deflated) {
+      if (s_.deflated) {
         const Eigen::Matrix3d t =
-            s.deflation.transpose() * x.template topLeftCorner<3, 3>() * s.deflation;
+            s_.deflation.transpose() * x.template topLeftCorner<3, 3>() * s_.deflation;
         w_ = t.block<1, 2>(0, 1);
         b_ = t.block<2, 2>(1, 1);
-        b_basis_ = b_ - s.node[0].real() * Eigen::Matrix2d::Identity();
-        shifted_translation_ = s.deflation.transpose() * x.template topRightCorner<3, 1>();
+        b_basis_ = b_ - s_.node[0].real() * Eigen::Matrix2d::Identity();
+        shifted_translation_ = s_.deflation.transpose() * x.template topRightCorner<3, 1>();
         return;
       }
     }
     const Lin<D> m = x.template topLeftCorner<D, D>();
     const Lin<D> id = Lin<D>::Identity();
     basis_[0] = id;
-    basis_[1] = m - s.node[0].real() * id;
+    basis_[1] = m - s_.node[0].real() * id;
     if constexpr (D == 3) {
-      if (s.has_pair) {
-        const double im = s.node[0].imag();
+      if (s_.has_pair) {
+        const double im = s_.node[0].imag();
         basis_[2] = basis_[1] * basis_[1] + (im * im) * id;
       } else {
-        basis_[2] = basis_[1] * (m - s.node[1].real() * id);
+        basis_[2] = basis_[1] * (m - s_.node[1].real() * id);
       }
     }
   }

@@ -91,22 +91,92 @@ class Motion {
   bool is_steady() const { return steady_; }
   /// Whether evaluation uses the eigenbasis (else divided differences or the pencil).
   bool uses_eigenbasis() const { return sum_.has_value() && !pencil_; }
+  /// Whether the motion was solved in the rigid frame of the first pose (reframe()).
+  bool is_reframed() const { return reframe_.has_value(); }
   /// Frame of the first pose, F0.
-  const Hom<D>& world_from_local0() const { return f0_; }
+  const Hom<D>& world_from_local0() const { return reframe_ ? reframe_->f0 : f0_; }
   /// The constant local acceleration K = A^-1 A'' (L^2 for a SAM).
-  const Hom<D>& local_acceleration() const { return k_; }
+  const Hom<D>& local_acceleration() const { return reframe_ ? reframe_->k : k_; }
   /// The initial local velocity V = A'(0) (L for a SAM).
-  const Hom<D>& initial_velocity() const { return v_; }
+  const Hom<D>& initial_velocity() const { return reframe_ ? reframe_->v : v_; }
   /// L = A^-1 A' of a SAM (meaningful only when is_steady()).
-  const Hom<D>& local_velocity() const { return v_; }
+  const Hom<D>& local_velocity() const { return initial_velocity(); }
+
+  /// Declares that this motion was solved from the frames X, Fk R^-1 instead of F0, Fk, where
+  /// F0 = X R: its own relative motions A_X(t) are those in the frame X, and the motion relative
+  /// to the first pose is A(t) = R^-1 A_X(t) R (docs/math.md, "Solving in the rigid frame").
+  /// World frames are F0 A(t) = X A_X(t) R.
+  void reframe(const Hom<D>& f0, const Hom<D>& r) {
+    Reframe f{f0, r, r.inverse(), {}, {}};
+    f.k = f.r_inv * k_ * r;
+    f.v = f.r_inv * v_ * r;
+    reframe_ = std::move(f);
+  }
 
   /// A(t), A'(t), A''(t) relative to the first pose. Cost: one scalar function per eigenvalue
   /// on the eigenbasis, else the divided differences of two entire kernels (one for a SAM) at
   /// the D+1 eigenvalues of K (or L) and a few products.
   MotionState<D> relative_state(double t) const {
+    MotionState<D> s = own_state(t);
+    if (reframe_) {
+      s.pose = to_local(s.pose);
+      s.velocity = to_local(s.velocity);
+      s.acceleration = to_local(s.acceleration);
+    }
+    return s;
+  }
+  Hom<D> relative_pose(double t) const { return reframe_ ? to_local(own_pose(t)) : own_pose(t); }
+
+  /// C(t) = cosh(t sqrt K) and S(t) = sinh(t sqrt K) / sqrt K of a UAM (not of a SAM): the
+  /// blocks of exp(t [[0, K], [I, 0]]) that advance its state, (A, A')(s + t) =
+  /// (A C(t) + A' S(t), A K S(t) + A' C(t)).
+  Hom<D> cosh_part(double t) const {
+    return reframe_ ? to_local(own_cosh_part(t)) : own_cosh_part(t);
+  }
+  Hom<D> sinhc_part(double t) const {
+    return reframe_ ? to_local(own_sinhc_part(t)) : own_sinhc_part(t);
+  }
+
+  /// World frame F(t) = F0 A(t) and its derivatives.
+  MotionState<D> state(double t) const {
+    if (pencil_) return pencil_->state(t);
+    MotionState<D> s = own_state(t);
+    s.pose = to_world(s.pose);
+    s.velocity = to_world(s.velocity);
+    s.acceleration = to_world(s.acceleration);
+    return s;
+  }
+  Hom<D> pose(double t) const { return pencil_ ? pencil_->pose(t) : to_world(own_pose(t)); }
+
+  /// World frames from the pencil (F1, F0) for a nearly flat first pose (pencil_motion.hpp):
+  /// pose() and state() then use it; the relative forms keep the divided differences.
+  void use_pencil(PencilMotion<D> p) { pencil_ = std::move(p); }
+  bool uses_pencil() const { return pencil_.has_value(); }
+  /// Vertex positions at t (column k: vertex k).
+  Vertices<D> vertices(double t) const { return vertices_of<D>(pose(t)); }
+  /// Vertex velocities and accelerations at t.
+  Vertices<D> vertex_velocities(double t) const { return vertices_of<D>(state(t).velocity); }
+  Vertices<D> vertex_accelerations(double t) const { return vertices_of<D>(state(t).acceleration); }
+
+ private:
+  Motion(const Hom<D>& f0, const Hom<D>& k, const Hom<D>& v, bool steady)
+      : f0_(f0), k_(k), v_(v), steady_(steady) {}
+
+  // A motion solved in the frame X = f0_ (reframe()): F0 = X r, local quantities r^-1 (.) r.
+  struct Reframe {
+    Hom<D> f0, r, r_inv, k, v;
+  };
+  Hom<D> to_local(const Hom<D>& own) const { return reframe_->r_inv * own * reframe_->r; }
+  Hom<D> to_world(const Hom<D>& own) const {
+    return reframe_ ? Hom<D>(f0_ * own * reframe_->r) : Hom<D>(f0_ * own);
+  }
+
+  // The forms below are relative to the motion's own frame f0_ (the first pose's frame unless
+  // reframed).
+  MotionState<D> own_state(double t) const {
     MotionState<D> s;
     if (steady_) {
-      s.pose = relative_pose(t);
+      s.pose = own_pose(t);
       s.velocity = s.pose * v_;
       s.acceleration = s.velocity * v_;
       return s;
@@ -134,7 +204,7 @@ class Motion {
     s.acceleration = s.pose * k_;
     return s;
   }
-  Hom<D> relative_pose(double t) const {
+  Hom<D> own_pose(double t) const {
     if (sum_) return basis_pose(t);
     if (!steady_ && midpoint_) {
       if (t <= 0.5)
@@ -147,10 +217,7 @@ class Motion {
     return (*generator_)(ExpKernel(t));
   }
 
-  /// C(t) = cosh(t sqrt K) and S(t) = sinh(t sqrt K) / sqrt K of a UAM (not of a SAM): the
-  /// blocks of exp(t [[0, K], [I, 0]]) that advance its state, (A, A')(s + t) =
-  /// (A C(t) + A' S(t), A K S(t) + A' C(t)).
-  Hom<D> cosh_part(double t) const {
+  Hom<D> own_cosh_part(double t) const {
     if (!sum_) return (*generator_)(CoshSqrtKernel(t));
     // I + (C - I) with C - 1 = w^2 (C - 1) / w^2: the three-term recurrence of uniform_frames
     // (frames.hpp) amplifies the error of C(h) - I = O(h^2), which this form keeps relative.
@@ -162,35 +229,10 @@ class Motion {
                       0.0) +
                   Hom<D>::Identity());
   }
-  Hom<D> sinhc_part(double t) const {
+  Hom<D> own_sinhc_part(double t) const {
     if (!sum_) return (*generator_)(SinhcSqrtKernel(t));
     return lifted([&](int i) { return hyperbolic::sinhc_lifted(root_[i], t); }, t);
   }
-
-  /// World frame F(t) = F0 A(t) and its derivatives.
-  MotionState<D> state(double t) const {
-    if (pencil_) return pencil_->state(t);
-    MotionState<D> s = relative_state(t);
-    s.pose = f0_ * s.pose;
-    s.velocity = f0_ * s.velocity;
-    s.acceleration = f0_ * s.acceleration;
-    return s;
-  }
-  Hom<D> pose(double t) const { return pencil_ ? pencil_->pose(t) : f0_ * relative_pose(t); }
-
-  /// World frames from the pencil (F1, F0) for a nearly flat first pose (pencil_motion.hpp):
-  /// pose() and state() then use it; the relative forms keep the divided differences.
-  void use_pencil(PencilMotion<D> p) { pencil_ = std::move(p); }
-  bool uses_pencil() const { return pencil_.has_value(); }
-  /// Vertex positions at t (column k: vertex k).
-  Vertices<D> vertices(double t) const { return vertices_of<D>(pose(t)); }
-  /// Vertex velocities and accelerations at t.
-  Vertices<D> vertex_velocities(double t) const { return vertices_of<D>(state(t).velocity); }
-  Vertices<D> vertex_accelerations(double t) const { return vertices_of<D>(state(t).acceleration); }
-
- private:
-  Motion(const Hom<D>& f0, const Hom<D>& k, const Hom<D>& v, bool steady)
-      : f0_(f0), k_(k), v_(v), steady_(steady) {}
 
   static Hom<D> with_zero_last_row(Hom<D> m) {
     m.row(D).setZero();
@@ -305,7 +347,7 @@ class Motion {
       v = midpoint_form(t, true);
     } else {
       v = lifted([&](int i) { return hyperbolic::k_sinhc_lifted(root_[i], t); }, 0.0);
-      if (!v_.isZero()) v += v_ * cosh_part(t);
+      if (!v_.isZero()) v += v_ * own_cosh_part(t);
     }
     return with_zero_last_row(v);
   }
@@ -327,6 +369,7 @@ class Motion {
   std::array<cplx, D> root_{};
   std::array<hyperbolic::RatioRoot, D> ratio_root_{};
   std::optional<PencilMotion<D>> pencil_;
+  std::optional<Reframe> reframe_;
 };
 
 }  // namespace uam

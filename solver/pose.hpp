@@ -1,11 +1,13 @@
 // Poses (triangles, tetrahedra) and their homogeneous frames.
 #pragma once
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string_view>
+#include <vector>
 
 #include "solver/result.hpp"
 #include "solver/types.hpp"
@@ -84,6 +86,25 @@ double frame_condition(const Hom<D>& frame, const FrameInverse<D>& inverse) {
 template <int D>
 double frame_condition(const Hom<D>& frame) {
   return frame_condition<D>(frame, inverse_of<D>(frame));
+}
+
+/// The scale of a configuration (golden/README.md): the larger of the bounding-box diagonal of
+/// all its vertices and their largest absolute coordinate (the size at which coordinates are
+/// rounded). Residuals at the poses are measured relative to it.
+template <int D>
+double configuration_scale(const std::vector<Vertices<D>>& poses) {
+  Eigen::Matrix<double, D, 1> lo = poses.at(0).rowwise().minCoeff();
+  Eigen::Matrix<double, D, 1> hi = poses.at(0).rowwise().maxCoeff();
+  double m = 0.0;
+  for (const auto& p : poses) {
+    lo = lo.cwiseMin(p.rowwise().minCoeff());
+    hi = hi.cwiseMax(p.rowwise().maxCoeff());
+    m = std::max(m, p.cwiseAbs().maxCoeff());
+  }
+  // The diagonal at unit size, so that it neither overflows nor underflows.
+  const double extent = (hi - lo).cwiseAbs().maxCoeff();
+  const double diagonal = extent > 0.0 ? extent * ((hi - lo) / extent).norm() : 0.0;
+  return std::max(diagonal, m);
 }
 
 /// Vertices of the frame F: p0 = translation column, pk = p0 + k-th linear column.

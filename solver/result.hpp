@@ -12,6 +12,7 @@ enum class Reason {
   kNoRealSolution,  // an eigenvalue lies on the branch cut (or at the branch point)
   kDegeneratePose,  // collinear (2D) or coplanar (3D) vertices, or a non-invertible frame
   kInvalidInput,    // malformed or non-finite input
+  kIllConditioned,  // no evaluation path reproduces the poses within their conditioning
 };
 
 /// The wire name of a reason, as `uam eval` prints it.

@@ -3,8 +3,10 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "solver/existence.hpp"
@@ -66,7 +68,8 @@ Result<Spectrum> spectrum_off_cut(const Hom<D>& x, double cut_end, std::string_v
       return Failure{Reason::kInvalidInput, "the eigenvalues of " + std::string(matrix) +
                                                 " overflow double precision: the poses differ "
                                                 "in size by more than its range"};
-  Spectrum linear = s;
+  // A multiple eigenvalue scattered by rounding is tested as the one it is (merged_clusters).
+  Spectrum linear = merged_clusters(Lin<D>(x.template topLeftCorner<D, D>()), s);
   linear.size = D;
   if (auto fail = branch_cut_failure(linear, cut_end, matrix, function)) return *fail;
   return s;
@@ -145,19 +148,16 @@ typename EigenBasis<D>::CVec function_on_basis(EigenBasis<D>* b, const Hom<D>& x
   return y;
 }
 
-}  // namespace
-
+// The three solves from the poses' frames (frames_of), without the check of solve().
 template <int D>
-Result<Motion<D>> solve_sam(const Vertices<D>& p0, const Vertices<D>& p1) {
-  const auto f = frames_of<D, 2>({&p0, &p1});
-  if (!f) return f.failure();
-  const Hom<D>&f0 = (*f)[0], &f1 = (*f)[1];
-  const auto inv = inverses_of<D, 2>(*f);
+Result<Motion<D>> sam_of_frames(const std::array<Hom<D>, 2>& f) {
+  const Hom<D>&f0 = f[0], &f1 = f[1];
+  const auto inv = inverses_of<D, 2>(f);
   const Hom<D> g1 = relative_motion<D>(inv[0], f1);
   constexpr std::string_view matrix = kG1Name;
   const auto s = spectrum_off_cut<D>(g1, 0.0, matrix, "log");
   if (!s) return s.failure();
-  if (auto b = relative_basis<D, 2>(g1, *s, *f, inv)) {
+  if (auto b = relative_basis<D, 2>(g1, *s, f, inv)) {
     const auto y = function_on_basis<D>(
         &*b, g1, [](int, cplx z) { return LogKernel().value(z); }, 1.0);
     Motion<D> m = Motion<D>::steady_on(f0, *b, y);
@@ -173,16 +173,14 @@ Result<Motion<D>> solve_sam(const Vertices<D>& p0, const Vertices<D>& p1) {
 }
 
 template <int D>
-Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1) {
-  const auto f = frames_of<D, 2>({&p0, &p1});
-  if (!f) return f.failure();
-  const Hom<D>&f0 = (*f)[0], &f1 = (*f)[1];
-  const auto inv = inverses_of<D, 2>(*f);
+Result<Motion<D>> uam_rest_of_frames(const std::array<Hom<D>, 2>& f) {
+  const Hom<D>&f0 = f[0], &f1 = f[1];
+  const auto inv = inverses_of<D, 2>(f);
   const Hom<D> g1 = relative_motion<D>(inv[0], f1);
   constexpr std::string_view matrix = kG1Name;
   const auto s = spectrum_off_cut<D>(g1, -1.0, matrix, "arccosh");
   if (!s) return s.failure();
-  if (auto b = relative_basis<D, 2>(g1, *s, *f, inv)) {
+  if (auto b = relative_basis<D, 2>(g1, *s, f, inv)) {
     // K = arccosh(G1)^2: eigenvalues theta_i^2, roots theta_i.
     const std::array<cplx, D> theta = at_eigenvalues<D>(*b, hyperbolic::principal_acosh);
     const auto y = function_on_basis<D>(
@@ -200,14 +198,11 @@ Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1) {
 }
 
 template <int D>
-Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
-                                const Vertices<D>& p1) {
-  const auto f = frames_of<D, 3>({&p0, &pm, &p1});
-  if (!f) return f.failure();
-  const Hom<D>&f0 = (*f)[0], &fm = (*f)[1], &f1 = (*f)[2];
+Result<Motion<D>> uam_mid_of_frames(const std::array<Hom<D>, 3>& f) {
+  const Hom<D>&f0 = f[0], &fm = f[1], &f1 = f[2];
   // c = Fm^-1 (F0 + F1) / 2 = (Gm0 + Gm1) / 2 with Gmk = Fm^-1 Fk: both relative motions
   // difference their origins first (relative_motion).
-  const auto inv = inverses_of<D, 3>(*f);
+  const auto inv = inverses_of<D, 3>(f);
   const Hom<D> c = 0.5 * (relative_motion<D>(inv[1], f0) + relative_motion<D>(inv[1], f1));
   constexpr std::string_view matrix = kCName;
   const auto s = spectrum_off_cut<D>(c, -1.0, matrix, "arccosh");
@@ -216,7 +211,7 @@ Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
   if (auto fail = out_of_range<D>(gm, "Gm = F0^-1 Fm")) return *fail;
   const Hom<D> g1 = relative_motion<D>(inv[0], f1);
   if (auto fail = out_of_range<D>(g1, "G1 = F0^-1 F1")) return *fail;
-  if (auto b = relative_basis<D, 3>(c, *s, *f, inv)) {
+  if (auto b = relative_basis<D, 3>(c, *s, f, inv)) {
     // K = 4 arccosh(c)^2: eigenvalues (2 theta_i)^2, roots 2 theta_i.
     const std::array<cplx, D> root =
         at_eigenvalues<D>(*b, [](cplx z) { return 2.0 * hyperbolic::principal_acosh(z); });
@@ -239,39 +234,163 @@ Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
   return Motion<D>::accelerated_through_midpoint(f0, k, v, gm, g1, false);
 }
 
-namespace {
-
-// A motion is returned only if it reaches its own poses in range: with entries of G1 or K far
-// beyond the square root of the largest double (poses whose edges differ in length by 1e100 and
-// more) the evaluation itself overflows, and that is reported instead of an Inf or NaN pose.
-// The world vertices are checked, not A(t) alone: F0 A(t) can overflow where A(t) does not.
+// The frame X = [[s Q, o0], [0, 1]] of the first pose's vertex o0 and the orthonormal Q of
+// E0 = Q R (Householder QR; s a power of two near |E0|), and R0 = X^-1 F0 = [[R / s, 0], [0, 1]],
+// so that F0 = X R0. Relative motions in X are the world motion W = F1 F0^-1 seen from a
+// rigid, unit-size frame: a map that is structured in world coordinates (a shear along any
+// direction) stays as well conditioned as in the world, while in the first pose's own frame
+// it is conjugated by E0 (docs/math.md, "Solving in the rigid frame").
 template <int D>
-std::optional<Failure> overflow_failure(const Motion<D>& motion, Method m) {
-  for (double t : {0.0, 0.5, 1.0}) {
-    if (t == 0.5 && m != Method::kUamMid) continue;
-    if (t == 0.0 && motion.uses_eigenbasis()) continue;  // A(0) = I exactly there
-    if (!motion.vertices(t).allFinite())
-      return Failure{Reason::kInvalidInput,
-                     "the motion overflows double precision at t = " + std::to_string(t) +
-                         ": the poses differ in size by more than its range"};
-  }
-  return std::nullopt;
+std::pair<Hom<D>, Hom<D>> rigid_frame(const Hom<D>& f0) {
+  const Lin<D> e0 = f0.template topLeftCorner<D, D>();
+  const double size = e0.cwiseAbs().maxCoeff();
+  const double p = power_of_two_scale(size);
+  const double s = p > 0.0 ? 1.0 / p : size;
+  const Eigen::HouseholderQR<Lin<D>> qr(e0);
+  const Lin<D> q = qr.householderQ();
+  Hom<D> x = Hom<D>::Identity(), r0 = Hom<D>::Identity();
+  x.template topLeftCorner<D, D>() = s * q;
+  x.template topRightCorner<D, 1>() = f0.template topRightCorner<D, 1>();
+  r0.template topLeftCorner<D, D>() = qr.matrixQR().template triangularView<Eigen::Upper>();
+  r0.template topLeftCorner<D, D>() /= s;
+  return {x, r0};
 }
 
+// F R0^-1 for a frame F: its edges E (R0's linear block)^-1, by a triangular solve.
 template <int D>
-Result<Motion<D>> unchecked_solve(Method m, const std::vector<Vertices<D>>& poses) {
-  switch (m) {
-    case Method::kSam:
-      return solve_sam<D>(poses.at(0), poses.at(1));
-    case Method::kUamRest:
-      return solve_uam_rest<D>(poses.at(0), poses.at(1));
-    case Method::kUamMid:
-      return solve_uam_mid<D>(poses.at(0), poses.at(1), poses.at(2));
+Hom<D> right_divided(const Hom<D>& f, const Hom<D>& r0) {
+  Hom<D> out = f;
+  const Lin<D> r = r0.template topLeftCorner<D, D>();
+  out.template topLeftCorner<D, D>() =
+      r.transpose()
+          .template triangularView<Eigen::Lower>()
+          .solve(Lin<D>(f.template topLeftCorner<D, D>().transpose()))
+          .transpose();
+  return out;
+}
+
+// The solve of method m from N frames (N = pose_count(m)).
+template <int D, std::size_t N>
+Result<Motion<D>> unchecked_solve(Method m, const std::array<Hom<D>, N>& f) {
+  if constexpr (N == 3) {
+    return uam_mid_of_frames<D>(f);
+  } else {
+    return m == Method::kSam ? sam_of_frames<D>(f) : uam_rest_of_frames<D>(f);
   }
-  return Failure{Reason::kInvalidInput, "unknown method"};
+}
+
+// How far a motion's vertices lie from its poses, max_i |P(t_i) - P_i| / scale (t_i = 0, 1/2,
+// 1 as the method has poses), or infinity where a vertex is not finite (the evaluation
+// overflowed: poses whose sizes differ by more than double range, whose G1 or K entries are
+// beyond the square root of the largest double).
+template <int D>
+double pose_residual(const Motion<D>& motion, const std::vector<Vertices<D>>& poses, double scale) {
+  const std::size_t n = poses.size();
+  double worst = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = n == 2 ? double(i) : 0.5 * double(i);
+    if (t == 0.0 && motion.uses_eigenbasis() && !motion.is_reframed()) continue;  // A(0) = I
+    const Vertices<D> v = motion.vertices(t);
+    if (!v.allFinite()) return HUGE_VAL;
+    worst = std::max(worst, (v - poses[i]).cwiseAbs().maxCoeff() / scale);
+  }
+  return worst;
+}
+
+// The matrix whose function the method takes: G1 = F0^-1 F1, or c = Fm^-1 (F0 + F1) / 2.
+template <int D, std::size_t N>
+Hom<D> argument_of(const std::array<Hom<D>, N>& f) {
+  if constexpr (N == 3) {
+    const FrameInverse<D> fm = inverse_of<D>(f[1]);
+    return 0.5 * (relative_motion<D>(fm, f[0]) + relative_motion<D>(fm, f[2]));
+  } else {
+    return relative_motion<D>(f[0], f[1]);
+  }
+}
+
+// The residual a solve may leave (thresholds::kConditionedResidual): kConditionedResidual eps
+// kappa_F kappa_cut, kappa_F the largest cond_F of the poses' edge matrices and kappa_cut the
+// largest (1 + |z - a|) / dist(z, cut) over the eigenvalues z of G1 or c (cut (-inf, a]: the
+// log's and arccosh's derivatives grow like the inverse distance to it, a turn near a half
+// turn or an eigenvalue near -1), both at least 1; never more than kMaxPoseResidual.
+template <int D, std::size_t N>
+double residual_bound(Method m, const std::array<Hom<D>, N>& frames) {
+  double kappa = 1.0;
+  for (const Hom<D>& f : frames) kappa = std::max(kappa, frame_condition<D>(f));
+  const double cut_end = m == Method::kSam ? 0.0 : -1.0;
+  const Spectrum s = linear_spectrum<D>(argument_of<D, N>(frames));
+  double kappa_cut = 1.0;
+  for (int k = 0; k < s.size; ++k) {
+    const cplx z = s.node[k];
+    const double to_cut = z.real() > cut_end ? std::abs(z - cut_end) : std::abs(z.imag());
+    kappa_cut = std::max(kappa_cut, (1.0 + std::abs(z - cut_end)) / to_cut);
+  }
+  return std::min(thresholds::kConditionedResidual * thresholds::kEps * kappa * kappa_cut,
+                  thresholds::kMaxPoseResidual);
+}
+
+template <int D, std::size_t N>
+Result<Motion<D>> checked_solve(Method m, const std::vector<Vertices<D>>& poses) {
+  std::array<const Vertices<D>*, N> pointers;
+  for (std::size_t i = 0; i < N; ++i) pointers[i] = &poses.at(i);
+  const auto f = frames_of<D, N>(pointers);
+  if (!f) return f.failure();
+  const double scale = configuration_scale<D>(poses);
+  Result<Motion<D>> r = unchecked_solve<D, N>(m, *f);
+  if (!r) return r;
+  // Most solves pass at the first test; the frame conditions are formed only when needed.
+  const double residual = pose_residual<D>(*r, poses, scale);
+  if (residual <= thresholds::kPoseResidual * thresholds::kEps) return r;
+  // Else the same motion solved in the rigid frame of the first pose, and the closer of the two.
+  const double bound = residual_bound<D, N>(m, *f);
+  const auto [x, r0] = rigid_frame<D>((*f)[0]);
+  std::array<Hom<D>, N> rigid;
+  rigid[0] = x;
+  for (std::size_t i = 1; i < N; ++i) rigid[i] = right_divided<D>((*f)[i], r0);
+  Result<Motion<D>> again = unchecked_solve<D, N>(m, rigid);
+  double second = HUGE_VAL;
+  if (again) {
+    again.value().reframe((*f)[0], r0);
+    second = pose_residual<D>(*again, poses, scale);
+  }
+  if (second < residual && second <= bound) return again;
+  if (residual <= bound) return r;  // (false for an infinite residual: its bound is finite)
+  if (!std::isfinite(std::min(residual, second)))
+    return Failure{Reason::kInvalidInput,
+                   "the motion overflows double precision at its poses: the poses differ in "
+                   "size by more than its range"};
+  std::ostringstream msg;
+  msg.precision(3);
+  msg << "the computed motion misses its poses by " << std::min(residual, second)
+      << " of their scale, beyond the " << bound
+      << " that their conditioning allows (solved in the first pose's frame and in its "
+      << "rigid frame)";
+  return Failure{Reason::kIllConditioned, msg.str()};
 }
 
 }  // namespace
+
+template <int D>
+Result<Motion<D>> solve_sam(const Vertices<D>& p0, const Vertices<D>& p1) {
+  const auto f = frames_of<D, 2>({&p0, &p1});
+  if (!f) return f.failure();
+  return sam_of_frames<D>(*f);
+}
+
+template <int D>
+Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1) {
+  const auto f = frames_of<D, 2>({&p0, &p1});
+  if (!f) return f.failure();
+  return uam_rest_of_frames<D>(*f);
+}
+
+template <int D>
+Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
+                                const Vertices<D>& p1) {
+  const auto f = frames_of<D, 3>({&p0, &pm, &p1});
+  if (!f) return f.failure();
+  return uam_mid_of_frames<D>(*f);
+}
 
 template <int D>
 std::optional<Failure> classify(Method m, const std::vector<Vertices<D>>& poses) {
@@ -288,7 +407,8 @@ std::optional<Failure> classify(Method m, const std::vector<Vertices<D>>& poses)
   }
   const std::string_view matrix = m == Method::kUamMid ? kCName : kG1Name;
   if (auto fail = out_of_range<D>(x, matrix)) return fail;
-  Spectrum linear = homogeneous_spectrum<D>(x);
+  Spectrum linear =
+      merged_clusters(Lin<D>(x.template topLeftCorner<D, D>()), homogeneous_spectrum<D>(x));
   linear.size = D;
   return branch_cut_failure(linear, m == Method::kSam ? 0.0 : -1.0, matrix,
                             m == Method::kSam ? "log" : "arccosh");
@@ -296,10 +416,8 @@ std::optional<Failure> classify(Method m, const std::vector<Vertices<D>>& poses)
 
 template <int D>
 Result<Motion<D>> solve(Method m, const std::vector<Vertices<D>>& poses) {
-  Result<Motion<D>> r = unchecked_solve<D>(m, poses);
-  if (r)
-    if (auto fail = overflow_failure<D>(*r, m)) r = std::move(*fail);
-  return r;  // one variable returned on every path: constructed in place, never moved
+  if (m == Method::kUamMid) return checked_solve<D, 3>(m, poses);
+  return checked_solve<D, 2>(m, poses);
 }
 
 #define UAM_INSTANTIATE(D)                                                              \

@@ -43,8 +43,12 @@ template <int D>
 std::optional<Failure> classify(Method m, const std::vector<Vertices<D>>& poses);
 
 /// Dispatch on the method: `poses` holds pose_count(m) poses. A motion is returned only if it
-/// reaches its own poses (t = 1, and 1/2 for uam-mid) within double range; otherwise the
-/// failure is invalid-input naming the overflow.
+/// reproduces its own poses (t = 0, 1, and 1/2 for uam-mid): within thresholds::kPoseResidual
+/// eps of their scale, or else, solved again in the rigid frame of the first pose, the closer
+/// of the two within the bound their conditioning allows (thresholds::kConditionedResidual).
+/// Otherwise the failure is ill-conditioned, with the residual in its message (invalid-input
+/// where the evaluation overflows double range). solve_sam, solve_uam_rest and solve_uam_mid
+/// are the unchecked first attempts.
 template <int D>
 Result<Motion<D>> solve(Method m, const std::vector<Vertices<D>>& poses);
 

@@ -26,8 +26,15 @@ static Spectrum spectrum_2x2_unit(const Eigen::Matrix2d& x) {
   const double root = std::sqrt(delta);
   const double q = tau + std::copysign(root, tau);
   const double det = x(0, 0) * x(1, 1) - x(0, 1) * x(1, 0);
+  // The other root as det / q or as tau - sign(tau) root, whichever has the smaller rounding
+  // bound: det carries eps (|x00 x11| + |x01 x10|) absolute, which det / q divides by |q|; the
+  // difference carries eps (|tau| + root). det / q wins for a small eigenvalue beside a large one
+  // (no cancellation in the difference); the difference wins when both are small (a nearly
+  // nilpotent block, e.g. the log of a shear: there det is rounding alone and det / q garbage).
+  const double bound_quotient = (std::abs(x(0, 0) * x(1, 1)) + std::abs(x(0, 1) * x(1, 0)));
+  const double bound_difference = (std::abs(tau) + root) * std::abs(q);
   s.push_real(q);
-  s.push_real(q != 0.0 ? det / q : tau - root);
+  s.push_real(bound_quotient < bound_difference ? det / q : tau - std::copysign(root, tau));
   return s;
 }
 
@@ -187,6 +194,110 @@ Spectrum spectrum_2x2(const Eigen::Matrix2d& x) {
 
 Spectrum spectrum_3x3(const Eigen::Matrix3d& x) {
   return scaled(x, [](const Eigen::Matrix3d& y) { return spectrum_3x3_unit(y); });
+}
+
+namespace {
+
+// max |entry|, the size the products below are compared in.
+template <class M>
+double max_entry(const M& m) {
+  return m.cwiseAbs().maxCoeff();
+}
+
+// prod (M - z_i I) over the first n nodes, in real arithmetic (a conjugate pair first, as
+// Spectrum orders it: (M - Re z)^2 + (Im z)^2).
+template <int N>
+Eigen::Matrix<double, N, N> node_product(const Eigen::Matrix<double, N, N>& m, const Spectrum& s,
+                                         int n) {
+  using Mat = Eigen::Matrix<double, N, N>;
+  const Mat id = Mat::Identity();
+  Mat p = id;
+  int k = 0;
+  if (s.has_pair && n >= 2) {
+    const Mat shifted = m - s.node[0].real() * id;
+    const double im = s.node[0].imag();
+    p = shifted * shifted + (im * im) * id;
+    k = 2;
+  }
+  for (; k < n; ++k) p = (p * (m - s.node[k].real() * id)).eval();
+  return p;
+}
+
+// s with nodes [first, first + count) replaced by `mean` (real).
+Spectrum merged(Spectrum s, int first, int count, double mean) {
+  for (int k = first; k < first + count; ++k) s.node[k] = cplx(mean, 0.0);
+  if (first == 0) s.has_pair = false;
+  return s;
+}
+
+// Whether merging is kept. A rounded Jordan block has both node products at rounding level,
+// whichever way rounding scattered its nodes; a distinct pair d apart (a rotation near a half
+// turn) has the original product at rounding level and the merged one ~d^2. So the merge is
+// kept when its product is at most kMergeFactor times the original's, or within the rounding
+// that M itself carries, kMergeRounding eps |M| times the sizes of the other factors
+// (`factors`: the product of |M - z I| over all factors but one).
+bool better_merged(double merged_size, double original_size, double m_size, double factors) {
+  return merged_size <= thresholds::kMergeFactor * original_size ||
+         merged_size <= thresholds::kMergeRounding * thresholds::kEps * m_size * factors;
+}
+
+template <int N>
+double shifted_size(const Eigen::Matrix<double, N, N>& m, double c) {
+  return max_entry(Eigen::Matrix<double, N, N>(m - c * Eigen::Matrix<double, N, N>::Identity()));
+}
+
+// Whether nodes i and j are close enough to be tried as one multiple eigenvalue.
+bool close_nodes(const Spectrum& s, int i, int j, double m_size) {
+  return std::abs(s.node[i] - s.node[j]) <= thresholds::kMergeSpread * m_size;
+}
+
+}  // namespace
+
+Spectrum merged_clusters(const Eigen::Matrix2d& m, const Spectrum& s) {
+  const double size = max_entry(m);
+  if (!(size > 0.0) || !std::isfinite(size) || !close_nodes(s, 0, 1, size)) return s;
+  const double c = 0.5 * m.trace();
+  const Spectrum candidate = merged(s, 0, 2, c);
+  return better_merged(max_entry(node_product<2>(m, candidate, 2)),
+                       max_entry(node_product<2>(m, s, 2)), size, shifted_size<2>(m, c))
+             ? candidate
+             : s;
+}
+
+Spectrum merged_clusters(const Eigen::Matrix3d& m, const Spectrum& s) {
+  const double size = max_entry(m);
+  if (!(size > 0.0) || !std::isfinite(size)) return s;
+  if (s.deflated) {
+    // node[2] is isolated: only the 2x2 block B on the complement of its eigenvector may hold
+    // a multiple eigenvalue; B is what the deflated evaluation interpolates.
+    const Eigen::Matrix<double, 3, 2> u = s.deflation.rightCols<2>();
+    const Eigen::Matrix2d b = u.transpose() * m * u;
+    if (!close_nodes(s, 0, 1, size)) return s;
+    const double c = 0.5 * b.trace();
+    const Spectrum candidate = merged(s, 0, 2, c);
+    return better_merged(max_entry(node_product<2>(b, candidate, 2)),
+                         max_entry(node_product<2>(b, s, 2)), size, shifted_size<2>(b, c))
+               ? candidate
+               : s;
+  }
+  // Nodes 0 and 1 are the closest pair (a conjugate pair, or the two reals beside the most
+  // isolated one); the candidates merge them, or all three.
+  if (!close_nodes(s, 0, 1, size)) return s;
+  Spectrum best = s;
+  double best_size = max_entry(node_product<3>(m, s, 3));
+  const double pair_mean = 0.5 * (s.node[0].real() + s.node[1].real());
+  const Spectrum pair = merged(s, 0, 2, pair_mean);
+  if (const double r = max_entry(node_product<3>(m, pair, 3)); better_merged(
+          r, best_size, size, shifted_size<3>(m, pair_mean) * shifted_size<3>(m, s.node[2].real())))
+    best = pair, best_size = r;
+  if (close_nodes(s, 0, 2, size) && close_nodes(s, 1, 2, size)) {
+    const double mean = m.trace() / 3.0;
+    const Spectrum all = merged(s, 0, 3, mean);
+    const double shifted = shifted_size<3>(m, mean);
+    if (better_merged(max_entry(node_product<3>(m, all, 3)), best_size, size, shifted * shifted))
+      best = all;
+  }
+  return best;
 }
 
 }  // namespace uam

@@ -37,6 +37,19 @@ Spectrum spectrum_2x2(const Eigen::Matrix2d& x);
 /// those two are (nearly) equal. Cost: a cube root or acos + cos, two square roots.
 Spectrum spectrum_3x3(const Eigen::Matrix3d& x);
 
+/// The spectrum s of M (its first 2 or 3 nodes; any further node, a homogeneous corner, is
+/// kept), with a cluster of nearly equal eigenvalues replaced by its mean (tr / 2 or tr / 3 of
+/// the block it belongs to) where that makes M satisfy its interpolation nodes better. Newton
+/// interpolation on nodes z_i errs by f[z_0, .., z_n, M] prod_i (M - z_i I) (matrix_function.hpp):
+/// the computed eigenvalues of a nearly defective M (a shear, a Jordan block) scatter by
+/// (eps |M|^m)^(1 / m) around a multiple eigenvalue of multiplicity m (1e-8 for m = 2, 6e-6 for
+/// m = 3, relative), and with them the product, while at their mean it is (M - c)^m, which a
+/// (nearly) nilpotent M - c makes rounding-small. Both products are formed and the smaller
+/// decides (docs/math.md, "Merging a scattered multiple eigenvalue"). Tried only for nodes
+/// closer than thresholds::kMergeSpread |M|.
+Spectrum merged_clusters(const Eigen::Matrix2d& m, const Spectrum& s);
+Spectrum merged_clusters(const Eigen::Matrix3d& m, const Spectrum& s);
+
 /// Spectrum of the linear part of a homogeneous matrix (D = 2 or 3).
 template <int D>
 Spectrum linear_spectrum(const Hom<D>& m) {

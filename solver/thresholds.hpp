@@ -26,9 +26,27 @@ inline constexpr double kCutRounding = 1e3 * kEps;
 /// per level; within it the series' convergence ratio stays below the limit below.
 inline constexpr double kClusterFraction = 0.25;
 
+/// A group of nodes too wide for one series is regrouped at a quarter of the fraction, down to
+/// this: nodes within 1e-4 of the radius (far closer than any Newton quotient can take without
+/// losing digits) always share a series, whose ratio there is tiny.
+inline constexpr double kMinClusterFraction = 1e-4;
+
 /// Largest admitted ratio (distance of a node from the Taylor centre) / (convergence radius).
 /// At 1/2, 53 terms reach double precision; a cluster spread wider is split into Newton quotients.
 inline constexpr double kMaxSeriesRatio = 0.5;
+
+/// Eigenvalues closer than this fraction of |M| (max |entry|) are tried as one multiple
+/// eigenvalue (merged_clusters, spectrum.hpp): rounding scatters an m-fold eigenvalue of a
+/// nearly defective M by up to ~(eps)^(1/m) |M| (1.5e-8 at m = 2, 6e-6 at m = 3); 1e-3 leaves a
+/// margin of 100 over the widest, and the merge is kept only where it lowers the residual.
+inline constexpr double kMergeSpread = 1e-3;
+
+/// A merge is kept when its node product is at most kMergeFactor times the original's, or
+/// within kMergeRounding eps |M| times the sizes of the other factors: M's own rounding (a few
+/// eps times the frames' condition, as for kCutRounding), which a rounded Jordan block's
+/// product reaches and a distinct pair d apart (product ~d^2 |M|^(n-2)) does not.
+inline constexpr double kMergeFactor = 4.0;
+inline constexpr double kMergeRounding = 1e3;
 
 /// Upper bound on Taylor terms for a divided difference; enough for kMaxSeriesRatio.
 inline constexpr int kMaxTaylorOrder = 64;
@@ -66,6 +84,25 @@ inline constexpr double kPencilBoundary = 64.0;
 // ~1e4 at h = 4e-8). Each column is formed from F1 where its eigenvalue is large, so the error
 // is ~kappa(X) eps of the poses' size (2e-10 at the bar below), far inside eps cond_F(E0).
 inline constexpr double kMaxPencilBasisCondition = 1e6;
+
+// Every solve checks its motion against its own poses (solve.hpp), by the residual
+// max_i |P(t_i) - P_i| / scale at t_i = 0, (1/2,) 1 (scale: configuration_scale, pose.hpp).
+// A motion within kPoseResidual eps is returned at once: the poses are known to eps of that
+// scale, and the matrix functions and their evaluation add tens to hundreds of eps on
+// well-shaped poses (the stress run's well-conditioned family: ~1e2 eps observed). 1e3 eps =
+// 2.2e-13 is far below the misses this check exists for (1e-9, a sqrt(eps) loss across a
+// cluster of eigenvalues, up to 1e15).
+inline constexpr double kPoseResidual = 1e3;
+// Beyond it the motion is solved again in the rigid frame of the first pose, and the closer of
+// the two is returned if within kConditionedResidual eps kappa, kappa the largest cond_F(E) of
+// the poses' edge matrices (at least 1): forming G1 = F0^-1 F1 (or c, Gm) amplifies the
+// poses' rounding by up to kappa, and the stress run's nearly flat poses (normalised volume h,
+// kappa ~ 2 / h) are reproduced within ~7e2 eps kappa. Beyond both: ill-conditioned.
+inline constexpr double kConditionedResidual = 1e4;
+// Whatever the conditioning, no motion is returned that misses its poses by more than this
+// fraction of their scale: beyond it fewer than six digits of the poses survive (as below
+// kDegeneratePose), and the answer is ill-conditioned, with its residual, instead.
+inline constexpr double kMaxPoseResidual = 1e-6;
 
 // A computed eigenvector is accepted when |X v - lambda v| <= kBasisResidual eps |X| |v|.
 inline constexpr double kBasisResidual = 64.0;

@@ -28,6 +28,7 @@ add_executable(uam_tests
   test_reference_matfun.cpp
   test_reference_ode.cpp
   test_spectrum.cpp
+  test_structured_family.cpp
   test_thesis_errata.cpp
   test_thesis_transcription.cpp)
 target_link_libraries(uam_tests PRIVATE uam_test_support uam_experiments uam::reference GTest::gtest_main quadmath

@@ -114,3 +114,62 @@ TEST(Spectrum, HomogeneousSpectrumAddsTheCorner) {
 
 }  // namespace
 }  // namespace uam
+
+namespace uam {
+namespace {
+
+// A nearly nilpotent 2x2 block (the log of a shear seen from a triangle's frame): det is
+// rounding alone, and the second eigenvalue once came out as det / q = 38.4 (|X| = 38.4) instead
+// of ~0, so that exp(t L) was interpolated on the wrong nodes and the SAM missed P1 by 6.5e15.
+// Both eigenvalues must be within sqrt(eps) |X| of 0, and sum to the trace.
+TEST(Spectrum, NearlyNilpotent2x2HasBothEigenvaluesNearZero) {
+  Eigen::Matrix2d l;
+  l << -12.05454545454541, -3.7818181818181684, 38.4238636363635, 12.054545454545412;
+  const Spectrum s = spectrum_2x2(l);
+  const double size = l.cwiseAbs().maxCoeff();
+  for (int k = 0; k < 2; ++k) EXPECT_LE(std::abs(s.node[k]), 1e-7 * size) << s.node[k];
+  EXPECT_LE(std::abs(s.node[0] + s.node[1] - l.trace()), 1e-14 * size);
+  // Rotated shears of every direction and size: the same.
+  for (double angle = 0.1; angle < 3.1; angle += 0.37)
+    for (double amount : {1e-3, 1.0, 1e3}) {
+      const Eigen::Matrix2d r = Eigen::Rotation2Dd(angle).toRotationMatrix();
+      Eigen::Matrix2d n;
+      n << 0.0, amount, 0.0, 0.0;
+      const Eigen::Matrix2d x = r * n * r.transpose();
+      const Spectrum t = spectrum_2x2(x);
+      for (int k = 0; k < 2; ++k)
+        EXPECT_LE(std::abs(t.node[k]), 1e-7 * amount) << angle << " " << amount;
+    }
+}
+
+// A rank-one nilpotent N in a general 3x3 frame (a shear): the cubic scatters the triple
+// eigenvalue 1 of I + N by ~eps^(1/3) |N|, and Newton interpolation on the scattered nodes lost
+// ~1e-9 of log(I + N) = N. Merged (merged_clusters) the nodes give (M - c)^3 = N^3 ~ 0 and log
+// is exact to rounding; for three well separated eigenvalues nothing is merged.
+TEST(Spectrum, ScatteredTripleEigenvalueOfAShearIsMerged) {
+  std::mt19937_64 rng(testing::test_seed());
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::Matrix3d e;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) e(i, j) = normal(rng);
+    const Eigen::Vector3d d = Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+    const Eigen::Vector3d n = d.unitOrthogonal();
+    const Eigen::Matrix3d shear = Eigen::Matrix3d::Identity() + 2.0 * d * n.transpose();
+    const Eigen::Matrix3d m = e.inverse() * shear * e;
+    const Spectrum s = merged_clusters(m, spectrum_3x3(m));
+    const Eigen::Matrix3d residual = (m - s.node[0].real() * Eigen::Matrix3d::Identity()) *
+                                     (m - s.node[1].real() * Eigen::Matrix3d::Identity()) *
+                                     (m - s.node[2].real() * Eigen::Matrix3d::Identity());
+    EXPECT_FALSE(s.has_pair);
+    EXPECT_LE(residual.cwiseAbs().maxCoeff(), 1e-12 * std::pow(m.cwiseAbs().maxCoeff(), 3))
+        << trial;
+  }
+  Eigen::Matrix3d distinct = Eigen::Vector3d(1.0, 2.0, 3.0).asDiagonal();
+  const Spectrum s = merged_clusters(distinct, spectrum_3x3(distinct));
+  EXPECT_NE(s.node[0], s.node[1]);
+  EXPECT_NE(s.node[1], s.node[2]);
+}
+
+}  // namespace
+}  // namespace uam

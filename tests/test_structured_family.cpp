@@ -1,0 +1,213 @@
+// Structured motions in general position (experiments/structured_sampling.hpp): shears, Jordan
+// blocks, repeated scalings, exact rotations, half turns, identities, translations and
+// reflections built in world coordinates, exact and nearly defective. Checked without an
+// oracle: every motion meets its poses within the solve's own bound, A'' = A K by finite
+// differences, and a shear's SAM and UAM from rest are the polynomials of docs/math.md
+// ("Exact motions of a shear") along the whole motion.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "experiments/structured_sampling.hpp"
+#include "solver/solve.hpp"
+#include "solver/thresholds.hpp"
+#include "tests/seed.hpp"
+
+namespace uam {
+namespace {
+
+using sampling::StructuredCase;
+using sampling::StructuredMap;
+
+// Configurations per (map, dyadic or not, perturbed or not) and dimension.
+constexpr int kPerVariant = 40;
+// A shear's exact SAM and UAM from rest, held along t in [-0.5, 1.5] relative to the scale
+// (first poses of normalised volume >= 0.05: cond_F(E0) <= ~100).
+constexpr double kExactTolerance = 1e-12;
+// At most this fraction of the family may be declined as ill-conditioned.
+constexpr double kMaxDeclined = 0.01;
+
+const Method kMethods[] = {Method::kSam, Method::kUamRest, Method::kUamMid};
+
+template <int D>
+std::vector<Vertices<D>> poses_for(const StructuredCase<D>& c, Method m) {
+  if (m == Method::kUamMid) return {c.p0, c.pm, c.p1};
+  return {c.p0, c.p1};
+}
+
+// The bound solve() states for its residual at the poses (thresholds.hpp), recomputed here
+// with Eigen's iterative eigensolver for the eigenvalues of G1 or c.
+template <int D>
+double stated_bound(Method m, const std::vector<Vertices<D>>& poses) {
+  std::vector<Hom<D>> f;
+  double kappa = 1.0;
+  for (const auto& p : poses) {
+    f.push_back(*world_from_local<D>(p, "p"));
+    kappa = std::max(kappa, frame_condition<D>(f.back()));
+  }
+  const Hom<D> x =
+      m == Method::kUamMid
+          ? Hom<D>(0.5 * (relative_motion<D>(f[1], f[0]) + relative_motion<D>(f[1], f[2])))
+          : relative_motion<D>(f[0], f[1]);
+  const double cut_end = m == Method::kSam ? 0.0 : -1.0;
+  Eigen::EigenSolver<Lin<D>> es(Lin<D>(x.template topLeftCorner<D, D>()), false);
+  double kappa_cut = 1.0;
+  for (int k = 0; k < D; ++k) {
+    const cplx z = es.eigenvalues()(k);
+    const double to_cut = z.real() > cut_end ? std::abs(z - cut_end) : std::abs(z.imag());
+    kappa_cut = std::max(kappa_cut, (1.0 + std::abs(z - cut_end)) / to_cut);
+  }
+  return thresholds::kConditionedResidual * thresholds::kEps * kappa * kappa_cut;
+}
+
+// The exact motion of a shear W = [[I + N, tau], [0, 1]], N^2 = 0 (docs/math.md): vertex i at
+// p_i + a(t) (q_i - p_i) + b(t) N tau, with (a, b) = (t, (t^2 - t) / 2) for the SAM and
+// (t^2, (t^4 - t^2) / 6) for the UAM from rest.
+template <int D>
+Vertices<D> exact_shear_motion(const StructuredCase<D>& c, Method m, double t) {
+  const double a = m == Method::kSam ? t : t * t;
+  const double b = m == Method::kSam ? 0.5 * (t * t - t) : (t * t * t * t - t * t) / 6.0;
+  const Lin<D> n = c.w1.template topLeftCorner<D, D>() - Lin<D>::Identity();
+  const Eigen::Matrix<double, D, 1> drift = n * c.w1.template topRightCorner<D, 1>();
+  return Vertices<D>(((c.p0 + a * (c.p1 - c.p0)).colwise() + b * drift).eval());
+}
+
+struct Count {
+  int motions = 0, declined = 0;
+};
+
+template <int D>
+void check_family(unsigned seed) {
+  sampling::StructuredSampler<D> sampler(seed);
+  std::map<std::string, Count> counts;
+  int exact_checked = 0;
+  for (StructuredMap map : sampling::all_structured_maps())
+    for (bool dyadic : {true, false})
+      for (bool perturb : {false, true})
+        for (int i = 0; i < kPerVariant; ++i) {
+          const StructuredCase<D> c = sampler.sample(map, dyadic, perturb);
+          const std::string where = std::string(sampling::structured_map_name(map)) +
+                                    (dyadic ? " dyadic" : " double") +
+                                    (perturb ? " perturbed " : " exact ") + std::to_string(i);
+          for (Method m : kMethods) {
+            const auto poses = poses_for<D>(c, m);
+            const Result<Motion<D>> motion = solve<D>(m, poses);
+            Count& count = counts[sampling::structured_map_name(map)];
+            ++count.motions;
+            if (!motion) {
+              const Reason r = motion.failure().reason;
+              EXPECT_TRUE(r == Reason::kNoRealSolution || r == Reason::kIllConditioned)
+                  << D << "D " << method_name(m) << " " << where << ": "
+                  << motion.failure().message;
+              count.declined += r == Reason::kIllConditioned;
+              // Maps whose spectrum is off every cut must have a motion.
+              if (r == Reason::kNoRealSolution && !perturb &&
+                  (map == StructuredMap::kShear || map == StructuredMap::kUniformScaling ||
+                   map == StructuredMap::kIdentity || map == StructuredMap::kTranslation))
+                ADD_FAILURE() << D << "D " << method_name(m) << " " << where
+                              << ": no-real-solution for a map off the cut: "
+                              << motion.failure().message;
+              continue;
+            }
+            // Reflections have no SAM (an eigenvalue -1, perturbed or not) and, unperturbed, no
+            // UAM from rest.
+            if (map == StructuredMap::kReflection &&
+                (m == Method::kSam || (m == Method::kUamRest && !perturb)))
+              ADD_FAILURE() << D << "D " << method_name(m) << " " << where
+                            << ": a motion for a reflection";
+            // The poses are met within the stated bound.
+            const double scale = configuration_scale<D>(poses);
+            const double bound = stated_bound<D>(m, poses);
+            for (std::size_t k = 0; k < poses.size(); ++k) {
+              const double t = poses.size() == 2 ? double(k) : 0.5 * double(k);
+              const double err = (motion->vertices(t) - poses[k]).cwiseAbs().maxCoeff() / scale;
+              EXPECT_LE(err, bound) << D << "D " << method_name(m) << " " << where << " t = " << t;
+            }
+            // A'' = A K: the world frames' second difference against F(t) K.
+            const Hom<D>& k = motion->local_acceleration();
+            for (double t : {0.3, 0.7}) {
+              const double h = 1e-3;
+              const Hom<D> fd =
+                  (motion->pose(t + h) - 2.0 * motion->pose(t) + motion->pose(t - h)) / (h * h);
+              const Hom<D> fk = motion->pose(t) * k;
+              const double size = std::max(fk.cwiseAbs().maxCoeff(), scale);
+              EXPECT_LE((fd - fk).cwiseAbs().maxCoeff(), 1e-5 * size * (1.0 + k.norm()))
+                  << D << "D " << method_name(m) << " " << where << " t = " << t;
+            }
+            // A shear's SAM and UAM from rest along the whole motion.
+            if (c.unipotent && m != Method::kUamMid) {
+              ++exact_checked;
+              for (double t = -0.5; t <= 1.5; t += 0.125) {
+                const double err =
+                    (motion->vertices(t) - exact_shear_motion<D>(c, m, t)).cwiseAbs().maxCoeff() /
+                    scale;
+                EXPECT_LE(err, kExactTolerance)
+                    << D << "D " << method_name(m) << " " << where << " t = " << t;
+              }
+            }
+          }
+        }
+  EXPECT_GT(exact_checked, 100);
+  Count all;
+  std::string by_map;
+  for (const auto& [name, count] : counts) {
+    all.motions += count.motions, all.declined += count.declined;
+    by_map += " " + name + ": " + std::to_string(count.declined);
+  }
+  EXPECT_LE(all.declined, kMaxDeclined * all.motions)
+      << D << "D: " << all.declined << " of " << all.motions << " declined as ill-conditioned;"
+      << by_map;
+}
+
+TEST(StructuredFamily, MotionsMeetTheirPosesSatisfyTheOdeAndShearsAreExact2D) {
+  check_family<2>(testing::test_seed() + 2);
+}
+TEST(StructuredFamily, MotionsMeetTheirPosesSatisfyTheOdeAndShearsAreExact3D) {
+  check_family<3>(testing::test_seed() + 3);
+}
+
+// The two shears of the issue that opened this suite: a SAM that missed P1 by 6.5e15 (the 2x2
+// spectrum of log G1 took det / q of a rounding-level det) and a UAM from rest that missed by 3.5.
+TEST(StructuredFamily, TheReportedShearsMeetTheirPoses) {
+  Vertices<2> p0, p1;
+  p0 << 1.1875, -0.4375, 0.8125, -1.0, 2.1875, 0.0;
+  p1 << -0.4375, 3.1171875, 0.8125, -1.0, 2.1875, 0.0;
+  const auto sam = solve<2>(Method::kSam, {p0, p1});
+  ASSERT_TRUE(sam.ok());
+  // A pure shear (x' = x + 1.625 y): its SAM moves every vertex on a straight line.
+  for (double t : {0.0, 0.25, 0.5, 1.0, 1.5})
+    EXPECT_LE((sam->vertices(t) - (p0 + t * (p1 - p0))).cwiseAbs().maxCoeff(),
+              kExactTolerance * configuration_scale<2>({p0, p1}))
+        << t;
+  Vertices<2> q0, q1;
+  q0 << 0.6875, -2.375, -2.25, 2.625, 0.875, 0.5;
+  q1 << -4.5625, -4.125, -3.25, 2.4375, 0.6875, 0.3125;
+  const auto rest = solve<2>(Method::kUamRest, {q0, q1});
+  ASSERT_TRUE(rest.ok());
+  const double scale = configuration_scale<2>({q0, q1});
+  EXPECT_LE((rest->vertices(1.0) - q1).cwiseAbs().maxCoeff(), 1e-13 * scale);
+  EXPECT_LE((rest->vertices(0.0) - q0).cwiseAbs().maxCoeff(), 1e-13 * scale);
+}
+
+// A 3D shear along y seen from a first pose of condition 1.4e4: in that pose's frame G1 - I has
+// entries of 1.6e4 and the UAM from rest missed P1 by 1.3e-4; solved in the rigid frame of the
+// pose (or with the scattered triple eigenvalue merged) it is exact to rounding.
+TEST(StructuredFamily, AShearSeenFromAPoorlyShapedPoseMeetsItsPoses) {
+  Vertices<3> p0, p1;
+  p0 << -2.875, -2.5625, -0.3125, 2.6875, 2.5625, 2.0625, 2.8125, 2.6875, -2.8125, 1.375, -1.9375,
+      2.3125;
+  p1 << -2.875, -2.5625, -0.3125, 2.6875, -4.265625, -4.0234375, 2.0703125, 9.0703125, -2.8125,
+      1.375, -1.9375, 2.3125;
+  for (Method m : {Method::kSam, Method::kUamRest}) {
+    const auto motion = solve<3>(m, {p0, p1});
+    ASSERT_TRUE(motion.ok()) << method_name(m);
+    EXPECT_LE((motion->vertices(1.0) - p1).cwiseAbs().maxCoeff(), 1e-11) << method_name(m);
+  }
+}
+
+}  // namespace
+}  // namespace uam
