@@ -35,6 +35,52 @@ void BM_Solve(benchmark::State& state) {
   label(state);
 }
 
+// The first attempt of a solve without its check against the poses (solve_sam, solve_uam_rest,
+// solve_uam_mid): solve/.. minus this is what the check costs (thresholds::kPoseResidual).
+template <int D>
+void BM_SolveUnchecked(benchmark::State& state) {
+  const Method method = kMethods[state.range(0)];
+  const auto set = pose_set<D>(method, regime_at(state.range(1)));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    auto m = method == Method::kSam       ? solve_sam<D>(set[i][0], set[i][1])
+             : method == Method::kUamRest ? solve_uam_rest<D>(set[i][0], set[i][1])
+                                          : solve_uam_mid<D>(set[i][0], set[i][1], set[i][2]);
+    benchmark::DoNotOptimize(m);
+    if (++i == set.size()) i = 0;
+  }
+  label(state);
+}
+
+// Solves of the structured family in general position, one kind of map per row.
+template <int D>
+void BM_SolveStructured(benchmark::State& state) {
+  const Method method = kMethods[state.range(0)];
+  const auto map = sampling::all_structured_maps().at(state.range(1));
+  const auto set = structured_pose_set<D>(method, map);
+  if (set.empty()) {
+    state.SkipWithError("no motion in this set");
+    return;
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    auto m = solve<D>(method, set[i]);
+    benchmark::DoNotOptimize(m);
+    if (++i == set.size()) i = 0;
+  }
+  state.SetLabel(std::string(method_name(method)) + " " + sampling::structured_map_name(map));
+}
+
+void structured_args(benchmark::internal::Benchmark* b) {
+  for (int m = 0; m < 3; ++m)
+    for (long k = 0; k < static_cast<long>(sampling::all_structured_maps().size()); ++k)
+      b->Args({m, k});
+}
+
+void generic_args(benchmark::internal::Benchmark* b) {
+  for (int m = 0; m < 3; ++m) b->Args({m, 0});
+}
+
 // A(t) relative to the first pose, at times spread over [0, 1].
 template <int D>
 void BM_Evaluate(benchmark::State& state) {
@@ -91,6 +137,10 @@ void BM_FloorSolve(benchmark::State& state) {
 
 BENCHMARK(BM_Solve<2>)->Apply(regime_args)->Name("solve/2d");
 BENCHMARK(BM_Solve<3>)->Apply(regime_args)->Name("solve/3d");
+BENCHMARK(BM_SolveUnchecked<2>)->Apply(generic_args)->Name("solve-unchecked/2d");
+BENCHMARK(BM_SolveUnchecked<3>)->Apply(generic_args)->Name("solve-unchecked/3d");
+BENCHMARK(BM_SolveStructured<2>)->Apply(structured_args)->Name("solve-structured/2d");
+BENCHMARK(BM_SolveStructured<3>)->Apply(structured_args)->Name("solve-structured/3d");
 BENCHMARK(BM_Evaluate<2>)->Apply(regime_args)->Name("evaluate/2d");
 BENCHMARK(BM_Evaluate<3>)->Apply(regime_args)->Name("evaluate/3d");
 BENCHMARK(BM_Vertices<2>)->Apply(regime_args)->Name("vertices/2d");

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "experiments/sampling.hpp"
+#include "experiments/structured_sampling.hpp"
 #include "solver/solve.hpp"
 
 namespace uam::bench {
@@ -18,6 +19,11 @@ inline constexpr int kSetSize = 64;
 /// form has a motion (seed fixed per regime and dimension).
 template <int D>
 std::vector<std::vector<Vertices<D>>> pose_set(Method m, sampling::Regime regime);
+
+/// The same for the structured family in general position (experiments/structured_sampling:
+/// world-coordinate shears, Jordan blocks, ..., exact and perturbed), of one kind of map.
+template <int D>
+std::vector<std::vector<Vertices<D>>> structured_pose_set(Method m, sampling::StructuredMap map);
 
 /// Their motions.
 template <int D>

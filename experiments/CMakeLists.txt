@@ -1,7 +1,7 @@
 # Experiment drivers behind the one `uam` command.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-add_library(uam_experiments canvas.cpp compare.cpp crosscheck.cpp default_set.cpp demo.cpp eval.cpp existence_criteria.cpp figures.cpp
+add_library(uam_experiments canvas.cpp compare.cpp conditioning.cpp crosscheck.cpp default_set.cpp demo.cpp eval.cpp existence_criteria.cpp figures.cpp
                             existence_map.cpp measures.cpp motion_drawing.cpp named_configurations.cpp property_suite.cpp output.cpp sampling.cpp stress.cpp structured_sampling.cpp svg.cpp)
 target_include_directories(uam_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)

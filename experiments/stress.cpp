@@ -19,13 +19,16 @@
 #include <cstdio>
 #include <mutex>
 #include <numbers>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <thread>
 #include <vector>
 
+#include "experiments/conditioning.hpp"
 #include "experiments/output.hpp"
 #include "experiments/sampling.hpp"
+#include "experiments/structured_sampling.hpp"
 #include "solver/solve.hpp"
 
 namespace uam {
@@ -40,8 +43,11 @@ enum class Family {
   kNearHalfTurn,      // turns by pi +- 10^U(-12, -4)
   kNearDegenerate,    // a pose with normalised volume 10^U(-9.9, -6)
   kDegenerate,        // coincident or collinear / coplanar vertices: must be reported
+  kStructured,        // structured maps in general position (structured_sampling.hpp)
 };
-constexpr int kFamilies = 5;
+constexpr int kFamilies = 6;
+// At most this fraction of a family's solves may be declined as ill-conditioned.
+constexpr double kMaxDeclined = 0.01;
 const char* family_name(Family f) {
   switch (f) {
     case Family::kRegimeAtAnyScale:
@@ -54,17 +60,19 @@ const char* family_name(Family f) {
       return "near-degenerate";
     case Family::kDegenerate:
       return "degenerate";
+    case Family::kStructured:
+      return "structured";
   }
   return "?";
 }
 
 struct Tally {
-  std::int64_t cases = 0, motions = 0, failures = 0;
+  std::int64_t cases = 0, motions = 0, failures = 0, declined = 0;
   double worst = 0.0, worst_ratio = 0.0;
   std::string first_failure;
 
   void merge(const Tally& o) {
-    cases += o.cases, motions += o.motions, failures += o.failures;
+    cases += o.cases, motions += o.motions, failures += o.failures, declined += o.declined;
     worst = std::max(worst, o.worst);
     worst_ratio = std::max(worst_ratio, o.worst_ratio);
     if (first_failure.empty()) first_failure = o.first_failure;
@@ -84,6 +92,7 @@ struct Drawn {
   std::vector<Vertices<D>> poses;  // P0, Pm, P1
   double tolerance;
   int degenerate_pose = -1;  // index of the (nearly) degenerate pose, if any
+  std::optional<sampling::StructuredCase<D>> structured;  // kStructured: the case drawn
 };
 
 template <int D>
@@ -95,7 +104,7 @@ Drawn<D> draw(std::uint64_t seed, std::int64_t index) {
   const double pi = std::numbers::pi;
   using Vec = Eigen::Matrix<double, D, 1>;
   const Vec zero = Vec::Zero();
-  Drawn<D> d{family, {}, kWellConditioned};
+  Drawn<D> d{family, {}, kWellConditioned, -1, std::nullopt};
   switch (family) {
     case Family::kRegimeAtAnyScale: {
       // Near half turns have their own family (and tolerance).
@@ -153,6 +162,15 @@ Drawn<D> draw(std::uint64_t seed, std::int64_t index) {
       d.degenerate_pose = which;
       break;
     }
+    case Family::kStructured: {
+      const auto& maps = sampling::all_structured_maps();
+      const auto map = maps[static_cast<std::size_t>(index / kFamilies) % maps.size()];
+      sampling::StructuredSampler<D> structured(static_cast<unsigned>(s.rng()()));
+      const bool dyadic = s.uniform(0, 1) < 0.5, perturb = s.uniform(0, 1) < 0.5;
+      d.structured = structured.sample(map, dyadic, perturb);
+      d.poses = {d.structured->p0, d.structured->pm, d.structured->p1};
+      break;  // tolerance: per method (structured_tolerance)
+    }
     case Family::kDegenerate: {
       const auto c = s.sample(sampling::Regime::kGeneric);
       d.poses = {c.p0, c.pm, c.p1};
@@ -166,6 +184,43 @@ Drawn<D> draw(std::uint64_t seed, std::int64_t index) {
     }
   }
   return d;
+}
+
+// The structured family's tolerance: the bound solve() states, restated independently
+// (conditioning.hpp), at least the well-conditioned bar.
+template <int D>
+double structured_tolerance(Method m, const std::vector<Vertices<D>>& poses) {
+  return std::max(kWellConditioned, stated_pose_bound<D>(m, poses));
+}
+
+// Oracle-free checks of a structured motion beyond its poses: A'' = A K by second differences
+// of the world frames, and for a shear (W = [[I + N, tau], [0, 1]], N^2 = 0) the exact
+// polynomial SAM and UAM from rest along t in [-0.5, 1.5] (docs/math.md). Returns what failed.
+template <int D>
+std::string structured_checks(const sampling::StructuredCase<D>& c, Method m,
+                              const Motion<D>& motion, double scale) {
+  const Hom<D>& k = motion.local_acceleration();
+  const double h = 1e-3, t = 0.3;
+  const Hom<D> fd = (motion.pose(t + h) - 2.0 * motion.pose(t) + motion.pose(t - h)) / (h * h);
+  const Hom<D> fk = motion.pose(t) * k;
+  const double size = std::max(fk.cwiseAbs().maxCoeff(), scale);
+  if (!((fd - fk).cwiseAbs().maxCoeff() <= 1e-5 * size * (1.0 + k.norm())))
+    return "A'' = A K fails by finite differences at t = 0.3";
+  if (!c.unipotent || m == Method::kUamMid) return "";
+  const Lin<D> n = c.w1.template topLeftCorner<D, D>() - Lin<D>::Identity();
+  const Eigen::Matrix<double, D, 1> drift = n * c.w1.template topRightCorner<D, 1>();
+  for (double u : {-0.5, 0.25, 0.75, 1.5}) {
+    const double a = m == Method::kSam ? u : u * u;
+    const double b = m == Method::kSam ? 0.5 * (u * u - u) : (u * u * u * u - u * u) / 6.0;
+    const Vertices<D> exact = ((c.p0 + a * (c.p1 - c.p0)).colwise() + b * drift).eval();
+    const double err = (motion.vertices(u) - exact).cwiseAbs().maxCoeff() / scale;
+    if (!(err <= 1e-12)) {
+      std::ostringstream msg;
+      msg << "the exact motion of a shear is missed by " << err << " at t = " << u;
+      return msg.str();
+    }
+  }
+  return "";
 }
 
 template <int D>
@@ -193,6 +248,7 @@ void check_one(std::uint64_t seed, std::int64_t index, Tally* tallies) {
         d.degenerate_pose >= 0 && (d.degenerate_pose != 1 || m == Method::kUamMid);
     if (!motion) {
       if (motion.failure().message.empty()) fail(std::string(method_name(m)) + ": no message");
+      t.declined += motion.failure().reason == Reason::kIllConditioned;
       if (!uses_degenerate && motion.failure().reason == Reason::kDegeneratePose)
         fail(std::string(method_name(m)) +
              ": unexpected degenerate-pose: " + motion.failure().message);
@@ -204,6 +260,12 @@ void check_one(std::uint64_t seed, std::int64_t index, Tally* tallies) {
     if (d.family == Family::kDegenerate && uses_degenerate)
       fail(std::string(method_name(m)) + ": degenerate pose accepted");
     ++t.motions;
+    const double tolerance = d.structured ? structured_tolerance<D>(m, poses) : d.tolerance;
+    if (d.structured)
+      if (const std::string what = structured_checks<D>(*d.structured, m, *motion, scale);
+          !what.empty())
+        fail(std::string(method_name(m)) + " (" + sampling::structured_map_name(d.structured->map) +
+             "): " + what);
     for (std::size_t i = 0; i < times.size(); ++i) {
       const Vertices<D> v = motion->vertices(times[i]);
       const double err = (v - poses[i]).cwiseAbs().maxCoeff() / scale;
@@ -212,11 +274,11 @@ void check_one(std::uint64_t seed, std::int64_t index, Tally* tallies) {
         continue;
       }
       t.worst = std::max(t.worst, err);
-      t.worst_ratio = std::max(t.worst_ratio, err / d.tolerance);
-      if (!(err <= d.tolerance)) {
+      t.worst_ratio = std::max(t.worst_ratio, err / tolerance);
+      if (!(err <= tolerance)) {
         std::ostringstream s;
         s << method_name(m) << ": boundary error " << err << " at t = " << times[i] << " > "
-          << d.tolerance;
+          << tolerance;
         fail(s.str());
       }
     }
@@ -318,24 +380,33 @@ int run_stress(const StressOptions& options, std::ostream& out, std::ostream& er
   std::int64_t failures = 0;
   out << "stress test: " << n << " configurations x 3 methods, seed " << options.seed << ", "
       << threads << " threads, " << secs << " s\n";
-  out << "family                    cases     motions   failures  worst boundary error  "
-         "worst error/tolerance\n";
+  out << "family                    cases     motions   declined   failures  worst boundary "
+         "error  worst error/tolerance\n";
   std::ostringstream json;
   json << "{\"configurations\":" << n << ",\"seed\":" << options.seed << ",\"seconds\":" << secs
        << ",\"families\":[";
   for (int f = 0; f < kFamilies; ++f) {
-    const Tally& t = total[f];
-    char line[200];
-    std::snprintf(line, sizeof line, "%-20s %10lld %11lld %10lld  %20.3e  %21.3g\n",
+    Tally& t = total[f];
+    // Declines (ill-conditioned) are answers, within a budget.
+    if (static_cast<double>(t.declined) >
+        kMaxDeclined * static_cast<double>(t.motions + t.declined)) {
+      ++t.failures;
+      if (t.first_failure.empty())
+        t.first_failure = std::to_string(t.declined) + " solves declined as ill-conditioned, " +
+                          "over 1% of the family";
+    }
+    char line[220];
+    std::snprintf(line, sizeof line, "%-20s %10lld %11lld %10lld %10lld  %20.3e  %21.3g\n",
                   family_name(static_cast<Family>(f)), static_cast<long long>(t.cases),
-                  static_cast<long long>(t.motions), static_cast<long long>(t.failures), t.worst,
-                  t.worst_ratio);
+                  static_cast<long long>(t.motions), static_cast<long long>(t.declined),
+                  static_cast<long long>(t.failures), t.worst, t.worst_ratio);
     out << line;
     if (!t.first_failure.empty()) out << "    first failure: " << t.first_failure << "\n";
     failures += t.failures;
     json << (f ? "," : "") << "{\"family\":\"" << family_name(static_cast<Family>(f))
          << "\",\"cases\":" << t.cases << ",\"motions\":" << t.motions
-         << ",\"failures\":" << t.failures << ",\"worst_boundary_error\":" << t.worst
+         << ",\"declined\":" << t.declined << ",\"failures\":" << t.failures
+         << ",\"worst_boundary_error\":" << t.worst
          << ",\"worst_error_over_tolerance\":" << t.worst_ratio << "}";
   }
   json << "],\"failures\":" << failures << "}\n";

@@ -93,11 +93,57 @@ inline std::optional<EigenBasis<2>> eigen_basis_2x2(const Lin<2>& m, const Spect
   return b;
 }
 
+// The 3x3 case with a deflated spectrum: U^T M U = [[mu, w^T], [0, B]] (U = s.deflation, mu =
+// node 2). The eigenvectors of B (its nodes 0, 1) come from the 2x2 closed form and lift to
+// U [w^T u / (lambda - mu), u]; mu's is U's first column. Unlike cross products of the rows of
+// M - lambda I, which are all small when B has two nearly equal eigenvalues (a turn near a half
+// turn: M - lambda I nearly of rank one), this keeps a backward-stable pair of eigenvectors.
+inline std::optional<EigenBasis<3>> deflated_eigen_basis(const Lin<3>& m, const Spectrum& s,
+                                                         double residual_bar) {
+  using CVec = EigenBasis<3>::CVec;
+  const Eigen::Matrix<double, 3, 2> u = s.deflation.rightCols<2>();
+  const Eigen::Matrix2d block = u.transpose() * m * u;
+  const Eigen::RowVector2d w = s.deflation.col(0).transpose() * m * u;
+  const double mu = s.node[2].real();
+  Spectrum inner;
+  inner.node[0] = s.node[0];
+  inner.node[1] = s.node[1];
+  inner.size = 2;
+  inner.has_pair = s.has_pair;
+  const auto b2 = eigen_basis_2x2(block, inner, residual_bar);
+  if (!b2) return std::nullopt;
+  EigenBasis<3> b;
+  b.pair = s.has_pair;
+  for (int k = 0; k < 2; ++k) {
+    const cplx lambda = b2->value[k];
+    const Eigen::Vector2cd uk = b2->q.col(k);
+    const cplx x = (w.cast<cplx>() * uk)(0) * hyperbolic::reciprocal(lambda - mu);
+    CVec v = s.deflation.cast<cplx>() * CVec(x, uk(0), uk(1));
+    const double size = l1_abs(v).maxCoeff();
+    if (!(size > 0.0) || !std::isfinite(size)) return std::nullopt;
+    b.q.col(k) = v / size;
+    b.value[k] = lambda;
+  }
+  b.q.col(2) = s.deflation.col(0).cast<cplx>();
+  b.value[2] = s.node[2];
+  const EigenBasis<3>::CLin mc = m.cast<cplx>();
+  for (int k = 0; k < 3; ++k)
+    if (!(l1_abs(CVec((mc - b.value[k] * EigenBasis<3>::CLin::Identity()) * b.q.col(k)))
+              .maxCoeff() <= residual_bar))
+      return std::nullopt;
+  b.q_inv = b.q.inverse();
+  if (!b.q_inv.allFinite()) return std::nullopt;
+  if (!(basis_condition<3>(b) <= thresholds::kMaxBasisCondition)) return std::nullopt;
+  return b;
+}
+
 // The 3x3 case: each eigenvector the largest cross product of two rows of M - lambda I.
 inline std::optional<EigenBasis<3>> eigen_basis_3x3(const Lin<3>& m, const Spectrum& s,
                                                     double residual_bar) {
   using CLin = EigenBasis<3>::CLin;
   using CVec = EigenBasis<3>::CVec;
+  if (s.deflated)
+    if (auto b = deflated_eigen_basis(m, s, residual_bar)) return b;
   EigenBasis<3> b;
   b.pair = s.has_pair;
   const CLin mc = m.cast<cplx>();

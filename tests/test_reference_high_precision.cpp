@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <iostream>
 
+#include "experiments/conditioning.hpp"
 #include "experiments/sampling.hpp"
+#include "experiments/structured_sampling.hpp"
 #include "reference/high_precision.hpp"
 #include "solver/solve.hpp"
 #include "tests/seed.hpp"
@@ -109,6 +111,79 @@ TEST(ReferenceHighPrecision, ClosedFormMatchesOnConfluentAndStructuredSpectra) {
     compare_regime<2>(r, 25, ++seed, kGroundTruthAgreement);
     compare_regime<3>(r, 25, ++seed, kGroundTruthAgreement);
   }
+}
+
+}  // namespace
+}  // namespace uam
+
+namespace uam {
+namespace {
+
+// The structured family in general position (experiments/structured_sampling.hpp): 200
+// configurations per dimension and method, across every kind of map, dyadic and arbitrary,
+// exact and perturbed. The closed form agrees with the 128-bit reference within 1e-13 kappa
+// (kappa: the relative motions' condition, relative_condition) at every compared time, or
+// declines as ill-conditioned; kappa includes the distance of the eigenvalues of G1 or c to the
+// method's cut (cut_condition, experiments/conditioning.hpp). Existence agrees except for maps on a
+// branch cut (half turns, reflections, Jordan blocks at a negative eigenvalue), where rounding the
+// poses decides it.
+template <int D>
+void compare_structured(unsigned seed) {
+  sampling::StructuredSampler<D> sampler(seed);
+  const auto& maps = sampling::all_structured_maps();
+  const Method methods[] = {Method::kSam, Method::kUamRest, Method::kUamMid};
+  constexpr int kCount = 200;
+  for (int k = 0; k < 3; ++k) {
+    int motions = 0, declined = 0;
+    double worst = 0.0;
+    for (int i = 0; i < kCount; ++i) {
+      const auto map = maps[static_cast<std::size_t>(i) % maps.size()];
+      const auto c = sampler.sample(map, (i / 10) % 2 == 0, (i / 20) % 2 == 1);
+      std::vector<Vertices<D>> poses = {c.p0, c.p1};
+      if (k == 2) poses = {c.p0, c.pm, c.p1};
+      const std::string where = std::string(method_name(methods[k])) + " " +
+                                sampling::structured_map_name(map) + " #" + std::to_string(i);
+      const auto ours = solve<D>(methods[k], poses);
+      if (!ours && ours.failure().reason == Reason::kIllConditioned) {
+        ++declined;
+        continue;
+      }
+      std::string why;
+      const std::vector<reference::DynamicMatrix> dyn(poses.begin(), poses.end());
+      const auto truth = reference::high_precision_solve(k, dyn, &why);
+      const bool on_cut = map == sampling::StructuredMap::kHalfTurn ||
+                          map == sampling::StructuredMap::kReflection ||
+                          map == sampling::StructuredMap::kJordan;
+      if (!ours || !truth) {
+        if (!on_cut) {
+          EXPECT_EQ(ours.ok(), truth.has_value()) << D << "D " << where << " " << why;
+        }
+        continue;
+      }
+      ++motions;
+      const double scale = sampling::scale_of<D>(poses);
+      const double kappa = relative_condition<D>(poses) * cut_condition<D>(methods[k], poses);
+      for (double t : {kInside[0], kInside[1], kInside[2], kInside[3], kOutside[0], kOutside[1]}) {
+        const auto exact = truth->vertices(t);
+        const double err = (ours->vertices(t) - exact).cwiseAbs().maxCoeff() /
+                           std::max(scale, exact.cwiseAbs().maxCoeff());
+        worst = std::max(worst, err / kappa);
+        EXPECT_LT(err, kGroundTruthAgreement * kappa) << D << "D " << where << " t=" << t;
+      }
+    }
+    std::cout << "[mpfr] " << D << "D structured " << method_name(methods[k]) << ": " << motions
+              << " motions, " << declined << " declined, worst error per unit kappa " << worst
+              << "\n";
+    EXPECT_GT(motions, kCount / 2);
+    EXPECT_LE(declined, kCount / 100);
+  }
+}
+
+TEST(ReferenceHighPrecision, ClosedFormMatchesOnTheStructuredFamily2D) {
+  compare_structured<2>(testing::test_seed() + 61);
+}
+TEST(ReferenceHighPrecision, ClosedFormMatchesOnTheStructuredFamily3D) {
+  compare_structured<3>(testing::test_seed() + 62);
 }
 
 }  // namespace

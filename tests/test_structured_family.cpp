@@ -6,12 +6,12 @@
 // ("Exact motions of a shear") along the whole motion.
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
 
+#include "experiments/conditioning.hpp"
 #include "experiments/structured_sampling.hpp"
 #include "solver/solve.hpp"
 #include "solver/thresholds.hpp"
@@ -37,31 +37,6 @@ template <int D>
 std::vector<Vertices<D>> poses_for(const StructuredCase<D>& c, Method m) {
   if (m == Method::kUamMid) return {c.p0, c.pm, c.p1};
   return {c.p0, c.p1};
-}
-
-// The bound solve() states for its residual at the poses (thresholds.hpp), recomputed here
-// with Eigen's iterative eigensolver for the eigenvalues of G1 or c.
-template <int D>
-double stated_bound(Method m, const std::vector<Vertices<D>>& poses) {
-  std::vector<Hom<D>> f;
-  double kappa = 1.0;
-  for (const auto& p : poses) {
-    f.push_back(*world_from_local<D>(p, "p"));
-    kappa = std::max(kappa, frame_condition<D>(f.back()));
-  }
-  const Hom<D> x =
-      m == Method::kUamMid
-          ? Hom<D>(0.5 * (relative_motion<D>(f[1], f[0]) + relative_motion<D>(f[1], f[2])))
-          : relative_motion<D>(f[0], f[1]);
-  const double cut_end = m == Method::kSam ? 0.0 : -1.0;
-  Eigen::EigenSolver<Lin<D>> es(Lin<D>(x.template topLeftCorner<D, D>()), false);
-  double kappa_cut = 1.0;
-  for (int k = 0; k < D; ++k) {
-    const cplx z = es.eigenvalues()(k);
-    const double to_cut = z.real() > cut_end ? std::abs(z - cut_end) : std::abs(z.imag());
-    kappa_cut = std::max(kappa_cut, (1.0 + std::abs(z - cut_end)) / to_cut);
-  }
-  return thresholds::kConditionedResidual * thresholds::kEps * kappa * kappa_cut;
 }
 
 // The exact motion of a shear W = [[I + N, tau], [0, 1]], N^2 = 0 (docs/math.md): vertex i at
@@ -121,7 +96,7 @@ void check_family(unsigned seed) {
                             << ": a motion for a reflection";
             // The poses are met within the stated bound.
             const double scale = configuration_scale<D>(poses);
-            const double bound = stated_bound<D>(m, poses);
+            const double bound = stated_pose_bound<D>(m, poses);
             for (std::size_t k = 0; k < poses.size(); ++k) {
               const double t = poses.size() == 2 ? double(k) : 0.5 * double(k);
               const double err = (motion->vertices(t) - poses[k]).cwiseAbs().maxCoeff() / scale;
