@@ -56,6 +56,22 @@ std::optional<Failure> out_of_range(const Hom<D>& m, std::string_view what,
                      "its range"};
 }
 
+// The failure naming an eigenvalue of X's linear block on the cut (-inf, cut_end], tested on the
+// computed eigenvalues and on them merged (merged_clusters): a multiple eigenvalue scattered by
+// rounding is tested as the one it is (a rounded Jordan block at a negative eigenvalue is on
+// the cut), and a cluster that straddles the cut or its end is on it whichever way it is read
+// (the Taylor series of a merged cluster would reach past the branch point).
+template <int D>
+std::optional<Failure> cut_failure(const Hom<D>& x, const Spectrum& s, double cut_end,
+                                   std::string_view matrix, std::string_view function) {
+  Spectrum linear = s;
+  linear.size = D;
+  if (auto fail = branch_cut_failure(linear, cut_end, matrix, function)) return fail;
+  Spectrum merged = merged_clusters(Lin<D>(x.template topLeftCorner<D, D>()), s);
+  merged.size = D;
+  return branch_cut_failure(merged, cut_end, matrix, function);
+}
+
 // The spectrum of a homogeneous X (corner 1) whose function f has the branch cut
 // (-inf, cut_end], or the failure naming the eigenvalue on the cut.
 template <int D>
@@ -68,10 +84,7 @@ Result<Spectrum> spectrum_off_cut(const Hom<D>& x, double cut_end, std::string_v
       return Failure{Reason::kInvalidInput, "the eigenvalues of " + std::string(matrix) +
                                                 " overflow double precision: the poses differ "
                                                 "in size by more than its range"};
-  // A multiple eigenvalue scattered by rounding is tested as the one it is (merged_clusters).
-  Spectrum linear = merged_clusters(Lin<D>(x.template topLeftCorner<D, D>()), s);
-  linear.size = D;
-  if (auto fail = branch_cut_failure(linear, cut_end, matrix, function)) return *fail;
+  if (auto fail = cut_failure<D>(x, s, cut_end, matrix, function)) return *fail;
   return s;
 }
 
@@ -329,6 +342,18 @@ double residual_bound(Method m, const std::array<Hom<D>, N>& frames) {
                   thresholds::kMaxPoseResidual);
 }
 
+// The ratio of the longest to the shortest edge (largest |entry| of an edge) of the frames.
+template <int D, std::size_t N>
+double size_ratio(const std::array<Hom<D>, N>& frames) {
+  double lo = HUGE_VAL, hi = 0.0;
+  for (const Hom<D>& f : frames)
+    for (int k = 0; k < D; ++k) {
+      const double size = f.col(k).cwiseAbs().maxCoeff();
+      lo = std::min(lo, size), hi = std::max(hi, size);
+    }
+  return hi / lo;
+}
+
 template <int D, std::size_t N>
 Result<Motion<D>> checked_solve(Method m, const std::vector<Vertices<D>>& poses) {
   std::array<const Vertices<D>*, N> pointers;
@@ -355,14 +380,19 @@ Result<Motion<D>> checked_solve(Method m, const std::vector<Vertices<D>>& poses)
   }
   if (second < residual && second <= bound) return again;
   if (residual <= bound) return r;  // (false for an infinite residual: its bound is finite)
-  if (!std::isfinite(std::min(residual, second)))
+  if (!std::isfinite(std::min(residual, second)) &&
+      size_ratio<D, N>(*f) > thresholds::kRangeSizeRatio)
     return Failure{Reason::kInvalidInput,
                    "the motion overflows double precision at its poses: the poses differ in "
                    "size by more than its range"};
   std::ostringstream msg;
   msg.precision(3);
-  msg << "the computed motion misses its poses by " << std::min(residual, second)
-      << " of their scale, beyond the " << bound
+  if (!std::isfinite(std::min(residual, second)))
+    msg << "the computed motion overflows double precision at its poses";
+  else
+    msg << "the computed motion misses its poses by " << std::min(residual, second)
+        << " of their scale";
+  msg << ", beyond the " << bound
       << " that their conditioning allows (solved in the first pose's frame and in its "
       << "rigid frame)";
   return Failure{Reason::kIllConditioned, msg.str()};
@@ -407,11 +437,8 @@ std::optional<Failure> classify(Method m, const std::vector<Vertices<D>>& poses)
   }
   const std::string_view matrix = m == Method::kUamMid ? kCName : kG1Name;
   if (auto fail = out_of_range<D>(x, matrix)) return fail;
-  Spectrum linear =
-      merged_clusters(Lin<D>(x.template topLeftCorner<D, D>()), homogeneous_spectrum<D>(x));
-  linear.size = D;
-  return branch_cut_failure(linear, m == Method::kSam ? 0.0 : -1.0, matrix,
-                            m == Method::kSam ? "log" : "arccosh");
+  return cut_failure<D>(x, homogeneous_spectrum<D>(x), m == Method::kSam ? 0.0 : -1.0, matrix,
+                        m == Method::kSam ? "log" : "arccosh");
 }
 
 template <int D>

@@ -103,6 +103,10 @@ inline constexpr double kConditionedResidual = 1e4;
 // fraction of their scale: beyond it fewer than six digits of the poses survive (as below
 // kDegeneratePose), and the answer is ill-conditioned, with its residual, instead.
 inline constexpr double kMaxPoseResidual = 1e-6;
+// A motion that overflows at its poses is invalid input when the poses' edges differ in length
+// by more than this ratio (their relative motions then carry entries beyond the square root of the
+// largest double, whose products overflow), and ill-conditioned otherwise.
+inline constexpr double kRangeSizeRatio = 1e100;
 
 // A computed eigenvector is accepted when |X v - lambda v| <= kBasisResidual eps |X| |v|.
 inline constexpr double kBasisResidual = 64.0;

@@ -184,5 +184,20 @@ TEST(StructuredFamily, AShearSeenFromAPoorlyShapedPoseMeetsItsPoses) {
   }
 }
 
+// A triple eigenvalue at -1 of a perturbed 3D Jordan block, scattered by the perturbation across
+// the branch point (-0.99996 +- 6.8e-5 i and -1.00008): merged, the cluster's mean was read as
+// just off the cut and the arccosh series about it overflowed, reported as invalid input.
+// Either reading puts it on the cut: no real UAM from rest.
+TEST(StructuredFamily, AClusterStraddlingTheBranchPointIsOnTheCut) {
+  Vertices<3> p0, p1;
+  p0 << 2.375, 0.375, 1.6875, 2.5, 1.5, -2.875, 0.875, -2.1875, 1.25, 0.25, -0.5625, 1.375;
+  p1 << -3.0509259259213906, -0.31520061728542903, -2.2472993827113661, -3.0102237654299762,
+      -3.4120370370364395, 3.9336419753123901, -2.5898919753100547, 1.8202160493877608,
+      -3.490740740735673, 3.5061728395067431, -1.8186728395051268, 1.2376543209927031;
+  const auto rest = solve<3>(Method::kUamRest, {p0, p1});
+  ASSERT_FALSE(rest.ok());
+  EXPECT_EQ(rest.failure().reason, Reason::kNoRealSolution) << rest.failure().message;
+}
+
 }  // namespace
 }  // namespace uam
