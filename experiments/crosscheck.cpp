@@ -5,8 +5,10 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <string>
 #include <vector>
 
 #include "experiments/output.hpp"
@@ -112,7 +114,8 @@ Conditioning conditioning(Method m, const std::vector<Vertices<D>>& poses) {
 
 template <int D>
 void check_config(const sampling::Configuration<D>& c, int index, bool high_precision,
-                  std::array<Pair, kReferences>* pairs, Pair* closed_cost) {
+                  std::array<Pair, kReferences>* pairs, Pair* closed_cost,
+                  std::map<std::string, int>* matfun_declines) {
   using clock = std::chrono::steady_clock;
   const Method methods[] = {Method::kSam, Method::kUamRest, Method::kUamMid};
   for (int m = 0; m < 3; ++m) {
@@ -221,8 +224,15 @@ void check_config(const sampling::Configuration<D>& c, int index, bool high_prec
       const auto s = clock::now();
       const auto ref = reference::matfun_solve(m, dyn, &why);
       const double secs = std::chrono::duration<double>(clock::now() - s).count();
-      record(cond.confluent ? kMatfunConfluent : kMatfun, ref.has_value(), secs,
-             [&](double t) { return Vertices<D>(ref->vertices(t)); });
+      const Reference r = cond.confluent ? kMatfunConfluent : kMatfun;
+      if (why == "ill-conditioned") {
+        // It declined: its answer missed its own poses (reference/matfun.hpp).
+        ++(*pairs)[r].cases;
+        ++(*pairs)[r].reference_failed;
+        ++(*matfun_declines)[sampling::regime_name(c.regime)];
+      } else {
+        record(r, ref.has_value(), secs, [&](double t) { return Vertices<D>(ref->vertices(t)); });
+      }
     }
     if (high_precision) {
       std::string why;
@@ -244,6 +254,7 @@ void check_config(const sampling::Configuration<D>& c, int index, bool high_prec
 int run_crosscheck(const CrosscheckOptions& options, std::ostream& out, std::ostream& err) {
   std::array<Pair, kReferences> pairs{};
   Pair closed_cost;
+  std::map<std::string, int> matfun_declines;  // per regime
   const auto& regimes = sampling::all_regimes();
   const int total = static_cast<int>(regimes.size()) * 2 * options.per_regime;
   const auto start = std::chrono::steady_clock::now();
@@ -256,9 +267,11 @@ int run_crosscheck(const CrosscheckOptions& options, std::ostream& out, std::ost
       sampling::ConfigurationSampler<3> s3(seed);
       for (int i = 0; i < options.per_regime; ++i) {
         if (d == 2)
-          check_config<2>(s2.sample(regimes[r]), i, options.high_precision, &pairs, &closed_cost);
+          check_config<2>(s2.sample(regimes[r]), i, options.high_precision, &pairs, &closed_cost,
+                          &matfun_declines);
         else
-          check_config<3>(s3.sample(regimes[r]), i, options.high_precision, &pairs, &closed_cost);
+          check_config<3>(s3.sample(regimes[r]), i, options.high_precision, &pairs, &closed_cost,
+                          &matfun_declines);
         ++done;
         const double secs =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -326,6 +339,12 @@ int run_crosscheck(const CrosscheckOptions& options, std::ostream& out, std::ost
          "shown but not counted; the thesis rows are a study of the printed formulas "
          "(docs/thesis-errata.md), not a pass criterion; **: with its errata corrected, since as "
          "printed it misses the poses)\n";
+  out << "eigen matrixfunctions declined (its answer missed its own poses by more than "
+      << reference::kMatfunResidual << "), per regime:";
+  if (matfun_declines.empty()) out << " none";
+  for (const auto& [regime, count] : matfun_declines) out << " " << regime << " " << count;
+  out << "\n";
+  json["matfun_declined_per_regime"] = matfun_declines;
   char line[200];
   std::snprintf(line, sizeof line, "closed form itself: %.1f us per case\n",
                 1e6 * closed_cost.seconds / per_case(closed_cost));

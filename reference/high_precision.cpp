@@ -257,7 +257,7 @@ bool refine(const Unknowns& u, VecR* x, const MatR& gm, const MatR& g1, const Re
 std::optional<HighPrecisionMotion> high_precision_solve(int method,
                                                         const std::vector<DynamicMatrix>& poses,
                                                         std::string* why, int bits) {
-  const auto start = matfun_solve(method, poses, why);
+  const auto start = matfun_start(method, poses, why);
   if (!start) return std::nullopt;
   const PrecisionScope scope(bits);
   auto s = std::make_shared<HighPrecisionMotion::State>();

@@ -1,7 +1,9 @@
 #include "reference/matfun.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <unsupported/Eigen/MatrixFunctions>
 
 namespace uam::reference {
@@ -81,7 +83,53 @@ DynamicMatrix MatfunMotion::local_acceleration() const {
   return (factor * theta * theta).real();
 }
 
+namespace {
+
+// The larger of the bounding-box diagonal of all vertices and their largest |coordinate|.
+double scale_of(const std::vector<DynamicMatrix>& poses) {
+  Eigen::VectorXd lo = poses[0].rowwise().minCoeff(), hi = poses[0].rowwise().maxCoeff();
+  double m = 0.0;
+  for (const auto& p : poses) {
+    lo = lo.cwiseMin(p.rowwise().minCoeff());
+    hi = hi.cwiseMax(p.rowwise().maxCoeff());
+    m = std::max(m, p.cwiseAbs().maxCoeff());
+  }
+  return std::max((hi - lo).norm(), m);
+}
+
+// max_i |P(t_i) - P_i| / scale over the poses (t_i = 0, 1 or 0, 1/2, 1); infinite if not finite.
+double pose_residual(const MatfunMotion& m, const std::vector<DynamicMatrix>& poses) {
+  const double scale = scale_of(poses);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const double t = poses.size() == 2 ? double(i) : 0.5 * double(i);
+    const DynamicMatrix v = m.vertices(t);
+    if (!v.allFinite()) return HUGE_VAL;
+    worst = std::max(worst, (v - poses[i]).cwiseAbs().maxCoeff() / scale);
+  }
+  return worst;
+}
+
+}  // namespace
+
 std::optional<MatfunMotion> matfun_solve(int method, const std::vector<DynamicMatrix>& poses,
+                                         std::string* why, std::string* message) {
+  auto m = matfun_start(method, poses, why);
+  if (!m) return m;
+  const double residual = pose_residual(*m, poses);
+  if (residual <= kMatfunResidual) return m;
+  *why = "ill-conditioned";
+  if (message) {
+    std::ostringstream s;
+    s.precision(3);
+    s << "the matrix-function reference misses its poses by " << residual
+      << " of their scale (its bar: " << kMatfunResidual << ")";
+    *message = s.str();
+  }
+  return std::nullopt;
+}
+
+std::optional<MatfunMotion> matfun_start(int method, const std::vector<DynamicMatrix>& poses,
                                          std::string* why) {
   std::vector<DynamicMatrix> frames;
   for (const auto& p : poses) {

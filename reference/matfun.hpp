@@ -35,10 +35,22 @@ struct MatfunMotion {
   DynamicMatrix local_acceleration() const;
 };
 
+/// The residual the reference may leave at its own poses, relative to their scale: Schur-Parlett
+/// in double precision loses digits on clusters and near the identity (1e-11 seen on uniform
+/// scalings), and 1e-8 still rejects the answers it gives where sqrt(X - I) of a Jordan block or
+/// a log across a scattered cluster fails (misses of 1e-3 up to 1e143 and NaN).
+constexpr double kMatfunResidual = 1e-8;
+
 /// Solves method 0 (sam), 1 (uam-rest) or 2 (uam-mid) for poses given as n x (n+1) vertex
-/// matrices; on failure returns nothing and sets *why to the reason ("no-real-solution" or
-/// "degenerate-pose").
+/// matrices; on failure returns nothing and sets *why to the reason ("no-real-solution",
+/// "degenerate-pose", or "ill-conditioned": the motion misses its poses at t = 0, (1/2,) 1 by
+/// more than kMatfunResidual of their scale) and, if given, *message to what it found.
 std::optional<MatfunMotion> matfun_solve(int method, const std::vector<DynamicMatrix>& poses,
+                                         std::string* why, std::string* message = nullptr);
+
+/// The same without the check at the poses: a start for Newton's method (high_precision.hpp),
+/// which verifies its own residual.
+std::optional<MatfunMotion> matfun_start(int method, const std::vector<DynamicMatrix>& poses,
                                          std::string* why);
 
 }  // namespace uam::reference

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "experiments/sampling.hpp"
+#include "experiments/structured_sampling.hpp"
 #include "reference/matfun.hpp"
 #include "solver/solve.hpp"
 #include "tests/seed.hpp"
@@ -106,6 +107,49 @@ TEST(ReferenceMatfun, FourDimensionalMotionsMeetTheirPosesWithConstantAccelerati
     }
   }
   EXPECT_GT(solved, 90);
+}
+
+}  // namespace
+}  // namespace uam
+
+namespace uam {
+namespace {
+
+// On structured maps in general position the general path may fail (sqrt(X - I) of a Jordan
+// block, a log across a scattered cluster: misses of up to 1e143 were seen); it must then
+// decline, never return frames that miss its poses.
+TEST(ReferenceMatfun, DeclinesRatherThanMissingItsPoses) {
+  sampling::StructuredSampler<2> sampler(testing::test_seed() + 71);
+  int declined = 0, answered = 0;
+  for (auto map : sampling::all_structured_maps())
+    for (int i = 0; i < 20; ++i) {
+      const auto c = sampler.sample(map, i % 2 == 0, i % 4 >= 2);
+      for (int method = 0; method < 3; ++method) {
+        std::vector<reference::DynamicMatrix> poses = {c.p0, c.p1};
+        if (method == 2) poses = {c.p0, c.pm, c.p1};
+        std::string why, message;
+        const auto m = reference::matfun_solve(method, poses, &why, &message);
+        if (!m) {
+          if (why == "ill-conditioned") {
+            ++declined;
+            EXPECT_FALSE(message.empty());
+          }
+          continue;
+        }
+        ++answered;
+        const double scale = method == 2 ? sampling::scale_of<2>({c.p0, c.pm, c.p1})
+                                         : sampling::scale_of<2>({c.p0, c.p1});
+        for (std::size_t k = 0; k < poses.size(); ++k) {
+          const double t = poses.size() == 2 ? double(k) : 0.5 * double(k);
+          EXPECT_LE((m->vertices(t) - poses[k]).cwiseAbs().maxCoeff(),
+                    reference::kMatfunResidual * scale)
+              << sampling::structured_map_name(map) << " #" << i << " method " << method;
+        }
+      }
+    }
+  std::cout << "[matfun] structured 2D: " << answered << " answered, " << declined << " declined\n";
+  EXPECT_GT(declined, 0);  // the shears: sqrt of a nilpotent matrix
+  EXPECT_GT(answered, declined);
 }
 
 }  // namespace
