@@ -8,6 +8,9 @@
 //   plus 45 eps times the condition where a family is built ill-conditioned: 1 / sqrt(|eps|)
 //     at a real eigenvalue -1 + eps, 1 / off at a turn by pi + off, and 1e4 / h for a pose of
 //     normalised volume h (F^-1 amplifies rounding by 1 / h; the measured loss is steeper).
+// Each tolerance is at least the bound the configuration's own conditioning states
+// (experiments/conditioning.hpp: 1e4 eps cond_F kappa_cut, at most 1e-6), which a generic draw
+// with a conjugate pair next to the cut in a poorly shaped pose can exceed 1e-11 with.
 // The report gives, per family, the worst error and the worst ratio error / tolerance.
 #include "experiments/stress.hpp"
 
@@ -186,8 +189,8 @@ Drawn<D> draw(std::uint64_t seed, std::int64_t index) {
   return d;
 }
 
-// The structured family's tolerance: the bound solve() states, restated independently
-// (conditioning.hpp), at least the well-conditioned bar.
+// The tolerance a configuration's own conditioning states: the bound solve() states, restated
+// independently (conditioning.hpp), at least the well-conditioned bar.
 template <int D>
 double structured_tolerance(Method m, const std::vector<Vertices<D>>& poses) {
   return std::max(kWellConditioned, stated_pose_bound<D>(m, poses));
@@ -204,7 +207,9 @@ std::string structured_checks(const sampling::StructuredCase<D>& c, Method m,
   const Hom<D> fd = (motion.pose(t + h) - 2.0 * motion.pose(t) + motion.pose(t - h)) / (h * h);
   const Hom<D> fk = motion.pose(t) * k;
   const double size = std::max(fk.cwiseAbs().maxCoeff(), scale);
-  if (!((fd - fk).cwiseAbs().maxCoeff() <= 1e-5 * size * (1.0 + k.norm())))
+  // Second differences at step h err by h^2 / 12 |F^(4)| ~ h^2 |K|^2 |F| / 12.
+  const double knorm = 1.0 + k.norm();
+  if (!((fd - fk).cwiseAbs().maxCoeff() <= 1e-5 * size * knorm * knorm))
     return "A'' = A K fails by finite differences at t = 0.3";
   if (!c.unipotent || m == Method::kUamMid) return "";
   const Lin<D> n = c.w1.template topLeftCorner<D, D>() - Lin<D>::Identity();
@@ -260,7 +265,9 @@ void check_one(std::uint64_t seed, std::int64_t index, Tally* tallies) {
     if (d.family == Family::kDegenerate && uses_degenerate)
       fail(std::string(method_name(m)) + ": degenerate pose accepted");
     ++t.motions;
-    const double tolerance = d.structured ? structured_tolerance<D>(m, poses) : d.tolerance;
+    // The family's bar, or the bound this configuration's own conditioning states where that is
+    // larger: a generic draw can put a conjugate pair next to the cut in a poorly shaped pose.
+    const double tolerance = std::max(d.tolerance, structured_tolerance<D>(m, poses));
     if (d.structured)
       if (const std::string what = structured_checks<D>(*d.structured, m, *motion, scale);
           !what.empty())

@@ -110,7 +110,9 @@ void check_family(unsigned seed) {
                   (motion->pose(t + h) - 2.0 * motion->pose(t) + motion->pose(t - h)) / (h * h);
               const Hom<D> fk = motion->pose(t) * k;
               const double size = std::max(fk.cwiseAbs().maxCoeff(), scale);
-              EXPECT_LE((fd - fk).cwiseAbs().maxCoeff(), 1e-5 * size * (1.0 + k.norm()))
+              // Second differences err by h^2 / 12 |F^(4)| ~ h^2 |K|^2 |F| / 12.
+              const double knorm = 1.0 + k.norm();
+              EXPECT_LE((fd - fk).cwiseAbs().maxCoeff(), 1e-5 * size * knorm * knorm)
                   << D << "D " << method_name(m) << " " << where << " t = " << t;
             }
             // A shear's SAM and UAM from rest along the whole motion.
