@@ -251,17 +251,23 @@ bool close_nodes(const Spectrum& s, int i, int j, double m_size) {
   return std::abs(s.node[i] - s.node[j]) <= thresholds::kMergeSpread * m_size;
 }
 
+// s with nodes 0 and 1, the eigenvalues of the 2x2 block b, merged at tr(b) / 2 where
+// better_merged keeps it (m_size: the size of the matrix b belongs to).
+Spectrum merged_pair(const Eigen::Matrix2d& b, const Spectrum& s, double m_size) {
+  const double c = 0.5 * b.trace();
+  const Spectrum candidate = merged(s, 0, 2, c);
+  return better_merged(max_entry(node_product<2>(b, candidate, 2)),
+                       max_entry(node_product<2>(b, s, 2)), m_size, shifted_size<2>(b, c))
+             ? candidate
+             : s;
+}
+
 }  // namespace
 
 Spectrum merged_clusters(const Eigen::Matrix2d& m, const Spectrum& s) {
   const double size = max_entry(m);
   if (!(size > 0.0) || !std::isfinite(size) || !close_nodes(s, 0, 1, size)) return s;
-  const double c = 0.5 * m.trace();
-  const Spectrum candidate = merged(s, 0, 2, c);
-  return better_merged(max_entry(node_product<2>(m, candidate, 2)),
-                       max_entry(node_product<2>(m, s, 2)), size, shifted_size<2>(m, c))
-             ? candidate
-             : s;
+  return merged_pair(m, s, size);
 }
 
 Spectrum merged_clusters(const Eigen::Matrix3d& m, const Spectrum& s) {
@@ -271,14 +277,8 @@ Spectrum merged_clusters(const Eigen::Matrix3d& m, const Spectrum& s) {
     // node[2] is isolated: only the 2x2 block B on the complement of its eigenvector may hold
     // a multiple eigenvalue; B is what the deflated evaluation interpolates.
     const Eigen::Matrix<double, 3, 2> u = s.deflation.rightCols<2>();
-    const Eigen::Matrix2d b = u.transpose() * m * u;
     if (!close_nodes(s, 0, 1, size)) return s;
-    const double c = 0.5 * b.trace();
-    const Spectrum candidate = merged(s, 0, 2, c);
-    return better_merged(max_entry(node_product<2>(b, candidate, 2)),
-                         max_entry(node_product<2>(b, s, 2)), size, shifted_size<2>(b, c))
-               ? candidate
-               : s;
+    return merged_pair(Eigen::Matrix2d(u.transpose() * m * u), s, size);
   }
   // Nodes 0 and 1 are the closest pair (a conjugate pair, or the two reals beside the most
   // isolated one); the candidates merge them, or all three.
