@@ -25,7 +25,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           if (!x.is_number() || !std::isfinite(x.get<double>())) __builtin_trap();
   } else {
     const std::string reason = answer["reason"].get<std::string>();
-    if (reason != "no-real-solution" && reason != "degenerate-pose" && reason != "invalid-input")
+    if (reason != "no-real-solution" && reason != "degenerate-pose" && reason != "invalid-input" &&
+        reason != "ill-conditioned")
       __builtin_trap();
     if (answer["message"].get<std::string>().empty()) __builtin_trap();
     if (invalid != (reason == "invalid-input")) __builtin_trap();
