@@ -428,12 +428,11 @@ std::optional<Failure> classify(Method m, const std::vector<Vertices<D>>& poses)
   if (m == Method::kUamMid) {
     const auto f = frames_of<D, 3>({&poses.at(0), &poses.at(1), &poses.at(2)});
     if (!f) return f.failure();
-    const FrameInverse<D> fm_inv = inverse_of<D>((*f)[1]);
-    x = 0.5 * (relative_motion<D>(fm_inv, (*f)[0]) + relative_motion<D>(fm_inv, (*f)[2]));
+    x = argument_of<D, 3>(*f);
   } else {
     const auto f = frames_of<D, 2>({&poses.at(0), &poses.at(1)});
     if (!f) return f.failure();
-    x = relative_motion<D>((*f)[0], (*f)[1]);
+    x = argument_of<D, 2>(*f);
   }
   const std::string_view matrix = m == Method::kUamMid ? kCName : kG1Name;
   if (auto fail = out_of_range<D>(x, matrix)) return fail;
