@@ -89,7 +89,8 @@ int main(int argc, char** argv) {
       "agreement, worst pose error, cost per case); exit 1 if any pair disagrees.");
   uam::CrosscheckOptions cross;
   crosscheck
-      ->add_option("-n,--per-regime", cross.per_regime, "configurations per regime and dimension")
+      ->add_option("-n,--per-regime", cross.per_regime,
+                   "configurations per family (sampled regime or structured map) and dimension")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   crosscheck->add_option("--seed", cross.seed, "random seed")->capture_default_str();

@@ -21,13 +21,18 @@ TEST(Crosscheck, SmallDefaultSetPassesAndWritesEveryPairAsJson) {
   std::ifstream in(json_path);
   ASSERT_TRUE(in.good());
   const auto report = nlohmann::json::parse(in);
-  EXPECT_EQ(report["configurations"], 3 * 9 * 2);
+  // 9 sampled regimes and 10 structured maps in general position, in 2D and 3D.
+  EXPECT_EQ(report["configurations"], 3 * (9 + 10) * 2);
+  EXPECT_NE(r.out.find("structured maps in general position"), std::string::npos) << r.out;
+  EXPECT_TRUE(report.contains("closed_form_declined_per_family"));
+  EXPECT_TRUE(report["matfun_declined_per_family"].is_object());
   ASSERT_EQ(report["pairs"].size(), 7u);
   for (const auto& p : report["pairs"]) {
     EXPECT_GT(p["cases"].get<int>(), 0) << p["reference"];
     if (p["pass_criterion"].get<bool>()) {
       EXPECT_EQ(p["existence_disagreements"].get<int>(), 0) << p["reference"];
       EXPECT_EQ(p["failures"].get<int>(), 0) << p["reference"];
+      EXPECT_TRUE(p["first_failures"].empty()) << p["reference"];
     }
   }
 }
