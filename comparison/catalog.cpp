@@ -1,9 +1,13 @@
 #include "comparison/catalog.hpp"
 
+#include <cmath>
+#include <sstream>
+
 #include "comparison/matrix_interpolation.hpp"
 #include "comparison/polyuam.hpp"
 #include "comparison/sam_splines.hpp"
 #include "solver/solve.hpp"
+#include "solver/thresholds.hpp"
 
 namespace uam {
 
@@ -29,6 +33,35 @@ const MotionKind* find_motion_kind(const std::string& name) {
   return nullptr;
 }
 
+namespace {
+
+// A comparison motion is returned only once it meets its own poses, at equal time steps over
+// [0, 1], within thresholds::kMaxPoseResidual of their scale: the bar below which no motion of
+// the project misses its poses (solve() holds the closed forms to a tighter, conditioned one).
+template <int D>
+Result<std::shared_ptr<const AnyMotion<D>>> checked(
+    Result<std::shared_ptr<const AnyMotion<D>>> motion, const std::vector<Vertices<D>>& poses) {
+  if (!motion) return motion;
+  const double scale = configuration_scale<D>(poses);
+  const int n = static_cast<int>(poses.size());
+  double worst = 0.0;
+  int at = 0;
+  for (int i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / (n - 1);
+    const double e = (vertices_of<D>((*motion)->pose(t)) - poses[i]).cwiseAbs().maxCoeff() / scale;
+    if (!(e <= worst)) worst = std::isnan(e) ? HUGE_VAL : e, at = i;
+  }
+  if (worst <= thresholds::kMaxPoseResidual) return motion;
+  std::ostringstream msg;
+  msg.precision(3);
+  msg << (*motion)->name() << " misses pose " << at << " by " << worst
+      << " of the poses' scale (bar " << thresholds::kMaxPoseResidual
+      << "): its construction lost the poses' digits";
+  return Failure{Reason::kIllConditioned, msg.str()};
+}
+
+}  // namespace
+
 template <int D>
 Result<std::shared_ptr<const AnyMotion<D>>> make_motion(const std::string& name,
                                                         const std::vector<Vertices<D>>& poses) {
@@ -51,13 +84,13 @@ Result<std::shared_ptr<const AnyMotion<D>>> make_motion(const std::string& name,
     if (!motion) return motion.failure();
     return Ptr(std::make_shared<ClosedFormMotion<D>>(name, std::move(motion.value())));
   }
-  if (name == "lerp") return make_lerp<D>(poses[0], poses[1]);
-  if (name == "polar") return make_polar<D>(poses[0], poses[1]);
-  if (name == "alexa") return make_alexa<D>(poses[0], poses[1]);
-  if (name == "bisam") return make_bisam<D>(poses[0], poses[1], poses[2]);
-  if (name == "polysam") return make_polysam<D>(poses);
-  if (name == "polysam-four-point") return make_polysam_four_point<D>(poses);
-  return make_polyuam<D>(poses);
+  if (name == "lerp") return checked<D>(make_lerp<D>(poses[0], poses[1]), poses);
+  if (name == "polar") return checked<D>(make_polar<D>(poses[0], poses[1]), poses);
+  if (name == "alexa") return checked<D>(make_alexa<D>(poses[0], poses[1]), poses);
+  if (name == "bisam") return checked<D>(make_bisam<D>(poses[0], poses[1], poses[2]), poses);
+  if (name == "polysam") return checked<D>(make_polysam<D>(poses), poses);
+  if (name == "polysam-four-point") return checked<D>(make_polysam_four_point<D>(poses), poses);
+  return checked<D>(make_polyuam<D>(poses), poses);
 }
 
 template Result<std::shared_ptr<const AnyMotion<2>>> make_motion<2>(

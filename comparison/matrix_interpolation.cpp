@@ -123,7 +123,7 @@ Result<Ptr<D>> make_polar(const Vertices<D>& p0, const Vertices<D>& p1) {
   const auto f1 = frame_of<D>(p1, "P1");
   if (!f1) return f1.failure();
   const Lin<D> e0 = f0->template topLeftCorner<D, D>(), e1 = f1->template topLeftCorner<D, D>();
-  if ((e0.determinant() > 0) != (e1.determinant() > 0))
+  if (orientation_of<D>(*f0) != orientation_of<D>(*f1))
     return Failure{Reason::kNoRealSolution,
                    "polar: P1 is a mirror image of P0 (the frames' determinants differ in "
                    "sign): no rotation path between them"};

@@ -133,6 +133,10 @@ Result<Ptr<D>> make_bisam(const Vertices<D>& pa, const Vertices<D>& pb, const Ve
   // leftControl(FA, FB, FC) = SAM(FA, 0.75, FB) moved by SAM(FC, 0.25, FB) FC^-1.
   const Hom<D> fl = cb->pose(0.25) * fc.inverse() * ab->pose(0.75);
   const Hom<D> fr = ab->pose(0.25) * fa.inverse() * cb->pose(0.75);
+  if (!fl.allFinite() || !fr.allFinite())
+    return Failure{Reason::kInvalidInput,
+                   "bisam: its control frames FL, FR (products of the poses' frames) overflow "
+                   "double precision: the poses are within a few times of its largest value"};
   const auto al = sam_between<D>(fa, fl);
   if (!al) return named<D>(al.failure(), "bisam: SAM(FA, FL)");
   const auto lb = sam_between<D>(fl, fb);

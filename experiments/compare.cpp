@@ -1,10 +1,12 @@
 #include "experiments/compare.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
+#include <string_view>
 
 #include "comparison/catalog.hpp"
 #include "experiments/canvas.hpp"
@@ -28,6 +30,13 @@ struct Row {
 };
 
 json finite_or_string(double v) { return std::isfinite(v) ? json(v) : json(v > 0 ? "inf" : "nan"); }
+
+// compare.csv: one row per configuration and motion.
+constexpr std::string_view kCsvHeader =
+    "configuration,dimension,method,exists,boundary_error,local_acceleration_deviation_rel,"
+    "local_acceleration_deviation_integral,unsteadiness_max,unsteadiness_integral,"
+    "arc_length_total,peak_speed,max_curvature,cusps,volume_sign_changes,"
+    "volume_zero_touches,min_signed_volume,rigidity_deviation,similarity_deviation";
 
 template <int D>
 bool compare_one(const NamedConfiguration<D>& c, const CompareOptions& o, std::ostringstream& csv,
@@ -78,7 +87,9 @@ bool compare_one(const NamedConfiguration<D>& c, const CompareOptions& o, std::o
                               {"exists", false},
                               {"applicable", r.applicable},
                               {"reason", r.reason}});
-      csv << c.name << ',' << D << ',' << r.method << ",false,,,,,,,,,,,,,\n";
+      // The measures' fields stay empty: as many as the header has after the first four.
+      csv << c.name << ',' << D << ',' << r.method << ",false"
+          << std::string(std::count(kCsvHeader.begin(), kCsvHeader.end(), ',') - 3, ',') << "\n";
       continue;
     }
     double arc = 0, peak = 0, curv = 0;
@@ -198,10 +209,7 @@ int run_compare(const CompareOptions& o, std::ostream& out, std::ostream& err) {
   };
   std::ostringstream csv;
   csv.precision(17);
-  csv << "configuration,dimension,method,exists,boundary_error,local_acceleration_deviation_rel,"
-         "local_acceleration_deviation_integral,unsteadiness_max,unsteadiness_integral,"
-         "arc_length_total,peak_speed,max_curvature,cusps,volume_sign_changes,"
-         "volume_zero_touches,min_signed_volume,rigidity_deviation,similarity_deviation\n";
+  csv << kCsvHeader << "\n";
   json doc = json::array();
   std::string error;
   out << "columns: |dK|max/K = worst deviation of the local acceleration from its mean over "
@@ -210,17 +218,17 @@ int run_compare(const CompareOptions& o, std::ostream& out, std::ostream& err) {
   for (const auto& c : named_configurations_2d())
     if (wanted(c.name) && !compare_one<2>(c, o, csv, doc, out, &error)) {
       err << "uam compare: " << error << "\n";
-      return 2;
+      return exit_code::kIoError;
     }
   for (const auto& c : named_configurations_3d())
     if (wanted(c.name) && !compare_one<3>(c, o, csv, doc, out, &error)) {
       err << "uam compare: " << error << "\n";
-      return 2;
+      return exit_code::kIoError;
     }
   if (!write_file_atomically(o.out_dir + "/compare.csv", csv.str(), &error) ||
       !write_file_atomically(o.out_dir + "/compare.json", doc.dump(2) + "\n", &error)) {
     err << "uam compare: " << error << "\n";
-    return 2;
+    return exit_code::kIoError;
   }
   out << "\nwrote " << o.out_dir
       << "/compare.csv, compare.json, compare-<configuration>.png/.svg\n";

@@ -471,7 +471,7 @@ int run_crosscheck(const CrosscheckOptions& options, std::ostream& out, std::ost
     std::string error;
     if (!write_file_atomically(options.json_path, json.dump(2) + "\n", &error)) {
       err << "uam crosscheck: " << error << "\n";
-      return 1;
+      return exit_code::kIoError;
     }
   }
   return failures == 0 ? 0 : 1;

@@ -53,7 +53,7 @@ int run_experiment_set(const ExperimentSetOptions& o, std::ostream& out, std::os
     std::string error;
     if (!write_file_atomically(o.out_dir + "/map/map.txt", log.str(), &error)) {
       err << "uam experiments: " << error << "\n";
-      return 2;
+      return exit_code::kIoError;
     }
     index
         << "## Existence maps: `map/`\n\n- `map-<slice>.png` / `.svg`: one heatmap per slice and "
@@ -75,7 +75,7 @@ int run_experiment_set(const ExperimentSetOptions& o, std::ostream& out, std::os
     std::string error;
     if (!write_file_atomically(o.out_dir + "/check.txt", table.str(), &error)) {
       err << "uam experiments: " << error << "\n";
-      return 2;
+      return exit_code::kIoError;
     }
     step("property suite (check.txt)", s);
     index << "## Properties: `check.txt`, `check.csv`, `check.json`, `check.png`\n\nThe thesis's "
@@ -92,7 +92,7 @@ int run_experiment_set(const ExperimentSetOptions& o, std::ostream& out, std::os
     std::string error;
     if (s == 0 && !write_file_atomically(c.out_dir + "/compare.txt", table.str(), &error)) {
       err << "uam experiments: " << error << "\n";
-      return 2;
+      return exit_code::kIoError;
     }
     step("comparison of the motions (compare/)", s);
     index << "## Comparison motions: `compare/`\n\n`compare.txt` (table), `compare.csv`, "
@@ -119,7 +119,7 @@ int run_experiment_set(const ExperimentSetOptions& o, std::ostream& out, std::os
   std::string error;
   if (!write_file_atomically(o.out_dir + "/index.md", index.str(), &error)) {
     err << "uam experiments: " << error << "\n";
-    return 2;
+    return exit_code::kIoError;
   }
   out << "[" << elapsed() << "] results in " << o.out_dir << "/ — start with " << o.out_dir
       << "/index.md, " << o.out_dir << "/check.txt and " << o.out_dir << "/figures/\n";

@@ -297,14 +297,14 @@ int run_demo(const DemoOptions& options, std::ostream& out, std::ostream& err) {
     const std::string fig = options.out_dir + "/figures/" + c.name + ".svg";
     if (!write_file_atomically(fig, figure(c, runs), &error)) {
       err << "uam demo: " << error << "\n";
-      return 1;
+      return exit_code::kIoError;
     }
   }
   summary << "]}\n";
   if (!write_file_atomically(options.out_dir + "/trajectories.csv", csv.str(), &error) ||
       !write_file_atomically(options.out_dir + "/summary.json", summary.str(), &error)) {
     err << "uam demo: " << error << "\n";
-    return 1;
+    return exit_code::kIoError;
   }
   out << "results: " << options.out_dir << "/summary.json, " << options.out_dir
       << "/trajectories.csv; figures: " << options.out_dir << "/figures/*.svg\n";

@@ -1,8 +1,10 @@
 #include "experiments/eval.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <istream>
+#include <new>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
@@ -44,6 +46,32 @@ double finite_number(const json& v, const std::string& where) {
   const double x = v.get<double>();
   if (!std::isfinite(x)) throw InputError{where + " is not finite"};
   return x;
+}
+
+// The depth of [ and { nesting outside strings, scanned before parsing: the parser and the
+// value's destructor recurse once per level, so a line of 10^5 brackets would overflow the
+// stack. Stops counting past kMaxNesting.
+int nesting_depth(const std::string& line) {
+  int depth = 0, deepest = 0;
+  bool in_string = false, escaped = false;
+  for (const char c : line) {
+    if (in_string) {
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+      if (deepest > kMaxNesting) break;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
 }
 
 // Largest dimension the general ("matfun") solver accepts.
@@ -191,6 +219,14 @@ std::string eval_line(const std::string& line, bool* invalid, bool* exists) {
   *exists = false;
   std::string id = "null";
   try {
+    if (line.size() > kMaxLineBytes)
+      throw InputError{"the line has " + std::to_string(line.size()) + " bytes, more than the " +
+                       std::to_string(kMaxLineBytes) + " a line may have"};
+    if (line.find('\0') != std::string::npos)
+      throw InputError{"the line contains a NUL byte at offset " + std::to_string(line.find('\0'))};
+    if (nesting_depth(line) > kMaxNesting)
+      throw InputError{"the line nests lists and objects more than " + std::to_string(kMaxNesting) +
+                       " levels deep"};
     json in;
     try {
       in = json::parse(line);
@@ -224,6 +260,9 @@ std::string eval_line(const std::string& line, bool* invalid, bool* exists) {
     if (!in.contains("poses") || !in["poses"].is_array())
       throw InputError{"field \"poses\" is missing or not a list"};
     const json& poses = in["poses"];
+    if (poses.size() > kMaxPoses)
+      throw InputError{"field \"poses\" has " + std::to_string(poses.size()) +
+                       " poses, more than the " + std::to_string(kMaxPoses) + " a line may have"};
     const int n = static_cast<int>(poses.size());
     if (n < kind->min_poses || (kind->max_poses >= 0 && n > kind->max_poses))
       throw InputError{"method " + name + " takes " +
@@ -238,6 +277,9 @@ std::string eval_line(const std::string& line, bool* invalid, bool* exists) {
                          "D like pose 0 (mixed dimensions)"};
     if (!in.contains("times") || !in["times"].is_array())
       throw InputError{"field \"times\" is missing or not a list"};
+    if (in["times"].size() > kMaxTimes)
+      throw InputError{"field \"times\" has " + std::to_string(in["times"].size()) +
+                       " times, more than the " + std::to_string(kMaxTimes) + " a line may have"};
     std::vector<double> times;
     for (std::size_t i = 0; i < in["times"].size(); ++i)
       times.push_back(finite_number(in["times"][i], "times[" + std::to_string(i) + "]"));
@@ -254,20 +296,59 @@ std::string eval_line(const std::string& line, bool* invalid, bool* exists) {
   } catch (const json::exception& e) {
     *invalid = true;
     return failure_line(id, "invalid-input", std::string("malformed input: ") + e.what());
+  } catch (const std::bad_alloc&) {
+    *invalid = true;
+    return failure_line(id, "invalid-input",
+                        "answering the line needs more memory than this process may have");
   }
 }
+
+namespace {
+
+// Reads one line (without its newline) into *line, at most `limit` bytes of it: the rest of a
+// longer line is skipped, not stored, and *length says how long it was. False at the end.
+bool read_line(std::istream& in, std::string* line, std::size_t limit, std::size_t* length) {
+  line->clear();
+  *length = 0;
+  std::streambuf* buf = in.rdbuf();
+  bool any = false;
+  for (;;) {
+    const int c = buf->sbumpc();
+    if (c == std::char_traits<char>::eof()) {
+      in.setstate(std::ios::eofbit);
+      return any;
+    }
+    any = true;
+    if (c == '\n') return true;
+    if (++*length <= limit) line->push_back(static_cast<char>(c));
+  }
+}
+
+}  // namespace
 
 EvalSummary run_eval(std::istream& in, std::ostream& out) {
   EvalSummary s;
   std::string line;
-  while (std::getline(in, line)) {
+  std::size_t length = 0;
+  while (read_line(in, &line, kMaxLineBytes, &length)) {
     bool invalid = false, exists = false;
-    out << eval_line(line, &invalid, &exists) << '\n';
+    if (length > kMaxLineBytes) {
+      invalid = true;
+      out << failure_line("null", "invalid-input",
+                          "the line has " + std::to_string(length) + " bytes, more than the " +
+                              std::to_string(kMaxLineBytes) + " a line may have")
+          << '\n';
+    } else {
+      out << eval_line(line, &invalid, &exists) << '\n';
+    }
     ++s.lines;
     s.invalid += invalid;
     s.exists += exists;
+    if (!out) break;  // nobody reads the answers any more: stop computing them
   }
   out.flush();
+  s.write_failed = !out;
+  s.read_failed = in.bad();
   return s;
 }
 

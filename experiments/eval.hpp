@@ -6,19 +6,31 @@
 //         "invalid-input", "message": "..."}
 #pragma once
 
+#include <cstddef>
 #include <iosfwd>
 #include <string>
 
 namespace uam {
 
+// Limits of one input line, each answered with invalid-input (docs/reliability.md "Limits"):
+// far beyond any research use (a thousand poses, 10^5 sample times), and small enough that
+// one line's answer stays within a few hundred MB whatever it asks for.
+inline constexpr std::size_t kMaxLineBytes = std::size_t{8} << 20;  // 8 MiB of JSON
+inline constexpr int kMaxNesting = 32;            // [ and { levels (a pose list needs 3)
+inline constexpr std::size_t kMaxPoses = 1000;    // poses per line
+inline constexpr std::size_t kMaxTimes = 100000;  // sample times per line
+
 struct EvalSummary {
-  long lines = 0;    // input lines answered
-  long invalid = 0;  // lines answered with reason invalid-input
-  long exists = 0;   // lines answered with a motion
+  long lines = 0;             // input lines answered
+  long invalid = 0;           // lines answered with reason invalid-input
+  long exists = 0;            // lines answered with a motion
+  bool write_failed = false;  // `out` failed (a full device, a closed pipe): reading stopped
+  bool read_failed = false;   // `in` failed other than at its end (e.g. it is a folder)
 };
 
 /// Answers every line of `in` on `out`, in order. A malformed line gets an invalid-input answer
-/// and does not stop the others.
+/// and does not stop the others; a line longer than kMaxLineBytes is answered without being
+/// held in memory. Stops at the first failed write.
 EvalSummary run_eval(std::istream& in, std::ostream& out);
 
 /// The answer to one input line (without the trailing newline); `invalid` is set when the line

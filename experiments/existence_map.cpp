@@ -472,14 +472,14 @@ int run_map(const MapOptions& o, std::ostream& out, std::ostream& err) {
     if (ok) draw_slice(*s, maps, o.nx, o.ny, o.out_dir + "/map-" + s->name, &error, &ok);
     if (!ok) {
       err << "uam map: " << error << "\n";
-      return 2;
+      return exit_code::kIoError;
     }
     summary["slices"].push_back(slice_json);
   }
   std::string error;
   if (!write_file_atomically(o.out_dir + "/map.json", summary.dump(2) + "\n", &error)) {
     err << "uam map: " << error << "\n";
-    return 2;
+    return exit_code::kIoError;
   }
   out << "wrote " << o.out_dir << "/map-*.csv, map-*.png, map-*.svg, map.json"
       << (failed ? "; FAILED: a judged cell disagrees with the criterion or a reference "
@@ -617,7 +617,7 @@ int run_monte_carlo(const MonteCarloOptions& o, std::ostream& out, std::ostream&
   if (!write_file_atomically(o.out_dir + "/monte-carlo.csv", csv.str(), &error) ||
       !write_file_atomically(o.out_dir + "/monte-carlo.json", doc.dump(2) + "\n", &error)) {
     err << "uam map: " << error << "\n";
-    return 2;
+    return exit_code::kIoError;
   }
   out << "wrote " << o.out_dir << "/monte-carlo.csv, monte-carlo.json\n";
   return 0;

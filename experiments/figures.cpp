@@ -424,7 +424,7 @@ int run_figures(const FigureOptions& o, std::ostream& out, std::ostream& err) {
     }
     if (!ok) {
       err << "uam figure: " << e.name << ": " << error << "\n";
-      status = std::max(status, error.rfind("write", 0) == 0 ? 2 : 1);
+      status = std::max(status, error.rfind("write", 0) == 0 ? exit_code::kIoError : 1);
       continue;
     }
     out << o.out_dir << "/" << e.name << ".png  " << e.title << "\n";
@@ -437,7 +437,7 @@ int run_figures(const FigureOptions& o, std::ostream& out, std::ostream& err) {
   std::string error;
   if (!write_file_atomically(o.out_dir + "/figures.json", doc.dump(2) + "\n", &error)) {
     err << "uam figure: " << error << "\n";
-    return 2;
+    return exit_code::kIoError;
   }
   return status;
 }

@@ -8,9 +8,13 @@
 //   compare, figure  every motion side by side; the thesis's figures
 //   demo  the default experiment: built-in configurations through every method, written as
 //         CSV / JSON with SVG figures (experiments/demo.hpp)
+#include <sys/stat.h>
+
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <new>
 
 #include "experiments/compare.hpp"
 #include "experiments/crosscheck.hpp"
@@ -19,10 +23,13 @@
 #include "experiments/eval.hpp"
 #include "experiments/existence_map.hpp"
 #include "experiments/figures.hpp"
+#include "experiments/output.hpp"
 #include "experiments/property_suite.hpp"
 #include "experiments/stress.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   CLI::App app{
       "uam: steady (SAM) and uniformly accelerated (UAM) affine motions in closed form.\n"
       "Run 'uam <command> --help' for the options of a command."};
@@ -32,7 +39,8 @@ int main(int argc, char** argv) {
       "eval",
       "Read JSON Lines cases on stdin, write one JSON answer per line on stdout.\n"
       "Case: {\"id\": ..., \"method\": \"sam\"|\"uam-rest\"|\"uam-mid\", \"poses\": [P0, (Pm,) P1],"
-      " \"times\": [t, ...]}\nExit status: 0 when every line was valid, 2 when any was not.");
+      " \"times\": [t, ...]}\nExit status: 0 when every line was valid, 2 when any was not, "
+      "3 when the input could not be read or the answers not written.");
   std::string eval_input = "-", eval_output = "-";
   eval->add_option("-i,--input", eval_input, "input file ('-': stdin)")->capture_default_str();
   eval->add_option("-o,--output", eval_output, "output file ('-': stdout)")->capture_default_str();
@@ -74,9 +82,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
   check->add_option("--json", stress.json_path, "also write the report as JSON to this file");
-  check->add_option("--replay", stress.replay,
-                    "with --stress: print configuration INDEX of the run as `uam eval` lines "
-                    "(one per method) instead of running");
+  check
+      ->add_option("--replay", stress.replay,
+                   "with --stress: print configuration INDEX of the run as `uam eval` lines "
+                   "(one per method) instead of running")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
   check->add_option("-o,--out", properties.out_dir,
                     "property suite: also write check.csv, check.json and check.png/.svg here");
   check->add_flag("-q,--quiet", properties.quiet, "no progress lines on stderr");
@@ -118,9 +128,9 @@ int main(int argc, char** argv) {
   std::vector<int> grid;
   map->add_option("-o,--out", map_options.out_dir, "results folder")->capture_default_str();
   map->add_option("--slice", map_options.slices, slice_help);
-  map->add_option("--grid", grid, "cells along x and y (default 161 121)")
+  map->add_option("--grid", grid, "cells along x and y (default 161 121, at most 1000 each)")
       ->expected(2)
-      ->check(CLI::Range(4, 4000));
+      ->check(CLI::Range(4, 1000));
   map->add_option("--confirm", map_options.confirm,
                   "cells per slice and method confirmed by a reference")
       ->check(CLI::Range(0, 10000))
@@ -181,71 +191,155 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   std::vector<int> set_grid;
-  experiments->add_option("--grid", set_grid, "existence-map cells along x and y (default 161 121)")
+  experiments
+      ->add_option("--grid", set_grid,
+                   "existence-map cells along x and y (default 161 121, at most 1000 each)")
       ->expected(2)
-      ->check(CLI::Range(4, 4000));
+      ->check(CLI::Range(4, 1000));
   experiments->add_flag("-q,--quiet", set_options.quiet, "no progress lines on stderr");
 
-  CLI11_PARSE(app, argc, argv);
+  app.footer(
+      "Exit status: 0 ok; 1 a check, map cell or cross-check pair failed; 2 bad usage or invalid "
+      "input; 3 a file or stdout could not be read or written; 4 out of memory.");
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      known = known || sub->get_name() == argv[1];
+      names += " " + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "uam: unknown command '" << argv[1] << "' (commands:" << names
+                << "); 'uam --help' says more\n";
+      return uam::exit_code::kBadInput;
+    }
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int status = app.exit(e);  // prints the help, or the error and a hint
+    return status == 0 ? uam::exit_code::kOk : uam::exit_code::kBadInput;
+  }
 
   if (*eval) {
     std::ifstream fin;
-    std::ofstream fout;
+    uam::OutputFile fout;
     std::istream* in = &std::cin;
     std::ostream* out = &std::cout;
+    std::string error;
+    struct stat st {};
+    const bool stdin_is_folder = eval_input == "-" && ::fstat(0, &st) == 0 && S_ISDIR(st.st_mode);
+    if (stdin_is_folder || (eval_input != "-" && uam::is_folder(eval_input))) {
+      std::cerr << "uam eval: the input " << (stdin_is_folder ? "(stdin)" : "'" + eval_input + "'")
+                << " is a folder, not a file of JSON lines\n";
+      return uam::exit_code::kBadInput;
+    }
+    if (eval_input != "-" && eval_output != "-" && uam::same_file(eval_input, eval_output)) {
+      std::cerr << "uam eval: --output '" << eval_output << "' is the input file '" << eval_input
+                << "'; writing it would destroy the cases before they are read\n";
+      return uam::exit_code::kBadInput;
+    }
     if (eval_input != "-") {
-      fin.open(eval_input);
+      fin.open(eval_input, std::ios::binary);
       if (!fin) {
         std::cerr << "uam eval: cannot open input file '" << eval_input << "'\n";
-        return 1;
+        return uam::exit_code::kIoError;
       }
       in = &fin;
     }
     if (eval_output != "-") {
-      fout.open(eval_output);
-      if (!fout) {
-        std::cerr << "uam eval: cannot open output file '" << eval_output << "'\n";
-        return 1;
+      if (!fout.open(eval_output, &error)) {
+        std::cerr << "uam eval: " << error << "\n";
+        return uam::exit_code::kIoError;
       }
-      out = &fout;
+      out = &fout.stream();
     }
     std::ios::sync_with_stdio(false);
     const uam::EvalSummary s = uam::run_eval(*in, *out);
-    if (!*out) {
-      std::cerr << "uam eval: writing the answers failed\n";
-      return 1;
+    if (s.read_failed) {
+      std::cerr << "uam eval: reading the cases failed after " << s.lines << " lines\n";
+      return uam::exit_code::kIoError;
     }
-    return s.invalid > 0 ? 2 : 0;
+    if (s.write_failed || (eval_output != "-" && !fout.commit(&error))) {
+      std::cerr << "uam eval: writing the answers failed after " << s.lines << " lines"
+                << (error.empty() ? "" : ": " + error) << "\n";
+      return uam::exit_code::kIoError;
+    }
+    return s.invalid > 0 ? uam::exit_code::kBadInput : uam::exit_code::kOk;
   }
+  // A command that writes a results folder records its run there (output.hpp ResultsRun).
+  std::string command_line = "uam";
+  for (int i = 1; i < argc; ++i) command_line += std::string(" ") + argv[i];
+  auto into = [&](const std::string& folder, auto body) {
+    uam::ResultsRun run(folder, command_line, std::cerr);
+    const int status = body();
+    std::string error;
+    if (status == uam::exit_code::kIoError) return status;
+    if (!run.finish(&error)) {
+      std::cerr << "uam: " << error << "\n";
+      return uam::exit_code::kIoError;
+    }
+    return status;
+  };
   if (*map) {
     if (grid.size() == 2) map_options.nx = grid[0], map_options.ny = grid[1];
-    if (mc_options.samples > 0) {
-      mc_options.out_dir = map_options.out_dir;
-      mc_options.seed = map_options.seed;
-      mc_options.threads = map_options.threads;
-      mc_options.quiet = map_options.quiet;
-      return uam::run_monte_carlo(mc_options, std::cout, std::cerr);
-    }
-    return uam::run_map(map_options, std::cout, std::cerr);
+    return into(map_options.out_dir, [&] {
+      if (mc_options.samples > 0) {
+        mc_options.out_dir = map_options.out_dir;
+        mc_options.seed = map_options.seed;
+        mc_options.threads = map_options.threads;
+        mc_options.quiet = map_options.quiet;
+        return uam::run_monte_carlo(mc_options, std::cout, std::cerr);
+      }
+      return uam::run_map(map_options, std::cout, std::cerr);
+    });
   }
   if (*experiments) {
     if (set_grid.size() == 2) set_options.map_nx = set_grid[0], set_options.map_ny = set_grid[1];
-    return uam::run_experiment_set(set_options, std::cout, std::cerr);
+    return into(set_options.out_dir,
+                [&] { return uam::run_experiment_set(set_options, std::cout, std::cerr); });
   }
-  if (*figure) return uam::run_figures(figure_options, std::cout, std::cerr);
-  if (*compare) return uam::run_compare(compare_options, std::cout, std::cerr);
-  if (*demo) return uam::run_demo(demo_options, std::cout, std::cerr);
+  if (*figure)
+    return into(figure_options.out_dir,
+                [&] { return uam::run_figures(figure_options, std::cout, std::cerr); });
+  if (*compare)
+    return into(compare_options.out_dir,
+                [&] { return uam::run_compare(compare_options, std::cout, std::cerr); });
+  if (*demo)
+    return into(demo_options.out_dir,
+                [&] { return uam::run_demo(demo_options, std::cout, std::cerr); });
   if (*check) {
     stress.quiet = properties.quiet;
     if (stress.configurations > 0) return uam::run_stress(stress, std::cout, std::cerr);
     if (stress.replay >= 0) {
       std::cerr << "uam check: --replay needs --stress\n";
-      return 2;
+      return uam::exit_code::kBadInput;
     }
     properties.seed = static_cast<unsigned>(stress.seed);
     properties.json_path = stress.json_path;
-    return uam::run_check(properties, std::cout, std::cerr);
+    if (properties.out_dir.empty()) return uam::run_check(properties, std::cout, std::cerr);
+    return into(properties.out_dir,
+                [&] { return uam::run_check(properties, std::cout, std::cerr); });
   }
   if (*crosscheck) return uam::run_crosscheck(cross, std::cout, std::cerr);
-  return 0;
+  return uam::exit_code::kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int status = uam::exit_code::kOk;
+  try {
+    status = run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fputs("uam: out of memory\n", stderr);
+    return uam::exit_code::kOutOfMemory;
+  }
+  // A report that did not reach stdout (a full device, a closed pipe) is a failed run.
+  std::cout.flush();
+  if (!std::cout) {
+    std::fputs("uam: writing to stdout failed\n", stderr);
+    return uam::exit_code::kIoError;
+  }
+  return status;
 }

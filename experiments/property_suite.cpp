@@ -415,7 +415,7 @@ int report_properties(const std::vector<PropertyRow>& rows, const PropertyOption
   if (!options.json_path.empty() &&
       !write_file_atomically(options.json_path, doc.dump(2) + "\n", &error)) {
     err << "uam check: " << error << "\n";
-    return 2;
+    return exit_code::kIoError;
   }
   if (!options.out_dir.empty()) {
     std::ostringstream csv;
@@ -429,7 +429,7 @@ int report_properties(const std::vector<PropertyRow>& rows, const PropertyOption
         !write_file_atomically(options.out_dir + "/check.json", doc.dump(2) + "\n", &error) ||
         !draw_check(rows, options.out_dir + "/check", &error)) {
       err << "uam check: " << error << "\n";
-      return 2;
+      return exit_code::kIoError;
     }
     out << "wrote " << options.out_dir << "/check.csv, check.json, check.png, check.svg\n";
   }

@@ -422,7 +422,7 @@ int run_stress(const StressOptions& options, std::ostream& out, std::ostream& er
     std::string error;
     if (!write_file_atomically(options.json_path, json.str(), &error)) {
       err << "uam check: " << error << "\n";
-      return 1;
+      return exit_code::kIoError;
     }
   }
   return failures == 0 ? 0 : 1;

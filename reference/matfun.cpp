@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -23,7 +24,13 @@ DynamicMatrix frame_of(const DynamicMatrix& p) {
 bool degenerate(const DynamicMatrix& f) {
   const int n = static_cast<int>(f.rows()) - 1;
   DynamicMatrix e = f.topLeftCorner(n, n);
-  for (int k = 0; k < n; ++k) e.col(k).normalize();
+  for (int k = 0; k < n; ++k) {
+    // By the largest entry first: the squared norm of a 1e-308 edge underflows.
+    const double largest = e.col(k).cwiseAbs().maxCoeff();
+    if (!(largest > 0.0)) return true;
+    e.col(k) /= largest;
+    e.col(k).normalize();
+  }
   return !(std::abs(e.determinant()) >= 1e-10) || !e.allFinite();
 }
 
@@ -94,7 +101,10 @@ double scale_of(const std::vector<DynamicMatrix>& poses) {
     hi = hi.cwiseMax(p.rowwise().maxCoeff());
     m = std::max(m, p.cwiseAbs().maxCoeff());
   }
-  return std::max((hi - lo).norm(), m);
+  // The diagonal at unit size: its squared norm would overflow at 1e308 and underflow at 1e-308.
+  const double extent = (hi - lo).cwiseAbs().maxCoeff();
+  const double diagonal = extent > 0.0 ? extent * ((hi - lo) / extent).norm() : 0.0;
+  return std::max(std::min(diagonal, std::numeric_limits<double>::max()), m);
 }
 
 // max_i |P(t_i) - P_i| / scale over the poses (t_i = 0, 1 or 0, 1/2, 1); infinite if not finite.
@@ -110,6 +120,26 @@ double pose_residual(const MatfunMotion& m, const std::vector<DynamicMatrix>& po
   return worst;
 }
 
+// The frames of the poses scaled by 1 / their largest |coordinate| (a common world scaling).
+std::vector<DynamicMatrix> unit_scale_frames(const std::vector<DynamicMatrix>& poses) {
+  double scale = 0.0;
+  for (const auto& p : poses) scale = std::max(scale, p.cwiseAbs().maxCoeff());
+  std::vector<DynamicMatrix> frames;
+  for (const auto& p : poses)
+    frames.push_back(frame_of(scale > 0.0 ? DynamicMatrix(p / scale) : p));
+  return frames;
+}
+
+// G1 = F0^-1 F1 (method 1) or c = 1/2 Fm^-1 (F0 + F1) (method 2), at unit scale.
+DynamicMatrix relative_of(int method, const std::vector<DynamicMatrix>& poses) {
+  const std::vector<DynamicMatrix> f = unit_scale_frames(poses);
+  return method == 2 ? DynamicMatrix(0.5 * f[1].inverse() * (f[0] + f[2]))
+                     : DynamicMatrix(f[0].inverse() * f[1]);
+}
+
+// How near 1 an eigenvalue of the linear part must be for the message to name it as the cause.
+constexpr double kNearOne = 1e-3;
+
 }  // namespace
 
 std::optional<MatfunMotion> matfun_solve(int method, const std::vector<DynamicMatrix>& poses,
@@ -124,6 +154,22 @@ std::optional<MatfunMotion> matfun_solve(int method, const std::vector<DynamicMa
     s.precision(3);
     s << "the matrix-function reference misses its poses by " << residual
       << " of their scale (its bar: " << kMatfunResidual << ")";
+    // Its arccosh takes sqrt(X - I); X - I is singular, with a Jordan block, when the linear
+    // part has the eigenvalue 1 (identical poses, translations, shears, 3D turns).
+    if (method != 0) {
+      const DynamicMatrix x = relative_of(method, poses);
+      const int n = static_cast<int>(x.rows()) - 1;
+      const Eigen::EigenSolver<DynamicMatrix> es(x.topLeftCorner(n, n), false);
+      for (int k = 0; k < n; ++k)
+        if (std::abs(es.eigenvalues()(k) - 1.0) <= kNearOne) {
+          s << "; its arccosh goes through sqrt(X - I), which does not exist or is "
+               "ill-conditioned here: the linear part of "
+            << (method == 1 ? "G1" : "c") << " has the eigenvalue " << es.eigenvalues()(k).real()
+            << " at or next to 1 (identical poses, a translation, a shear or a 3D turn); the "
+               "closed-form solver answers these";
+          break;
+        }
+    }
     *message = s.str();
   }
   return std::nullopt;
@@ -142,6 +188,9 @@ std::optional<MatfunMotion> matfun_start(int method, const std::vector<DynamicMa
   MatfunMotion m;
   m.kind = method;
   m.f0 = frames[0];
+  // The relative motions are invariant under a common scaling of the world: work at unit
+  // scale, so that the frames' inverses neither overflow (poses of size 1e-308) nor underflow.
+  frames = unit_scale_frames(poses);
   const DynamicMatrix f0_inv = frames[0].inverse();
   if (method == 0 || method == 1) {
     const DynamicMatrix g1 = f0_inv * frames[1];

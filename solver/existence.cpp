@@ -24,14 +24,24 @@ const char* reason_name(Reason r) {
 
 std::optional<Failure> branch_cut_failure(const Spectrum& linear, double cut_end,
                                           std::string_view matrix, std::string_view function) {
+  // The size below which an eigenvalue's rounding is not resolved: 1 for arccosh, whose branch
+  // point -1 sets it, and for a log of a spectrum of size 1 or more; for a log of a shrink it is
+  // the spectral radius, since G1 = 1e-20 I is rounded at 1e-36, not at 1e-16 (while
+  // diag(1e-20, 1) keeps the size 1: its small eigenvalue is within rounding of 0).
+  double size = 1.0;
+  if (cut_end == 0.0) {
+    double radius = 0.0;
+    for (int k = 0; k < linear.size; ++k) radius = std::max(radius, l1_size(linear.node[k]));
+    size = std::min(1.0, radius);
+  }
   for (int k = 0; k < linear.size; ++k) {
     const cplx z = linear.node[k];
     // Clearly off the cut, decided without a hypot: |w| >= (|re w| + |im w|) / sqrt 2 bounds
     // the distance to the cut from below and |z| <= |re z| + |im z| its scale from above.
     const double cut_bound =
         z.real() > cut_end ? l1_size(z - cut_end) * (1.0 / std::sqrt(2.0)) : std::abs(z.imag());
-    if (cut_bound > thresholds::kCutRounding * std::max(1.0, l1_size(z))) continue;
-    const double scale = std::max(1.0, std::abs(z));
+    if (cut_bound > thresholds::kCutRounding * std::max(size, l1_size(z))) continue;
+    const double scale = std::max(size, std::abs(z));
     const double to_cut = z.real() > cut_end ? std::abs(z - cut_end) : std::abs(z.imag());
     const double to_end = std::abs(z - cut_end);
     if (to_cut > thresholds::kCutRounding * scale) continue;

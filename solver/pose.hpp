@@ -35,6 +35,24 @@ inline double power_of_two_scale(double x) {
   return std::bit_cast<double>((2046 - biased) << 52);
 }
 
+/// The sign of det E (+1, -1, or 0 when singular) of a frame's linear part, from its columns
+/// scaled to unit size: det E itself underflows to 0 for a triangle of size 1e-170 (its
+/// determinant 1e-340) and overflows for one of size 1e170, losing the orientation.
+template <int D>
+int orientation_of(const Hom<D>& frame) {
+  Lin<D> edges = frame.template topLeftCorner<D, D>();
+  for (int k = 0; k < D; ++k) {
+    const double largest = edges.col(k).cwiseAbs().maxCoeff();
+    if (!(largest > 0.0) || !std::isfinite(largest)) return 0;
+    if (const double p = power_of_two_scale(largest); p > 0.0)
+      edges.col(k) *= p;
+    else
+      edges.col(k) /= largest;
+  }
+  const double det = edges.determinant();
+  return det > 0.0 ? 1 : det < 0.0 ? -1 : 0;
+}
+
 /// What relative motions from a frame Fa need of it: Ea^-1 and the origin oa.
 template <int D>
 struct FrameInverse {
