@@ -23,8 +23,16 @@ Result<Hom<D>> sam_at(const Hom<D>& a, double t, const Hom<D>& b) {
   return m->pose(t);
 }
 
+// A failure inside a construction, named by the step that met it. The input poses were
+// checked first (frames_of), so a degenerate pose here is a frame the construction made: its
+// compositions of frames of very different sizes lost their digits, which is ill-conditioning,
+// not a degenerate input.
 template <int D>
 Failure named(const Failure& f, const std::string& what) {
+  if (f.reason == Reason::kDegeneratePose)
+    return Failure{Reason::kIllConditioned,
+                   what + ": a frame this construction made is numerically degenerate (" +
+                       f.message + "); the given poses are not"};
   return Failure{f.reason, what + ": " + f.message};
 }
 
@@ -134,9 +142,9 @@ Result<Ptr<D>> make_bisam(const Vertices<D>& pa, const Vertices<D>& pb, const Ve
   const Hom<D> fl = cb->pose(0.25) * fc.inverse() * ab->pose(0.75);
   const Hom<D> fr = ab->pose(0.25) * fa.inverse() * cb->pose(0.75);
   if (!fl.allFinite() || !fr.allFinite())
-    return Failure{Reason::kInvalidInput,
-                   "bisam: its control frames FL, FR (products of the poses' frames) overflow "
-                   "double precision: the poses are within a few times of its largest value"};
+    return Failure{Reason::kIllConditioned,
+                   "bisam: its control frames FL, FR (products of the poses' frames and their "
+                   "inverses) overflow double precision"};
   const auto al = sam_between<D>(fa, fl);
   if (!al) return named<D>(al.failure(), "bisam: SAM(FA, FL)");
   const auto lb = sam_between<D>(fl, fb);

@@ -337,7 +337,7 @@ int main(int argc, char** argv) {
   }
   // A report that did not reach stdout (a full device, a closed pipe) is a failed run.
   std::cout.flush();
-  if (!std::cout) {
+  if (!std::cout && status != uam::exit_code::kIoError) {
     std::fputs("uam: writing to stdout failed\n", stderr);
     return uam::exit_code::kIoError;
   }

@@ -28,11 +28,13 @@
 #include <thread>
 #include <vector>
 
+#include "comparison/catalog.hpp"
 #include "experiments/conditioning.hpp"
 #include "experiments/output.hpp"
 #include "experiments/sampling.hpp"
 #include "experiments/structured_sampling.hpp"
 #include "solver/solve.hpp"
+#include "solver/thresholds.hpp"
 
 namespace uam {
 
@@ -47,8 +49,9 @@ enum class Family {
   kNearDegenerate,    // a pose with normalised volume 10^U(-9.9, -6)
   kDegenerate,        // coincident or collinear / coplanar vertices: must be reported
   kStructured,        // structured maps in general position (structured_sampling.hpp)
+  kScaleRatio,        // P0 at 10^a, P1 at 10^b, |a - b| up to 300; comparison motions too
 };
-constexpr int kFamilies = 6;
+constexpr int kFamilies = 7;
 // At most this fraction of a family's solves may be declined as ill-conditioned.
 constexpr double kMaxDeclined = 0.01;
 const char* family_name(Family f) {
@@ -65,17 +68,23 @@ const char* family_name(Family f) {
       return "degenerate";
     case Family::kStructured:
       return "structured";
+    case Family::kScaleRatio:
+      return "scale-ratio";
   }
   return "?";
 }
 
 struct Tally {
   std::int64_t cases = 0, motions = 0, failures = 0, declined = 0;
+  std::int64_t out_of_range = 0;  // invalid-input where the poses' sizes differ beyond range
+  std::int64_t comparison_motions = 0, comparison_declined = 0;  // scale-ratio family
   double worst = 0.0, worst_ratio = 0.0;
   std::string first_failure;
 
   void merge(const Tally& o) {
     cases += o.cases, motions += o.motions, failures += o.failures, declined += o.declined;
+    out_of_range += o.out_of_range;
+    comparison_motions += o.comparison_motions, comparison_declined += o.comparison_declined;
     worst = std::max(worst, o.worst);
     worst_ratio = std::max(worst_ratio, o.worst_ratio);
     if (first_failure.empty()) first_failure = o.first_failure;
@@ -174,6 +183,22 @@ Drawn<D> draw(std::uint64_t seed, std::int64_t index) {
       d.poses = {d.structured->p0, d.structured->pm, d.structured->p1};
       break;  // tolerance: per method (structured_tolerance)
     }
+    case Family::kScaleRatio: {
+      // The poses' sizes differ by up to 1e300: P0 at 10^a, P1 at 10^b, Pm between, each moved
+      // by an offset of its own size. The relative motion G1 = F0^-1 F1 is then of size 10^(b-a).
+      const auto c = s.sample(sampling::Regime::kGeneric);
+      const double a = s.uniform(-150.0, 150.0);
+      const double b = std::clamp(a + s.uniform(-300.0, 300.0), -300.0, 300.0);
+      const double exponents[] = {a, 0.5 * (a + b), b};
+      const Vertices<D>* poses[] = {&c.p0, &c.pm, &c.p1};
+      for (int i = 0; i < 3; ++i) {
+        const double size = std::pow(10.0, exponents[i]);
+        Vec offset;
+        for (int k = 0; k < D; ++k) offset(k) = size * s.uniform(-2.0, 2.0);
+        d.poses.push_back(Vertices<D>((size * *poses[i]).colwise() + offset));
+      }
+      break;
+    }
     case Family::kDegenerate: {
       const auto c = s.sample(sampling::Regime::kGeneric);
       d.poses = {c.p0, c.pm, c.p1};
@@ -228,6 +253,70 @@ std::string structured_checks(const sampling::StructuredCase<D>& c, Method m,
   return "";
 }
 
+// The size of the relative motions the poses make, bounded independently of the solver: the
+// largest ratio of two poses' sizes (their largest |edge entry|) times their frames' condition.
+// Beyond thresholds::kRangeSizeRatio their products may overflow, and invalid-input is the
+// contract's answer (solver/thresholds.hpp).
+template <int D>
+double pose_size_ratio(const std::vector<Vertices<D>>& poses) {
+  double lo = HUGE_VAL, hi = 0.0;
+  for (const auto& p : poses) {
+    const double size = (p.template rightCols<D>().colwise() - p.col(0)).cwiseAbs().maxCoeff();
+    lo = std::min(lo, size), hi = std::max(hi, size);
+  }
+  return hi / lo * frames_condition<D>(poses);
+}
+
+// The comparison motions (comparison/catalog.hpp) on the scale-ratio family: each answers with
+// a reason and a message, or meets its poses (at equal time steps) within the bar every motion
+// of the project is returned under, with finite poses in between.
+template <int D>
+void check_comparison_motions(const Drawn<D>& d, Tally* t, const auto& fail) {
+  std::vector<Vertices<D>> four = d.poses;
+  four.push_back(Vertices<D>(d.poses[0] * 0.5 + d.poses[2] * 0.5));
+  for (const MotionKind& kind : motion_kinds()) {
+    if (kind.closed_form) continue;
+    const std::size_t n = kind.max_poses < 0 ? 4 : static_cast<std::size_t>(kind.max_poses);
+    std::vector<Vertices<D>> poses =
+        n == 2 ? std::vector<Vertices<D>>{d.poses[0], d.poses[2]}
+               : std::vector<Vertices<D>>(four.begin(), four.begin() + static_cast<long>(n));
+    if (n == 3) poses = d.poses;
+    const auto motion = make_motion<D>(kind.name, poses);
+    if (!motion) {
+      if (motion.failure().message.empty()) fail(kind.name + ": no message");
+      t->comparison_declined += motion.failure().reason == Reason::kIllConditioned;
+      if (motion.failure().reason == Reason::kDegeneratePose)
+        fail(kind.name + ": unexpected degenerate-pose: " + motion.failure().message);
+      if (motion.failure().reason == Reason::kInvalidInput) {
+        // alexa takes the logs of the world frames: the standard simplex is one of its poses.
+        std::vector<Vertices<D>> measured = poses;
+        if (kind.name == "alexa") measured.push_back(vertices_of<D>(Hom<D>::Identity()));
+        if (pose_size_ratio<D>(measured) > thresholds::kRangeSizeRatio)
+          ++t->out_of_range;
+        else
+          fail(kind.name + ": invalid-input on valid poses: " + motion.failure().message);
+      }
+      continue;
+    }
+    ++t->comparison_motions;
+    const double scale = configuration_scale<D>(poses);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double time = static_cast<double>(i) / static_cast<double>(n - 1);
+      const double err =
+          (vertices_of<D>((*motion)->pose(time)) - poses[i]).cwiseAbs().maxCoeff() / scale;
+      t->worst = std::max(t->worst, err);
+      if (!(err <= thresholds::kMaxPoseResidual)) {
+        std::ostringstream msg;
+        msg << kind.name << ": pose " << i << " missed by " << err;
+        fail(msg.str());
+      }
+    }
+    for (double time : {0.25, 0.5, 0.75})
+      if (!(*motion)->pose(time).allFinite())
+        fail(kind.name + ": non-finite pose at t = " + std::to_string(time));
+  }
+}
+
 template <int D>
 void check_one(std::uint64_t seed, std::int64_t index, Tally* tallies) {
   const Drawn<D> d = draw<D>(seed, index);
@@ -257,9 +346,15 @@ void check_one(std::uint64_t seed, std::int64_t index, Tally* tallies) {
       if (!uses_degenerate && motion.failure().reason == Reason::kDegeneratePose)
         fail(std::string(method_name(m)) +
              ": unexpected degenerate-pose: " + motion.failure().message);
-      if (motion.failure().reason == Reason::kInvalidInput)
-        fail(std::string(method_name(m)) +
-             ": invalid-input on valid poses: " + motion.failure().message);
+      if (motion.failure().reason == Reason::kInvalidInput) {
+        // The contract's one invalid-input on finite poses: sizes differing by more than
+        // thresholds::kRangeSizeRatio, where G1's entries may overflow (solver/solve.hpp).
+        if (pose_size_ratio<D>(poses) > thresholds::kRangeSizeRatio)
+          ++t.out_of_range;
+        else
+          fail(std::string(method_name(m)) +
+               ": invalid-input on valid poses: " + motion.failure().message);
+      }
       continue;
     }
     if (d.family == Family::kDegenerate && uses_degenerate)
@@ -298,6 +393,7 @@ void check_one(std::uint64_t seed, std::int64_t index, Tally* tallies) {
           fail(std::string(method_name(m)) + ": non-finite pose at t = " + std::to_string(tt));
       }
   }
+  if (d.family == Family::kScaleRatio) check_comparison_motions<D>(d, &t, fail);
 }
 
 }  // namespace
@@ -387,8 +483,8 @@ int run_stress(const StressOptions& options, std::ostream& out, std::ostream& er
   std::int64_t failures = 0;
   out << "stress test: " << n << " configurations x 3 methods, seed " << options.seed << ", "
       << threads << " threads, " << secs << " s\n";
-  out << "family                    cases     motions   declined   failures  worst boundary "
-         "error  worst error/tolerance\n";
+  out << "family                    cases     motions   declined  out-of-range   failures  worst "
+         "boundary error  worst error/tolerance\n";
   std::ostringstream json;
   json << "{\"configurations\":" << n << ",\"seed\":" << options.seed << ",\"seconds\":" << secs
        << ",\"families\":[";
@@ -403,16 +499,24 @@ int run_stress(const StressOptions& options, std::ostream& out, std::ostream& er
                           "over 1% of the family";
     }
     char line[220];
-    std::snprintf(line, sizeof line, "%-20s %10lld %11lld %10lld %10lld  %20.3e  %21.3g\n",
+    std::snprintf(line, sizeof line, "%-20s %10lld %11lld %10lld %13lld %10lld  %20.3e  %21.3g\n",
                   family_name(static_cast<Family>(f)), static_cast<long long>(t.cases),
                   static_cast<long long>(t.motions), static_cast<long long>(t.declined),
-                  static_cast<long long>(t.failures), t.worst, t.worst_ratio);
+                  static_cast<long long>(t.out_of_range), static_cast<long long>(t.failures),
+                  t.worst, t.worst_ratio);
     out << line;
+    if (t.comparison_motions + t.comparison_declined > 0)
+      out << "    comparison motions: " << t.comparison_motions << " met their poses within "
+          << thresholds::kMaxPoseResidual << ", " << t.comparison_declined
+          << " declined as ill-conditioned (constructions from frames of very different "
+             "sizes)\n";
     if (!t.first_failure.empty()) out << "    first failure: " << t.first_failure << "\n";
     failures += t.failures;
     json << (f ? "," : "") << "{\"family\":\"" << family_name(static_cast<Family>(f))
          << "\",\"cases\":" << t.cases << ",\"motions\":" << t.motions
-         << ",\"declined\":" << t.declined << ",\"failures\":" << t.failures
+         << ",\"declined\":" << t.declined << ",\"out_of_range\":" << t.out_of_range
+         << ",\"comparison_motions\":" << t.comparison_motions
+         << ",\"comparison_declined\":" << t.comparison_declined << ",\"failures\":" << t.failures
          << ",\"worst_boundary_error\":" << t.worst
          << ",\"worst_error_over_tolerance\":" << t.worst_ratio << "}";
   }

@@ -7,6 +7,13 @@
 
 namespace uam {
 
+namespace {
+// Offsets d^j and coefficients c^-j of a series of `order` terms about a centre of radius 2^e
+// stay within 2^(|e| order); below 2^kSeriesRange (1e271) they are summed in plain units.
+// (The units are powers of two, so either way the sums are the same where both are in range.)
+constexpr int kSeriesRange = 900;
+}  // namespace
+
 DividedDifferences::DividedDifferences(const Kernel& f, const Spectrum& s) : f_(f), s_(s) {
   find_clusters();
 }
@@ -77,7 +84,19 @@ bool DividedDifferences::build_cluster(int root, unsigned members) {
   if (ratio > 0.0)
     terms = int(std::ceil(std::log(thresholds::kEps / 8.0) / std::log(ratio))) + count;
   c.order = std::min(count - 1 + terms, thresholds::kMaxTaylorOrder);
-  f_.taylor(c.centre.point, c.order, c.a.data());
+  // Eigenvalues of size 1e43 or 1e-43 (poses whose sizes differ by that much) make d^j and
+  // f^(j)(c) / j! ~ c^-j leave double range for j >= 8: then both are taken in units of the
+  // radius's power of two.
+  c.unit = 1.0;
+  int exponent = 0;
+  std::frexp(c.centre.radius, &exponent);
+  if (std::abs(exponent) * c.order > kSeriesRange && std::isfinite(c.centre.radius) &&
+      c.centre.radius > 0.0) {
+    c.unit = std::ldexp(1.0, exponent);
+    f_.taylor_in_units(c.centre.point, c.order, c.unit, c.a.data());
+  } else {
+    f_.taylor(c.centre.point, c.order, c.a.data());
+  }
   cluster_of_root_[root] = cluster_count_++;
   return true;
 }
@@ -112,7 +131,7 @@ cplx DividedDifferences::from_series(const Cluster& c, unsigned subset, int k) c
   bool started = false;
   for (int i = 0; i < s_.size; ++i) {
     if (!(subset >> i & 1u)) continue;
-    const cplx d = s_.node[i] - c.centre.point;
+    const cplx d = (s_.node[i] - c.centre.point) / c.unit;
     if (!started) {
       for (int j = 1; j <= jmax; ++j) h[j] = h[j - 1] * d;
       started = true;
@@ -122,6 +141,7 @@ cplx DividedDifferences::from_series(const Cluster& c, unsigned subset, int k) c
   }
   cplx sum = 0.0;
   for (int j = jmax; j >= 0; --j) sum += c.a[k + j] * h[j];
+  for (int i = 0; i < k; ++i) sum /= c.unit;  // a[k + j] carries u^(k + j), h[j] u^-j
   return sum;
 }
 

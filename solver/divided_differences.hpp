@@ -28,6 +28,10 @@ class DividedDifferences {
   struct Cluster {
     TaylorCentre centre;
     int order = 0;  // highest Taylor coefficient computed
+    // The series' unit of length u, a power of two: a[j] holds the coefficient times u^j and
+    // offsets are taken in units of u, so that neither d^j nor f^(j)(c) / j! leaves double
+    // range (u = 1 unless the radius's powers up to the series' order would).
+    double unit = 1.0;
     std::array<cplx, thresholds::kMaxTaylorOrder + 1> a;
   };
 

@@ -42,6 +42,13 @@ void LogKernel::taylor(cplx c, int order, cplx* out) const {
   for (int k = 1; k <= order; ++k, p *= inv) out[k] = (k % 2 == 1 ? 1.0 : -1.0) * p / double(k);
 }
 
+void LogKernel::taylor_in_units(cplx c, int order, double unit, cplx* out) const {
+  out[0] = value(c);
+  const cplx ratio = unit / c;
+  cplx p = ratio;  // (u / c)^k
+  for (int k = 1; k <= order; ++k, p *= ratio) out[k] = (k % 2 == 1 ? 1.0 : -1.0) * p / double(k);
+}
+
 // ---- arccosh^2 -----------------------------------------------------------------------------
 
 cplx AcoshSquaredKernel::value(cplx z) const {
@@ -195,6 +202,10 @@ double distance_to_ratio_poles(double b, cplx u) {
 
 }  // namespace
 
+// Beyond this |Re(a w)|, e^(-2 |a w|) < 1e-17 and sinh(a w) = (e^(a w) - e^(-a w)) / 2 loses
+// nothing to cancellation; below it sinh(a w) is evaluated as such.
+constexpr double kRatioExponentForm = 20.0;
+
 cplx SinhRatioKernel::value(cplx u) const {
   // Small |u|: the series about 0 (no cancellation in 1 - e^(-2 b w)).
   const double scale = std::max(a_ * a_, b_ * b_);
@@ -208,7 +219,15 @@ cplx SinhRatioKernel::value(cplx u) const {
   cplx w = std::sqrt(u);  // principal: Re w >= 0
   if (w.real() == 0.0 && w.imag() < 0.0) w = -w;
   // With Re w >= 0 and b > 0: 1 / sinh(b w) = 2 e^(-b w) / (1 - e^(-2 b w)), free of overflow.
-  const cplx inv_sinh = 2.0 * std::exp(-b_ * w) / (1.0 - std::exp(-2.0 * b_ * w));
+  const cplx denominator = 1.0 - std::exp(-2.0 * b_ * w);
+  if (std::abs(a_ * w.real()) > kRatioExponentForm) {
+    // sinh(a w) alone overflows for |a w| > 710 while the ratio, ~ e^((|a| - b) w), may not
+    // (extrapolating a UAM whose poses differ in size by 1e200): the exponents are combined,
+    // e^(+-a w) e^(-b w), and sinh(a w) has no cancellation at this size.
+    const cplx up = std::exp((a_ - b_) * w), down = std::exp((-a_ - b_) * w);
+    return (derivative_ ? w * (up + down) : up - down) / denominator;
+  }
+  const cplx inv_sinh = 2.0 * std::exp(-b_ * w) / denominator;
   if (derivative_) return w * std::cosh(a_ * w) * inv_sinh;
   return std::sinh(a_ * w) * inv_sinh;
 }
@@ -250,6 +269,14 @@ void SinhRatioKernel::taylor(cplx c, int order, cplx* out) const {
     return;
   }
   const Jet w = pow(Jet::variable(order, c), 0.5);
+  if (std::abs(a_ * w[0].real()) > kRatioExponentForm && w[0].real() > 0.0) {
+    // As in value(): the exponents combined, so that e^(a w) alone cannot overflow.
+    const Jet up = exp((a_ - b_) * w), down = exp((-a_ - b_) * w);
+    const Jet y =
+        (derivative_ ? w * (up + down) : up - down) / (Jet(order, 1.0) - exp(-2.0 * b_ * w));
+    for (int k = 0; k <= order; ++k) out[k] = y[k];
+    return;
+  }
   const Jet den = 0.5 * (exp(b_ * w) - exp(-b_ * w));
   const Jet num =
       derivative_ ? w * (0.5 * (exp(a_ * w) + exp(-a_ * w))) : 0.5 * (exp(a_ * w) - exp(-a_ * w));

@@ -27,6 +27,14 @@ class Kernel {
   virtual TaylorCentre centre(cplx mean, double spread) const = 0;
   /// Taylor coefficients out[k] = f^(k)(c) / k!, k = 0..order.
   virtual void taylor(cplx c, int order, cplx* out) const = 0;
+  /// The same in units of length u: out[k] = f^(k)(c) u^k / k!, for centres so large or small
+  /// that f^(k)(c) / k! itself leaves double range. By default from taylor(), one factor of u
+  /// at a time (which cannot overflow, but keeps taylor()'s own underflow).
+  virtual void taylor_in_units(cplx c, int order, double unit, cplx* out) const {
+    taylor(c, order, out);
+    for (int k = 1; k <= order; ++k)
+      for (int i = 0; i < k; ++i) out[k] *= unit;
+  }
 };
 
 /// log z, principal branch, cut (-inf, 0]. SAM: L = log G1 (MATH.md).
@@ -36,6 +44,7 @@ class LogKernel final : public Kernel {
   double cluster_radius(cplx z) const override;
   TaylorCentre centre(cplx mean, double spread) const override;
   void taylor(cplx c, int order, cplx* out) const override;
+  void taylor_in_units(cplx c, int order, double unit, cplx* out) const override;
 };
 
 /// arccosh(z)^2, analytic at z = 1 (= 2 (z-1) - (z-1)^2 / 3 + ...), cut (-inf, -1].

@@ -18,6 +18,7 @@ add_executable(uam_tests
   test_flat_first_pose.cpp
   test_frames.cpp
   test_golden.cpp
+  test_hostile_input.cpp
   test_hyperbolic.cpp
   test_measures.cpp
   test_motion_properties.cpp
