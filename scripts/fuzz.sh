@@ -11,17 +11,20 @@ seconds=${1:-60}
 command -v clang++-14 >/dev/null || command -v clang++ >/dev/null ||
   { echo "fuzz: libFuzzer needs clang++ (scripts/install-deps.sh installs clang-14)"; exit 1; }
 scripts/configure-sanitized.sh
-cmake --build build-sanitize -j"$(nproc)" --target eval_line_fuzzer solver_doubles_fuzzer
-for target in eval_line solver_doubles; do
+cmake --build build-sanitize -j"$(nproc)" --target eval_line_fuzzer solver_doubles_fuzzer output_writer_fuzzer
+for target in eval_line solver_doubles output_writer; do
   work=$(mktemp -d)
   cp tests/fuzz/corpus/$target/* "$work/"
-  echo "fuzz: $target for ${seconds}s"
+  # The writers touch the file system (~2000 inputs a second): at most a minute of them.
+  budget=$seconds
+  [ "$target" = output_writer ] && [ "$budget" -gt 60 ] && budget=60
+  echo "fuzz: $target for ${budget}s"
   log="build-sanitize/$target.log"
   status=0
   extra=()
   [ -n "${UAM_FUZZ_SEED:-}" ] && extra+=("-seed=$UAM_FUZZ_SEED")
   [ -n "${UAM_FUZZ_RUNS:-}" ] && extra+=("-runs=$UAM_FUZZ_RUNS")
-  ./build-sanitize/tests/fuzz/${target}_fuzzer -max_total_time="$seconds" -print_final_stats=1 "${extra[@]}" \
+  ./build-sanitize/tests/fuzz/${target}_fuzzer -max_total_time="$budget" -print_final_stats=1 "${extra[@]}" \
     -rss_limit_mb=4096 -artifact_prefix="build-sanitize/$target-" "$work" >"$log" 2>&1 || status=$?
   grep -E "^(#[0-9]+ +DONE|Done |stat::number_of_executed_units|==[0-9]+==ERROR|SUMMARY|artifact_prefix|Test unit written)" "$log" || true
   rm -rf "$work"
