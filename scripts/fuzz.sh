@@ -11,13 +11,14 @@ seconds=${1:-60}
 command -v clang++-14 >/dev/null || command -v clang++ >/dev/null ||
   { echo "fuzz: libFuzzer needs clang++ (scripts/install-deps.sh installs clang-14)"; exit 1; }
 scripts/configure-sanitized.sh
-cmake --build build-sanitize -j"$(nproc)" --target eval_line_fuzzer solver_doubles_fuzzer output_writer_fuzzer
-for target in eval_line solver_doubles output_writer; do
+cmake --build build-sanitize -j"$(nproc)" --target eval_line_fuzzer solver_doubles_fuzzer output_writer_fuzzer command_line_fuzzer
+for target in eval_line solver_doubles output_writer command_line; do
   work=$(mktemp -d)
   cp tests/fuzz/corpus/$target/* "$work/"
-  # The writers touch the file system (~2000 inputs a second): at most a minute of them.
+  # The writers touch the file system (~2000 inputs a second) and the command line prints its
+  # help and errors: at most a minute of each.
   budget=$seconds
-  [ "$target" = output_writer ] && [ "$budget" -gt 60 ] && budget=60
+  case "$target" in output_writer | command_line) [ "$budget" -gt 60 ] && budget=60 ;; esac
   echo "fuzz: $target for ${budget}s"
   log="build-sanitize/$target.log"
   status=0

@@ -40,8 +40,8 @@ bool leftovers(const fs::path& root) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const fs::path root = fs::temp_directory_path() / ("uam-output-fuzz-" +
-                                                            std::to_string(::getpid()));
+  static const fs::path root =
+      fs::temp_directory_path() / ("uam-output-fuzz-" + std::to_string(::getpid()));
   std::error_code ec;
   fs::remove_all(root, ec);
   fs::create_directories(root, ec);
@@ -61,8 +61,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       continue;
     }
     const std::size_t length = next();
-    const std::string content(reinterpret_cast<const char*>(data + i),
-                              std::min(length, size - i));
+    const std::string content(reinterpret_cast<const char*>(data + i), std::min(length, size - i));
     i += content.size();
     const bool was_link = fs::is_symlink(fs::symlink_status(target, ec));
     const bool was_regular = fs::is_regular_file(target, ec);
