@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -327,6 +328,45 @@ TEST(HostileInput, KilledRunsLeaveOldFilesWholeAndSayWhatTheyLeft) {
   EXPECT_NE(std::find(manifest["files"].begin(), manifest["files"].end(), "trajectories.csv"),
             manifest["files"].end())
       << manifest;
+}
+
+// Under a 2 GB address-space limit, the largest lines the limits allow are answered, and so is
+// the line after them (an uncaught bad_alloc used to abort and lose the rest).
+TEST(HostileInput, EvalUnderAMemoryLimitAnswersEveryLine) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space";
+#endif
+#endif
+  const fs::path dir = scratch("memory");
+  std::ostringstream line;
+  line.precision(17);
+  auto tetrahedra = [&](int n) {
+    for (int k = 0; k < n; ++k) {
+      const double a = 0.01 * k, c = std::cos(a), s = std::sin(a);
+      line << (k ? "," : "") << "[[" << 0.01 * k << ",0,0],[" << c + 0.01 * k << "," << s << ",0],["
+           << -s + 0.01 * k << "," << c << ",0],[" << 0.01 * k << ",0,1]]";
+    }
+  };
+  for (const char* method : {"polysam-four-point", "polyuam"}) {
+    line << R"({"id":")" << method << R"(","method":")" << method << R"(","poses":[)";
+    tetrahedra(1000);
+    line << R"(],"times":[0)";
+    for (int i = 1; i < 100000; ++i) line << "," << i / 99999.0;
+    line << "]}\n";
+  }
+  line << kSimple << "\n";
+  std::ofstream(dir / "big.jsonl") << line.str();
+  const auto r = testing::run_process("sh -c 'ulimit -v 2000000; " + testing::uam_binary() +
+                                          " eval < " + (dir / "big.jsonl").string() + "'",
+                                      "");
+  EXPECT_EQ(r.exit_status, 0);
+  const auto a = answers(r.out);
+  ASSERT_EQ(a.size(), 3u);
+  for (const auto& x : a) EXPECT_TRUE(x["exists"].get<bool>()) << x.dump().substr(0, 300);
+  EXPECT_EQ(a[0]["frames"].size(), 100000u);
 }
 
 }  // namespace
