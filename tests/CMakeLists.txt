@@ -2,7 +2,7 @@ include(GoogleTest)
 
 add_library(uam_test_support process.cpp)
 target_include_directories(uam_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(uam_test_support PUBLIC uam::solver PRIVATE uam_warnings)
+target_link_libraries(uam_test_support PUBLIC uam::solver nlohmann_json::nlohmann_json PRIVATE uam_warnings)
 target_compile_definitions(uam_test_support PRIVATE UAM_BINARY="$<TARGET_FILE:uam>")
 
 add_executable(uam_tests

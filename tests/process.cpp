@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
 
 namespace uam::testing {
 
@@ -27,6 +28,14 @@ ProcessResult run_process(const std::string& command, const std::string& input) 
   r.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   fs::remove(in);
   return r;
+}
+
+std::vector<nlohmann::json> json_lines(const std::string& out) {
+  std::vector<nlohmann::json> v;
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line)) v.push_back(nlohmann::json::parse(line));
+  return v;
 }
 
 std::string uam_binary() { return UAM_BINARY; }

@@ -1,7 +1,9 @@
 // Runs the `uam` command as a user would: input on stdin, output and exit status captured.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace uam::testing {
 
@@ -12,6 +14,9 @@ struct ProcessResult {
 
 /// Runs `command` through the shell with `input` on its standard input.
 ProcessResult run_process(const std::string& command, const std::string& input);
+
+/// The JSON value of each line of `out` (a `uam eval` answer stream).
+std::vector<nlohmann::json> json_lines(const std::string& out);
 
 /// Path of the built `uam` binary (set by CMake).
 std::string uam_binary();

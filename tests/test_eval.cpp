@@ -15,13 +15,7 @@ const char* kTriangle = "[[0,0],[1,0],[0.2,0.9]]";
 const char* kMoved = "[[0.5,0.1],[1.4,0.6],[0.1,1.0]]";
 const char* kMid = "[[0.2,0.0],[1.2,0.3],[0.1,0.95]]";
 
-std::vector<json> answers(const std::string& out) {
-  std::vector<json> v;
-  std::istringstream in(out);
-  std::string line;
-  while (std::getline(in, line)) v.push_back(json::parse(line));
-  return v;
-}
+std::vector<json> answers(const std::string& out) { return testing::json_lines(out); }
 
 std::string case_line(const std::string& id, const std::string& method, const std::string& poses,
                       const std::string& times = "[0, 0.5, 1]") {

@@ -21,13 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::vector<json> answers(const std::string& out) {
-  std::vector<json> v;
-  std::istringstream in(out);
-  std::string line;
-  while (std::getline(in, line)) v.push_back(json::parse(line));
-  return v;
-}
+std::vector<json> answers(const std::string& out) { return testing::json_lines(out); }
 
 std::string eval(const std::string& input, int* status = nullptr) {
   const auto r = testing::run_process(testing::uam_binary() + " eval 2>/dev/null", input);
