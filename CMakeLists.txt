@@ -12,7 +12,7 @@ option(UAM_WERROR "Treat warnings as errors" OFF)
 option(UAM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(UAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(UAM_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
-set(UAM_GOLDEN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/golden"
+set(UAM_GOLDEN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/tests/golden"
     CACHE PATH "Golden cases from the independent 50-digit implementation")
 
 # A missing dependency stops configuration with the Debian package that provides it.

@@ -1,4 +1,4 @@
-// The outside oracle: every case of ../shared/golden (an independent 50-digit implementation)
+// The outside oracle: every case of tests/golden (an independent 50-digit implementation)
 // through `uam eval`, compared as golden/README.md prescribes:
 //   existence agrees on every case not flagged near_boundary;
 //   err(t) = max |ours - expected| / S(t), S(t) = max(d, m, m_t), and
