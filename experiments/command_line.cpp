@@ -110,7 +110,7 @@ int run_command_line(int argc, const char* const* argv, bool parse_only) {
       "map",
       "Existence maps: over 2D slices of configuration space, classify every cell for sam, "
       "uam-rest, uam-mid and bisam (exists / no-real-solution / degenerate / near-branch-point), "
-      "draw the analytic boundary of MATH.md over the heatmap, check every cell away from the "
+      "draw the analytic boundary of docs/math.md over the heatmap, check every cell away from the "
       "boundary against it and confirm a sample with the Ceres / ODE references. Writes "
       "map-<slice>.csv, .png, .svg and map.json; exit 1 if a cell disagrees.\n"
       "With --monte-carlo N: instead, the fraction of N random configurations (2D and 3D) where "

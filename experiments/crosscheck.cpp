@@ -153,7 +153,7 @@ bool at_branch_cut(Method m, const std::vector<Vertices<D>>& poses) {
   return cut_condition<D>(m, poses) * frames_condition<D>(poses) * thresholds::kCutRounding >= 1e-2;
 }
 
-// Whether a fitted K is on the principal branch (../shared MATH.md "Existence"): the closed form
+// Whether a fitted K is on the principal branch (docs/math.md "Existence"): the closed form
 // takes theta = arccosh with Im theta in [0, pi] on each eigenvalue, so the eigenvalues kappa of
 // K = theta^2 (uam-rest) or 4 theta^2 (uam-mid) have |Im sqrt kappa| <= pi or 2 pi. A fit with
 // extra turns meets the same poses on another branch, a different motion that is not an error.

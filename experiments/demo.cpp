@@ -73,9 +73,9 @@ std::vector<Configuration> configurations() {
   }
   {
     Eigen::Matrix2d m;
-    m << -2.0, 0.0, 0.0, -0.5;  // MATH.md's counterexample: eigenvalues -2 and -0.5
+    m << -2.0, 0.0, 0.0, -0.5;  // docs/math.md's counterexample: eigenvalues -2 and -0.5
     cs.push_back({"counterexample-2d",
-                  "2D: eigenvalues -2 and -0.5; no SAM and no UAM from rest (MATH.md), a UAM "
+                  "2D: eigenvalues -2 and -0.5; no SAM and no UAM from rest (docs/math.md), a UAM "
                   "through a midpoint exists",
                   2,
                   {t0,

@@ -1,4 +1,4 @@
-// The existence criteria of MATH.md evaluated in closed form on 2D poses, independently of the
+// The existence criteria of docs/math.md evaluated in closed form on 2D poses, independently of the
 // solver: the 2x2 linear parts are formed from the vertices directly and their eigenvalues from
 // the quadratic formula. They draw the analytic boundary on the existence maps and judge every
 // cell away from it.
@@ -23,7 +23,7 @@ const char* cell_class_name(CellClass c);
 
 /// A cell within this distance of the branch point (0 for sam, -1 for the UAMs), measured from
 /// the nearest eigenvalue of the criterion's matrix, is "near the branch point": there the
-/// answer depends on rounding (MATH.md), so the map shows it apart and does not judge it.
+/// answer depends on rounding (docs/math.md), so the map shows it apart and does not judge it.
 inline constexpr double kNearBranchPoint = 1e-6;
 
 struct Criterion {

@@ -252,7 +252,7 @@ void draw_slice(const Slice& s, const std::vector<MethodMap>& maps, int nx, int 
   Canvas c(w, h);
   c.text({left, 24},
          "existence map: " + s.name + "  (" + std::to_string(nx) + " x " + std::to_string(ny) +
-             " cells; black: analytic boundary, MATH.md)",
+             " cells; black: analytic boundary, docs/math.md)",
          14);
   for (std::size_t k = 0; k < maps.size(); ++k) {
     const MethodMap& m = maps[k];

@@ -273,7 +273,7 @@ class Suite {
     }
   }
 
-  // Thesis fig. 3.16 and MATH.md: poses each a half turn of the previous put c at the branch
+  // Thesis fig. 3.16 and docs/math.md: poses each a half turn of the previous put c at the branch
   // point -1, and the UAM depends on the side of approach. With the intermediate pose a half
   // turn grown by (1 + delta), c = -I / (1 + delta) and A(t) is a multiple of I that passes
   // through 0: the pose flips through zero area twice (the thesis's figure). With the turns

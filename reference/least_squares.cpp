@@ -16,7 +16,7 @@ namespace {
 // Terms of the series on |X| <= 1: the tail after 1/(2*12)! is below 1e-24.
 constexpr int kSeriesTerms = 12;
 // Two solutions are the same branch when their K differ by less than this relative amount:
-// converged fits agree to ~1e-10, distinct branches differ by O(1) (an extra turn, MATH.md).
+// converged fits agree to ~1e-10, distinct branches differ by O(1) (an extra turn, docs/math.md).
 constexpr double kSameBranch = 1e-6;
 
 inline double value_of(double x) { return x; }
@@ -182,7 +182,7 @@ std::vector<Branch<D>> multistart(int method, const std::vector<Vertices<D>>& po
   const Relative<D> rel = relative_motions<D>(method, poses);
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
-  // log-uniform sizes from 0.1 to (4 pi)^2: an extra turn adds 4 pi to sqrt(-K) (MATH.md).
+  // log-uniform sizes from 0.1 to (4 pi)^2: an extra turn adds 4 pi to sqrt(-K) (docs/math.md).
   std::uniform_real_distribution<double> log_size(
       std::log(0.1), std::log(16.0 * std::numbers::pi * std::numbers::pi));
   std::vector<Branch<D>> found;

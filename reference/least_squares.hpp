@@ -6,7 +6,7 @@
 // S(2t) = 2 C(t) S(t) (cosh and sinh doubling). Residuals: A(1) - G1 (uam-rest, V held at 0),
 // or A(1/2) - Gm and A(1) - G1 (uam-mid), top rows. The default start is the parabola through
 // the poses; a caller may pass its own (e.g. the closed form's answer). A multistart mode
-// collects the distinct solutions from random starts (MATH.md: other branches exist), each
+// collects the distinct solutions from random starts (docs/math.md: other branches exist), each
 // confirmed by the ODE reference.
 #pragma once
 

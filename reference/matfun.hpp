@@ -3,11 +3,11 @@
 // in any dimension n, with none of the closed form's machinery:
 //   SAM       A(t) = exp(t log G1);
 //   uam-rest  A(t) = cosh(t theta),  theta = arccosh G1;
-//   uam-mid   K = 4 (arccosh c)^2, c = Fm^-1 (F0 + F1) / 2, V = (Gm - c) S(1/2)^-1 (MATH.md),
+//   uam-mid   K = 4 (arccosh c)^2, c = Fm^-1 (F0 + F1) / 2, V = (Gm - c) S(1/2)^-1 (docs/math.md),
 //             A(t) = C(t) + V S(t) read off exp(t B), B = [[0, K], [I, 0]] (the thesis's
 //             first-order system, eq. 3.24: exp(t B) = [[C, K S], [S, C]]),
 // with arccosh X = log(X + sqrt(X - I) sqrt(X + I)) in complex arithmetic (the principal
-// branch, as for scalars) and existence decided by MATH.md's criteria on eigenvalues from
+// branch, as for scalars) and existence decided by docs/math.md's criteria on eigenvalues from
 // Eigen's EigenSolver.
 #pragma once
 

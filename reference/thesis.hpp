@@ -3,7 +3,7 @@
 // form and to map where the printed formulas break down (docs/thesis-errata.md).
 //
 // Notation (thesis eqs. 3.14-3.26): A(t) = [[a, b, c], [d, e, f], [0, 0, 1]]; the rows of the
-// linear part obey r'' = r [[c1, c3], [c2, c4]] (so K's linear block is M^T, MATH.md) and the
+// linear part obey r'' = r [[c1, c3], [c2, c4]] (so K's linear block is M^T, docs/math.md) and the
 // translation (c, f)'' = L(t) (c5, c6). G1 = [[a11, a12, tx], [a21, a22, ty], [0, 0, 1]].
 //   s = sqrt((a11 - a22)^2 + 4 a12 a21),
 //   lambda1 = acosh((a11 + a22 + s) / 2)              (3.45)

@@ -1,7 +1,7 @@
 // The eigenvectors of the linear block M of a homogeneous X = [[M, x], [0, corner]] in closed
 // form, for functions of X through one scalar function value per eigenvalue (pair):
 //   f(X) = [[Q f(Lambda) Q^-1, Q f[Lambda, corner] Q^-1 x], [0, f(corner)]]
-// (MATH.md, divided-difference structure of homogeneous matrices; hyperbolic.hpp's Lifted
+// (docs/math.md, divided-difference structure of homogeneous matrices; hyperbolic.hpp's Lifted
 // pairs). Only M's eigenvectors enter, so an eigenvalue of M near the corner (a motion that
 // nearly fixes a direction) costs nothing in conditioning.
 //   eigenvalue lambda of M:  v from the rows of (M - lambda I): in 2D the larger of

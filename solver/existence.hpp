@@ -1,4 +1,4 @@
-// Existence of real motions (MATH.md, "Existence (real, primary branch)").
+// Existence of real motions (docs/math.md, "Existence (real, primary branch)").
 #pragma once
 
 #include <optional>

@@ -1,6 +1,6 @@
 // Scalar functions of one eigenvalue that the eigenvector path (eigen_basis.hpp) puts on the
 // diagonal. A homogeneous generator X = [[M, x], [0, 0]] (L or K) has
-//   f(X) = [[f(M), f[M, 0] x], [0, f(0)]],   f[k, 0] = (f(k) - f(0)) / k   (MATH.md),
+//   f(X) = [[f(M), f[M, 0] x], [0, f(0)]],   f[k, 0] = (f(k) - f(0)) / k   (docs/math.md),
 // so each function comes as a Lifted pair: its value f(k) at an eigenvalue k of M and its
 // divided difference with the corner eigenvalue 0. The functions of a UAM are written in a root
 // w = sqrt(k) and are even in w (its sign never matters):

@@ -37,7 +37,7 @@ class Kernel {
   }
 };
 
-/// log z, principal branch, cut (-inf, 0]. SAM: L = log G1 (MATH.md).
+/// log z, principal branch, cut (-inf, 0]. SAM: L = log G1 (docs/math.md).
 class LogKernel final : public Kernel {
  public:
   cplx value(cplx z) const override;
@@ -48,7 +48,7 @@ class LogKernel final : public Kernel {
 };
 
 /// arccosh(z)^2, analytic at z = 1 (= 2 (z-1) - (z-1)^2 / 3 + ...), cut (-inf, -1].
-/// UAM: K = arccosh(G1)^2 (case 1) and K = 4 arccosh(c)^2 (case 2) (MATH.md).
+/// UAM: K = arccosh(G1)^2 (case 1) and K = 4 arccosh(c)^2 (case 2) (docs/math.md).
 class AcoshSquaredKernel final : public Kernel {
  public:
   cplx value(cplx z) const override;
@@ -70,7 +70,7 @@ class ExpKernel final : public Kernel {
   double t_;
 };
 
-/// cosh(t sqrt u) = sum (t^2 u)^k / (2k)!, entire in u. UAM: C(t) = cosh(t sqrt K) (MATH.md).
+/// cosh(t sqrt u) = sum (t^2 u)^k / (2k)!, entire in u. UAM: C(t) = cosh(t sqrt K) (docs/math.md).
 class CoshSqrtKernel final : public Kernel {
  public:
   explicit CoshSqrtKernel(double t) : t_(t) {}
@@ -84,7 +84,7 @@ class CoshSqrtKernel final : public Kernel {
 };
 
 /// sinh(t sqrt u) / sqrt u = sum t^(2k+1) u^k / (2k+1)!, entire in u.
-/// UAM: S(t) = sinh(t sqrt K) / sqrt K (MATH.md).
+/// UAM: S(t) = sinh(t sqrt K) / sqrt K (docs/math.md).
 class SinhcSqrtKernel final : public Kernel {
  public:
   explicit SinhcSqrtKernel(double t) : t_(t) {}

@@ -1,11 +1,11 @@
 // f(X) for a homogeneous (D+1)x(D+1) matrix X = [[M, t], [0, c]] (D = 2, 3), in closed form:
 //   f(X) = [[f(M), g(M) t], [0, f(c)]],  g(x) = f[x, c] = (f(x) - f(c)) / (x - c)
-// (MATH.md, divided-difference structure of homogeneous matrices), with f(M) and g(M) by Newton
-// interpolation on the eigenvalues z_0..z_{D-1} of M:
+// (docs/math.md, divided-difference structure of homogeneous matrices), with f(M) and g(M) by
+// Newton interpolation on the eigenvalues z_0..z_{D-1} of M:
 //   f(M) = sum_k f[z_0..z_k] P_k,  g(M) = sum_k f[z_0..z_k, c] P_k,  P_k = prod_{i<k} (M - z_i I),
 // exact for any M (Cayley-Hamilton: the interpolant matches f on the spectrum with the
 // multiplicities of the characteristic polynomial). Real arithmetic: a conjugate pair first
-// gives f[z] I + f[z, conj z] (M - z I) = Re f(z) I + f[z, conj z] (M - Re z I) (MATH.md's
+// gives f[z] I + f[z, conj z] (M - z I) = Re f(z) I + f[z, conj z] (M - Re z I) (docs/math.md's
 // 2x2 form alpha I + beta (M - tau I)), then (M - z I)(M - conj z I) = (M - Re z)^2 + (Im z)^2.
 // Keeping the translation out of the products avoids forming (X - z_0)(X - z_1) in full, whose
 // linear block cancels to rounding of size |M|^2 (ruinous when |M| is large).

@@ -1,10 +1,10 @@
-// An affine motion A(t) relative to the first pose, with A(0) = I and A'' = A K (MATH.md):
+// An affine motion A(t) relative to the first pose, with A(0) = I and A'' = A K (docs/math.md):
 //   UAM: A(t) = C(t) + V S(t), C(t) = cosh(t sqrt K), S(t) = sinh(t sqrt K) / sqrt K,
 //        A'(t) = K S(t) + V C(t), A''(t) = A(t) K;
 //   UAM through Gm at t = 1/2 and G1 at t = 1, in two equivalent forms
 //        A(t) = Gm R(t) - R(t - 1/2)            for t <= 1/2,
 //        A(t) = G1 R(t - 1/2) - Gm R(t - 1)     for t > 1/2,
-//        R(a) = sinh(a sqrt K) / sinh(sqrt K / 2) = U_2a-1(c), from MATH.md's
+//        R(a) = sinh(a sqrt K) / sinh(sqrt K / 2) = U_2a-1(c), from docs/math.md's
 //        T_2t(c) + (Gm - c) U_2t-1(c) with T_nu - x U_nu-1 = -U_nu-2, U_nu-1 = 2 x U_nu-2 -
 //        U_nu-3 and Gm c = (I + G1) / 2. Where |c| is large (a nearly flat intermediate pose)
 //        C + V S cancels from |c|^2 (from e^|sqrt K| in general); these forms only from

@@ -14,7 +14,7 @@
 
 namespace uam {
 
-/// The frame of a pose, F = [[p1 - p0, ..., pD - p0, p0], [0, 1]] (MATH.md): it maps local
+/// The frame of a pose, F = [[p1 - p0, ..., pD - p0, p0], [0, 1]] (docs/math.md): it maps local
 /// coordinates (vertex 0 at the origin, vertex k at e_k) to world coordinates.
 /// Fails with kInvalidInput on non-finite coordinates and with kDegeneratePose when the
 /// normalised volume |det E| / prod |e_i| is below thresholds::kDegeneratePose (collinear or

@@ -18,26 +18,26 @@ const char* method_name(Method m);
 int pose_count(Method m);
 
 /// SAM: A(t) = G1^t = exp(t L), L = log G1 (principal), G1 = F0^-1 F1.
-/// Exists iff the linear part of G1 has no real eigenvalue in (-inf, 0] (MATH.md).
+/// Exists iff the linear part of G1 has no real eigenvalue in (-inf, 0] (docs/math.md).
 template <int D>
 Result<Motion<D>> solve_sam(const Vertices<D>& p0, const Vertices<D>& p1);
 
 /// UAM from rest (thesis case 1): A(0) = I, A'(0) = 0, A(1) = G1, so
 /// A(t) = cosh(t arccosh G1) = T_t(G1), K = (arccosh G1)^2 (principal).
-/// Exists iff the linear part of G1 has no real eigenvalue in (-inf, -1] (MATH.md).
+/// Exists iff the linear part of G1 has no real eigenvalue in (-inf, -1] (docs/math.md).
 template <int D>
 Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1);
 
 /// UAM through Gm = F0^-1 Fm at t = 1/2 (thesis case 2): with c = C(1/2) = Fm^-1 (F0 + F1) / 2
-/// (the doubling formula, MATH.md), K = 4 arccosh(c)^2 and V = (Gm - c) S(1/2)^-1, so that
+/// (the doubling formula, docs/math.md), K = 4 arccosh(c)^2 and V = (Gm - c) S(1/2)^-1, so that
 /// A(t) = T_2t(c) + (Gm - c) U_2t-1(c). Exists iff the linear part of c has no real eigenvalue
-/// in (-inf, -1] (MATH.md).
+/// in (-inf, -1] (docs/math.md).
 template <int D>
 Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
                                 const Vertices<D>& p1);
 
 /// Existence alone, without building the motion: the failure solve() reports for a degenerate
-/// pose or an eigenvalue of G1 (or c) on the method's branch cut (MATH.md), or nothing. (Range
+/// pose or an eigenvalue of G1 (or c) on the method's branch cut (docs/math.md), or nothing. (Range
 /// failures that only building the motion finds are not predicted.)
 template <int D>
 std::optional<Failure> classify(Method m, const std::vector<Vertices<D>>& poses);

@@ -24,7 +24,7 @@ struct Spectrum {
 };
 
 /// Eigenvalues of a real 2x2 matrix X: tau +- sqrt(Delta), tau = tr X / 2,
-/// Delta = ((x00 - x11) / 2)^2 + x01 x10 (= tau^2 - det X without its cancellation; MATH.md).
+/// Delta = ((x00 - x11) / 2)^2 + x01 x10 (= tau^2 - det X without its cancellation; docs/math.md).
 /// A real pair is formed as q = tau + sign(tau) sqrt(Delta) and det X / q, so neither root
 /// suffers cancellation. Cost: one square root.
 Spectrum spectrum_2x2(const Eigen::Matrix2d& x);

@@ -1,7 +1,7 @@
 // Hand-picked configurations at the boundaries between the solver's regimes: nearly defective
 // matrices, eigenvalues close to the homogeneous 1, to each other across the clustering
 // threshold, to the branch cut from both sides, huge shears and scalings, nearly degenerate
-// poses. Each must reproduce its poses, stay finite, and decide existence as MATH.md says.
+// poses. Each must reproduce its poses, stay finite, and decide existence as docs/math.md says.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Existence and failure reasons: branch cuts, the half turn at the branch point, MATH.md's
+// Existence and failure reasons: branch cuts, the half turn at the branch point, docs/math.md's
 // counterexample, degenerate and non-finite poses; and existence against an independent
 // eigenvalue test (Eigen's EigenSolver) on random configurations.
 #include <gtest/gtest.h>
@@ -26,7 +26,7 @@ Vertices<2> linear_image(const Eigen::Matrix2d& m) {
   return moved<2>(kTriangle, affine<2>(m, Eigen::Vector2d(0.3, -0.2)));
 }
 
-// MATH.md: eigenvalues -2 and -0.5 (a half turn with an anisotropic stretch) admit no real
+// docs/math.md: eigenvalues -2 and -0.5 (a half turn with an anisotropic stretch) admit no real
 // K with cosh(sqrt K) = G1, contrary to the thesis's remark that case 1 always exists.
 TEST(Existence, CounterexampleHasNoUamFromRest) {
   const Vertices<2> p1 = linear_image(Eigen::Vector2d(-2.0, -0.5).asDiagonal());
@@ -70,7 +70,7 @@ TEST(Existence, ExactHalfTurnIsReportedAtTheBranchPoint) {
       << rest.failure().message;
   EXPECT_NE(rest.failure().message.find("half turn"), std::string::npos);
   EXPECT_FALSE(solve_sam<2>(kTriangle, p1).ok());
-  // Through a quarter turn the UAM exists: c has eigenvalues 0 (MATH.md doubling formula).
+  // Through a quarter turn the UAM exists: c has eigenvalues 0 (docs/math.md doubling formula).
   const Vertices<2> pm = linear_image(Eigen::Rotation2Dd(std::numbers::pi / 2).toRotationMatrix());
   const auto mid = solve_uam_mid<2>(kTriangle, pm, p1);
   ASSERT_TRUE(mid.ok()) << mid.failure().message;
@@ -129,7 +129,7 @@ TEST(Existence, NonFiniteCoordinatesAreInvalidInput) {
   }
 }
 
-// Existence agrees with MATH.md's criteria evaluated by an independent eigen-solver.
+// Existence agrees with docs/math.md's criteria evaluated by an independent eigen-solver.
 template <int D>
 void check_existence_against_eigen_solver(unsigned seed) {
   sampling::ConfigurationSampler<D> sampler(seed);

@@ -25,7 +25,7 @@ Vertices<2> moved(const Eigen::Matrix2d& e) {
 const Vertices<2> kUnit = moved(Eigen::Matrix2d::Identity());
 
 TEST(ExistenceCriteria, MatchMathMdOnKnownSpectra) {
-  // MATH.md's counterexample: eigenvalues -2 and -0.5. No SAM, no UAM from rest.
+  // docs/math.md's counterexample: eigenvalues -2 and -0.5. No SAM, no UAM from rest.
   const Vertices<2> p1 = moved(Eigen::Vector2d(-2, -0.5).asDiagonal());
   EXPECT_EQ(analytic_existence("sam", {kUnit, p1}).cls, CellClass::kNoRealSolution);
   EXPECT_EQ(analytic_existence("uam-rest", {kUnit, p1}).cls, CellClass::kNoRealSolution);

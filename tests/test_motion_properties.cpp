@@ -258,7 +258,7 @@ TYPED_TEST(MotionPropertiesD, IsAffineInvariant) {
       }
 }
 
-// uam-mid through the SAM's own midpoint is the SAM (MATH.md; thesis fig. 3.7).
+// uam-mid through the SAM's own midpoint is the SAM (docs/math.md; thesis fig. 3.7).
 TYPED_TEST(MotionPropertiesD, UamMidThroughTheSamMidpointIsTheSam) {
   constexpr int D = TypeParam::value;
   for (Regime r : {Regime::kGeneric, Regime::kRotation, Regime::kShear, Regime::kUniformScaling,

@@ -73,7 +73,7 @@ TEST(ReferenceLeastSquares, RecoversUamRestFromTheParabolaStart3D) {
 
 // A rotation-dominated configuration: the triangle turns by 100 degrees and back to 60 at the
 // intermediate pose, so c has complex eigenvalues and other branches of arccosh give further
-// real UAMs (MATH.md). Multistart must find at least two, each confirmed by the ODE path.
+// real UAMs (docs/math.md). Multistart must find at least two, each confirmed by the ODE path.
 TEST(ReferenceLeastSquares, MultistartFindsSeveralUamsThroughTheSamePoses) {
   auto turned = [](double degrees, double stretch) {
     const double a = degrees * std::numbers::pi / 180.0;

@@ -130,7 +130,7 @@ TEST(ThesisTranscription, Case1AccuracyNearEachBreakdown) {
 
 // Where no real UAM from rest exists (an eigenvalue of G1 below -1), the printed formulas
 // still return, with complex coefficients: the thesis's remark that case 1 always exists
-// (MATH.md's counterexample, eigenvalues -2 and -0.5).
+// (docs/math.md's counterexample, eigenvalues -2 and -0.5).
 TEST(ThesisTranscription, Case1ReturnsComplexCoefficientsWhereNoRealUamExists) {
   const Vertices<2> unit = (Vertices<2>() << 0, 1, 0, 0, 0, 1).finished();
   Eigen::Matrix2d g;
