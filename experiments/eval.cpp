@@ -48,6 +48,12 @@ double finite_number(const json& v, const std::string& where) {
   return x;
 }
 
+// The message for a line of `length` bytes, over kMaxLineBytes.
+std::string too_long(std::size_t length) {
+  return "the line has " + std::to_string(length) + " bytes, more than the " +
+         std::to_string(kMaxLineBytes) + " a line may have";
+}
+
 // The depth of [ and { nesting outside strings, scanned before parsing: the parser and the
 // value's destructor recurse once per level, so a line of 10^5 brackets would overflow the
 // stack. Stops counting past kMaxNesting.
@@ -219,9 +225,7 @@ std::string eval_line(const std::string& line, bool* invalid, bool* exists) {
   *exists = false;
   std::string id = "null";
   try {
-    if (line.size() > kMaxLineBytes)
-      throw InputError{"the line has " + std::to_string(line.size()) + " bytes, more than the " +
-                       std::to_string(kMaxLineBytes) + " a line may have"};
+    if (line.size() > kMaxLineBytes) throw InputError{too_long(line.size())};
     if (line.find('\0') != std::string::npos)
       throw InputError{"the line contains a NUL byte at offset " + std::to_string(line.find('\0'))};
     if (nesting_depth(line) > kMaxNesting)
@@ -334,10 +338,7 @@ EvalSummary run_eval(std::istream& in, std::ostream& out) {
     bool invalid = false, exists = false;
     if (length > kMaxLineBytes) {
       invalid = true;
-      out << failure_line("null", "invalid-input",
-                          "the line has " + std::to_string(length) + " bytes, more than the " +
-                              std::to_string(kMaxLineBytes) + " a line may have")
-          << '\n';
+      out << failure_line("null", "invalid-input", too_long(length)) << '\n';
     } else {
       out << eval_line(line, &invalid, &exists) << '\n';
     }
