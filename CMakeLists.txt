@@ -48,6 +48,7 @@ if(UAM_SANITIZE OR UAM_BUILD_FUZZERS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
 add_subdirectory(solver)
 add_subdirectory(comparison)
 add_subdirectory(reference)
@@ -56,6 +57,29 @@ option(UAM_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
 if(UAM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# `cmake --install`: the public header, libuam, the `uam` command and the CMake package
+# (find_package(uam CONFIG) -> target uam::uam, which carries its Eigen dependency).
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/uam TYPE INCLUDE)
+install(TARGETS uam_solver EXPORT uamTargets ARCHIVE LIBRARY)
+install(TARGETS uam RUNTIME)
+install(EXPORT uamTargets NAMESPACE uam:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uam)
+configure_package_config_file(cmake/uamConfig.cmake.in ${PROJECT_BINARY_DIR}/uamConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uam)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/uamConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/uamConfig.cmake ${PROJECT_BINARY_DIR}/uamConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uam)
+
+# `cpack -G DEB`: a Debian package of the same install tree.
+set(CPACK_PACKAGE_NAME uam)
+set(CPACK_PACKAGE_CONTACT "uam developers <uam@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Steady and uniformly accelerated affine motions in closed form")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libeigen3-dev")
+include(CPack)
 
 if(UAM_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)

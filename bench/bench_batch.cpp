@@ -51,7 +51,7 @@ void BM_Batch(benchmark::State& state) {
       for (std::int64_t i = id; i < kBatch; i += threads) {
         const std::size_t k = static_cast<std::size_t>(i) % p.poses.size();
         if constexpr (kSolve) {
-          local += solve<D>(p.methods[k], p.poses[k]).ok();
+          local += solve_closed_form<D>(p.methods[k], p.poses[k]).ok();
         } else {
           local += !classify<D>(p.methods[k], p.poses[k]).has_value();
         }

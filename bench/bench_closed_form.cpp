@@ -28,24 +28,25 @@ void BM_Solve(benchmark::State& state) {
   const auto set = pose_set<D>(kMethods[state.range(0)], regime_at(state.range(1)));
   std::size_t i = 0;
   for (auto _ : state) {
-    auto m = solve<D>(kMethods[state.range(0)], set[i]);
+    auto m = solve_closed_form<D>(kMethods[state.range(0)], set[i]);
     benchmark::DoNotOptimize(m);
     if (++i == set.size()) i = 0;
   }
   label(state);
 }
 
-// The first attempt of a solve without its check against the poses (solve_sam, solve_uam_rest,
-// solve_uam_mid): solve/.. minus this is what the check costs (thresholds::kPoseResidual).
+// The first attempt of a solve without its check against the poses (unchecked_sam,
+// unchecked_uam_rest, unchecked_uam_mid): solve/.. minus this is what the check costs
+// (thresholds::kPoseResidual).
 template <int D>
 void BM_SolveUnchecked(benchmark::State& state) {
   const Method method = kMethods[state.range(0)];
   const auto set = pose_set<D>(method, regime_at(state.range(1)));
   std::size_t i = 0;
   for (auto _ : state) {
-    auto m = method == Method::kSam       ? solve_sam<D>(set[i][0], set[i][1])
-             : method == Method::kUamRest ? solve_uam_rest<D>(set[i][0], set[i][1])
-                                          : solve_uam_mid<D>(set[i][0], set[i][1], set[i][2]);
+    auto m = method == Method::kSam       ? unchecked_sam<D>(set[i][0], set[i][1])
+             : method == Method::kUamRest ? unchecked_uam_rest<D>(set[i][0], set[i][1])
+                                          : unchecked_uam_mid<D>(set[i][0], set[i][1], set[i][2]);
     benchmark::DoNotOptimize(m);
     if (++i == set.size()) i = 0;
   }
@@ -64,7 +65,7 @@ void BM_SolveStructured(benchmark::State& state) {
   }
   std::size_t i = 0;
   for (auto _ : state) {
-    auto m = solve<D>(method, set[i]);
+    auto m = solve_closed_form<D>(method, set[i]);
     benchmark::DoNotOptimize(m);
     if (++i == set.size()) i = 0;
   }
@@ -85,14 +86,14 @@ void generic_args(benchmark::internal::Benchmark* b) {
 template <int D>
 void BM_Evaluate(benchmark::State& state) {
   cycle_with_times(state, motion_set<D>(kMethods[state.range(0)], regime_at(state.range(1))),
-                   [](const Motion<D>& m, double t) { return m.relative_pose(t); });
+                   [](const ClosedFormMotion<D>& m, double t) { return m.relative_pose(t); });
   label(state);
 }
 
 template <int D>
 void BM_Vertices(benchmark::State& state) {
   cycle_with_times(state, motion_set<D>(kMethods[state.range(0)], regime_at(state.range(1))),
-                   [](const Motion<D>& m, double t) { return m.vertices(t); });
+                   [](const ClosedFormMotion<D>& m, double t) { return m.vertices(t); });
   label(state);
 }
 

@@ -10,7 +10,7 @@ std::vector<std::vector<Vertices<D>>> pose_set(Method m, sampling::Regime regime
     const auto c = sampler.sample(regime);
     std::vector<Vertices<D>> poses = {c.p0, c.p1};
     if (m == Method::kUamMid) poses = {c.p0, c.pm, c.p1};
-    if (solve<D>(m, poses)) set.push_back(poses);
+    if (solve_closed_form<D>(m, poses)) set.push_back(poses);
   }
   return set;
 }
@@ -23,15 +23,16 @@ std::vector<std::vector<Vertices<D>>> structured_pose_set(Method m, sampling::St
     const auto c = sampler.sample(map, tries % 2 == 0, tries % 4 >= 2);
     std::vector<Vertices<D>> poses = {c.p0, c.p1};
     if (m == Method::kUamMid) poses = {c.p0, c.pm, c.p1};
-    if (solve<D>(m, poses)) set.push_back(poses);
+    if (solve_closed_form<D>(m, poses)) set.push_back(poses);
   }
   return set;
 }
 
 template <int D>
-std::vector<Motion<D>> motion_set(Method m, sampling::Regime regime) {
-  std::vector<Motion<D>> motions;
-  for (const auto& poses : pose_set<D>(m, regime)) motions.push_back(*solve<D>(m, poses));
+std::vector<ClosedFormMotion<D>> motion_set(Method m, sampling::Regime regime) {
+  std::vector<ClosedFormMotion<D>> motions;
+  for (const auto& poses : pose_set<D>(m, regime))
+    motions.push_back(*solve_closed_form<D>(m, poses));
   return motions;
 }
 
@@ -41,7 +42,7 @@ template std::vector<std::vector<Vertices<2>>> structured_pose_set<2>(Method,
                                                                       sampling::StructuredMap);
 template std::vector<std::vector<Vertices<3>>> structured_pose_set<3>(Method,
                                                                       sampling::StructuredMap);
-template std::vector<Motion<2>> motion_set<2>(Method, sampling::Regime);
-template std::vector<Motion<3>> motion_set<3>(Method, sampling::Regime);
+template std::vector<ClosedFormMotion<2>> motion_set<2>(Method, sampling::Regime);
+template std::vector<ClosedFormMotion<3>> motion_set<3>(Method, sampling::Regime);
 
 }  // namespace uam::bench

@@ -27,7 +27,7 @@ std::vector<std::vector<Vertices<D>>> structured_pose_set(Method m, sampling::St
 
 /// Their motions.
 template <int D>
-std::vector<Motion<D>> motion_set(Method m, sampling::Regime regime);
+std::vector<ClosedFormMotion<D>> motion_set(Method m, sampling::Regime regime);
 
 /// The benchmark loop over a set: each iteration calls f(element, t) on the next element, with
 /// t stepping through [0, 1] so that no single time is measured.

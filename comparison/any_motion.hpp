@@ -40,18 +40,18 @@ class AnyMotion {
 
 /// A closed-form motion (sam, uam-rest, uam-mid) behind the common interface.
 template <int D>
-class ClosedFormMotion final : public AnyMotion<D> {
+class NamedClosedForm final : public AnyMotion<D> {
  public:
-  ClosedFormMotion(std::string name, Motion<D> motion)
+  NamedClosedForm(std::string name, ClosedFormMotion<D> motion)
       : name_(std::move(name)), motion_(std::move(motion)) {}
   std::string name() const override { return name_; }
   Hom<D> piece_pose(int, double t) const override { return motion_.pose(t); }
   std::optional<MotionState<D>> analytic_state(double t) const override { return motion_.state(t); }
-  const Motion<D>& motion() const { return motion_; }
+  const ClosedFormMotion<D>& motion() const { return motion_; }
 
  private:
   std::string name_;
-  Motion<D> motion_;
+  ClosedFormMotion<D> motion_;
 };
 
 }  // namespace uam

@@ -77,12 +77,10 @@ Result<std::shared_ptr<const AnyMotion<D>>> make_motion(const std::string& name,
                                                 : "at least " + std::to_string(kind->min_poses)) +
             " poses, got " + std::to_string(n)};
   if (kind->closed_form) {
-    const Method m = name == "sam"        ? Method::kSam
-                     : name == "uam-rest" ? Method::kUamRest
-                                          : Method::kUamMid;
-    auto motion = solve<D>(m, poses);
+    const Method m = *parse_method(name);  // a closed-form kind is a method name
+    auto motion = solve_closed_form<D>(m, poses);
     if (!motion) return motion.failure();
-    return Ptr(std::make_shared<ClosedFormMotion<D>>(name, std::move(motion.value())));
+    return Ptr(std::make_shared<NamedClosedForm<D>>(name, std::move(motion.value())));
   }
   if (name == "lerp") return checked<D>(make_lerp<D>(poses[0], poses[1]), poses);
   if (name == "polar") return checked<D>(make_polar<D>(poses[0], poses[1]), poses);

@@ -4,10 +4,10 @@
 
 #include <memory>
 #include <string>
+#include <uam/uam.hpp>
 #include <vector>
 
 #include "comparison/any_motion.hpp"
-#include "solver/result.hpp"
 
 namespace uam {
 

@@ -93,7 +93,8 @@ class Alexa final : public AnyMotion<D> {
   std::string name() const override { return "alexa"; }
   Hom<D> piece_pose(int, double t) const override {
     // exp(M) of a homogeneous M (corner 0) is the SAM exp(s M) at s = 1.
-    return Motion<D>::steady(Hom<D>::Identity(), (1.0 - t) * log0_ + t * log1_).relative_pose(1.0);
+    return ClosedFormMotion<D>::steady(Hom<D>::Identity(), (1.0 - t) * log0_ + t * log1_)
+        .relative_pose(1.0);
   }
 
  private:
@@ -137,13 +138,13 @@ template <int D>
 Result<Ptr<D>> make_alexa(const Vertices<D>& p0, const Vertices<D>& p1) {
   // log F of a world frame F is the SAM's L from the standard simplex (frame I) to F.
   const Vertices<D> standard = vertices_of<D>(Hom<D>::Identity());
-  const auto sam0 = solve_sam<D>(standard, p0);
+  const auto sam0 = unchecked_sam<D>(standard, p0);
   if (!sam0)
     return Failure{sam0.failure().reason,
                    "alexa: no real log of the world frame F0 (the G1 of the SAM from the standard "
                    "simplex to P0): " +
                        sam0.failure().message};
-  const auto sam1 = solve_sam<D>(standard, p1);
+  const auto sam1 = unchecked_sam<D>(standard, p1);
   if (!sam1)
     return Failure{sam1.failure().reason,
                    "alexa: no real log of the world frame F1 (the G1 of the SAM from the standard "

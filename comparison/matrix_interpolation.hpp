@@ -9,10 +9,10 @@
 #pragma once
 
 #include <memory>
+#include <uam/uam.hpp>
 #include <vector>
 
 #include "comparison/any_motion.hpp"
-#include "solver/result.hpp"
 
 namespace uam {
 

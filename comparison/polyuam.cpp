@@ -10,7 +10,7 @@ namespace {
 template <int D>
 class Polyuam final : public AnyMotion<D> {
  public:
-  explicit Polyuam(std::vector<Motion<D>> uams) : uams_(std::move(uams)) {}
+  explicit Polyuam(std::vector<ClosedFormMotion<D>> uams) : uams_(std::move(uams)) {}
   std::string name() const override { return "polyuam"; }
   std::vector<double> knots() const override {
     std::vector<double> k;
@@ -28,7 +28,7 @@ class Polyuam final : public AnyMotion<D> {
   }
 
  private:
-  std::vector<Motion<D>> uams_;
+  std::vector<ClosedFormMotion<D>> uams_;
 };
 
 }  // namespace
@@ -36,9 +36,9 @@ class Polyuam final : public AnyMotion<D> {
 template <int D>
 Result<std::shared_ptr<const AnyMotion<D>>> make_polyuam(const std::vector<Vertices<D>>& poses) {
   if (poses.size() < 4) return Failure{Reason::kInvalidInput, "polyuam needs at least 4 poses"};
-  std::vector<Motion<D>> uams;
+  std::vector<ClosedFormMotion<D>> uams;
   for (std::size_t i = 0; i + 2 < poses.size(); ++i) {
-    auto m = solve<D>(Method::kUamMid, {poses[i], poses[i + 1], poses[i + 2]});
+    auto m = solve_closed_form<D>(Method::kUamMid, {poses[i], poses[i + 1], poses[i + 2]});
     if (!m)
       return Failure{m.failure().reason, "polyuam: UAM through P" + std::to_string(i) + ", P" +
                                              std::to_string(i + 1) + ", P" + std::to_string(i + 2) +

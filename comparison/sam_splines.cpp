@@ -12,8 +12,8 @@ using Ptr = std::shared_ptr<const AnyMotion<D>>;
 
 // The SAM from frame a to frame b.
 template <int D>
-Result<Motion<D>> sam_between(const Hom<D>& a, const Hom<D>& b) {
-  return solve_sam<D>(vertices_of<D>(a), vertices_of<D>(b));
+Result<ClosedFormMotion<D>> sam_between(const Hom<D>& a, const Hom<D>& b) {
+  return unchecked_sam<D>(vertices_of<D>(a), vertices_of<D>(b));
 }
 
 template <int D>
@@ -39,7 +39,7 @@ Failure named(const Failure& f, const std::string& what) {
 // One quadratic SAM Bezier span: SAM(AL(s), s, LB(s)).
 template <int D>
 struct BezierSpan {
-  Motion<D> first, second;  // SAM(FA, ., FB) and SAM(FB, ., FC)
+  ClosedFormMotion<D> first, second;  // SAM(FA, ., FB) and SAM(FB, ., FC)
   Result<Hom<D>> at(double s) const { return sam_at<D>(first.pose(s), s, second.pose(s)); }
 };
 
@@ -62,7 +62,7 @@ class Bisam final : public AnyMotion<D> {
 template <int D>
 class Polysam final : public AnyMotion<D> {
  public:
-  Polysam(std::string name, std::vector<Motion<D>> spans)
+  Polysam(std::string name, std::vector<ClosedFormMotion<D>> spans)
       : name_(std::move(name)), spans_(std::move(spans)) {}
   std::string name() const override { return name_; }
   std::vector<double> knots() const override {
@@ -86,7 +86,7 @@ class Polysam final : public AnyMotion<D> {
 
  private:
   std::string name_;
-  std::vector<Motion<D>> spans_;
+  std::vector<ClosedFormMotion<D>> spans_;
 };
 
 template <int D>
@@ -104,7 +104,7 @@ Result<std::vector<Hom<D>>> frames_of(const std::vector<Vertices<D>>& poses) {
 
 template <int D>
 Result<Ptr<D>> polysam_through(const std::string& name, const std::vector<Hom<D>>& f) {
-  std::vector<Motion<D>> spans;
+  std::vector<ClosedFormMotion<D>> spans;
   for (std::size_t i = 0; i + 1 < f.size(); ++i) {
     auto m = sam_between<D>(f[i], f[i + 1]);
     if (!m)

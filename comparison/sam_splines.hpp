@@ -14,10 +14,10 @@
 #pragma once
 
 #include <memory>
+#include <uam/uam.hpp>
 #include <vector>
 
 #include "comparison/any_motion.hpp"
-#include "solver/result.hpp"
 
 namespace uam {
 

@@ -85,7 +85,7 @@ void no_answer(Pair* p, const std::string& what) {
 double per_case(const Pair& p) { return static_cast<double>(std::max<std::int64_t>(1, p.cases)); }
 
 template <int D>
-double pose_error(const std::vector<Vertices<D>>& poses, const Motion<D>& closed,
+double pose_error(const std::vector<Vertices<D>>& poses, const ClosedFormMotion<D>& closed,
                   const auto& vertices_at) {
   const double scale = sampling::scale_of<D>(poses);
   double w = 0.0;
@@ -178,7 +178,7 @@ void check_config(const Draw<D>& c, int index, bool high_precision,
     std::vector<Vertices<D>> poses = {c.p0, c.p1};
     if (m == 2) poses = {c.p0, c.pm, c.p1};
     const auto t0 = clock::now();
-    const auto closed = solve<D>(methods[m], poses);
+    const auto closed = solve_closed_form<D>(methods[m], poses);
     closed_cost->seconds += std::chrono::duration<double>(clock::now() - t0).count();
     ++closed_cost->cases;
     const std::string label = c.family + " " + std::to_string(D) + "D #" + std::to_string(index) +

@@ -131,7 +131,7 @@ Run run_method(const Configuration& c, Method m, int frames) {
   Run r;
   r.method = m;
   const std::vector<Vertices<D>> poses = fixed_poses<D>(c, m);
-  const Result<Motion<D>> motion = solve<D>(m, poses);
+  const Result<ClosedFormMotion<D>> motion = solve_closed_form<D>(m, poses);
   if (!motion) {
     r.reason = reason_name(motion.failure().reason);
     r.message = motion.failure().message;

@@ -147,7 +147,7 @@ std::string answer(const std::string& id, Method method, const json& poses,
   std::vector<Vertices<D>> vs;
   for (std::size_t p = 0; p < poses.size(); ++p)
     vs.push_back(read_pose<D>(poses[p], "pose " + std::to_string(p)));
-  const Result<Motion<D>> motion = solve<D>(method, vs);
+  const Result<ClosedFormMotion<D>> motion = solve_closed_form<D>(method, vs);
   // Poses outside what double precision can relate are invalid input (exit status 2).
   if (!motion && motion.failure().reason == Reason::kInvalidInput)
     throw InputError{motion.failure().message};
@@ -250,9 +250,7 @@ std::string eval_line(const std::string& line, bool* invalid, bool* exists) {
       for (const auto& k : motion_kinds()) known += (known.empty() ? "" : ", ") + k.name;
       throw InputError{"unknown method \"" + name + "\" (expected one of " + known + ")"};
     }
-    const Method method = name == "sam"        ? Method::kSam
-                          : name == "uam-rest" ? Method::kUamRest
-                                               : Method::kUamMid;  // (closed forms only)
+    const Method method = parse_method(name).value_or(Method::kSam);  // (closed forms only)
     bool general = false;  // "solver": "closed-form" (default) or "matfun"
     if (in.contains("solver")) {
       if (!in["solver"].is_string() || (in["solver"] != "closed-form" && in["solver"] != "matfun"))

@@ -12,10 +12,10 @@
 #include <iosfwd>
 #include <memory>
 #include <string>
+#include <uam/uam.hpp>
 #include <vector>
 
 #include "comparison/any_motion.hpp"
-#include "solver/result.hpp"
 
 namespace uam {
 

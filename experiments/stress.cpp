@@ -226,7 +226,7 @@ double structured_tolerance(Method m, const std::vector<Vertices<D>>& poses) {
 // polynomial SAM and UAM from rest along t in [-0.5, 1.5] (docs/math.md). Returns what failed.
 template <int D>
 std::string structured_checks(const sampling::StructuredCase<D>& c, Method m,
-                              const Motion<D>& motion, double scale) {
+                              const ClosedFormMotion<D>& motion, double scale) {
   const Hom<D>& k = motion.local_acceleration();
   const double h = 1e-3, t = 0.3;
   const Hom<D> fd = (motion.pose(t + h) - 2.0 * motion.pose(t) + motion.pose(t - h)) / (h * h);
@@ -337,7 +337,7 @@ void check_one(std::uint64_t seed, std::int64_t index, Tally* tallies) {
     std::vector<Vertices<D>> poses = {d.poses[0], d.poses[2]};
     std::vector<double> times = {0.0, 1.0};
     if (m == Method::kUamMid) poses = d.poses, times = {0.0, 0.5, 1.0};
-    const Result<Motion<D>> motion = solve<D>(m, poses);
+    const Result<ClosedFormMotion<D>> motion = solve_closed_form<D>(m, poses);
     const bool uses_degenerate =
         d.degenerate_pose >= 0 && (d.degenerate_pose != 1 || m == Method::kUamMid);
     if (!motion) {

@@ -3,8 +3,8 @@
 
 #include <optional>
 #include <string_view>
+#include <uam/uam.hpp>
 
-#include "solver/result.hpp"
 #include "solver/spectrum.hpp"
 
 namespace uam {

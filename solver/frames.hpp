@@ -53,7 +53,8 @@ Hom<D> top_rows(const Hom<D>& a, const Hom<D>& b, const Hom<D>& c) {
 
 /// out[k] = F(t0 + k (t1 - t0) / (n - 1)) for k < n (out[0] = F(t0) when n == 1).
 template <int D>
-void uniform_frames(const Motion<D>& m, double t0, double t1, std::size_t n, Hom<D>* out) {
+void uniform_frames(const ClosedFormMotion<D>& m, double t0, double t1, std::size_t n,
+                    Hom<D>* out) {
   using namespace frames_detail;
   if (n == 0) return;
   if (n == 1) {

@@ -30,32 +30,33 @@
 namespace uam {
 
 template <int D>
-class Motion {
+class ClosedFormMotion {
  public:
   using CVec = typename EigenBasis<D>::CVec;
 
   /// The steady motion A(t) = exp(t L) from the frame F0 (L: homogeneous, corner 0).
   /// `fast`: whether the eigenvector path may be used (false when the poses are poorly
   /// conditioned, thresholds::kMaxFastFrameCondition).
-  static Motion steady(const Hom<D>& world_from_local0, const Hom<D>& log_motion,
-                       bool fast = true) {
-    Motion m(world_from_local0, log_motion * log_motion, log_motion, true);
+  static ClosedFormMotion steady(const Hom<D>& world_from_local0, const Hom<D>& log_motion,
+                                 bool fast = true) {
+    ClosedFormMotion m(world_from_local0, log_motion * log_motion, log_motion, true);
     m.use_divided_differences(log_motion, fast);
     return m;
   }
   /// The uniformly accelerated motion with A(0) = I, A'(0) = V, A'' = A K from the frame F0.
-  static Motion accelerated(const Hom<D>& world_from_local0, const Hom<D>& k, const Hom<D>& v,
-                            bool fast = true) {
-    Motion m(world_from_local0, k, v, false);
+  static ClosedFormMotion accelerated(const Hom<D>& world_from_local0, const Hom<D>& k,
+                                      const Hom<D>& v, bool fast = true) {
+    ClosedFormMotion m(world_from_local0, k, v, false);
     m.use_divided_differences(k, fast);
     return m;
   }
   /// The same motion when it passes through Gm at t = 1/2 and G1 at t = 1 (evaluated in the
   /// cancellation-free midpoint forms above).
-  static Motion accelerated_through_midpoint(const Hom<D>& world_from_local0, const Hom<D>& k,
-                                             const Hom<D>& v, const Hom<D>& gm, const Hom<D>& g1,
-                                             bool fast = true) {
-    Motion m(world_from_local0, k, v, false);
+  static ClosedFormMotion accelerated_through_midpoint(const Hom<D>& world_from_local0,
+                                                       const Hom<D>& k, const Hom<D>& v,
+                                                       const Hom<D>& gm, const Hom<D>& g1,
+                                                       bool fast = true) {
+    ClosedFormMotion m(world_from_local0, k, v, false);
     m.set_midpoint(gm, g1);
     m.use_divided_differences(k, fast);
     return m;
@@ -63,24 +64,25 @@ class Motion {
 
   /// The SAM on an eigenbasis of L's linear block (basis.value: its eigenvalues log lambda_i;
   /// y = Q^-1 times L's translation column).
-  static Motion steady_on(const Hom<D>& world_from_local0, const EigenBasis<D>& basis,
-                          const CVec& y) {
+  static ClosedFormMotion steady_on(const Hom<D>& world_from_local0, const EigenBasis<D>& basis,
+                                    const CVec& y) {
     return on_basis(world_from_local0, basis, y, true);
   }
   /// The UAM from rest on an eigenbasis of K's linear block (basis.value: its eigenvalues k_i,
   /// `root`: a square root w_i of each; y = Q^-1 times K's translation column), V = 0.
-  static Motion from_rest_on(const Hom<D>& world_from_local0, const EigenBasis<D>& basis,
-                             const CVec& y, const std::array<cplx, D>& root) {
-    Motion m = on_basis(world_from_local0, basis, y, false);
+  static ClosedFormMotion from_rest_on(const Hom<D>& world_from_local0, const EigenBasis<D>& basis,
+                                       const CVec& y, const std::array<cplx, D>& root) {
+    ClosedFormMotion m = on_basis(world_from_local0, basis, y, false);
     m.set_roots(root);
     return m;
   }
   /// The UAM through Gm at t = 1/2 and G1 at t = 1 on an eigenbasis of K's linear block, with
   /// V = A'(0) = Gm R'(0) - R'(-1/2) (no inverse of S(1/2)).
-  static Motion through_midpoint_on(const Hom<D>& world_from_local0, const EigenBasis<D>& basis,
-                                    const CVec& y, const std::array<cplx, D>& root,
-                                    const Hom<D>& gm, const Hom<D>& g1) {
-    Motion m = from_rest_on(world_from_local0, basis, y, root);
+  static ClosedFormMotion through_midpoint_on(const Hom<D>& world_from_local0,
+                                              const EigenBasis<D>& basis, const CVec& y,
+                                              const std::array<cplx, D>& root, const Hom<D>& gm,
+                                              const Hom<D>& g1) {
+    ClosedFormMotion m = from_rest_on(world_from_local0, basis, y, root);
     m.set_midpoint(gm, g1);
     m.gm_sum_.emplace(basis, y, gm);
     m.g1_sum_.emplace(basis, y, g1);
@@ -159,7 +161,7 @@ class Motion {
   Vertices<D> vertex_accelerations(double t) const { return vertices_of<D>(state(t).acceleration); }
 
  private:
-  Motion(const Hom<D>& f0, const Hom<D>& k, const Hom<D>& v, bool steady)
+  ClosedFormMotion(const Hom<D>& f0, const Hom<D>& k, const Hom<D>& v, bool steady)
       : f0_(f0), k_(k), v_(v), steady_(steady) {}
 
   // A motion solved in the frame X = f0_ (reframe()): F0 = X r, local quantities r^-1 (.) r.
@@ -240,12 +242,13 @@ class Motion {
   }
   // The motion whose generator is [[Q diag(value) Q^-1, Q y], [0, 0]] (f(k) = k: f[k, 0] = 1):
   // L (steady; K = L^2, V = L) or K (V = 0 until the caller sets it).
-  static Motion on_basis(const Hom<D>& f0, const EigenBasis<D>& b, const CVec& y, bool steady) {
+  static ClosedFormMotion on_basis(const Hom<D>& f0, const EigenBasis<D>& b, const CVec& y,
+                                   bool steady) {
     const SpectralSum<D> sum(b, y);
     std::array<hyperbolic::Lifted, D> f;
     for (int i = 0; i < D; ++i) f[i] = {b.value[i], 1.0};
     const Hom<D> x = sum(f, 0.0);
-    Motion m(f0, steady ? Hom<D>(x * x) : x, steady ? x : Hom<D>::Zero(), steady);
+    ClosedFormMotion m(f0, steady ? Hom<D>(x * x) : x, steady ? x : Hom<D>::Zero(), steady);
     m.sum_ = sum;
     m.value_ = b.value;
     return m;

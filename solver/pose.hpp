@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <limits>
 #include <string_view>
+#include <uam/uam.hpp>
 #include <vector>
 
-#include "solver/result.hpp"
 #include "solver/types.hpp"
 
 namespace uam {

@@ -27,6 +27,13 @@ const char* method_name(Method m) {
   return "sam";
 }
 
+std::optional<Method> parse_method(std::string_view name) {
+  for (Method m : {Method::kSam, Method::kUamRest, Method::kUamMid}) {
+    if (name == method_name(m)) return m;
+  }
+  return std::nullopt;
+}
+
 int pose_count(Method m) { return m == Method::kUamMid ? 3 : 2; }
 
 namespace {
@@ -163,7 +170,7 @@ typename EigenBasis<D>::CVec function_on_basis(EigenBasis<D>* b, const Hom<D>& x
 
 // The three solves from the poses' frames (frames_of), without the check of solve().
 template <int D>
-Result<Motion<D>> sam_of_frames(const std::array<Hom<D>, 2>& f) {
+Result<ClosedFormMotion<D>> sam_of_frames(const std::array<Hom<D>, 2>& f) {
   const Hom<D>&f0 = f[0], &f1 = f[1];
   const auto inv = inverses_of<D, 2>(f);
   const Hom<D> g1 = relative_motion<D>(inv[0], f1);
@@ -173,20 +180,20 @@ Result<Motion<D>> sam_of_frames(const std::array<Hom<D>, 2>& f) {
   if (auto b = relative_basis<D, 2>(g1, *s, f, inv)) {
     const auto y = function_on_basis<D>(
         &*b, g1, [](int, cplx z) { return LogKernel().value(z); }, 1.0);
-    Motion<D> m = Motion<D>::steady_on(f0, *b, y);
+    ClosedFormMotion<D> m = ClosedFormMotion<D>::steady_on(f0, *b, y);
     if (auto fail = out_of_range<D>(m.local_velocity(), "log", matrix)) return *fail;
     return m;
   }
   const auto l = principal_function<D>(g1, *s, LogKernel(), matrix, "log");
   if (!l) return l.failure();
-  Motion<D> m = Motion<D>::steady(f0, *l, false);
+  ClosedFormMotion<D> m = ClosedFormMotion<D>::steady(f0, *l, false);
   if (frame_condition<D>(f0, inv[0]) > thresholds::kFlatFirstPose)
     if (auto p = PencilMotion<D>::build(f0, f1, true)) m.use_pencil(*p);
   return m;
 }
 
 template <int D>
-Result<Motion<D>> uam_rest_of_frames(const std::array<Hom<D>, 2>& f) {
+Result<ClosedFormMotion<D>> uam_rest_of_frames(const std::array<Hom<D>, 2>& f) {
   const Hom<D>&f0 = f[0], &f1 = f[1];
   const auto inv = inverses_of<D, 2>(f);
   const Hom<D> g1 = relative_motion<D>(inv[0], f1);
@@ -198,20 +205,20 @@ Result<Motion<D>> uam_rest_of_frames(const std::array<Hom<D>, 2>& f) {
     const std::array<cplx, D> theta = at_eigenvalues<D>(*b, hyperbolic::principal_acosh);
     const auto y = function_on_basis<D>(
         &*b, g1, [&](int i, cplx) { return theta[i] * theta[i]; }, 2.0);
-    Motion<D> m = Motion<D>::from_rest_on(f0, *b, y, theta);
+    ClosedFormMotion<D> m = ClosedFormMotion<D>::from_rest_on(f0, *b, y, theta);
     if (auto fail = out_of_range<D>(m.local_acceleration(), "arccosh", matrix)) return *fail;
     return m;
   }
   const auto k = principal_function<D>(g1, *s, AcoshSquaredKernel(), matrix, "arccosh");
   if (!k) return k.failure();
-  Motion<D> m = Motion<D>::accelerated(f0, *k, Hom<D>::Zero(), false);
+  ClosedFormMotion<D> m = ClosedFormMotion<D>::accelerated(f0, *k, Hom<D>::Zero(), false);
   if (frame_condition<D>(f0, inv[0]) > thresholds::kFlatFirstPose)
     if (auto p = PencilMotion<D>::build(f0, f1, false)) m.use_pencil(*p);
   return m;
 }
 
 template <int D>
-Result<Motion<D>> uam_mid_of_frames(const std::array<Hom<D>, 3>& f) {
+Result<ClosedFormMotion<D>> uam_mid_of_frames(const std::array<Hom<D>, 3>& f) {
   const Hom<D>&f0 = f[0], &fm = f[1], &f1 = f[2];
   // c = Fm^-1 (F0 + F1) / 2 = (Gm0 + Gm1) / 2 with Gmk = Fm^-1 Fk: both relative motions
   // difference their origins first (relative_motion).
@@ -230,7 +237,7 @@ Result<Motion<D>> uam_mid_of_frames(const std::array<Hom<D>, 3>& f) {
         at_eigenvalues<D>(*b, [](cplx z) { return 2.0 * hyperbolic::principal_acosh(z); });
     const auto y = function_on_basis<D>(
         &*b, c, [&](int i, cplx) { return root[i] * root[i]; }, 8.0);
-    Motion<D> m = Motion<D>::through_midpoint_on(f0, *b, y, root, gm, g1);
+    ClosedFormMotion<D> m = ClosedFormMotion<D>::through_midpoint_on(f0, *b, y, root, gm, g1);
     if (auto fail = out_of_range<D>(m.local_acceleration(), "arccosh", matrix)) return *fail;
     if (auto fail = out_of_range<D>(m.initial_velocity(), "the initial velocity V")) return *fail;
     return m;
@@ -244,7 +251,7 @@ Result<Motion<D>> uam_mid_of_frames(const std::array<Hom<D>, 3>& f) {
   const Hom<D> v = with_last_row<D>(
       gm * of_k(SinhRatioKernel(0.0, 0.5, true)) - of_k(SinhRatioKernel(-0.5, 0.5, true)), 0.0);
   if (auto fail = out_of_range<D>(v, "the initial velocity V")) return *fail;
-  return Motion<D>::accelerated_through_midpoint(f0, k, v, gm, g1, false);
+  return ClosedFormMotion<D>::accelerated_through_midpoint(f0, k, v, gm, g1, false);
 }
 
 // The frame X = [[s Q, o0], [0, 1]] of the first pose's vertex o0 and the orthonormal Q of
@@ -284,7 +291,7 @@ Hom<D> right_divided(const Hom<D>& f, const Hom<D>& r0) {
 
 // The solve of method m from N frames (N = pose_count(m)).
 template <int D, std::size_t N>
-Result<Motion<D>> unchecked_solve(Method m, const std::array<Hom<D>, N>& f) {
+Result<ClosedFormMotion<D>> unchecked_solve(Method m, const std::array<Hom<D>, N>& f) {
   if constexpr (N == 3) {
     return uam_mid_of_frames<D>(f);
   } else {
@@ -297,7 +304,8 @@ Result<Motion<D>> unchecked_solve(Method m, const std::array<Hom<D>, N>& f) {
 // overflowed: poses whose sizes differ by more than double range, whose G1 or K entries are
 // beyond the square root of the largest double).
 template <int D>
-double pose_residual(const Motion<D>& motion, const std::vector<Vertices<D>>& poses, double scale) {
+double pose_residual(const ClosedFormMotion<D>& motion, const std::vector<Vertices<D>>& poses,
+                     double scale) {
   const std::size_t n = poses.size();
   double worst = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -355,13 +363,13 @@ double size_ratio(const std::array<Hom<D>, N>& frames) {
 }
 
 template <int D, std::size_t N>
-Result<Motion<D>> checked_solve(Method m, const std::vector<Vertices<D>>& poses) {
+Result<ClosedFormMotion<D>> checked_solve(Method m, const std::vector<Vertices<D>>& poses) {
   std::array<const Vertices<D>*, N> pointers;
   for (std::size_t i = 0; i < N; ++i) pointers[i] = &poses.at(i);
   const auto f = frames_of<D, N>(pointers);
   if (!f) return f.failure();
   const double scale = configuration_scale<D>(poses);
-  Result<Motion<D>> r = unchecked_solve<D, N>(m, *f);
+  Result<ClosedFormMotion<D>> r = unchecked_solve<D, N>(m, *f);
   if (!r) return r;
   // Most solves pass at the first test; the frame conditions are formed only when needed.
   const double residual = pose_residual<D>(*r, poses, scale);
@@ -372,7 +380,7 @@ Result<Motion<D>> checked_solve(Method m, const std::vector<Vertices<D>>& poses)
   std::array<Hom<D>, N> rigid;
   rigid[0] = x;
   for (std::size_t i = 1; i < N; ++i) rigid[i] = right_divided<D>((*f)[i], r0);
-  Result<Motion<D>> again = unchecked_solve<D, N>(m, rigid);
+  Result<ClosedFormMotion<D>> again = unchecked_solve<D, N>(m, rigid);
   double second = HUGE_VAL;
   if (again) {
     again.value().reframe((*f)[0], r0);
@@ -401,29 +409,38 @@ Result<Motion<D>> checked_solve(Method m, const std::vector<Vertices<D>>& poses)
 }  // namespace
 
 template <int D>
-Result<Motion<D>> solve_sam(const Vertices<D>& p0, const Vertices<D>& p1) {
+Result<ClosedFormMotion<D>> unchecked_sam(const Vertices<D>& p0, const Vertices<D>& p1) {
   const auto f = frames_of<D, 2>({&p0, &p1});
   if (!f) return f.failure();
   return sam_of_frames<D>(*f);
 }
 
 template <int D>
-Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1) {
+Result<ClosedFormMotion<D>> unchecked_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1) {
   const auto f = frames_of<D, 2>({&p0, &p1});
   if (!f) return f.failure();
   return uam_rest_of_frames<D>(*f);
 }
 
 template <int D>
-Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
-                                const Vertices<D>& p1) {
+Result<ClosedFormMotion<D>> unchecked_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
+                                              const Vertices<D>& p1) {
   const auto f = frames_of<D, 3>({&p0, &pm, &p1});
   if (!f) return f.failure();
   return uam_mid_of_frames<D>(*f);
 }
 
+// invalid-input unless `poses` holds pose_count(m) poses.
+std::optional<Failure> wrong_pose_count(Method m, std::size_t count) {
+  if (count == static_cast<std::size_t>(pose_count(m))) return std::nullopt;
+  return Failure{Reason::kInvalidInput, std::string(method_name(m)) + " takes " +
+                                            std::to_string(pose_count(m)) + " poses, not " +
+                                            std::to_string(count)};
+}
+
 template <int D>
 std::optional<Failure> classify(Method m, const std::vector<Vertices<D>>& poses) {
+  if (auto fail = wrong_pose_count(m, poses.size())) return fail;
   Hom<D> x;
   if (m == Method::kUamMid) {
     const auto f = frames_of<D, 3>({&poses.at(0), &poses.at(1), &poses.at(2)});
@@ -441,17 +458,20 @@ std::optional<Failure> classify(Method m, const std::vector<Vertices<D>>& poses)
 }
 
 template <int D>
-Result<Motion<D>> solve(Method m, const std::vector<Vertices<D>>& poses) {
+Result<ClosedFormMotion<D>> solve_closed_form(Method m, const std::vector<Vertices<D>>& poses) {
+  if (auto fail = wrong_pose_count(m, poses.size())) return *fail;
   if (m == Method::kUamMid) return checked_solve<D, 3>(m, poses);
   return checked_solve<D, 2>(m, poses);
 }
 
-#define UAM_INSTANTIATE(D)                                                              \
-  template Result<Motion<D>> solve_sam<D>(const Vertices<D>&, const Vertices<D>&);      \
-  template Result<Motion<D>> solve_uam_rest<D>(const Vertices<D>&, const Vertices<D>&); \
-  template Result<Motion<D>> solve_uam_mid<D>(const Vertices<D>&, const Vertices<D>&,   \
-                                              const Vertices<D>&);                      \
-  template Result<Motion<D>> solve<D>(Method, const std::vector<Vertices<D>>&);         \
+#define UAM_INSTANTIATE(D)                                                                       \
+  template Result<ClosedFormMotion<D>> unchecked_sam<D>(const Vertices<D>&, const Vertices<D>&); \
+  template Result<ClosedFormMotion<D>> unchecked_uam_rest<D>(const Vertices<D>&,                 \
+                                                             const Vertices<D>&);                \
+  template Result<ClosedFormMotion<D>> unchecked_uam_mid<D>(                                     \
+      const Vertices<D>&, const Vertices<D>&, const Vertices<D>&);                               \
+  template Result<ClosedFormMotion<D>> solve_closed_form<D>(Method,                              \
+                                                            const std::vector<Vertices<D>>&);    \
   template std::optional<Failure> classify<D>(Method, const std::vector<Vertices<D>>&);
 UAM_INSTANTIATE(2)
 UAM_INSTANTIATE(3)

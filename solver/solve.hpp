@@ -10,46 +10,33 @@
 
 namespace uam {
 
-enum class Method { kSam, kUamRest, kUamMid };
-
-/// "sam", "uam-rest", "uam-mid".
-const char* method_name(Method m);
-/// Number of poses the method interpolates (2 or 3).
-int pose_count(Method m);
-
 /// SAM: A(t) = G1^t = exp(t L), L = log G1 (principal), G1 = F0^-1 F1.
 /// Exists iff the linear part of G1 has no real eigenvalue in (-inf, 0] (docs/math.md).
 template <int D>
-Result<Motion<D>> solve_sam(const Vertices<D>& p0, const Vertices<D>& p1);
+Result<ClosedFormMotion<D>> unchecked_sam(const Vertices<D>& p0, const Vertices<D>& p1);
 
 /// UAM from rest (thesis case 1): A(0) = I, A'(0) = 0, A(1) = G1, so
 /// A(t) = cosh(t arccosh G1) = T_t(G1), K = (arccosh G1)^2 (principal).
 /// Exists iff the linear part of G1 has no real eigenvalue in (-inf, -1] (docs/math.md).
 template <int D>
-Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1);
+Result<ClosedFormMotion<D>> unchecked_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1);
 
 /// UAM through Gm = F0^-1 Fm at t = 1/2 (thesis case 2): with c = C(1/2) = Fm^-1 (F0 + F1) / 2
 /// (the doubling formula, docs/math.md), K = 4 arccosh(c)^2 and V = (Gm - c) S(1/2)^-1, so that
 /// A(t) = T_2t(c) + (Gm - c) U_2t-1(c). Exists iff the linear part of c has no real eigenvalue
 /// in (-inf, -1] (docs/math.md).
 template <int D>
-Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
-                                const Vertices<D>& p1);
-
-/// Existence alone, without building the motion: the failure solve() reports for a degenerate
-/// pose or an eigenvalue of G1 (or c) on the method's branch cut (docs/math.md), or nothing. (Range
-/// failures that only building the motion finds are not predicted.)
-template <int D>
-std::optional<Failure> classify(Method m, const std::vector<Vertices<D>>& poses);
+Result<ClosedFormMotion<D>> unchecked_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
+                                              const Vertices<D>& p1);
 
 /// Dispatch on the method: `poses` holds pose_count(m) poses. A motion is returned only if it
 /// reproduces its own poses (t = 0, 1, and 1/2 for uam-mid): within thresholds::kPoseResidual
 /// eps of their scale, or else, solved again in the rigid frame of the first pose, the closer
 /// of the two within the bound their conditioning allows (thresholds::kConditionedResidual).
 /// Otherwise the failure is ill-conditioned, with the residual in its message (invalid-input
-/// where the evaluation overflows double range). solve_sam, solve_uam_rest and solve_uam_mid
-/// are the unchecked first attempts.
+/// where the evaluation overflows double range). unchecked_sam, unchecked_uam_rest and
+/// unchecked_uam_mid are the unchecked first attempts.
 template <int D>
-Result<Motion<D>> solve(Method m, const std::vector<Vertices<D>>& poses);
+Result<ClosedFormMotion<D>> solve_closed_form(Method m, const std::vector<Vertices<D>>& poses);
 
 }  // namespace uam

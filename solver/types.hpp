@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <complex>
+#include <uam/uam.hpp>
 
 namespace uam {
 
@@ -12,17 +13,13 @@ using cplx = std::complex<double>;
 /// |Re z| + |Im z|: within sqrt 2 of |z|, without its hypot (sizes, bounds and series reach).
 inline double l1_size(cplx z) { return std::abs(z.real()) + std::abs(z.imag()); }
 
-/// Homogeneous (D+1)x(D+1) matrix: an affine frame or a relative motion
-/// [[linear, translation], [0, corner]] (corner 1 for frames and motions, 0 for velocities).
+/// Homogeneous (D+1)x(D+1) matrix (uam.hpp): a frame or relative motion (corner 1), or a
+/// velocity (corner 0).
 template <int D>
-using Hom = Eigen::Matrix<double, D + 1, D + 1>;
+using Hom = Homogeneous<D>;
 
 /// Linear DxD block of a homogeneous matrix.
 template <int D>
 using Lin = Eigen::Matrix<double, D, D>;
-
-/// A pose: D+1 vertices in R^D, one per column (a triangle in 2D, a tetrahedron in 3D).
-template <int D>
-using Vertices = Eigen::Matrix<double, D, D + 1>;
 
 }  // namespace uam

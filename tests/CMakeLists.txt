@@ -62,3 +62,14 @@ add_test(NAME DefaultExperimentSet.RunsEveryPart
 # The full default runs of the drivers take minutes under the sanitizers, whose build runs the
 # same code through the small gtest cases instead (scripts/test-sanitizers.sh skips "long").
 set_tests_properties(PropertySuite.DefaultRun DefaultExperimentSet.RunsEveryPart PROPERTIES LABELS long)
+
+# The installed package as a user consumes it: examples/ built against uam::uam from a prefix.
+add_test(NAME Package.ExamplesBuildAgainstTheInstalledPackage
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(Package.ExamplesBuildAgainstTheInstalledPackage PROPERTIES
+  PASS_REGULAR_EXPRESSION "largest miss of Pm at t = 1/2")
+
+# The public API alone: one translation unit with <uam/uam.hpp>, linked against uam::uam only.
+add_executable(uam_public_api_tests test_public_api.cpp)
+target_link_libraries(uam_public_api_tests PRIVATE uam::uam GTest::gtest_main uam_warnings)
+gtest_discover_tests(uam_public_api_tests DISCOVERY_TIMEOUT 60)

@@ -103,7 +103,7 @@ TEST(Adversarial, RegimeBoundaries2D) {
     const Vertices<2> p1 = pose_of(c.g1), pm = pose_of(c.gm, {0.1, 0.05});
     const std::vector<Vertices<2>> poses[] = {{kUnit, p1}, {kUnit, p1}, {kUnit, pm, p1}};
     for (int k = 0; k < 3; ++k) {
-      const auto motion = solve<2>(methods[k], poses[k]);
+      const auto motion = solve_closed_form<2>(methods[k], poses[k]);
       ASSERT_EQ(motion.ok(), c.exists[k])
           << c.name << " " << method_name(methods[k]) << "\nG1 =\n"
           << c.g1 << (motion ? "" : "\n" + motion.failure().message);
@@ -130,7 +130,7 @@ TEST(Adversarial, NearlyDegeneratePoses) {
   for (double factor : {0.5, 2.0}) {
     const double h = factor * thresholds::kDegeneratePose;  // sine of the angle at vertex 0
     const Vertices<2> flat = (Vertices<2>() << 0, 1, std::sqrt(1 - h * h), 0, 0, h).finished();
-    const auto r = solve_sam<2>(kUnit, flat);
+    const auto r = unchecked_sam<2>(kUnit, flat);
     if (factor < 1) {
       ASSERT_FALSE(r.ok());
       EXPECT_EQ(r.failure().reason, Reason::kDegeneratePose);
@@ -149,7 +149,7 @@ TEST(Adversarial, WorldVerticesOverflowIsReportedNotReturned) {
       2.210985859145582e-155, 0.0, 5.695865972306766e+120;
   p1 << 2.28933901177537e-309, 2.37625595937331e-309, 5.164499756173817e+120,  //
       5.164499756173817e+120, 0.0, 2.28933901177537e-309;
-  const auto r = solve<2>(Method::kSam, {p0, p1});
+  const auto r = solve_closed_form<2>(Method::kSam, {p0, p1});
   if (r.ok()) {
     EXPECT_TRUE(r->vertices(1.0).allFinite());
   } else {

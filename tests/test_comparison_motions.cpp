@@ -67,7 +67,7 @@ TYPED_TEST(ComparisonMotions, SplinesOfPosesOnOneSamAreThatSam) {
   sampling::ConfigurationSampler<D> s(testing::test_seed() + 37 * D);
   for (int trial = 0; trial < 20; ++trial) {
     const auto ends = random_poses<D>(s, 2);
-    const auto sam = solve_sam<D>(ends[0], ends[1]);
+    const auto sam = unchecked_sam<D>(ends[0], ends[1]);
     ASSERT_TRUE(sam.ok());
     for (const std::string name : {"bisam", "polysam-four-point", "polysam"}) {
       const int n = name == "bisam" ? 3 : 5;
@@ -86,7 +86,7 @@ TYPED_TEST(ComparisonMotions, ClosedFormsBehindTheInterfaceAreTheSolversMotions)
   constexpr int D = TypeParam::value;
   sampling::ConfigurationSampler<D> s(testing::test_seed() + 41 * D);
   const auto poses = random_poses<D>(s, 3);
-  const auto direct = solve<D>(Method::kUamMid, poses);
+  const auto direct = solve_closed_form<D>(Method::kUamMid, poses);
   const auto wrapped = make_motion<D>("uam-mid", poses);
   ASSERT_TRUE(direct.ok() && wrapped.ok());
   for (double t : {-0.2, 0.3, 1.4}) EXPECT_EQ((*wrapped)->pose(t), direct->pose(t));

@@ -30,12 +30,12 @@ Vertices<2> linear_image(const Eigen::Matrix2d& m) {
 // K with cosh(sqrt K) = G1, contrary to the thesis's remark that case 1 always exists.
 TEST(Existence, CounterexampleHasNoUamFromRest) {
   const Vertices<2> p1 = linear_image(Eigen::Vector2d(-2.0, -0.5).asDiagonal());
-  const auto rest = solve_uam_rest<2>(kTriangle, p1);
+  const auto rest = unchecked_uam_rest<2>(kTriangle, p1);
   ASSERT_FALSE(rest.ok());
   EXPECT_EQ(rest.failure().reason, Reason::kNoRealSolution);
   EXPECT_NE(rest.failure().message.find("-2"), std::string::npos) << rest.failure().message;
   EXPECT_NE(rest.failure().message.find("(-inf, -1]"), std::string::npos);
-  const auto sam = solve_sam<2>(kTriangle, p1);
+  const auto sam = unchecked_sam<2>(kTriangle, p1);
   ASSERT_FALSE(sam.ok());
   EXPECT_EQ(sam.failure().reason, Reason::kNoRealSolution);
   EXPECT_NE(sam.failure().message.find("(-inf, 0]"), std::string::npos);
@@ -44,8 +44,8 @@ TEST(Existence, CounterexampleHasNoUamFromRest) {
 // Eigenvalues in (-1, 0): no SAM, but a UAM from rest (arccosh^2 is analytic there).
 TEST(Existence, NegativeEigenvaluesAboveMinusOneAdmitUamFromRestOnly) {
   const Vertices<2> p1 = linear_image(Eigen::Vector2d(-0.5, -0.25).asDiagonal());
-  EXPECT_FALSE(solve_sam<2>(kTriangle, p1).ok());
-  const auto rest = solve_uam_rest<2>(kTriangle, p1);
+  EXPECT_FALSE(unchecked_sam<2>(kTriangle, p1).ok());
+  const auto rest = unchecked_uam_rest<2>(kTriangle, p1);
   ASSERT_TRUE(rest.ok()) << rest.failure().message;
   EXPECT_LT((rest->vertices(1.0) - p1).cwiseAbs().maxCoeff(), 1e-14);
 }
@@ -59,20 +59,20 @@ TEST(Existence, ExactHalfTurnIsReportedAtTheBranchPoint) {
   const Vertices<2> unit = (Vertices<2>() << 0, 1, 0, 0, 0, 1).finished();
   const Vertices<2> unit_turned = (Vertices<2>() << 1, 0, 1, 1, 1, 0).finished();
   for (const auto& [a, b] : {std::pair{unit, unit_turned}, std::pair{kTriangle, p1}}) {
-    const auto r = solve_uam_rest<2>(a, b);
+    const auto r = unchecked_uam_rest<2>(a, b);
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.failure().reason, Reason::kNoRealSolution);
   }
-  const auto rest = solve_uam_rest<2>(kTriangle, p1);
+  const auto rest = unchecked_uam_rest<2>(kTriangle, p1);
   ASSERT_FALSE(rest.ok());
   EXPECT_EQ(rest.failure().reason, Reason::kNoRealSolution);
   EXPECT_NE(rest.failure().message.find("branch point"), std::string::npos)
       << rest.failure().message;
   EXPECT_NE(rest.failure().message.find("half turn"), std::string::npos);
-  EXPECT_FALSE(solve_sam<2>(kTriangle, p1).ok());
+  EXPECT_FALSE(unchecked_sam<2>(kTriangle, p1).ok());
   // Through a quarter turn the UAM exists: c has eigenvalues 0 (docs/math.md doubling formula).
   const Vertices<2> pm = linear_image(Eigen::Rotation2Dd(std::numbers::pi / 2).toRotationMatrix());
-  const auto mid = solve_uam_mid<2>(kTriangle, pm, p1);
+  const auto mid = unchecked_uam_mid<2>(kTriangle, pm, p1);
   ASSERT_TRUE(mid.ok()) << mid.failure().message;
   EXPECT_LT((mid->vertices(1.0) - p1).cwiseAbs().maxCoeff(), 1e-14);
 }
@@ -81,7 +81,7 @@ TEST(Existence, ExactHalfTurnIsReportedAtTheBranchPoint) {
 TEST(Existence, UamMidFailsOnTheCutOfC) {
   // G1 = I, Gm = -I/2 ... c = Gm^-1 (I + G1) / 2 = -2 I: on the cut.
   const Vertices<2> pm = linear_image(-0.5 * Eigen::Matrix2d::Identity());
-  const auto mid = solve_uam_mid<2>(kTriangle, pm, linear_image(Eigen::Matrix2d::Identity()));
+  const auto mid = unchecked_uam_mid<2>(kTriangle, pm, linear_image(Eigen::Matrix2d::Identity()));
   ASSERT_FALSE(mid.ok());
   EXPECT_EQ(mid.failure().reason, Reason::kNoRealSolution);
   EXPECT_NE(mid.failure().message.find("c = "), std::string::npos) << mid.failure().message;
@@ -93,16 +93,16 @@ TEST(Existence, DegeneratePosesAreReported) {
   const Vertices<3> coplanar = (Vertices<3>() << 0, 1, 0, 1, 0, 0, 1, 1, 0, 0, 0, 0).finished();
   for (const auto& bad : {collinear, coincident}) {
     for (Method m : {Method::kSam, Method::kUamRest}) {
-      const auto r = solve<2>(m, {kTriangle, bad});
+      const auto r = solve_closed_form<2>(m, {kTriangle, bad});
       ASSERT_FALSE(r.ok());
       EXPECT_EQ(r.failure().reason, Reason::kDegeneratePose);
       EXPECT_NE(r.failure().message.find("pose 1"), std::string::npos) << r.failure().message;
     }
-    const auto mid = solve_uam_mid<2>(kTriangle, bad, kTriangle);
+    const auto mid = unchecked_uam_mid<2>(kTriangle, bad, kTriangle);
     ASSERT_FALSE(mid.ok());
     EXPECT_EQ(mid.failure().reason, Reason::kDegeneratePose);
   }
-  const auto r3 = solve_sam<3>(coplanar, kTetrahedron);
+  const auto r3 = unchecked_sam<3>(coplanar, kTetrahedron);
   ASSERT_FALSE(r3.ok());
   EXPECT_EQ(r3.failure().reason, Reason::kDegeneratePose);
   EXPECT_NE(r3.failure().message.find("coplanar"), std::string::npos);
@@ -112,7 +112,7 @@ TEST(Existence, DegeneratePosesAreReported) {
 TEST(Existence, DegeneracyIsJudgedIndependentlyOfSize) {
   for (double s : {1e-150, 1e-6, 1e6, 1e150}) {
     const auto r =
-        solve_uam_mid<3>(s * kTetrahedron, s * (1.1 * kTetrahedron), s * (1.3 * kTetrahedron));
+        unchecked_uam_mid<3>(s * kTetrahedron, s * (1.1 * kTetrahedron), s * (1.3 * kTetrahedron));
     ASSERT_TRUE(r.ok()) << s << ": " << r.failure().message;
     EXPECT_TRUE(r->vertices(0.5).allFinite());
   }
@@ -123,7 +123,7 @@ TEST(Existence, NonFiniteCoordinatesAreInvalidInput) {
        {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     Vertices<2> p = kTriangle;
     p(1, 2) = bad;
-    const auto r = solve_sam<2>(kTriangle, p);
+    const auto r = unchecked_sam<2>(kTriangle, p);
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.failure().reason, Reason::kInvalidInput);
   }
@@ -164,8 +164,8 @@ void check_existence_against_eigen_solver(unsigned seed) {
                mid_cut = on_cut(c, -1.0, &near);
     if (near) continue;
     ++total;
-    const bool sam = solve_sam<D>(p0, p1).ok(), rest = solve_uam_rest<D>(p0, p1).ok(),
-               mid = solve_uam_mid<D>(p0, pm, p1).ok();
+    const bool sam = unchecked_sam<D>(p0, p1).ok(), rest = unchecked_uam_rest<D>(p0, p1).ok(),
+               mid = unchecked_uam_mid<D>(p0, pm, p1).ok();
     ASSERT_EQ(sam, !sam_cut) << "sam, sample " << i;
     ASSERT_EQ(rest, !rest_cut) << "uam-rest, sample " << i;
     ASSERT_EQ(mid, !mid_cut) << "uam-mid, sample " << i;
@@ -197,12 +197,12 @@ TEST(Existence, PosesTooDifferentInSizeAreReported) {
   const Vertices<3> unit = (Vertices<3>() << 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1).finished();
   const Vertices<3> tiny = 1.35675105885e-312 * unit;
   for (Method m : {Method::kSam, Method::kUamRest}) {
-    const auto r = solve<3>(m, {tiny, unit});
+    const auto r = solve_closed_form<3>(m, {tiny, unit});
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.failure().reason, Reason::kInvalidInput);
     EXPECT_NE(r.failure().message.find("overflows"), std::string::npos) << r.failure().message;
   }
-  const auto mid = solve_uam_mid<3>(tiny, unit, unit);
+  const auto mid = unchecked_uam_mid<3>(tiny, unit, unit);
   ASSERT_FALSE(mid.ok());
   EXPECT_EQ(mid.failure().reason, Reason::kInvalidInput);
 }
@@ -225,7 +225,7 @@ void classify_matches_solve(unsigned seed) {
       for (Method m : {Method::kSam, Method::kUamRest, Method::kUamMid}) {
         std::vector<Vertices<D>> poses = {c.p0, c.p1};
         if (m == Method::kUamMid) poses = {c.p0, c.pm, c.p1};
-        const auto motion = solve<D>(m, poses);
+        const auto motion = solve_closed_form<D>(m, poses);
         const auto verdict = classify<D>(m, poses);
         ++compared;
         ASSERT_EQ(motion.ok(), !verdict.has_value())

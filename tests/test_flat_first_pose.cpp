@@ -33,7 +33,7 @@ TEST(FlatFirstPose, PencilMotionMatchesHighPrecisionAlongTheMotion) {
     const auto c = s.sample(sampling::Regime::kGeneric);
     const Vertices<3> p1 = c.p1;
     for (const Method m : {Method::kSam, Method::kUamRest}) {
-      const auto motion = solve<3>(m, {p0, p1});
+      const auto motion = solve_closed_form<3>(m, {p0, p1});
       if (!motion) continue;
       pencil += motion->uses_pencil();
       std::string why;

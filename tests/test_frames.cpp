@@ -17,7 +17,8 @@ namespace {
 constexpr double kFrameAgreement = 1e-12;
 
 template <int D>
-double worst_frame_error(const Motion<D>& m, std::size_t n, std::size_t stride, double scale) {
+double worst_frame_error(const ClosedFormMotion<D>& m, std::size_t n, std::size_t stride,
+                         double scale) {
   std::vector<Hom<D>> frames(n);
   uniform_frames<D>(m, 0.0, 1.0, n, frames.data());
   double worst = 0.0;
@@ -40,7 +41,7 @@ void frames_match(unsigned seed) {
       const Method method = methods[i % 3];
       std::vector<Vertices<D>> poses = {c.p0, c.p1};
       if (method == Method::kUamMid) poses = {c.p0, c.pm, c.p1};
-      const auto m = solve<D>(method, poses);
+      const auto m = solve_closed_form<D>(method, poses);
       if (!m) continue;
       const double scale = sampling::scale_of<D>(poses);
       const double small = worst_frame_error<D>(*m, 1000, 1, scale);
@@ -64,7 +65,7 @@ TEST(UniformFrames, MatchDirectEvaluation3D) { frames_match<3>(testing::test_see
 TEST(UniformFrames, OneAndZeroFrames) {
   sampling::ConfigurationSampler<2> sampler(testing::test_seed() + 93);
   const auto c = sampler.sample(sampling::Regime::kGeneric);
-  const auto m = solve<2>(Method::kUamMid, {c.p0, c.pm, c.p1});
+  const auto m = solve_closed_form<2>(Method::kUamMid, {c.p0, c.pm, c.p1});
   ASSERT_TRUE(m.ok());
   Hom<2> one;
   uniform_frames<2>(*m, 0.3, 0.9, 1, &one);

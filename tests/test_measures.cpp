@@ -40,7 +40,7 @@ TEST(Measures, SamHasZeroUnsteadinessAndConstantLocalAcceleration) {
     const auto c = s.sample(sampling::Regime::kGeneric);
     const auto m = make_motion<2>("sam", {c.p0, c.p1});
     if (!m) continue;
-    const auto& cf = dynamic_cast<const ClosedFormMotion<2>&>(**m);
+    const auto& cf = dynamic_cast<const NamedClosedForm<2>&>(**m);
     const double l2 = std::max(1.0, cf.motion().local_velocity().squaredNorm());
     const MotionMeasures analytic = measure_motion<2>(**m);
     EXPECT_TRUE(analytic.analytic);
@@ -60,7 +60,7 @@ TEST(Measures, UamHasConstantLocalAccelerationButIsUnsteady) {
     const auto c = s.sample(sampling::Regime::kGeneric);
     const auto m = make_motion<3>("uam-mid", {c.p0, c.pm, c.p1});
     if (!m) continue;
-    const auto& cf = dynamic_cast<const ClosedFormMotion<3>&>(**m);
+    const auto& cf = dynamic_cast<const NamedClosedForm<3>&>(**m);
     const double k = std::max(1.0, cf.motion().local_acceleration().norm());
     const MotionMeasures analytic = measure_motion<3>(**m);
     EXPECT_LT(analytic.accel_deviation_max, 1e-11 * k);

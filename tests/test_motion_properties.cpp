@@ -66,7 +66,7 @@ TYPED_TEST(MotionPropertiesD, ReproducesTheGivenPoses) {
       for (int i = 0; i < kSamples; ++i) {
         const auto c = this->sampler.sample(r);
         const auto poses = poses_for<D>(c, m);
-        const auto motion = solve<D>(m, poses);
+        const auto motion = solve_closed_form<D>(m, poses);
         if (!motion) {
           ASSERT_EQ(motion.failure().reason, Reason::kNoRealSolution) << motion.failure().message;
           continue;
@@ -87,8 +87,9 @@ TYPED_TEST(MotionPropertiesD, ReproducesTheGivenPoses) {
     }
 }
 
-// A uam-mid motion rebuilt from its K, V, Gm and G1 (Motion::accelerated_through_midpoint, on
-// the eigenbasis where that applies, else by divided differences) is the solved one.
+// A uam-mid motion rebuilt from its K, V, Gm and G1
+// (ClosedFormMotion::accelerated_through_midpoint, on the eigenbasis where that applies, else by
+// divided differences) is the solved one.
 TYPED_TEST(MotionPropertiesD, MidpointMotionFromItsAccelerationIsTheSolvedOne) {
   constexpr int D = TypeParam::value;
   int on_basis = 0;
@@ -97,11 +98,11 @@ TYPED_TEST(MotionPropertiesD, MidpointMotionFromItsAccelerationIsTheSolvedOne) {
     for (int i = 0; i < kSamples / 4; ++i) {
       const auto c = this->sampler.sample(r);
       const auto poses = poses_for<D>(c, Method::kUamMid);
-      const auto motion = solve<D>(Method::kUamMid, poses);
+      const auto motion = solve_closed_form<D>(Method::kUamMid, poses);
       if (!motion || motion->uses_pencil()) continue;
       const Hom<D> f0 = motion->world_from_local0();
       const Hom<D> gm = f0.inverse() * motion->pose(0.5), g1 = f0.inverse() * motion->pose(1.0);
-      const auto rebuilt = Motion<D>::accelerated_through_midpoint(
+      const auto rebuilt = ClosedFormMotion<D>::accelerated_through_midpoint(
           f0, motion->local_acceleration(), motion->initial_velocity(), gm, g1, true);
       on_basis += rebuilt.uses_eigenbasis();
       const double scale = sampling::scale_of<D>(poses);
@@ -127,7 +128,7 @@ TYPED_TEST(MotionPropertiesD, AgreesWithQuadPrecisionSeries) {
       for (int i = 0; i < kSamples / 4; ++i) {
         const auto c = this->sampler.sample(r);
         const auto poses = poses_for<D>(c, m);
-        const auto motion = solve<D>(m, poses);
+        const auto motion = solve_closed_form<D>(m, poses);
         if (!motion) continue;
         const Hom<D> k = motion->local_acceleration(), v = motion->initial_velocity();
         for (double t : {-0.25, 0.3, 0.5, 1.0, 1.5}) {
@@ -163,7 +164,7 @@ TYPED_TEST(MotionPropertiesD, LocalAccelerationIsConstantByFiniteDifferences) {
     for (Method m : kMethods)
       for (int i = 0; i < kSamples / 4; ++i) {
         const auto c = this->sampler.sample(r);
-        const auto motion = solve<D>(m, poses_for<D>(c, m));
+        const auto motion = solve_closed_form<D>(m, poses_for<D>(c, m));
         if (!motion) continue;
         const Hom<D> k = motion->local_acceleration();
         for (double t : {-0.5, 0.0, 0.4, 1.0, 1.3}) {
@@ -205,8 +206,8 @@ TYPED_TEST(MotionPropertiesD, UamMidIsReversibleAndUamRestIsNot) {
   for (Regime r : {Regime::kGeneric, Regime::kRotation, Regime::kShear, Regime::kRotationScaling})
     for (int i = 0; i < kSamples; ++i) {
       const auto c = this->sampler.sample(r);
-      const auto forward = solve_uam_mid<D>(c.p0, c.pm, c.p1);
-      const auto backward = solve_uam_mid<D>(c.p1, c.pm, c.p0);
+      const auto forward = unchecked_uam_mid<D>(c.p0, c.pm, c.p1);
+      const auto backward = unchecked_uam_mid<D>(c.p1, c.pm, c.p0);
       ASSERT_EQ(forward.ok(), backward.ok()) << regime_name(r);
       if (forward) {
         const double scale = sampling::scale_of<D>({c.p0, c.pm, c.p1});
@@ -216,8 +217,8 @@ TYPED_TEST(MotionPropertiesD, UamMidIsReversibleAndUamRestIsNot) {
           ASSERT_LT(err, 10 * kTolerance) << regime_name(r) << " t=" << t;
         }
       }
-      const auto rest = solve_uam_rest<D>(c.p0, c.p1);
-      const auto rest_back = solve_uam_rest<D>(c.p1, c.p0);
+      const auto rest = unchecked_uam_rest<D>(c.p0, c.p1);
+      const auto rest_back = unchecked_uam_rest<D>(c.p1, c.p0);
       if (rest && rest_back && r != Regime::kRotation) {
         ++rest_pairs;
         const double scale = sampling::scale_of<D>({c.p0, c.p1});
@@ -245,8 +246,8 @@ TYPED_TEST(MotionPropertiesD, IsAffineInvariant) {
         const auto poses = poses_for<D>(c, m);
         std::vector<Vertices<D>> mapped;
         for (const auto& p : poses) mapped.push_back(map(p));
-        const auto a = solve<D>(m, poses);
-        const auto b = solve<D>(m, mapped);
+        const auto a = solve_closed_form<D>(m, poses);
+        const auto b = solve_closed_form<D>(m, mapped);
         ASSERT_EQ(a.ok(), b.ok()) << regime_name(r) << " " << method_name(m);
         if (!a) continue;
         const double scale = sampling::scale_of<D>(mapped);
@@ -265,10 +266,10 @@ TYPED_TEST(MotionPropertiesD, UamMidThroughTheSamMidpointIsTheSam) {
                    Regime::kRotationScaling, Regime::kNearIdentity, Regime::kTranslation})
     for (int i = 0; i < kSamples / 2; ++i) {
       const auto c = this->sampler.sample(r);
-      const auto sam = solve_sam<D>(c.p0, c.p1);
+      const auto sam = unchecked_sam<D>(c.p0, c.p1);
       if (!sam) continue;
       const Vertices<D> mid = sam->vertices(0.5);
-      const auto uam = solve_uam_mid<D>(c.p0, mid, c.p1);
+      const auto uam = unchecked_uam_mid<D>(c.p0, mid, c.p1);
       ASSERT_TRUE(uam.ok()) << regime_name(r) << ": " << uam.failure().message;
       const double scale = sampling::scale_of<D>({c.p0, c.p1});
       for (double t : {-0.5, 0.1, 0.3, 0.7, 1.0, 1.5})

@@ -55,7 +55,7 @@ Tally compare_regime(sampling::Regime regime, int count, unsigned seed, double t
     for (int k = 0; k < 3; ++k) {
       std::vector<Vertices<D>> poses = {c.p0, c.p1};
       if (k == 2) poses = {c.p0, c.pm, c.p1};
-      const auto ours = solve<D>(methods[k], poses);
+      const auto ours = solve_closed_form<D>(methods[k], poses);
       std::string why;
       const std::vector<reference::DynamicMatrix> dyn(poses.begin(), poses.end());
       const auto truth = reference::high_precision_solve(k, dyn, &why);
@@ -143,7 +143,7 @@ void compare_structured(unsigned seed) {
       if (k == 2) poses = {c.p0, c.pm, c.p1};
       const std::string where = std::string(method_name(methods[k])) + " " +
                                 sampling::structured_map_name(map) + " #" + std::to_string(i);
-      const auto ours = solve<D>(methods[k], poses);
+      const auto ours = solve_closed_form<D>(methods[k], poses);
       if (!ours && ours.failure().reason == Reason::kIllConditioned) {
         ++declined;
         continue;

@@ -27,7 +27,8 @@ void recovery(int method, unsigned seed, int count) {
     const auto c = sampler.sample(sampling::Regime::kGeneric);
     std::vector<Vertices<D>> poses = {c.p0, c.p1};
     if (method == 2) poses = {c.p0, c.pm, c.p1};
-    const auto closed = solve<D>(method == 2 ? Method::kUamMid : Method::kUamRest, poses);
+    const auto closed =
+        solve_closed_form<D>(method == 2 ? Method::kUamMid : Method::kUamRest, poses);
     if (!closed) continue;
     ++attempted;
     const auto fit = reference::fit_motion<D>(method, poses);
@@ -92,7 +93,7 @@ TEST(ReferenceLeastSquares, MultistartFindsSeveralUamsThroughTheSamePoses) {
     EXPECT_LT(b.ode_misfit, 1e-9);
   }
   // The smallest is the principal branch, the closed form's.
-  const auto closed = solve<2>(Method::kUamMid, {p0, pm, p1});
+  const auto closed = solve_closed_form<2>(Method::kUamMid, {p0, pm, p1});
   ASSERT_TRUE(closed.ok());
   EXPECT_LT((branches[0].fit.k - closed->local_acceleration()).cwiseAbs().maxCoeff(), 1e-8);
 }

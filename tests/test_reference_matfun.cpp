@@ -38,7 +38,7 @@ void closed_form_against_matfun(unsigned seed) {
       const int k = i % 3;
       std::vector<Vertices<D>> poses = {c.p0, c.p1};
       if (k == 2) poses = {c.p0, c.pm, c.p1};
-      const auto ours = solve<D>(methods[k], poses);
+      const auto ours = solve_closed_form<D>(methods[k], poses);
       std::vector<reference::DynamicMatrix> dyn(poses.begin(), poses.end());
       std::string why;
       const auto ref = reference::matfun_solve(k, dyn, &why);

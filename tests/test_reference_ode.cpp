@@ -48,7 +48,7 @@ void closed_form_against_ode(unsigned seed) {
     const std::vector<Vertices<D>> poses = m == Method::kUamMid
                                                ? std::vector<Vertices<D>>{c.p0, c.pm, c.p1}
                                                : std::vector<Vertices<D>>{c.p0, c.p1};
-    const auto motion = solve<D>(m, poses);
+    const auto motion = solve_closed_form<D>(m, poses);
     if (!motion) continue;
     ++compared;
     const auto integrated = reference::integrate_motion<D>(motion->local_acceleration(),

@@ -70,7 +70,7 @@ void check_family(unsigned seed) {
                                     (perturb ? " perturbed " : " exact ") + std::to_string(i);
           for (Method m : kMethods) {
             const auto poses = poses_for<D>(c, m);
-            const Result<Motion<D>> motion = solve<D>(m, poses);
+            const Result<ClosedFormMotion<D>> motion = solve_closed_form<D>(m, poses);
             Count& count = counts[sampling::structured_map_name(map)];
             ++count.motions;
             if (!motion) {
@@ -153,7 +153,7 @@ TEST(StructuredFamily, TheReportedShearsMeetTheirPoses) {
   Vertices<2> p0, p1;
   p0 << 1.1875, -0.4375, 0.8125, -1.0, 2.1875, 0.0;
   p1 << -0.4375, 3.1171875, 0.8125, -1.0, 2.1875, 0.0;
-  const auto sam = solve<2>(Method::kSam, {p0, p1});
+  const auto sam = solve_closed_form<2>(Method::kSam, {p0, p1});
   ASSERT_TRUE(sam.ok());
   // A pure shear (x' = x + 1.625 y): its SAM moves every vertex on a straight line.
   for (double t : {0.0, 0.25, 0.5, 1.0, 1.5})
@@ -163,7 +163,7 @@ TEST(StructuredFamily, TheReportedShearsMeetTheirPoses) {
   Vertices<2> q0, q1;
   q0 << 0.6875, -2.375, -2.25, 2.625, 0.875, 0.5;
   q1 << -4.5625, -4.125, -3.25, 2.4375, 0.6875, 0.3125;
-  const auto rest = solve<2>(Method::kUamRest, {q0, q1});
+  const auto rest = solve_closed_form<2>(Method::kUamRest, {q0, q1});
   ASSERT_TRUE(rest.ok());
   const double scale = configuration_scale<2>({q0, q1});
   EXPECT_LE((rest->vertices(1.0) - q1).cwiseAbs().maxCoeff(), 1e-13 * scale);
@@ -180,7 +180,7 @@ TEST(StructuredFamily, AShearSeenFromAPoorlyShapedPoseMeetsItsPoses) {
   p1 << -2.875, -2.5625, -0.3125, 2.6875, -4.265625, -4.0234375, 2.0703125, 9.0703125, -2.8125,
       1.375, -1.9375, 2.3125;
   for (Method m : {Method::kSam, Method::kUamRest}) {
-    const auto motion = solve<3>(m, {p0, p1});
+    const auto motion = solve_closed_form<3>(m, {p0, p1});
     ASSERT_TRUE(motion.ok()) << method_name(m);
     EXPECT_LE((motion->vertices(1.0) - p1).cwiseAbs().maxCoeff(), 1e-11) << method_name(m);
   }
@@ -196,7 +196,7 @@ TEST(StructuredFamily, AClusterStraddlingTheBranchPointIsOnTheCut) {
   p1 << -3.0509259259213906, -0.31520061728542903, -2.2472993827113661, -3.0102237654299762,
       -3.4120370370364395, 3.9336419753123901, -2.5898919753100547, 1.8202160493877608,
       -3.490740740735673, 3.5061728395067431, -1.8186728395051268, 1.2376543209927031;
-  const auto rest = solve<3>(Method::kUamRest, {p0, p1});
+  const auto rest = solve_closed_form<3>(Method::kUamRest, {p0, p1});
   ASSERT_FALSE(rest.ok());
   EXPECT_EQ(rest.failure().reason, Reason::kNoRealSolution) << rest.failure().message;
 }

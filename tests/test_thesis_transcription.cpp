@@ -26,7 +26,7 @@ TEST(ThesisTranscription, Case1AgreesWithTheRobustFormOnGenericConfigurations) {
   for (int i = 0; i < 500; ++i) {
     const auto c = sampler.sample(sampling::Regime::kGeneric);
     const reference::ThesisCase1 thesis(c.p0, c.p1);
-    const auto robust = solve<2>(Method::kUamRest, {c.p0, c.p1});
+    const auto robust = solve_closed_form<2>(Method::kUamRest, {c.p0, c.p1});
     ASSERT_TRUE(thesis.ok()) << thesis.breakdown().equation << ": " << thesis.breakdown().reason;
     if (!robust) {
       // Where no real UAM exists the printed formulas still answer, with complex K.
@@ -77,7 +77,7 @@ TEST(ThesisTranscription, Case1BreaksDownWhereItsFormulasDivideByZero) {
   };
   for (const Case& c : cases) {
     const Vertices<2> p1 = moved_unit(c.g);
-    ASSERT_TRUE(solve<2>(Method::kUamRest, {unit, p1}).ok()) << c.what;
+    ASSERT_TRUE(solve_closed_form<2>(Method::kUamRest, {unit, p1}).ok()) << c.what;
     const reference::ThesisCase1 thesis(unit, p1);
     EXPECT_FALSE(thesis.ok()) << c.what;
     // lambda = 0 to rounding leaves the double integrals' 1/lambda^2 at 1e16: the 6 x 6 system
@@ -95,7 +95,7 @@ double printed_error(const Eigen::Matrix2d& g) {
   const Vertices<2> unit = (Vertices<2>() << 0, 1, 0, 0, 0, 1).finished();
   const Vertices<2> p1 = moved_unit(g);
   const reference::ThesisCase1 thesis(unit, p1);
-  const auto robust = solve<2>(Method::kUamRest, {unit, p1});
+  const auto robust = solve_closed_form<2>(Method::kUamRest, {unit, p1});
   if (!thesis.ok() || !robust.ok()) return HUGE_VAL;
   double err = 0.0;
   for (double t : {0.25, 0.5, 0.75})
@@ -136,7 +136,7 @@ TEST(ThesisTranscription, Case1ReturnsComplexCoefficientsWhereNoRealUamExists) {
   Eigen::Matrix2d g;
   g << -2.0, 0.3, 0.2, -0.5;
   const Vertices<2> p1 = moved_unit(g);
-  EXPECT_FALSE(solve<2>(Method::kUamRest, {unit, p1}).ok());
+  EXPECT_FALSE(solve_closed_form<2>(Method::kUamRest, {unit, p1}).ok());
   const reference::ThesisCase1 thesis(unit, p1);
   ASSERT_TRUE(thesis.ok());
   EXPECT_GT(thesis.imaginary_part(), 0.1);
@@ -151,7 +151,7 @@ TEST(ThesisTranscription, Case2AgreesWithTheRobustFormOnlyWithTheErrataCorrected
   double worst = 0.0, printed_best = HUGE_VAL;
   for (int i = 0; i < 500; ++i) {
     const auto c = sampler.sample(sampling::Regime::kGeneric);
-    const auto robust = solve<2>(Method::kUamMid, {c.p0, c.pm, c.p1});
+    const auto robust = solve_closed_form<2>(Method::kUamMid, {c.p0, c.pm, c.p1});
     const reference::ThesisCase2 corrected(c.p0, c.pm, c.p1, reference::Printing::kCorrected);
     const reference::ThesisCase2 printed(c.p0, c.pm, c.p1, reference::Printing::kAsPrinted);
     if (!robust) continue;
@@ -188,7 +188,7 @@ TEST(ThesisTranscription, Case2BreaksDownOnDiagonalMotionsAndGoesComplexWithoutA
   const Vertices<2> unit = (Vertices<2>() << 0, 1, 0, 0, 0, 1).finished();
   const Vertices<2> pm = moved_unit(Eigen::Vector2d(1.5, 2.0).asDiagonal().toDenseMatrix());
   const Vertices<2> p1 = moved_unit(Eigen::Vector2d(2.0, 3.0).asDiagonal().toDenseMatrix());
-  ASSERT_TRUE(solve<2>(Method::kUamMid, {unit, pm, p1}).ok());
+  ASSERT_TRUE(solve_closed_form<2>(Method::kUamMid, {unit, pm, p1}).ok());
   const reference::ThesisCase2 diagonal(unit, pm, p1, reference::Printing::kCorrected);
   EXPECT_FALSE(diagonal.ok());
   EXPECT_EQ(diagonal.breakdown().equation, "5.62") << diagonal.breakdown().reason;
@@ -200,7 +200,7 @@ TEST(ThesisTranscription, Case2BreaksDownOnDiagonalMotionsAndGoesComplexWithoutA
   gm << 1.0, 0.1, 0.05, 1.0;
   g1 = p * Eigen::Vector2d(-4.0, -0.5).asDiagonal() * p.inverse();
   const Vertices<2> q = moved_unit(gm), f = moved_unit(g1);
-  ASSERT_FALSE(solve<2>(Method::kUamMid, {unit, q, f}).ok());
+  ASSERT_FALSE(solve_closed_form<2>(Method::kUamMid, {unit, q, f}).ok());
   const reference::ThesisCase2 complex_answer(unit, q, f, reference::Printing::kCorrected);
   ASSERT_TRUE(complex_answer.ok()) << complex_answer.breakdown().reason;
   EXPECT_GT(complex_answer.imaginary_part(), 1e-3);
@@ -217,7 +217,7 @@ TEST(ThesisTranscription, Case2FailureRegionsBySampledRegime) {
     double worst = 0.0;
     for (int i = 0; i < 400; ++i) {
       const auto c = sampler.sample(r);
-      const auto robust = solve<2>(Method::kUamMid, {c.p0, c.pm, c.p1});
+      const auto robust = solve_closed_form<2>(Method::kUamMid, {c.p0, c.pm, c.p1});
       const reference::ThesisCase2 t(c.p0, c.pm, c.p1, reference::Printing::kCorrected);
       if (!t.ok()) {
         breakdowns += robust.ok();

@@ -31,7 +31,7 @@ void run(uam::Method method, const double* x, std::size_t count) {
     finite = finite && p.allFinite();
     if (p.allFinite()) largest = std::max(largest, p.cwiseAbs().maxCoeff());
   }
-  const auto motion = uam::solve<D>(method, used);
+  const auto motion = uam::solve_closed_form<D>(method, used);
   if (!motion) {
     if (motion.failure().message.empty()) __builtin_trap();
     // invalid-input only for non-finite coordinates or poses too different in size to relate.

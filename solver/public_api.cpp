@@ -1,0 +1,108 @@
+// The public API (include/uam/uam.hpp) over the closed-form solver.
+#include <memory>
+#include <uam/uam.hpp>
+#include <utility>
+
+#include "solver/solve.hpp"
+
+namespace uam {
+
+template <int D>
+Motion<D>::Motion(Method m, std::shared_ptr<const ClosedFormMotion<D>> evaluator)
+    : method_(m), evaluator_(std::move(evaluator)) {}
+
+template <int D>
+Homogeneous<D> Motion<D>::frame(double t) const {
+  return evaluator_->pose(t);
+}
+template <int D>
+Vertices<D> Motion<D>::vertices(double t) const {
+  return evaluator_->vertices(t);
+}
+template <int D>
+Vertices<D> Motion<D>::vertex_velocities(double t) const {
+  return evaluator_->vertex_velocities(t);
+}
+template <int D>
+Vertices<D> Motion<D>::vertex_accelerations(double t) const {
+  return evaluator_->vertex_accelerations(t);
+}
+template <int D>
+Homogeneous<D> Motion<D>::relative(double t) const {
+  return evaluator_->relative_pose(t);
+}
+template <int D>
+Homogeneous<D> Motion<D>::relative_velocity(double t) const {
+  return evaluator_->relative_state(t).velocity;
+}
+template <int D>
+Homogeneous<D> Motion<D>::relative_acceleration(double t) const {
+  return evaluator_->relative_state(t).acceleration;
+}
+template <int D>
+const Homogeneous<D>& Motion<D>::local_acceleration() const {
+  return evaluator_->local_acceleration();
+}
+template <int D>
+const Homogeneous<D>& Motion<D>::initial_velocity() const {
+  return evaluator_->initial_velocity();
+}
+template <int D>
+const Homogeneous<D>& Motion<D>::first_frame() const {
+  return evaluator_->world_from_local0();
+}
+
+namespace {
+
+// t_i = t0 + i (t1 - t0) / (n - 1), i = 0 .. n - 1, with both ends exact.
+double uniform_time(int i, int n, double t0, double t1) {
+  return i == n - 1 ? t1 : t0 + (t1 - t0) * (static_cast<double>(i) / (n - 1));
+}
+
+}  // namespace
+
+template <int D>
+std::vector<Homogeneous<D>> Motion<D>::uniform_frames(int n, double t0, double t1) const {
+  std::vector<Homogeneous<D>> frames;
+  for (int i = 0; i < n && n >= 2; ++i) frames.push_back(frame(uniform_time(i, n, t0, t1)));
+  return frames;
+}
+template <int D>
+std::vector<Vertices<D>> Motion<D>::uniform_vertices(int n, double t0, double t1) const {
+  std::vector<Vertices<D>> vertices_at;
+  for (int i = 0; i < n && n >= 2; ++i) vertices_at.push_back(vertices(uniform_time(i, n, t0, t1)));
+  return vertices_at;
+}
+
+template <int D>
+Result<Motion<D>> solve(Method m, const std::vector<Vertices<D>>& poses) {
+  Result<ClosedFormMotion<D>> r = solve_closed_form<D>(m, poses);
+  if (!r) return r.failure();
+  return Motion<D>(m, std::make_shared<const ClosedFormMotion<D>>(std::move(r.value())));
+}
+template <int D>
+Result<Motion<D>> solve_sam(const Vertices<D>& p0, const Vertices<D>& p1) {
+  return solve<D>(Method::kSam, {p0, p1});
+}
+template <int D>
+Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1) {
+  return solve<D>(Method::kUamRest, {p0, p1});
+}
+template <int D>
+Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
+                                const Vertices<D>& p1) {
+  return solve<D>(Method::kUamMid, {p0, pm, p1});
+}
+
+#define UAM_INSTANTIATE(D)                                                              \
+  template class Motion<D>;                                                             \
+  template Result<Motion<D>> solve<D>(Method, const std::vector<Vertices<D>>&);         \
+  template Result<Motion<D>> solve_sam<D>(const Vertices<D>&, const Vertices<D>&);      \
+  template Result<Motion<D>> solve_uam_rest<D>(const Vertices<D>&, const Vertices<D>&); \
+  template Result<Motion<D>> solve_uam_mid<D>(const Vertices<D>&, const Vertices<D>&,   \
+                                              const Vertices<D>&);
+UAM_INSTANTIATE(2)
+UAM_INSTANTIATE(3)
+#undef UAM_INSTANTIATE
+
+}  // namespace uam

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs the build tree into a fresh prefix, then builds examples/ against the installed
+# package alone (find_package(uam CONFIG REQUIRED), target uam::uam) and runs it.
+# Usage: tests/install_consumer.sh BUILD_DIR SOURCE_DIR
+set -euo pipefail
+build=$1 source=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cmake --install "$build" --prefix "$work/prefix" >/dev/null
+test -f "$work/prefix/include/uam/uam.hpp"
+test -x "$work/prefix/bin/uam"
+"$work/prefix/bin/uam" --help >/dev/null
+# Only the public header is installed: no solver internals.
+if find "$work/prefix/include" -name '*.hpp' ! -path '*/uam/uam.hpp' | grep -q .; then
+  echo "install_consumer: internal headers were installed" >&2
+  exit 1
+fi
+# Copied out of the source tree, so that nothing but the prefix can be found.
+cp -r "$source/examples" "$work/examples"
+cmake -S "$work/examples" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
+      -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$work/build" >/dev/null
+"$work/build/uam_mid_vertices"
