@@ -6,9 +6,9 @@
 
 #include <vector>
 
-#include "experiments/sampling.hpp"
-#include "experiments/structured_sampling.hpp"
 #include "solver/solve.hpp"
+#include "testing/sampling.hpp"
+#include "testing/structured_sampling.hpp"
 
 namespace uam::bench {
 
@@ -20,7 +20,7 @@ inline constexpr int kSetSize = 64;
 template <int D>
 std::vector<std::vector<Vertices<D>>> pose_set(Method m, sampling::Regime regime);
 
-/// The same for the structured family in general position (experiments/structured_sampling:
+/// The same for the structured family in general position (testing/structured_sampling:
 /// world-coordinate shears, Jordan blocks, ..., exact and perturbed), of one kind of map.
 template <int D>
 std::vector<std::vector<Vertices<D>>> structured_pose_set(Method m, sampling::StructuredMap map);

@@ -1,5 +1,5 @@
 // `uam compare`: every motion (closed forms and comparison motions) side by side on the named
-// configurations (experiments/named_configurations.hpp): the measures of experiments/measures.hpp
+// configurations (analysis/named_configurations.hpp): the measures of analysis/measures.hpp
 // as a table (stdout, compare.csv, compare.json) and a figure per configuration.
 #pragma once
 

@@ -12,10 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "experiments/conditioning.hpp"
-#include "experiments/output.hpp"
-#include "experiments/sampling.hpp"
-#include "experiments/structured_sampling.hpp"
+#include "analysis/conditioning.hpp"
+#include "io/output.hpp"
 #include "reference/high_precision.hpp"
 #include "reference/least_squares.hpp"
 #include "reference/matfun.hpp"
@@ -23,6 +21,8 @@
 #include "reference/thesis.hpp"
 #include "solver/solve.hpp"
 #include "solver/thresholds.hpp"
+#include "testing/sampling.hpp"
+#include "testing/structured_sampling.hpp"
 
 namespace uam {
 

@@ -8,8 +8,8 @@
 #include "experiments/demo.hpp"
 #include "experiments/existence_map.hpp"
 #include "experiments/figures.hpp"
-#include "experiments/output.hpp"
 #include "experiments/property_suite.hpp"
+#include "io/output.hpp"
 
 namespace uam {
 

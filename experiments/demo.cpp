@@ -9,8 +9,8 @@
 #include <ostream>
 #include <sstream>
 
-#include "experiments/output.hpp"
-#include "experiments/svg.hpp"
+#include "io/output.hpp"
+#include "plotting/canvas.hpp"
 #include "solver/solve.hpp"
 
 namespace uam {
@@ -110,7 +110,7 @@ std::vector<Vertices<D>> fixed_poses(const Configuration& c, Method m) {
 }
 
 // Oblique projection of 3D points for the figures.
-Point2 project(const Eigen::VectorXd& p) {
+Pt project(const Eigen::VectorXd& p) {
   if (p.size() == 2) return {p(0), p(1)};
   return {p(0) - 0.45 * p(2), p(1) - 0.3 * p(2)};
 }
@@ -185,19 +185,24 @@ std::string json_string(const std::string& in) {
   return out + "\"";
 }
 
-std::string figure(const Configuration& c, const std::vector<Run>& runs) {
-  const double panel = 360, top = 70;
-  Svg svg(panel * 3, panel + top + 30);
-  svg.text({10, 22}, c.name, 16);
-  svg.text({10, 42}, c.caption, 13);
-  svg.text({10, 60},
-           "input poses dark, frames every 1/8 light, vertex trails coloured (vertex 0 red, 1 "
-           "green, 2 blue, 3 orange)",
-           12);
+Colour hex(unsigned rgb, double alpha = 1.0) {
+  return {((rgb >> 16) & 0xff) / 255.0, ((rgb >> 8) & 0xff) / 255.0, (rgb & 0xff) / 255.0, alpha};
+}
+
+// One panel per method: the input poses, frames every 1/8 and the vertex trails.
+void draw_figure(Canvas& canvas, const Configuration& c, const std::vector<Run>& runs, double panel,
+                 double top) {
+  canvas.fill_rect(0, 0, canvas.width(), canvas.height(), {1, 1, 1});
+  canvas.text({10, 22}, c.name, 16);
+  canvas.text({10, 42}, c.caption, 13);
+  canvas.text({10, 60},
+              "input poses dark, frames every 1/8 light, vertex trails coloured (vertex 0 red, 1 "
+              "green, 2 blue, 3 orange)",
+              12);
   double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
   auto extend = [&](const Eigen::MatrixXd& p) {
     for (int j = 0; j < p.cols(); ++j) {
-      const Point2 q = project(p.col(j));
+      const Pt q = project(p.col(j));
       xmin = std::min(xmin, q.x), xmax = std::max(xmax, q.x);
       ymin = std::min(ymin, q.y), ymax = std::max(ymax, q.y);
     }
@@ -205,42 +210,46 @@ std::string figure(const Configuration& c, const std::vector<Run>& runs) {
   for (const auto& p : c.poses) extend(p);
   for (const auto& r : runs)
     for (const auto& p : r.vertices) extend(p);
-  const char* colours[] = {"#d62728", "#2ca02c", "#1f77b4", "#ff7f0e"};
+  const Colour trail_colours[] = {hex(0xd62728), hex(0x2ca02c), hex(0x1f77b4), hex(0xff7f0e)};
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const Run& r = runs[k];
-    const Point2 origin{panel * double(k), top};
-    const PanelMap map(xmin, xmax, ymin, ymax, origin, panel, panel);
-    svg.text({origin.x + panel / 2, origin.y + panel + 20}, method_name(r.method), 15, "middle");
+    const double left = panel * double(k), margin = 12;
+    const Axes axes = Axes::equal(left + margin, top + margin, panel - 2 * margin,
+                                  panel - 2 * margin, xmin, xmax, ymin, ymax);
+    canvas.text({left + panel / 2, top + panel + 20}, method_name(r.method), 15, 0.5);
     // A triangle as a filled polygon; a tetrahedron as its six projected edges.
-    auto draw_pose = [&](const Eigen::MatrixXd& p, const std::string& stroke,
-                         const std::string& fill, double width, double opacity) {
-      std::vector<Point2> pts;
-      for (int j = 0; j < p.cols(); ++j) pts.push_back(map(project(p.col(j))));
+    auto draw_pose = [&](const Eigen::MatrixXd& p, Colour stroke, Colour fill, double width) {
+      std::vector<Pt> pts;
+      for (int j = 0; j < p.cols(); ++j) {
+        const Pt q = project(p.col(j));
+        pts.push_back(axes(q.x, q.y));
+      }
       if (pts.size() == 3) {
-        svg.polygon(pts, stroke, fill, width, opacity);
+        canvas.polygon(pts, stroke, fill, width);
         return;
       }
       for (std::size_t a = 0; a < pts.size(); ++a)
-        for (std::size_t b = a + 1; b < pts.size(); ++b)
-          svg.polyline({pts[a], pts[b]}, stroke, width, opacity);
+        for (std::size_t b = a + 1; b < pts.size(); ++b) canvas.line(pts[a], pts[b], stroke, width);
     };
     for (std::size_t i = 0; i < c.poses.size(); ++i)
-      if (r.method == Method::kUamMid || i != 1) draw_pose(c.poses[i], "#333", "#888", 1.5, 1.0);
+      if (r.method == Method::kUamMid || i != 1)
+        draw_pose(c.poses[i], hex(0x333333), hex(0x888888), 1.5);
     if (!r.exists) {
-      svg.text({origin.x + panel / 2, origin.y + panel / 2}, "no motion: " + r.reason, 13,
-               "middle");
+      canvas.text({left + panel / 2, top + panel / 2}, "no motion: " + r.reason, 13, 0.5);
       continue;
     }
     const std::size_t n = r.vertices.size();
     for (std::size_t i = 0; i < n; i += std::max<std::size_t>(1, (n - 1) / 8))
-      draw_pose(r.vertices[i], "#6a5acd", "#b0a8f0", 0.8, 0.5);
+      draw_pose(r.vertices[i], hex(0x6a5acd, 0.5), hex(0xb0a8f0, 0.5), 0.8);
     for (int v = 0; v < r.vertices[0].cols(); ++v) {
-      std::vector<Point2> trail;
-      for (const auto& p : r.vertices) trail.push_back(map(project(p.col(v))));
-      svg.polyline(trail, colours[v % 4], 1.8);
+      std::vector<Pt> trail;
+      for (const auto& p : r.vertices) {
+        const Pt q = project(p.col(v));
+        trail.push_back(axes(q.x, q.y));
+      }
+      canvas.polyline(trail, trail_colours[v % 4], 1.8);
     }
   }
-  return svg.str();
 }
 
 }  // namespace
@@ -294,8 +303,10 @@ int run_demo(const DemoOptions& options, std::ostream& out, std::ostream& err) {
         }
     }
     summary << "]}";
-    const std::string fig = options.out_dir + "/figures/" + c.name + ".svg";
-    if (!write_file_atomically(fig, figure(c, runs), &error)) {
+    const double panel = 360, top = 70;
+    Canvas canvas(panel * 3, panel + top + 30);
+    draw_figure(canvas, c, runs, panel, top);
+    if (!canvas.save(options.out_dir + "/figures/" + c.name, &error)) {
       err << "uam demo: " << error << "\n";
       return exit_code::kIoError;
     }
@@ -307,7 +318,7 @@ int run_demo(const DemoOptions& options, std::ostream& out, std::ostream& err) {
     return exit_code::kIoError;
   }
   out << "results: " << options.out_dir << "/summary.json, " << options.out_dir
-      << "/trajectories.csv; figures: " << options.out_dir << "/figures/*.svg\n";
+      << "/trajectories.csv; figures: " << options.out_dir << "/figures/*.png, *.svg\n";
   return 0;
 }
 

@@ -13,15 +13,15 @@
 #include <sstream>
 #include <thread>
 
+#include "analysis/existence_criteria.hpp"
 #include "comparison/catalog.hpp"
-#include "experiments/canvas.hpp"
-#include "experiments/existence_criteria.hpp"
-#include "experiments/output.hpp"
-#include "experiments/sampling.hpp"
+#include "io/output.hpp"
+#include "plotting/canvas.hpp"
 #include "reference/least_squares.hpp"
 #include "reference/matfun.hpp"
 #include "reference/ode.hpp"
 #include "solver/pose.hpp"
+#include "testing/sampling.hpp"
 
 namespace uam {
 namespace {

@@ -4,7 +4,7 @@
 // A slice fixes P0 (the unit triangle) and moves the other poses along two parameters (e.g. the
 // rotation angle and stretch of G1). Every cell centre is solved by sam, uam-rest, uam-mid or
 // bisam and classified (exists / no-real-solution / degenerate / near-branch-point); the
-// closed-form criterion of docs/math.md (experiments/existence_criteria.hpp) is evaluated on the
+// closed-form criterion of docs/math.md (analysis/existence_criteria.hpp) is evaluated on the
 // same poses, its boundary located by bisection on a finer grid and drawn over the heatmap, and
 // every cell away from the boundary (its corners agree) must agree with it. A sample of cells is
 // confirmed by an independent reference: the Ceres fit for the UAMs, Eigen's matrix logarithm

@@ -7,13 +7,13 @@
 #include <numbers>
 #include <ostream>
 
+#include "analysis/measures.hpp"
+#include "analysis/named_configurations.hpp"
 #include "comparison/catalog.hpp"
-#include "experiments/canvas.hpp"
-#include "experiments/measures.hpp"
-#include "experiments/motion_drawing.hpp"
-#include "experiments/named_configurations.hpp"
-#include "experiments/output.hpp"
-#include "experiments/sampling.hpp"
+#include "io/output.hpp"
+#include "plotting/canvas.hpp"
+#include "plotting/motion_drawing.hpp"
+#include "testing/sampling.hpp"
 
 namespace uam {
 namespace {

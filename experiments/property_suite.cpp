@@ -9,13 +9,13 @@
 #include <ostream>
 #include <sstream>
 
+#include "analysis/measures.hpp"
 #include "comparison/catalog.hpp"
-#include "experiments/canvas.hpp"
-#include "experiments/measures.hpp"
-#include "experiments/output.hpp"
-#include "experiments/sampling.hpp"
+#include "io/output.hpp"
+#include "plotting/canvas.hpp"
 #include "reference/screw.hpp"
 #include "solver/solve.hpp"
+#include "testing/sampling.hpp"
 
 namespace uam {
 

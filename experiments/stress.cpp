@@ -9,7 +9,7 @@
 //     at a real eigenvalue -1 + eps, 1 / off at a turn by pi + off, and 1e4 / h for a pose of
 //     normalised volume h (F^-1 amplifies rounding by 1 / h; the measured loss is steeper).
 // Each tolerance is at least the bound the configuration's own conditioning states
-// (experiments/conditioning.hpp: 1e4 eps cond_F kappa_cut, at most 1e-6), which a generic draw
+// (analysis/conditioning.hpp: 1e4 eps cond_F kappa_cut, at most 1e-6), which a generic draw
 // with a conjugate pair next to the cut in a poorly shaped pose can exceed 1e-11 with.
 // The report gives, per family, the worst error and the worst ratio error / tolerance.
 #include "experiments/stress.hpp"
@@ -28,13 +28,13 @@
 #include <thread>
 #include <vector>
 
+#include "analysis/conditioning.hpp"
 #include "comparison/catalog.hpp"
-#include "experiments/conditioning.hpp"
-#include "experiments/output.hpp"
-#include "experiments/sampling.hpp"
-#include "experiments/structured_sampling.hpp"
+#include "io/output.hpp"
 #include "solver/solve.hpp"
 #include "solver/thresholds.hpp"
+#include "testing/sampling.hpp"
+#include "testing/structured_sampling.hpp"
 
 namespace uam {
 

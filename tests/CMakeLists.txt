@@ -5,45 +5,59 @@ target_include_directories(uam_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uam_test_support PUBLIC uam::solver nlohmann_json::nlohmann_json PRIVATE uam_warnings)
 target_compile_definitions(uam_test_support PRIVATE UAM_BINARY="$<TARGET_FILE:uam>")
 
-add_executable(uam_tests
+# Three suites by the layer they test, each linking only that layer: the solver (no references,
+# no cairo, no command line), the independent references against it, and the drivers and the
+# `uam` command as a user runs it.
+add_executable(uam_solver_tests
   test_adversarial.cpp
-  test_compare.cpp
-  test_comparison_motions.cpp
-  test_crosscheck.cpp
   test_divided_differences.cpp
-  test_eval.cpp
   test_existence.cpp
-  test_existence_map.cpp
-  test_figures.cpp
-  test_flat_first_pose.cpp
   test_frames.cpp
-  test_golden.cpp
-  test_hostile_input.cpp
   test_hyperbolic.cpp
-  test_measures.cpp
   test_motion_properties.cpp
   test_pose.cpp
-  test_property_suite.cpp
+  test_spectrum.cpp
+  test_structured_family.cpp)
+target_link_libraries(uam_solver_tests PRIVATE uam::solver uam_testing uam_analysis
+                                               GTest::gtest_main quadmath uam_warnings)
+
+add_executable(uam_reference_tests
+  test_flat_first_pose.cpp
   test_reference_high_precision.cpp
   test_reference_least_squares.cpp
   test_reference_matfun.cpp
   test_reference_ode.cpp
-  test_spectrum.cpp
-  test_structured_family.cpp
   test_thesis_errata.cpp
   test_thesis_transcription.cpp)
-target_link_libraries(uam_tests PRIVATE uam_test_support uam_experiments uam::reference GTest::gtest_main quadmath
-                                        uam_warnings)
-target_compile_definitions(uam_tests PRIVATE UAM_GOLDEN_DIR="${UAM_GOLDEN_DIR}")
+target_link_libraries(uam_reference_tests PRIVATE uam::solver uam::reference uam_testing
+                                                  uam_analysis GTest::gtest_main uam_warnings)
+
+add_executable(uam_driver_tests
+  test_compare.cpp
+  test_comparison_motions.cpp
+  test_crosscheck.cpp
+  test_eval.cpp
+  test_existence_map.cpp
+  test_figures.cpp
+  test_golden.cpp
+  test_hostile_input.cpp
+  test_measures.cpp
+  test_property_suite.cpp)
+target_link_libraries(uam_driver_tests PRIVATE uam_test_support uam_experiments GTest::gtest_main
+                                               uam_warnings)
+target_compile_definitions(uam_driver_tests PRIVATE UAM_GOLDEN_DIR="${UAM_GOLDEN_DIR}")
+add_dependencies(uam_driver_tests uam)
+
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   # quadmath.h (the quad-precision oracles) lives in GCC's own include directory, which clang
   # does not search: added after every other one, so that nothing else is taken from it.
   execute_process(COMMAND gcc -print-file-name=include OUTPUT_VARIABLE uam_gcc_include
                   OUTPUT_STRIP_TRAILING_WHITESPACE)
-  target_compile_options(uam_tests PRIVATE -idirafter ${uam_gcc_include})
+  target_compile_options(uam_solver_tests PRIVATE -idirafter ${uam_gcc_include})
 endif()
-add_dependencies(uam_tests uam)
-gtest_discover_tests(uam_tests DISCOVERY_TIMEOUT 60)
+foreach(suite uam_solver_tests uam_reference_tests uam_driver_tests)
+  gtest_discover_tests(${suite} DISCOVERY_TIMEOUT 60)
+endforeach()
 
 # The stress driver as a user runs it: every family must pass on 20000 configurations.
 add_test(NAME StressCheck.TwentyThousandConfigurations COMMAND uam check --stress 20000 --seed 7)

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "experiments/sampling.hpp"
 #include "solver/solve.hpp"
 #include "solver/thresholds.hpp"
-#include "tests/seed.hpp"
+#include "testing/sampling.hpp"
+#include "testing/seed.hpp"
 
 namespace uam {
 namespace {

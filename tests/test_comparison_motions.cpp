@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "comparison/catalog.hpp"
-#include "experiments/sampling.hpp"
 #include "solver/solve.hpp"
-#include "tests/seed.hpp"
+#include "testing/sampling.hpp"
+#include "testing/seed.hpp"
 
 namespace uam {
 namespace {

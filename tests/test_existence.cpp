@@ -8,9 +8,9 @@
 #include <limits>
 #include <numbers>
 
-#include "experiments/sampling.hpp"
 #include "solver/solve.hpp"
-#include "tests/seed.hpp"
+#include "testing/sampling.hpp"
+#include "testing/seed.hpp"
 
 namespace uam {
 namespace {

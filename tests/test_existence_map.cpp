@@ -8,7 +8,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "experiments/existence_criteria.hpp"
+#include "analysis/existence_criteria.hpp"
 #include "experiments/existence_map.hpp"
 
 namespace uam {

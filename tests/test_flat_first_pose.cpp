@@ -6,10 +6,10 @@
 #include <cmath>
 #include <map>
 
-#include "experiments/sampling.hpp"
 #include "reference/high_precision.hpp"
 #include "solver/solve.hpp"
-#include "tests/seed.hpp"
+#include "testing/sampling.hpp"
+#include "testing/seed.hpp"
 
 namespace uam {
 namespace {

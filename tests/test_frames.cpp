@@ -5,10 +5,10 @@
 #include <iostream>
 #include <vector>
 
-#include "experiments/sampling.hpp"
 #include "solver/frames.hpp"
 #include "solver/solve.hpp"
-#include "tests/seed.hpp"
+#include "testing/sampling.hpp"
+#include "testing/seed.hpp"
 
 namespace uam {
 namespace {

@@ -1,14 +1,14 @@
-// The measures (experiments/measures.hpp) on motions whose answers are known in closed form.
+// The measures (analysis/measures.hpp) on motions whose answers are known in closed form.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
+#include "analysis/measures.hpp"
 #include "comparison/catalog.hpp"
-#include "experiments/measures.hpp"
-#include "experiments/sampling.hpp"
 #include "solver/solve.hpp"
-#include "tests/seed.hpp"
+#include "testing/sampling.hpp"
+#include "testing/seed.hpp"
 
 namespace uam {
 namespace {

@@ -7,10 +7,10 @@
 #include <iostream>
 #include <limits>
 
-#include "experiments/sampling.hpp"
 #include "solver/solve.hpp"
-#include "tests/quad_series.hpp"
-#include "tests/seed.hpp"
+#include "testing/quad_series.hpp"
+#include "testing/sampling.hpp"
+#include "testing/seed.hpp"
 
 namespace uam {
 namespace {

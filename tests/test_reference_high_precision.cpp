@@ -6,12 +6,12 @@
 #include <algorithm>
 #include <iostream>
 
-#include "experiments/conditioning.hpp"
-#include "experiments/sampling.hpp"
-#include "experiments/structured_sampling.hpp"
+#include "analysis/conditioning.hpp"
 #include "reference/high_precision.hpp"
 #include "solver/solve.hpp"
-#include "tests/seed.hpp"
+#include "testing/sampling.hpp"
+#include "testing/seed.hpp"
+#include "testing/structured_sampling.hpp"
 
 namespace uam {
 namespace {
@@ -119,12 +119,12 @@ TEST(ReferenceHighPrecision, ClosedFormMatchesOnConfluentAndStructuredSpectra) {
 namespace uam {
 namespace {
 
-// The structured family in general position (experiments/structured_sampling.hpp): 200
+// The structured family in general position (testing/structured_sampling.hpp): 200
 // configurations per dimension and method, across every kind of map, dyadic and arbitrary,
 // exact and perturbed. The closed form agrees with the 128-bit reference within 1e-13 kappa
 // (kappa: the relative motions' condition, relative_condition) at every compared time, or
 // declines as ill-conditioned; kappa includes the distance of the eigenvalues of G1 or c to the
-// method's cut (cut_condition, experiments/conditioning.hpp). Existence agrees except for maps on a
+// method's cut (cut_condition, analysis/conditioning.hpp). Existence agrees except for maps on a
 // branch cut (half turns, reflections, Jordan blocks at a negative eigenvalue), where rounding the
 // poses decides it.
 template <int D>

@@ -5,11 +5,11 @@
 #include <iostream>
 #include <numbers>
 
-#include "experiments/sampling.hpp"
 #include "reference/least_squares.hpp"
 #include "reference/ode.hpp"
 #include "solver/solve.hpp"
-#include "tests/seed.hpp"
+#include "testing/sampling.hpp"
+#include "testing/seed.hpp"
 
 namespace uam {
 namespace {

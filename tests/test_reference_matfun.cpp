@@ -6,11 +6,11 @@
 #include <iostream>
 #include <random>
 
-#include "experiments/sampling.hpp"
-#include "experiments/structured_sampling.hpp"
 #include "reference/matfun.hpp"
 #include "solver/solve.hpp"
-#include "tests/seed.hpp"
+#include "testing/sampling.hpp"
+#include "testing/seed.hpp"
+#include "testing/structured_sampling.hpp"
 
 namespace uam {
 namespace {

@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <iostream>
 
-#include "experiments/sampling.hpp"
 #include "reference/ode.hpp"
 #include "solver/solve.hpp"
-#include "tests/seed.hpp"
+#include "testing/sampling.hpp"
+#include "testing/seed.hpp"
 
 namespace uam {
 namespace {

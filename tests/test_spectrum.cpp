@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <numbers>
 
-#include "experiments/sampling.hpp"
 #include "solver/spectrum.hpp"
-#include "tests/seed.hpp"
+#include "testing/sampling.hpp"
+#include "testing/seed.hpp"
 
 namespace uam {
 namespace {

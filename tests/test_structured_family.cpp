@@ -1,4 +1,4 @@
-// Structured motions in general position (experiments/structured_sampling.hpp): shears, Jordan
+// Structured motions in general position (testing/structured_sampling.hpp): shears, Jordan
 // blocks, repeated scalings, exact rotations, half turns, identities, translations and
 // reflections built in world coordinates, exact and nearly defective. Checked without an
 // oracle: every motion meets its poses within the solve's own bound, A'' = A K by finite
@@ -11,11 +11,11 @@
 #include <map>
 #include <string>
 
-#include "experiments/conditioning.hpp"
-#include "experiments/structured_sampling.hpp"
+#include "analysis/conditioning.hpp"
 #include "solver/solve.hpp"
 #include "solver/thresholds.hpp"
-#include "tests/seed.hpp"
+#include "testing/seed.hpp"
+#include "testing/structured_sampling.hpp"
 
 namespace uam {
 namespace {

@@ -13,7 +13,7 @@
 #include <random>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "tests/seed.hpp"
+#include "testing/seed.hpp"
 
 namespace uam {
 namespace {

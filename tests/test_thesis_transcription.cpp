@@ -6,10 +6,10 @@
 #include <iostream>
 #include <map>
 
-#include "experiments/sampling.hpp"
 #include "reference/thesis.hpp"
 #include "solver/solve.hpp"
-#include "tests/seed.hpp"
+#include "testing/sampling.hpp"
+#include "testing/seed.hpp"
 
 namespace uam {
 namespace {

@@ -1,4 +1,4 @@
-// Fuzz target: the command line parser (experiments/command_line.hpp), on argument lists an
+// Fuzz target: the command line parser (cli/command_line.hpp), on argument lists an
 // input chooses (NUL-separated, after "uam"), parsed but not run. Invariant beyond "no crash,
 // no sanitizer finding, no uncaught exception": the status is 0 (a valid command line, or
 // --help) or 2 (a usage error), never CLI11's own codes.
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/command_line.hpp"
+#include "cli/command_line.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   constexpr std::size_t kMaxArguments = 16;

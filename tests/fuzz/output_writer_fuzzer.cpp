@@ -1,4 +1,4 @@
-// Fuzz target: the output writers (experiments/output.hpp) on paths and contents an input
+// Fuzz target: the output writers (io/output.hpp) on paths and contents an input
 // chooses, inside a scratch folder: plain files, nested folders, links (dangling, to folders, in
 // loops), FIFOs are left out (a write would block). Invariants: a write either succeeds and the
 // file then holds exactly the content, or fails with a message and leaves an existing regular
@@ -12,7 +12,7 @@
 #include <fstream>
 #include <string>
 
-#include "experiments/output.hpp"
+#include "io/output.hpp"
 
 namespace {
 

@@ -1,9 +1,9 @@
-#include "experiments/motion_drawing.hpp"
+#include "plotting/motion_drawing.hpp"
 
 #include <cmath>
 #include <numbers>
 
-#include "experiments/measures.hpp"
+#include "analysis/measures.hpp"
 
 namespace uam {
 

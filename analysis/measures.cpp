@@ -1,4 +1,4 @@
-#include "experiments/measures.hpp"
+#include "analysis/measures.hpp"
 
 #include <cmath>
 #include <limits>

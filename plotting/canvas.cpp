@@ -1,4 +1,4 @@
-#include "experiments/canvas.hpp"
+#include "plotting/canvas.hpp"
 
 #include <cairo-svg.h>
 #include <cairo.h>
@@ -8,7 +8,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "experiments/output.hpp"
+#include "io/output.hpp"
 
 namespace uam {
 

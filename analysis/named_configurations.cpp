@@ -1,4 +1,4 @@
-#include "experiments/named_configurations.hpp"
+#include "analysis/named_configurations.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>

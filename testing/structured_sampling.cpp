@@ -1,4 +1,4 @@
-#include "experiments/structured_sampling.hpp"
+#include "testing/structured_sampling.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "experiments/existence_criteria.hpp"
+#include "analysis/existence_criteria.hpp"
 
 #include <array>
 #include <cmath>

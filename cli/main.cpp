@@ -1,12 +1,12 @@
-// `uam`: the command line (experiments/command_line.hpp), with the two failures no command
+// `uam`: the command line (cli/command_line.hpp), with the two failures no command
 // answers itself: memory exhausted outside a per-line answer, and a report that did not reach
 // stdout.
 #include <cstdio>
 #include <iostream>
 #include <new>
 
-#include "experiments/command_line.hpp"
-#include "experiments/output.hpp"
+#include "cli/command_line.hpp"
+#include "io/output.hpp"
 
 int main(int argc, char** argv) {
   int status = uam::exit_code::kOk;

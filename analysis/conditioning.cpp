@@ -1,4 +1,4 @@
-#include "experiments/conditioning.hpp"
+#include "analysis/conditioning.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "experiments/output.hpp"
+#include "io/output.hpp"
 
 #include <sys/stat.h>
 #include <unistd.h>

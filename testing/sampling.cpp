@@ -1,4 +1,4 @@
-#include "experiments/sampling.hpp"
+#include "testing/sampling.hpp"
 
 #include <cmath>
 #include <numbers>

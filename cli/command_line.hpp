@@ -1,4 +1,5 @@
-// `uam`: the one command of the project, its options and its dispatch. Subcommands:
+// `uam`: the one command of the project. Each subcommand's options live in its own
+// cli/*_command.cpp; this registers them, parses and dispatches. Subcommands:
 //   eval  JSON Lines in, one answer per line out (experiments/eval.hpp)
 //   crosscheck  the closed form against every independent reference (experiments/crosscheck.hpp)
 //   map   existence maps over slices of configuration space, and Monte-Carlo existence
@@ -7,7 +8,7 @@
 //   check  the property suite, or --stress (experiments/property_suite.hpp, stress.hpp)
 //   compare, figure  every motion side by side; the thesis's figures
 //   demo  the default experiment: built-in configurations through every method, written as
-//         CSV / JSON with SVG figures (experiments/demo.hpp)
+//         CSV / JSON with PNG and SVG figures (experiments/demo.hpp)
 #pragma once
 
 namespace uam {

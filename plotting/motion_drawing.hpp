@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "comparison/any_motion.hpp"
-#include "experiments/canvas.hpp"
+#include "plotting/canvas.hpp"
 
 namespace uam {
 

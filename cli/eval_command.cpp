@@ -1,0 +1,82 @@
+// uam eval: JSON Lines cases in, one answer per line out (experiments/eval.hpp).
+#include <sys/stat.h>
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "cli/command.hpp"
+#include "experiments/eval.hpp"
+#include "io/output.hpp"
+
+namespace uam::cli {
+namespace {
+
+struct EvalFiles {
+  std::string input = "-", output = "-";
+};
+
+int run_eval_command(const EvalFiles& files) {
+  std::ifstream fin;
+  OutputFile fout;
+  std::istream* in = &std::cin;
+  std::ostream* out = &std::cout;
+  std::string error;
+  struct stat st {};
+  const bool stdin_is_folder = files.input == "-" && ::fstat(0, &st) == 0 && S_ISDIR(st.st_mode);
+  if (stdin_is_folder || (files.input != "-" && is_folder(files.input))) {
+    std::cerr << "uam eval: the input " << (stdin_is_folder ? "(stdin)" : "'" + files.input + "'")
+              << " is a folder, not a file of JSON lines\n";
+    return exit_code::kBadInput;
+  }
+  if (files.input != "-" && files.output != "-" && same_file(files.input, files.output)) {
+    std::cerr << "uam eval: --output '" << files.output << "' is the input file '" << files.input
+              << "'; writing it would destroy the cases before they are read\n";
+    return exit_code::kBadInput;
+  }
+  if (files.input != "-") {
+    fin.open(files.input, std::ios::binary);
+    if (!fin) {
+      std::cerr << "uam eval: cannot open input file '" << files.input << "'\n";
+      return exit_code::kIoError;
+    }
+    in = &fin;
+  }
+  if (files.output != "-") {
+    if (!fout.open(files.output, &error)) {
+      std::cerr << "uam eval: " << error << "\n";
+      return exit_code::kIoError;
+    }
+    out = &fout.stream();
+  }
+  std::ios::sync_with_stdio(false);
+  const EvalSummary s = run_eval(*in, *out);
+  if (s.read_failed) {
+    std::cerr << "uam eval: reading the cases failed after " << s.lines << " lines\n";
+    return exit_code::kIoError;
+  }
+  if (s.write_failed || (files.output != "-" && !fout.commit(&error))) {
+    std::cerr << "uam eval: writing the answers failed after " << s.lines << " lines"
+              << (error.empty() ? "" : ": " + error) << "\n";
+    return exit_code::kIoError;
+  }
+  return s.invalid > 0 ? exit_code::kBadInput : exit_code::kOk;
+}
+
+}  // namespace
+
+Command add_eval_command(CLI::App& app) {
+  auto* eval = app.add_subcommand(
+      "eval",
+      "Read JSON Lines cases on stdin, write one JSON answer per line on stdout.\n"
+      "Case: {\"id\": ..., \"method\": \"sam\"|\"uam-rest\"|\"uam-mid\", \"poses\": [P0, (Pm,) P1],"
+      " \"times\": [t, ...]}\nExit status: 0 when every line was valid, 2 when any was not, "
+      "3 when the input could not be read or the answers not written.");
+  auto files = std::make_shared<EvalFiles>();
+  eval->add_option("-i,--input", files->input, "input file ('-': stdin)")->capture_default_str();
+  eval->add_option("-o,--output", files->output, "output file ('-': stdout)")
+      ->capture_default_str();
+  return {eval, [files](const std::string&) { return run_eval_command(*files); }};
+}
+
+}  // namespace uam::cli
