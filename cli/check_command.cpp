@@ -2,6 +2,7 @@
 // robustness run (experiments/stress.hpp).
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli/command.hpp"
 #include "experiments/property_suite.hpp"
@@ -14,10 +15,20 @@ namespace {
 struct CheckArguments {
   StressOptions stress;
   PropertyOptions properties;
+  std::string shard;
 };
 
 int run_check_command(CheckArguments& a, const std::string& command_line) {
   a.stress.quiet = a.properties.quiet;
+  if (!a.shard.empty()) {
+    const std::optional<Shard> shard = parse_shard(a.shard);
+    if (!shard || a.stress.configurations == 0) {
+      std::cerr << "uam check: --shard takes I/N with 0 <= I < N <= " << kMaxShards
+                << ", with --stress\n";
+      return exit_code::kBadInput;
+    }
+    a.stress.shard = *shard;
+  }
   if (a.stress.configurations > 0) return run_stress(a.stress, std::cout, std::cerr);
   if (a.stress.replay >= 0) {
     std::cerr << "uam check: --replay needs --stress\n";
@@ -67,6 +78,9 @@ Command add_check_command(CLI::App& app) {
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
   check->add_option("-o,--out", a->properties.out_dir,
                     "property suite: also write check.csv, check.json and check.png/.svg here");
+  check->add_option("--shard", a->shard,
+                    "with --stress: I/N, check shard I of N (0 <= I < N) of the run, a contiguous "
+                    "block of configurations, into --json FILE; `uam merge` combines the N");
   check->add_flag("-q,--quiet", a->properties.quiet, "no progress lines on stderr");
   return {check,
           [a](const std::string& command_line) { return run_check_command(*a, command_line); }};

@@ -2,10 +2,12 @@
 // frequencies (experiments/existence_map.hpp).
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "cli/command.hpp"
 #include "experiments/existence_map.hpp"
+#include "io/output.hpp"
 
 namespace uam::cli {
 namespace {
@@ -14,6 +16,7 @@ struct MapArguments {
   MapOptions map;
   MonteCarloOptions monte_carlo;
   std::vector<int> grid;
+  std::string shard;
 };
 
 }  // namespace
@@ -52,9 +55,22 @@ Command add_map_command(CLI::App& app) {
                   "run the Monte-Carlo mode on N configurations per dimension")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 40));
   map->add_option("--distribution", a->monte_carlo.distribution, dist_help)->capture_default_str();
+  map->add_option("--shard", a->shard,
+                  "I/N: run shard I of N (0 <= I < N) of this run, for a job array: the slices "
+                  "dealt round-robin, or with --monte-carlo the chunks of configurations; "
+                  "`uam merge` combines the N outputs");
   map->add_flag("-q,--quiet", a->map.quiet, "no progress lines on stderr");
   return {map, [a](const std::string& command_line) {
             if (a->grid.size() == 2) a->map.nx = a->grid[0], a->map.ny = a->grid[1];
+            if (!a->shard.empty()) {
+              const std::optional<Shard> shard = parse_shard(a->shard);
+              if (!shard) {
+                std::cerr << "uam map: --shard '" << a->shard
+                          << "' is not I/N with 0 <= I < N <= " << kMaxShards << "\n";
+                return static_cast<int>(exit_code::kBadInput);
+              }
+              a->map.shard = a->monte_carlo.shard = *shard;
+            }
             return into_results_folder(a->map.out_dir, command_line, [&] {
               if (a->monte_carlo.samples > 0) {
                 MonteCarloOptions& mc = a->monte_carlo;

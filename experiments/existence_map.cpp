@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <mutex>
@@ -11,6 +12,7 @@
 #include <ostream>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "analysis/existence_criteria.hpp"
@@ -342,11 +344,25 @@ int run_map(const MapOptions& o, std::ostream& out, std::ostream& err) {
   }
   if (chosen.empty())
     for (const auto& s : slices()) chosen.push_back(&s);
-
   json summary = {{"grid", {o.nx, o.ny}},
                   {"near_branch_point", kNearBranchPoint},
                   {"seed", o.seed},
                   {"slices", json::array()}};
+  // A shard maps the slices it owns, dealt round-robin in the order chosen.
+  if (o.shard.sharded()) {
+    if (o.shard.count > static_cast<std::int64_t>(chosen.size())) {
+      err << "uam map: --shard " << o.shard.name() << ": " << chosen.size()
+          << " slices to map, so at most " << chosen.size() << " shards\n";
+      return 2;
+    }
+    json order = json::array();
+    for (const Slice* s : chosen) order.push_back(s->name);
+    summary["shard"] = {{"index", o.shard.index}, {"count", o.shard.count}, {"slice_order", order}};
+    std::vector<const Slice*> owned;
+    for (std::size_t k = 0; k < chosen.size(); ++k)
+      if (o.shard.owns(static_cast<std::int64_t>(k))) owned.push_back(chosen[k]);
+    chosen = owned;
+  }
   bool failed = false;
   for (const Slice* s : chosen) {
     std::vector<MethodMap> maps;
@@ -488,6 +504,77 @@ int run_map(const MapOptions& o, std::ostream& out, std::ostream& err) {
   return failed ? 1 : 0;
 }
 
+int merge_map(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
+              std::ostream& out, std::ostream& err) {
+  std::vector<Shard> shards;
+  json merged, order;
+  std::map<std::string, std::pair<json, std::string>> by_name;  // slice -> (summary, shard dir)
+  for (const std::string& dir : shard_dirs) {
+    const std::string path = dir + "/map.json";
+    try {
+      std::ifstream in(path);
+      if (!in) throw std::runtime_error("cannot be read");
+      json doc = json::parse(in);
+      if (!doc.contains("shard")) throw std::runtime_error("is not the output of a --shard run");
+      shards.push_back(
+          {doc["shard"]["index"].get<std::int64_t>(), doc["shard"]["count"].get<std::int64_t>()});
+      if (merged.is_null()) {
+        order = doc["shard"]["slice_order"];
+        merged = doc;
+        merged.erase("shard");
+        merged["slices"] = json::array();
+      }
+      if (doc["grid"] != merged["grid"] || doc["seed"] != merged["seed"] ||
+          doc["near_branch_point"] != merged["near_branch_point"] ||
+          doc["shard"]["slice_order"] != order)
+        throw std::runtime_error("comes from another run (grid, seed or slices differ)");
+      for (const json& slice : doc["slices"])
+        by_name[slice["slice"].get<std::string>()] = {slice, dir};
+    } catch (const std::exception& e) {
+      err << "uam merge: " << path << " " << e.what() << "\n";
+      return exit_code::kBadInput;
+    }
+  }
+  std::string error;
+  if (!covers_every_shard(shards, &error)) {
+    err << "uam merge: " << error << "\n";
+    return exit_code::kBadInput;
+  }
+  bool failed = false;
+  for (const json& name : order) {
+    const auto it = by_name.find(name.get<std::string>());
+    if (it == by_name.end()) {
+      err << "uam merge: no shard holds slice " << name << "\n";
+      return exit_code::kBadInput;
+    }
+    const auto& [slice, dir] = it->second;
+    for (const json& m : slice["methods"])
+      failed = failed || m["disagreements"].get<long>() > 0 ||
+               m["references"]["contradicted"].get<long>() > 0;
+    merged["slices"].push_back(slice);
+    for (const char* ext : {".csv", ".png", ".svg"}) {
+      const std::string file = "/map-" + it->first + ext;
+      std::ifstream in(dir + file, std::ios::binary);
+      std::ostringstream bytes;
+      bytes << in.rdbuf();
+      if (!in || !write_file_atomically(out_dir + file, bytes.str(), &error)) {
+        err << "uam merge: " << (error.empty() ? dir + file + " cannot be read" : error) << "\n";
+        return exit_code::kIoError;
+      }
+    }
+  }
+  if (!write_file_atomically(out_dir + "/map.json", merged.dump(2) + "\n", &error)) {
+    err << "uam merge: " << error << "\n";
+    return exit_code::kIoError;
+  }
+  out << "merged " << shards.size() << " map shards (" << order.size() << " slices); wrote "
+      << out_dir << "/map-*.csv, map-*.png, map-*.svg, map.json"
+      << (failed ? "; FAILED: a judged cell disagrees with the criterion or a reference "
+                   "contradicts the solver\n"
+                 : "\n");
+  return failed ? 1 : 0;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Monte-Carlo existence frequencies.
 
@@ -504,7 +591,7 @@ std::vector<std::pair<std::string, std::string>> monte_carlo_distributions() {
 namespace {
 
 // The Wilson score interval for k successes in n trials at 95% (z = 1.96).
-std::pair<double, double> wilson(long k, long n) {
+std::pair<double, double> wilson(std::int64_t k, std::int64_t n) {
   const double nn = static_cast<double>(n);
   const double z = 1.959963984540054, p = static_cast<double>(k) / nn, z2n = z * z / nn;
   const double centre = (p + z2n / 2) / (1 + z2n);
@@ -538,54 +625,107 @@ std::vector<Vertices<D>> draw_configuration(const std::string& dist, std::mt1993
   return p;  // P0, Pm, P1 (sam, uam-rest: P0 and P1 = p[2])
 }
 
+// The configurations of a run, in chunks that are seeded on their own: a shard draws the chunks
+// it owns, so N shards together draw what one run draws. Chunks of at most 2^22 configurations
+// (a few seconds each), and at least 256 so that threads share the work evenly.
+std::int64_t chunk_count(std::int64_t samples) {
+  constexpr std::int64_t kMinChunks = 256, kMaxChunkSize = std::int64_t{1} << 22;
+  return std::max(kMinChunks, (samples + kMaxChunkSize - 1) / kMaxChunkSize);
+}
+
+// Per method: configurations where a motion exists, has no real solution, or is degenerate.
+struct MonteCarloCount {
+  int dimension;
+  std::string method;
+  std::int64_t samples = 0, exists = 0, none = 0, degenerate = 0;
+};
+
 template <int D>
-void monte_carlo(const MonteCarloOptions& o, const std::vector<std::string>& methods, json* results,
-                 std::ostringstream* csv, std::ostream& out, std::ostream& err) {
-  const int chunks = 256;
+void monte_carlo(const MonteCarloOptions& o, const std::vector<std::string>& methods,
+                 std::vector<MonteCarloCount>* counts, std::ostream& err) {
+  const std::int64_t chunks = chunk_count(o.samples);
   const std::int64_t per_chunk = (o.samples + chunks - 1) / chunks;
-  std::vector<std::vector<std::array<long, 3>>> tally(
-      chunks, std::vector<std::array<long, 3>>(methods.size()));
-  parallel_for(chunks, o.threads, "uam map --monte-carlo " + std::to_string(D) + "D: chunks",
-               o.quiet, err, [&](int c) {
-                 std::mt19937_64 rng(o.seed * 1000003u + static_cast<unsigned>(c) * 7919u + D);
-                 const std::int64_t lo = c * per_chunk,
-                                    hi = std::min<std::int64_t>(o.samples, lo + per_chunk);
-                 for (std::int64_t k = lo; k < hi; ++k) {
-                   const auto p = draw_configuration<D>(o.distribution, rng);
-                   for (std::size_t m = 0; m < methods.size(); ++m) {
-                     const std::vector<Vertices<D>> poses =
-                         methods[m] == "sam" || methods[m] == "uam-rest"
-                             ? std::vector<Vertices<D>>{p[0], p[2]}
-                             : p;
-                     const auto r = make_motion<D>(methods[m], poses);
-                     const int slot = r ? 0 : r.failure().reason == Reason::kDegeneratePose ? 2 : 1;
-                     ++tally[c][m][slot];
-                   }
-                 }
-               });
+  std::vector<std::int64_t> owned;
+  for (std::int64_t c = 0; c < chunks; ++c)
+    if (o.shard.owns(c)) owned.push_back(c);
+  std::vector<std::vector<std::array<std::int64_t, 3>>> tally(
+      owned.size(), std::vector<std::array<std::int64_t, 3>>(methods.size()));
+  std::vector<std::int64_t> drawn(owned.size(), 0);
+  parallel_for(
+      static_cast<int>(owned.size()), o.threads,
+      "uam map --monte-carlo " + std::to_string(D) + "D: chunks", o.quiet, err, [&](int k) {
+        const std::int64_t c = owned[k];
+        std::mt19937_64 rng(o.seed * 1000003u + static_cast<unsigned>(c) * 7919u + D);
+        const std::int64_t lo = c * per_chunk,
+                           hi = std::min<std::int64_t>(o.samples, lo + per_chunk);
+        drawn[k] = std::max<std::int64_t>(0, hi - lo);
+        for (std::int64_t i = lo; i < hi; ++i) {
+          const auto p = draw_configuration<D>(o.distribution, rng);
+          for (std::size_t m = 0; m < methods.size(); ++m) {
+            const std::vector<Vertices<D>> poses = methods[m] == "sam" || methods[m] == "uam-rest"
+                                                       ? std::vector<Vertices<D>>{p[0], p[2]}
+                                                       : p;
+            const auto r = make_motion<D>(methods[m], poses);
+            const int slot = r ? 0 : r.failure().reason == Reason::kDegeneratePose ? 2 : 1;
+            ++tally[k][m][slot];
+          }
+        }
+      });
+  std::int64_t samples = 0;
+  for (std::int64_t d : drawn) samples += d;
   for (std::size_t m = 0; m < methods.size(); ++m) {
-    long exists = 0, none = 0, degenerate = 0;
-    for (const auto& t : tally) exists += t[m][0], none += t[m][1], degenerate += t[m][2];
-    const long valid = exists + none;
-    const auto [lo, hi] = wilson(none, std::max(1L, valid));
-    const double frac = valid ? static_cast<double>(none) / static_cast<double>(valid) : 0.0;
-    (*results).push_back({{"dimension", D},
-                          {"method", methods[m]},
-                          {"samples", o.samples},
-                          {"exists", exists},
-                          {"no_real_solution", none},
-                          {"degenerate", degenerate},
-                          {"nonexistence_fraction", frac},
-                          {"nonexistence_ci95", {lo, hi}}});
-    *csv << D << ',' << methods[m] << ',' << o.samples << ',' << exists << ',' << none << ','
-         << degenerate << ',' << frac << ',' << lo << ',' << hi << '\n';
+    MonteCarloCount count{D, methods[m], samples};
+    for (const auto& t : tally)
+      count.exists += t[m][0], count.none += t[m][1], count.degenerate += t[m][2];
+    counts->push_back(count);
+  }
+}
+
+// monte-carlo.csv and .json in out_dir, and a line per count on `out`: the fraction of
+// non-degenerate configurations without a real solution, with its 95% Wilson interval.
+int write_monte_carlo(const std::string& distribution, unsigned seed, const Shard& shard,
+                      const std::vector<MonteCarloCount>& counts, const std::string& out_dir,
+                      std::ostream& out, std::ostream& err) {
+  json results = json::array();
+  std::ostringstream csv;
+  csv.precision(17);
+  csv << "dimension,method,samples,exists,no_real_solution,degenerate,nonexistence_fraction,"
+         "ci95_low,ci95_high\n";
+  for (const MonteCarloCount& c : counts) {
+    const std::int64_t valid = c.exists + c.none;
+    const auto [lo, hi] = wilson(c.none, std::max<std::int64_t>(1, valid));
+    const double frac = valid ? static_cast<double>(c.none) / static_cast<double>(valid) : 0.0;
+    results.push_back({{"dimension", c.dimension},
+                       {"method", c.method},
+                       {"samples", c.samples},
+                       {"exists", c.exists},
+                       {"no_real_solution", c.none},
+                       {"degenerate", c.degenerate},
+                       {"nonexistence_fraction", frac},
+                       {"nonexistence_ci95", {lo, hi}}});
+    csv << c.dimension << ',' << c.method << ',' << c.samples << ',' << c.exists << ',' << c.none
+        << ',' << c.degenerate << ',' << frac << ',' << lo << ',' << hi << '\n';
     char line[200];
     std::snprintf(line, sizeof line,
                   "%dD %-9s no real solution in %6.3f%% of non-degenerate configurations "
-                  "(95%% CI %.3f%% .. %.3f%%), degenerate %ld\n",
-                  D, methods[m].c_str(), 100 * frac, 100 * lo, 100 * hi, degenerate);
+                  "(95%% CI %.3f%% .. %.3f%%), degenerate %lld\n",
+                  c.dimension, c.method.c_str(), 100 * frac, 100 * lo, 100 * hi,
+                  static_cast<long long>(c.degenerate));
     out << line << std::flush;
   }
+  json doc = {{"distribution", distribution},
+              {"seed", seed},
+              {"confidence", "95% Wilson score interval"},
+              {"results", results}};
+  if (shard.sharded()) doc["shard"] = {{"index", shard.index}, {"count", shard.count}};
+  std::string error;
+  if (!write_file_atomically(out_dir + "/monte-carlo.csv", csv.str(), &error) ||
+      !write_file_atomically(out_dir + "/monte-carlo.json", doc.dump(2) + "\n", &error)) {
+    err << "uam: " << error << "\n";
+    return exit_code::kIoError;
+  }
+  out << "wrote " << out_dir << "/monte-carlo.csv, monte-carlo.json\n";
+  return 0;
 }
 
 }  // namespace
@@ -599,28 +739,70 @@ int run_monte_carlo(const MonteCarloOptions& o, std::ostream& out, std::ostream&
     err << ")\n";
     return 2;
   }
-  const std::vector<std::string> methods = {"sam", "uam-rest", "uam-mid", "bisam"};
-  json results = json::array();
-  std::ostringstream csv;
-  csv.precision(17);
-  csv << "dimension,method,samples,exists,no_real_solution,degenerate,nonexistence_fraction,"
-         "ci95_low,ci95_high\n";
-  out << "Monte-Carlo: " << o.samples << " configurations per dimension, distribution "
-      << o.distribution << ", seed " << o.seed << "\n";
-  monte_carlo<2>(o, methods, &results, &csv, out, err);
-  monte_carlo<3>(o, methods, &results, &csv, out, err);
-  const json doc = {{"distribution", o.distribution},
-                    {"seed", o.seed},
-                    {"confidence", "95% Wilson score interval"},
-                    {"results", results}};
-  std::string error;
-  if (!write_file_atomically(o.out_dir + "/monte-carlo.csv", csv.str(), &error) ||
-      !write_file_atomically(o.out_dir + "/monte-carlo.json", doc.dump(2) + "\n", &error)) {
-    err << "uam map: " << error << "\n";
-    return exit_code::kIoError;
+  if (o.shard.count > chunk_count(o.samples)) {
+    err << "uam map: --shard " << o.shard.name() << ": " << o.samples << " configurations come in "
+        << chunk_count(o.samples) << " chunks, so at most " << chunk_count(o.samples)
+        << " shards\n";
+    return 2;
   }
-  out << "wrote " << o.out_dir << "/monte-carlo.csv, monte-carlo.json\n";
-  return 0;
+  const std::vector<std::string> methods = {"sam", "uam-rest", "uam-mid", "bisam"};
+  out << "Monte-Carlo: " << o.samples << " configurations per dimension, distribution "
+      << o.distribution << ", seed " << o.seed
+      << (o.shard.sharded() ? ", shard " + o.shard.name() : std::string()) << "\n";
+  std::vector<MonteCarloCount> counts;
+  monte_carlo<2>(o, methods, &counts, err);
+  monte_carlo<3>(o, methods, &counts, err);
+  return write_monte_carlo(o.distribution, o.seed, o.shard, counts, o.out_dir, out, err);
+}
+
+int merge_monte_carlo(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
+                      std::ostream& out, std::ostream& err) {
+  std::vector<Shard> shards;
+  std::vector<MonteCarloCount> total;
+  std::string distribution;
+  unsigned seed = 0;
+  for (const std::string& dir : shard_dirs) {
+    const std::string path = dir + "/monte-carlo.json";
+    json doc;
+    try {
+      std::ifstream in(path);
+      if (!in) throw std::runtime_error("cannot be read");
+      doc = json::parse(in);
+      if (!doc.contains("shard")) throw std::runtime_error("is not the output of a --shard run");
+      shards.push_back(
+          {doc["shard"]["index"].get<std::int64_t>(), doc["shard"]["count"].get<std::int64_t>()});
+      const auto& results = doc["results"];
+      if (total.empty()) {
+        distribution = doc["distribution"].get<std::string>();
+        seed = doc["seed"].get<unsigned>();
+        for (const auto& r : results)
+          total.push_back({r["dimension"].get<int>(), r["method"].get<std::string>()});
+      }
+      if (doc["distribution"] != distribution || doc["seed"] != seed ||
+          results.size() != total.size())
+        throw std::runtime_error("comes from another run (distribution, seed or methods differ)");
+      for (std::size_t k = 0; k < total.size(); ++k) {
+        const auto& r = results[k];
+        if (r["dimension"] != total[k].dimension || r["method"] != total[k].method)
+          throw std::runtime_error("lists other methods");
+        total[k].samples += r["samples"].get<std::int64_t>();
+        total[k].exists += r["exists"].get<std::int64_t>();
+        total[k].none += r["no_real_solution"].get<std::int64_t>();
+        total[k].degenerate += r["degenerate"].get<std::int64_t>();
+      }
+    } catch (const std::exception& e) {
+      err << "uam merge: " << path << " " << e.what() << "\n";
+      return exit_code::kBadInput;
+    }
+  }
+  std::string error;
+  if (!covers_every_shard(shards, &error)) {
+    err << "uam merge: " << error << "\n";
+    return exit_code::kBadInput;
+  }
+  out << "Monte-Carlo: merged " << shards.size() << " shards, distribution " << distribution
+      << ", seed " << seed << "\n";
+  return write_monte_carlo(distribution, seed, Shard{}, total, out_dir, out, err);
 }
 
 }  // namespace uam

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "experiments/shard.hpp"
+
 namespace uam {
 
 struct MapOptions {
@@ -26,6 +28,7 @@ struct MapOptions {
   unsigned seed = 1;
   int threads = 0;  // 0: all cores
   bool quiet = false;
+  Shard shard;  // the slices this run maps, dealt round-robin (shard.hpp)
 };
 
 struct MonteCarloOptions {
@@ -35,6 +38,7 @@ struct MonteCarloOptions {
   unsigned seed = 1;
   int threads = 0;
   bool quiet = false;
+  Shard shard;  // the chunks of configurations this run draws (shard.hpp)
 };
 
 /// Names and one-line descriptions of the slices.
@@ -44,10 +48,24 @@ std::vector<std::pair<std::string, std::string>> monte_carlo_distributions();
 
 /// Writes map-<slice>.csv, map-<slice>.png/.svg and map.json; returns 0, or 1 when a judged cell
 /// disagrees with the criterion or a reference contradicts the solver, 2 on bad options.
+/// With a shard: only its slices, and "shard" (with the order of every slice) in map.json.
 int run_map(const MapOptions& options, std::ostream& out, std::ostream& err);
+
+/// The files of one unsharded run from the outputs of every shard of a split: map.json in the
+/// run's slice order, and each slice's csv, png and svg copied. Returns 0, 1 when a merged
+/// slice records a disagreement, 2 when the shards do not form one run, 3 on a write failure.
+int merge_map(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
+              std::ostream& out, std::ostream& err);
 
 /// Writes monte-carlo.csv / .json: the fraction of configurations where each method exists, in
 /// 2D and 3D, with 95% Wilson intervals. Returns 0, or 2 on bad options.
+/// With a shard, the counts of its chunks alone, and "shard" in the JSON.
 int run_monte_carlo(const MonteCarloOptions& options, std::ostream& out, std::ostream& err);
+
+/// The monte-carlo.csv / .json (and lines) of one unsharded run, from the monte-carlo.json of
+/// every shard of a split (0 .. N-1 exactly once, same distribution and seed). Returns 0, 2
+/// when the shards do not form one run, 3 when a file cannot be written.
+int merge_monte_carlo(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
+                      std::ostream& out, std::ostream& err);
 
 }  // namespace uam

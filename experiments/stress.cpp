@@ -20,11 +20,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <optional>
 #include <ostream>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -427,6 +430,78 @@ void replay(std::uint64_t seed, std::int64_t index, std::ostream& out) {
 
 }  // namespace
 
+namespace {
+
+// The table on `out`, PASS or FAIL, and the JSON report (if asked for) of a run's tallies.
+// A shard's report also holds what merging needs: its shard, each family's failures before the
+// decline budget (judged on the whole run) and its first failure.
+int report(std::array<Tally, kFamilies> total, std::int64_t n, std::uint64_t seed, int threads,
+           double secs, const Shard& shard, const std::string& json_path, std::ostream& out,
+           std::ostream& err) {
+  std::int64_t failures = 0;
+  out << "stress test: " << n << " configurations x 3 methods, seed " << seed << ", " << threads
+      << " threads, " << secs << " s" << (shard.sharded() ? ", shard " + shard.name() : "") << "\n";
+  out << "family                    cases     motions   declined  out-of-range   failures  worst "
+         "boundary error  worst error/tolerance\n";
+  std::ostringstream json;
+  json << "{\"configurations\":" << n << ",\"seed\":" << seed << ",\"seconds\":" << secs;
+  if (shard.sharded())
+    json << ",\"shard\":{\"index\":" << shard.index << ",\"count\":" << shard.count << "}";
+  json << ",\"families\":[";
+  for (int f = 0; f < kFamilies; ++f) {
+    Tally& t = total[f];
+    const std::int64_t check_failures = t.failures;
+    const std::string first_check_failure = t.first_failure;
+    // Declines (ill-conditioned) are answers, within a budget.
+    if (!shard.sharded() && static_cast<double>(t.declined) >
+                                kMaxDeclined * static_cast<double>(t.motions + t.declined)) {
+      ++t.failures;
+      if (t.first_failure.empty())
+        t.first_failure = std::to_string(t.declined) + " solves declined as ill-conditioned, " +
+                          "over 1% of the family";
+    }
+    char line[220];
+    std::snprintf(line, sizeof line, "%-20s %10lld %11lld %10lld %13lld %10lld  %20.3e  %21.3g\n",
+                  family_name(static_cast<Family>(f)), static_cast<long long>(t.cases),
+                  static_cast<long long>(t.motions), static_cast<long long>(t.declined),
+                  static_cast<long long>(t.out_of_range), static_cast<long long>(t.failures),
+                  t.worst, t.worst_ratio);
+    out << line;
+    if (t.comparison_motions + t.comparison_declined > 0)
+      out << "    comparison motions: " << t.comparison_motions << " met their poses within "
+          << thresholds::kMaxPoseResidual << ", " << t.comparison_declined
+          << " declined as ill-conditioned (constructions from frames of very different "
+             "sizes)\n";
+    if (!t.first_failure.empty()) out << "    first failure: " << t.first_failure << "\n";
+    failures += t.failures;
+    json << (f ? "," : "") << "{\"family\":\"" << family_name(static_cast<Family>(f))
+         << "\",\"cases\":" << t.cases << ",\"motions\":" << t.motions
+         << ",\"declined\":" << t.declined << ",\"out_of_range\":" << t.out_of_range
+         << ",\"comparison_motions\":" << t.comparison_motions
+         << ",\"comparison_declined\":" << t.comparison_declined << ",\"failures\":" << t.failures
+         << ",\"worst_boundary_error\":" << t.worst
+         << ",\"worst_error_over_tolerance\":" << t.worst_ratio;
+    if (shard.sharded())
+      json << ",\"check_failures\":" << check_failures
+           << ",\"first_failure\":" << nlohmann::json(first_check_failure).dump();
+    json << "}";
+  }
+  json << "],\"failures\":" << failures << "}\n";
+  out << (failures == 0 ? "PASS" : "FAIL") << ": " << failures << " failed checks"
+      << (shard.sharded() ? " in this shard (the decline budget is judged by uam merge)" : "")
+      << "\n";
+  if (!json_path.empty()) {
+    std::string error;
+    if (!write_file_atomically(json_path, json.str(), &error)) {
+      err << "uam check: " << error << "\n";
+      return exit_code::kIoError;
+    }
+  }
+  return failures == 0 ? 0 : 1;
+}
+
+}  // namespace
+
 int run_stress(const StressOptions& options, std::ostream& out, std::ostream& err) {
   if (options.replay >= 0) {
     if ((options.replay / kFamilies) % 2 == 0)
@@ -435,11 +510,17 @@ int run_stress(const StressOptions& options, std::ostream& out, std::ostream& er
       replay<3>(options.seed, options.replay, out);
     return 0;
   }
+  if (options.shard.sharded() && options.json_path.empty()) {
+    err << "uam check: --shard needs --json FILE, the shard's output for uam merge\n";
+    return exit_code::kBadInput;
+  }
   const int threads = options.threads > 0
                           ? options.threads
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  const std::int64_t n = options.configurations;
-  std::atomic<std::int64_t> next{0}, done{0};
+  // Configuration i is drawn from (seed, i) alone: a shard runs its contiguous block of indices.
+  const std::int64_t first = options.shard.begin(options.configurations),
+                     last = options.shard.end(options.configurations), n = last - first;
+  std::atomic<std::int64_t> next{first}, done{0};
   std::vector<std::array<Tally, kFamilies>> per_thread(threads);
   const auto start = std::chrono::steady_clock::now();
   std::mutex progress_mutex;
@@ -448,8 +529,8 @@ int run_stress(const StressOptions& options, std::ostream& out, std::ostream& er
     constexpr std::int64_t kChunk = 1000;
     for (;;) {
       const std::int64_t begin = next.fetch_add(kChunk);
-      if (begin >= n) return;
-      const std::int64_t end = std::min(n, begin + kChunk);
+      if (begin >= last) return;
+      const std::int64_t end = std::min(last, begin + kChunk);
       for (std::int64_t i = begin; i < end; ++i) {
         // Alternate dimensions: even indices of a family in 2D, odd in 3D.
         if ((i / kFamilies) % 2 == 0)
@@ -480,56 +561,61 @@ int run_stress(const StressOptions& options, std::ostream& out, std::ostream& er
   std::array<Tally, kFamilies> total{};
   for (const auto& pt : per_thread)
     for (int f = 0; f < kFamilies; ++f) total[f].merge(pt[f]);
-  std::int64_t failures = 0;
-  out << "stress test: " << n << " configurations x 3 methods, seed " << options.seed << ", "
-      << threads << " threads, " << secs << " s\n";
-  out << "family                    cases     motions   declined  out-of-range   failures  worst "
-         "boundary error  worst error/tolerance\n";
-  std::ostringstream json;
-  json << "{\"configurations\":" << n << ",\"seed\":" << options.seed << ",\"seconds\":" << secs
-       << ",\"families\":[";
-  for (int f = 0; f < kFamilies; ++f) {
-    Tally& t = total[f];
-    // Declines (ill-conditioned) are answers, within a budget.
-    if (static_cast<double>(t.declined) >
-        kMaxDeclined * static_cast<double>(t.motions + t.declined)) {
-      ++t.failures;
-      if (t.first_failure.empty())
-        t.first_failure = std::to_string(t.declined) + " solves declined as ill-conditioned, " +
-                          "over 1% of the family";
-    }
-    char line[220];
-    std::snprintf(line, sizeof line, "%-20s %10lld %11lld %10lld %13lld %10lld  %20.3e  %21.3g\n",
-                  family_name(static_cast<Family>(f)), static_cast<long long>(t.cases),
-                  static_cast<long long>(t.motions), static_cast<long long>(t.declined),
-                  static_cast<long long>(t.out_of_range), static_cast<long long>(t.failures),
-                  t.worst, t.worst_ratio);
-    out << line;
-    if (t.comparison_motions + t.comparison_declined > 0)
-      out << "    comparison motions: " << t.comparison_motions << " met their poses within "
-          << thresholds::kMaxPoseResidual << ", " << t.comparison_declined
-          << " declined as ill-conditioned (constructions from frames of very different "
-             "sizes)\n";
-    if (!t.first_failure.empty()) out << "    first failure: " << t.first_failure << "\n";
-    failures += t.failures;
-    json << (f ? "," : "") << "{\"family\":\"" << family_name(static_cast<Family>(f))
-         << "\",\"cases\":" << t.cases << ",\"motions\":" << t.motions
-         << ",\"declined\":" << t.declined << ",\"out_of_range\":" << t.out_of_range
-         << ",\"comparison_motions\":" << t.comparison_motions
-         << ",\"comparison_declined\":" << t.comparison_declined << ",\"failures\":" << t.failures
-         << ",\"worst_boundary_error\":" << t.worst
-         << ",\"worst_error_over_tolerance\":" << t.worst_ratio << "}";
-  }
-  json << "],\"failures\":" << failures << "}\n";
-  out << (failures == 0 ? "PASS" : "FAIL") << ": " << failures << " failed checks\n";
-  if (!options.json_path.empty()) {
-    std::string error;
-    if (!write_file_atomically(options.json_path, json.str(), &error)) {
-      err << "uam check: " << error << "\n";
-      return exit_code::kIoError;
+  return report(total, n, options.seed, threads, secs, options.shard, options.json_path, out, err);
+}
+
+int merge_stress(const std::vector<std::string>& shard_jsons, const std::string& json_path,
+                 std::ostream& out, std::ostream& err) {
+  std::vector<Shard> shards;
+  std::array<Tally, kFamilies> total{};
+  std::int64_t n = 0;
+  std::uint64_t seed = 0;
+  double secs = 0.0;
+  for (const std::string& path : shard_jsons) {
+    try {
+      std::ifstream in(path);
+      if (!in) throw std::runtime_error("cannot be read");
+      const nlohmann::json doc = nlohmann::json::parse(in);
+      if (!doc.contains("shard")) throw std::runtime_error("is not the output of a --shard run");
+      shards.push_back(
+          {doc["shard"]["index"].get<std::int64_t>(), doc["shard"]["count"].get<std::int64_t>()});
+      if (shards.size() == 1) seed = doc["seed"].get<std::uint64_t>();
+      if (doc["seed"].get<std::uint64_t>() != seed)
+        throw std::runtime_error("comes from a run with another seed");
+      const auto& families = doc["families"];
+      if (families.size() != kFamilies) throw std::runtime_error("lists other families");
+      n += doc["configurations"].get<std::int64_t>();
+      secs += doc["seconds"].get<double>();
+      for (int f = 0; f < kFamilies; ++f) {
+        const auto& j = families[static_cast<std::size_t>(f)];
+        if (j["family"] != family_name(static_cast<Family>(f)))
+          throw std::runtime_error("lists other families");
+        Tally t;
+        t.cases = j["cases"].get<std::int64_t>();
+        t.motions = j["motions"].get<std::int64_t>();
+        t.declined = j["declined"].get<std::int64_t>();
+        t.out_of_range = j["out_of_range"].get<std::int64_t>();
+        t.comparison_motions = j["comparison_motions"].get<std::int64_t>();
+        t.comparison_declined = j["comparison_declined"].get<std::int64_t>();
+        t.failures = j["check_failures"].get<std::int64_t>();
+        t.worst = j["worst_boundary_error"].get<double>();
+        t.worst_ratio = j["worst_error_over_tolerance"].get<double>();
+        t.first_failure = j["first_failure"].get<std::string>();
+        total[f].merge(t);
+      }
+    } catch (const std::exception& e) {
+      err << "uam merge: " << path << " " << e.what() << "\n";
+      return exit_code::kBadInput;
     }
   }
-  return failures == 0 ? 0 : 1;
+  std::string error;
+  if (!covers_every_shard(shards, &error)) {
+    err << "uam merge: " << error << "\n";
+    return exit_code::kBadInput;
+  }
+  // threads: one per shard is all the merged report can say; seconds: summed over shards.
+  return report(total, n, seed, static_cast<int>(shards.size()), secs, Shard{}, json_path, out,
+                err);
 }
 
 }  // namespace uam

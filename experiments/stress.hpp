@@ -6,6 +6,9 @@
 #include <cstdint>
 #include <iosfwd>
 #include <string>
+#include <vector>
+
+#include "experiments/shard.hpp"
 
 namespace uam {
 
@@ -16,11 +19,20 @@ struct StressOptions {
   std::string json_path;     // optional machine-readable report
   std::int64_t replay = -1;  // >= 0: print configuration `replay` as `uam eval` lines instead
   bool quiet = false;        // no progress lines
+  Shard shard;               // the block of configuration indices this run checks (shard.hpp)
 };
 
 /// Runs the stress test, prints a table per family (cases, motions, failures, worst boundary
 /// error against its tolerance) and progress on `err`. Returns 0 when every check passed, 1
 /// otherwise.
+/// With a shard: its block of indices alone, written to json_path (required) with what
+/// merge_stress needs; the decline budget is then judged by the merge.
 int run_stress(const StressOptions& options, std::ostream& out, std::ostream& err);
+
+/// The report of one unsharded run from the JSON of every shard of a split (0 .. N-1 exactly
+/// once, same seed): the same table, verdict and JSON (to json_path, if not empty), with the
+/// shards' seconds summed. Returns 0 or 1 as run_stress, 2 when the shards do not form one run.
+int merge_stress(const std::vector<std::string>& shard_jsons, const std::string& json_path,
+                 std::ostream& out, std::ostream& err);
 
 }  // namespace uam

@@ -5,8 +5,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <numbers>
 #include <sstream>
+#include <string_view>
 
 #include "io/output.hpp"
 
@@ -133,6 +135,37 @@ void Canvas::text(Pt at, const std::string& s, double size, double anchor, Colou
   cairo_restore(cr_);
 }
 
+namespace {
+
+// cairo names the surfaces of an SVG by a counter shared by the whole process ("surface218"),
+// so the same figure drawn after other figures would differ in its ids alone. Renumbered in
+// order of first appearance, a figure's SVG depends on the figure only (reproducible outputs;
+// merged shards equal an unsharded run byte for byte).
+std::string with_local_surface_ids(const std::string& svg) {
+  static constexpr std::string_view kPrefix = "surface";
+  std::map<std::string_view, int> local;
+  std::string out;
+  out.reserve(svg.size());
+  const std::string_view text(svg);
+  std::size_t at = 0;
+  for (std::size_t hit; (hit = text.find(kPrefix, at)) != std::string_view::npos;) {
+    std::size_t end = hit + kPrefix.size();
+    while (end < text.size() && text[end] >= '0' && text[end] <= '9') ++end;
+    out.append(text.substr(at, end - at));
+    if (end > hit + kPrefix.size()) {
+      out.resize(out.size() - (end - hit - kPrefix.size()));
+      const auto [it, added] =
+          local.emplace(text.substr(hit, end - hit), static_cast<int>(local.size()) + 1);
+      out += std::to_string(it->second);
+    }
+    at = end;
+  }
+  out.append(text.substr(at));
+  return out;
+}
+
+}  // namespace
+
 bool Canvas::save(const std::string& stem, std::string* error) const {
   std::string png, svg;
   {
@@ -166,7 +199,7 @@ bool Canvas::save(const std::string& stem, std::string* error) const {
     }
   }
   return write_file_atomically(stem + ".png", png, error) &&
-         write_file_atomically(stem + ".svg", svg, error);
+         write_file_atomically(stem + ".svg", with_local_surface_ids(svg), error);
 }
 
 Axes::Axes(double left, double top, double width, double height, double xmin, double xmax,

@@ -42,7 +42,8 @@ add_executable(uam_driver_tests
   test_golden.cpp
   test_hostile_input.cpp
   test_measures.cpp
-  test_property_suite.cpp)
+  test_property_suite.cpp
+  test_shards.cpp)
 target_link_libraries(uam_driver_tests PRIVATE uam_test_support uam_experiments GTest::gtest_main
                                                uam_warnings)
 target_compile_definitions(uam_driver_tests PRIVATE UAM_GOLDEN_DIR="${UAM_GOLDEN_DIR}")

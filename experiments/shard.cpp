@@ -1,0 +1,49 @@
+#include "experiments/shard.hpp"
+
+#include <charconv>
+
+namespace uam {
+
+std::optional<Shard> parse_shard(std::string_view text) {
+  const std::size_t slash = text.find('/');
+  if (slash == std::string_view::npos) return std::nullopt;
+  Shard s;
+  auto number = [](std::string_view digits, std::int64_t* value) {
+    if (digits.empty()) return false;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), *value);
+    return ec == std::errc() && end == digits.data() + digits.size();
+  };
+  if (!number(text.substr(0, slash), &s.index) || !number(text.substr(slash + 1), &s.count))
+    return std::nullopt;
+  if (s.count < 1 || s.count > kMaxShards || s.index < 0 || s.index >= s.count) return std::nullopt;
+  return s;
+}
+
+bool covers_every_shard(const std::vector<Shard>& shards, std::string* error) {
+  if (shards.empty()) {
+    *error = "no shard outputs given";
+    return false;
+  }
+  const std::int64_t n = shards.front().count;
+  std::vector<bool> seen(static_cast<std::size_t>(n), false);
+  for (const Shard& s : shards) {
+    if (s.count != n) {
+      *error = "shards of different splits: " + shards.front().name() + " and " + s.name();
+      return false;
+    }
+    if (seen[static_cast<std::size_t>(s.index)]) {
+      *error = "shard " + s.name() + " is given twice";
+      return false;
+    }
+    seen[static_cast<std::size_t>(s.index)] = true;
+  }
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (!seen[static_cast<std::size_t>(i)]) {
+      *error = "shard " + Shard{i, n}.name() + " is missing";
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace uam

@@ -1,0 +1,43 @@
+// A deterministic split of one run into N shards (`--shard I/N`, I = 0 .. N-1), for a
+// scheduler's job array: every shard draws the same configurations the unsharded run would have
+// drawn at the same positions, so `uam merge` of all N shards writes what one run writes.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace uam {
+
+struct Shard {
+  std::int64_t index = 0, count = 1;
+
+  bool sharded() const { return count > 1; }
+  /// Whether item k of a run (a chunk of configurations, or a slice) belongs to this shard:
+  /// items are dealt round-robin, k mod N.
+  bool owns(std::int64_t k) const { return k % count == index; }
+  /// The range [begin, end) of n items that this shard owns when split into N contiguous
+  /// blocks, the first n mod N one larger.
+  std::int64_t begin(std::int64_t n) const {
+    return index * (n / count) + std::min(index, n % count);
+  }
+  std::int64_t end(std::int64_t n) const { return Shard{index + 1, count}.begin(n); }
+  /// "I/N".
+  std::string name() const { return std::to_string(index) + "/" + std::to_string(count); }
+};
+
+/// Parses "I/N" with 0 <= I < N <= kMaxShards; nothing on any other text.
+std::optional<Shard> parse_shard(std::string_view text);
+
+/// Whether `shards`, read from the outputs to merge, are each of 0/N .. N-1/N exactly once;
+/// else false with *error saying which is missing or repeated.
+bool covers_every_shard(const std::vector<Shard>& shards, std::string* error);
+
+/// The largest N accepted: far beyond a job array's size, and small enough that every count
+/// stays exact in the JSON that shards write.
+inline constexpr std::int64_t kMaxShards = 1 << 20;
+
+}  // namespace uam
