@@ -20,9 +20,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-Eigen::Matrix2d turn(double degrees) {
-  return Eigen::Rotation2Dd(degrees * kPi / 180).toRotationMatrix();
-}
+Eigen::Matrix2d turn(double degrees) { return plane_rotation(degrees * kPi / 180); }
 
 Eigen::Matrix2d stretch(double sx, double sy) { return Eigen::Vector2d(sx, sy).asDiagonal(); }
 

@@ -2,7 +2,7 @@
 find_package(benchmark QUIET)
 uam_require(benchmark_FOUND libbenchmark-dev)
 add_executable(uam_bench bench_batch.cpp bench_closed_form.cpp bench_references.cpp inputs.cpp)
-target_link_libraries(uam_bench PRIVATE uam_testing uam::reference benchmark::benchmark
+target_link_libraries(uam_bench PRIVATE uam_testing uam_parallel uam::reference benchmark::benchmark
                                         uam_warnings)
 set_target_properties(uam_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

@@ -3,10 +3,9 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <atomic>
-#include <thread>
 
 #include "bench/inputs.hpp"
+#include "parallel/parallel_for.hpp"
 
 namespace uam::bench {
 namespace {
@@ -41,14 +40,14 @@ const Pool<D>& pool() {
 template <int D, bool kSolve>
 void BM_Batch(benchmark::State& state) {
   const Pool<D>& p = pool<D>();
-  const int threads = state.range(0) == 0
-                          ? std::max(1, static_cast<int>(std::thread::hardware_concurrency()))
-                          : static_cast<int>(state.range(0));
+  const int threads = worker_count(static_cast<int>(state.range(0)));
+  // Items of kItem solves: the loop's hand-out cost stays small beside the solves.
+  constexpr std::int64_t kItem = 256;
   for (auto _ : state) {
-    std::atomic<std::int64_t> exist{0};
-    auto work = [&](int id) {
+    std::vector<std::int64_t> exist(static_cast<std::size_t>(threads), 0);
+    parallel_for((kBatch + kItem - 1) / kItem, threads, [&](std::int64_t item, int worker) {
       std::int64_t local = 0;
-      for (std::int64_t i = id; i < kBatch; i += threads) {
+      for (std::int64_t i = item * kItem; i < std::min(kBatch, (item + 1) * kItem); ++i) {
         const std::size_t k = static_cast<std::size_t>(i) % p.poses.size();
         if constexpr (kSolve) {
           local += solve_closed_form<D>(p.methods[k], p.poses[k]).ok();
@@ -56,13 +55,9 @@ void BM_Batch(benchmark::State& state) {
           local += !classify<D>(p.methods[k], p.poses[k]).has_value();
         }
       }
-      exist += local;
-    };
-    std::vector<std::thread> pool_threads;
-    for (int t = 1; t < threads; ++t) pool_threads.emplace_back(work, t);
-    work(0);
-    for (auto& t : pool_threads) t.join();
-    benchmark::DoNotOptimize(exist.load());
+      exist[static_cast<std::size_t>(worker)] += local;
+    });
+    benchmark::DoNotOptimize(exist.data());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kBatch);
   state.SetLabel(std::to_string(threads) + " threads");

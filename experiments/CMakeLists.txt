@@ -3,6 +3,6 @@ add_library(uam_experiments compare.cpp crosscheck.cpp default_set.cpp demo.cpp 
                             existence_map.cpp figures.cpp property_suite.cpp stress.cpp)
 target_include_directories(uam_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(uam_experiments PUBLIC uam::solver uam::comparison uam::reference uam_analysis
+target_link_libraries(uam_experiments PUBLIC uam::solver uam::comparison uam::reference uam_analysis uam_parallel
                                              uam_plotting uam_testing uam_io Threads::Threads
                                       PRIVATE uam_warnings)

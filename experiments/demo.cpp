@@ -36,8 +36,6 @@ Eigen::MatrixXd mapped(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
   return (a * p).colwise() + b;
 }
 
-Eigen::Matrix2d rotation(double angle) { return Eigen::Rotation2Dd(angle).toRotationMatrix(); }
-
 std::vector<Configuration> configurations() {
   const double pi = std::numbers::pi;
   std::vector<Configuration> cs;
@@ -49,9 +47,9 @@ std::vector<Configuration> configurations() {
                   "2D: a 120 degree turn with an anisotropic stretch",
                   2,
                   {t0,
-                   mapped(rotation(pi / 3) * Eigen::Matrix2d::Identity() * 1.2,
+                   mapped(plane_rotation(pi / 3) * Eigen::Matrix2d::Identity() * 1.2,
                           Eigen::Vector2d(1.2, 0.9), t0),
-                   mapped(rotation(2 * pi / 3) * s, Eigen::Vector2d(1.5, 2.0), t0)}});
+                   mapped(plane_rotation(2 * pi / 3) * s, Eigen::Vector2d(1.5, 2.0), t0)}});
   }
   {
     Eigen::Matrix2d sh, half;
@@ -68,8 +66,8 @@ std::vector<Configuration> configurations() {
                   "2D: a half turn; SAM and UAM from rest sit on the branch cut, UAM through a "
                   "quarter turn exists",
                   2,
-                  {t0, mapped(rotation(pi / 2), Eigen::Vector2d(1.0, 0.6), t0),
-                   mapped(rotation(pi), Eigen::Vector2d(1.4, 1.0), t0)}});
+                  {t0, mapped(plane_rotation(pi / 2), Eigen::Vector2d(1.0, 0.6), t0),
+                   mapped(plane_rotation(pi), Eigen::Vector2d(1.4, 1.0), t0)}});
   }
   {
     Eigen::Matrix2d m;
@@ -79,7 +77,7 @@ std::vector<Configuration> configurations() {
                   "through a midpoint exists",
                   2,
                   {t0,
-                   mapped(rotation(pi / 2) * Eigen::DiagonalMatrix<double, 2>(1.4, 0.7),
+                   mapped(plane_rotation(pi / 2) * Eigen::DiagonalMatrix<double, 2>(1.4, 0.7),
                           Eigen::Vector2d(0.5, 1.0), t0),
                    mapped(m, Eigen::Vector2d(1.0, 1.0), t0)}});
   }

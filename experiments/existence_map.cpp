@@ -1,23 +1,21 @@
 #include "experiments/existence_map.hpp"
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <functional>
 #include <map>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <ostream>
 #include <random>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "analysis/existence_criteria.hpp"
 #include "comparison/catalog.hpp"
 #include "io/output.hpp"
+#include "parallel/parallel_for.hpp"
 #include "plotting/canvas.hpp"
 #include "reference/least_squares.hpp"
 #include "reference/matfun.hpp"
@@ -36,12 +34,6 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kOdeConfirms = 1e-8;
 // Bisection steps locating the boundary on an edge of the fine grid (2^-30 of a fine cell).
 constexpr int kBoundaryBisections = 30;
-
-Eigen::Matrix2d rotation(double a) {
-  Eigen::Matrix2d r;
-  r << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
-  return r;
-}
 
 // The unit triangle moved by [[e, t], [0, 1]]: vertices t, t + e_1, t + e_2.
 Vertices<2> pose(const Eigen::Matrix2d& e, Eigen::Vector2d t) {
@@ -74,8 +66,9 @@ const std::vector<Slice>& slices() {
        3,
        {"sam", "uam-rest", "uam-mid", "bisam"},
        [](double x, double y) -> std::vector<Vertices<2>> {
-         const Eigen::Matrix2d e1 = rotation(x) * Eigen::Vector2d(std::exp2(y), 1).asDiagonal();
-         return {kUnit, pose(rotation(x / 2), {0.75, 0.6}), pose(e1, {1.5, 0.5})};
+         const Eigen::Matrix2d e1 =
+             plane_rotation(x) * Eigen::Vector2d(std::exp2(y), 1).asDiagonal();
+         return {kUnit, pose(plane_rotation(x / 2), {0.75, 0.6}), pose(e1, {1.5, 0.5})};
        }},
       {"shear-turn",
        "G1 = R(theta) [[1, h], [0, 1]] (and Pm = R(theta/2) [[1, h/2], [0, 1]] at (0.75, 0.6))",
@@ -90,8 +83,8 @@ const std::vector<Slice>& slices() {
          Eigen::Matrix2d shear, half;
          shear << 1, y, 0, 1;
          half << 1, y / 2, 0, 1;
-         return {kUnit, pose(rotation(x / 2) * half, {0.75, 0.6}),
-                 pose(rotation(x) * shear, {1.5, 0.5})};
+         return {kUnit, pose(plane_rotation(x / 2) * half, {0.75, 0.6}),
+                 pose(plane_rotation(x) * shear, {1.5, 0.5})};
        }},
       {"midpoint-turn-stretch",
        "P1 = P0 turned by pi/2 about (1.5, 0.5); the intermediate pose Pm = R(phi) diag(s, 1) "
@@ -104,8 +97,9 @@ const std::vector<Slice>& slices() {
        3,
        {"uam-mid", "bisam"},
        [](double x, double y) -> std::vector<Vertices<2>> {
-         const Eigen::Matrix2d em = rotation(x) * Eigen::Vector2d(std::exp2(y), 1).asDiagonal();
-         return {kUnit, pose(em, {0.75, 0.6}), pose(rotation(kPi / 2), {1.5, 0.5})};
+         const Eigen::Matrix2d em =
+             plane_rotation(x) * Eigen::Vector2d(std::exp2(y), 1).asDiagonal();
+         return {kUnit, pose(em, {0.75, 0.6}), pose(plane_rotation(kPi / 2), {1.5, 0.5})};
        }},
       {"midpoint-vertex",
        "P1 = P0 shifted by (3, 0); the intermediate pose has vertices (1.5, 0), (2.5, 0) and "
@@ -296,28 +290,13 @@ void draw_slice(const Slice& s, const std::vector<MethodMap>& maps, int nx, int 
   *ok = c.save(stem, error);
 }
 
-// Runs `work(i)` for i in [0, n) on `threads` threads, reporting progress once a second.
-void parallel_for(int n, int threads, const std::string& what, bool quiet, std::ostream& err,
-                  const std::function<void(int)>& work) {
-  std::atomic<int> next{0}, done{0};
-  const int t = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::thread> pool;
-  for (int k = 0; k < t; ++k)
-    pool.emplace_back([&] {
-      for (int i; (i = next++) < n;) {
-        work(i);
-        ++done;
-      }
-    });
-  auto last = std::chrono::steady_clock::now();
-  while (done < n) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (!quiet && std::chrono::steady_clock::now() - last > std::chrono::seconds(1)) {
-      err << what << ": " << done << " / " << n << "\n" << std::flush;
-      last = std::chrono::steady_clock::now();
-    }
-  }
-  for (auto& th : pool) th.join();
+// "what: done / n" on err about once a second, or nothing when quiet (parallel_for's progress).
+std::function<void(std::int64_t)> progress_lines(const std::string& what, std::int64_t n,
+                                                 bool quiet, std::ostream& err) {
+  if (quiet) return nullptr;
+  return [&err, what, n](std::int64_t done) {
+    err << what << ": " << done << " / " << n << "\n" << std::flush;
+  };
 }
 
 }  // namespace
@@ -377,8 +356,9 @@ int run_map(const MapOptions& o, std::ostream& out, std::ostream& err) {
       m.cells.resize(static_cast<std::size_t>(o.nx) * o.ny);
       const double cw = (s->x1 - s->x0) / o.nx, ch = (s->y1 - s->y0) / o.ny;
       parallel_for(
-          o.ny, o.threads, "uam map " + s->name + " " + method + ": rows", o.quiet, err,
-          [&](int j) {
+          o.ny, o.threads,
+          [&](std::int64_t row, int) {
+            const int j = static_cast<int>(row);
             for (int i = 0; i < o.nx; ++i) {
               Cell& c = m.cells[j * o.nx + i];
               c.x = s->x0 + (i + 0.5) * cw;
@@ -402,7 +382,8 @@ int run_map(const MapOptions& o, std::ostream& out, std::ostream& err) {
               c.agrees = c.solver == c.analytic;
               if (!crit.exact) m.exact = false;
             }
-          });
+          },
+          progress_lines("uam map " + s->name + " " + method + ": rows", o.ny, o.quiet, err));
       m.boundary = boundary_segments(*s, method, o.nx, o.ny);
       // A sample of judged cells, half where the solver finds a motion and half where not.
       if (method != "bisam") {
@@ -512,12 +493,7 @@ int merge_map(const std::vector<std::string>& shard_dirs, const std::string& out
   for (const std::string& dir : shard_dirs) {
     const std::string path = dir + "/map.json";
     try {
-      std::ifstream in(path);
-      if (!in) throw std::runtime_error("cannot be read");
-      json doc = json::parse(in);
-      if (!doc.contains("shard")) throw std::runtime_error("is not the output of a --shard run");
-      shards.push_back(
-          {doc["shard"]["index"].get<std::int64_t>(), doc["shard"]["count"].get<std::int64_t>()});
+      json doc = read_shard_output(path, &shards);
       if (merged.is_null()) {
         order = doc["shard"]["slice_order"];
         merged = doc;
@@ -652,8 +628,8 @@ void monte_carlo(const MonteCarloOptions& o, const std::vector<std::string>& met
       owned.size(), std::vector<std::array<std::int64_t, 3>>(methods.size()));
   std::vector<std::int64_t> drawn(owned.size(), 0);
   parallel_for(
-      static_cast<int>(owned.size()), o.threads,
-      "uam map --monte-carlo " + std::to_string(D) + "D: chunks", o.quiet, err, [&](int k) {
+      static_cast<std::int64_t>(owned.size()), o.threads,
+      [&](std::int64_t k, int) {
         const std::int64_t c = owned[k];
         std::mt19937_64 rng(o.seed * 1000003u + static_cast<unsigned>(c) * 7919u + D);
         const std::int64_t lo = c * per_chunk,
@@ -670,7 +646,9 @@ void monte_carlo(const MonteCarloOptions& o, const std::vector<std::string>& met
             ++tally[k][m][slot];
           }
         }
-      });
+      },
+      progress_lines("uam map --monte-carlo " + std::to_string(D) + "D: chunks",
+                     static_cast<std::int64_t>(owned.size()), o.quiet, err));
   std::int64_t samples = 0;
   for (std::int64_t d : drawn) samples += d;
   for (std::size_t m = 0; m < methods.size(); ++m) {
@@ -765,12 +743,7 @@ int merge_monte_carlo(const std::vector<std::string>& shard_dirs, const std::str
     const std::string path = dir + "/monte-carlo.json";
     json doc;
     try {
-      std::ifstream in(path);
-      if (!in) throw std::runtime_error("cannot be read");
-      doc = json::parse(in);
-      if (!doc.contains("shard")) throw std::runtime_error("is not the output of a --shard run");
-      shards.push_back(
-          {doc["shard"]["index"].get<std::int64_t>(), doc["shard"]["count"].get<std::int64_t>()});
+      doc = read_shard_output(path, &shards);
       const auto& results = doc["results"];
       if (total.empty()) {
         distribution = doc["distribution"].get<std::string>();

@@ -1,6 +1,9 @@
 #include "experiments/shard.hpp"
 
 #include <charconv>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
 
 namespace uam {
 
@@ -44,6 +47,18 @@ bool covers_every_shard(const std::vector<Shard>& shards, std::string* error) {
     }
   }
   return true;
+}
+
+nlohmann::json read_shard_output(const std::string& path, std::vector<Shard>* shards) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot be read");
+  const nlohmann::json doc = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (doc.is_discarded()) throw std::runtime_error("is not JSON");
+  if (!doc.is_object() || !doc.contains("shard"))
+    throw std::runtime_error("is not the output of a --shard run");
+  shards->push_back(
+      {doc["shard"]["index"].get<std::int64_t>(), doc["shard"]["count"].get<std::int64_t>()});
+  return doc;
 }
 
 }  // namespace uam

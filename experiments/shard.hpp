@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -35,6 +36,10 @@ std::optional<Shard> parse_shard(std::string_view text);
 /// Whether `shards`, read from the outputs to merge, are each of 0/N .. N-1/N exactly once;
 /// else false with *error saying which is missing or repeated.
 bool covers_every_shard(const std::vector<Shard>& shards, std::string* error);
+
+/// The JSON a shard wrote to `path`, its shard appended to *shards; throws std::runtime_error
+/// saying what is wrong (unreadable, not JSON, or not written by a --shard run).
+nlohmann::json read_shard_output(const std::string& path, std::vector<Shard>* shards);
 
 /// The largest N accepted: far beyond a job array's size, and small enough that every count
 /// stays exact in the JSON that shards write.

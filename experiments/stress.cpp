@@ -16,24 +16,22 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <optional>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 #include "analysis/conditioning.hpp"
 #include "comparison/catalog.hpp"
 #include "io/output.hpp"
+#include "parallel/parallel_for.hpp"
 #include "solver/solve.hpp"
 #include "solver/thresholds.hpp"
 #include "testing/sampling.hpp"
@@ -514,47 +512,35 @@ int run_stress(const StressOptions& options, std::ostream& out, std::ostream& er
     err << "uam check: --shard needs --json FILE, the shard's output for uam merge\n";
     return exit_code::kBadInput;
   }
-  const int threads = options.threads > 0
-                          ? options.threads
-                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  // Configuration i is drawn from (seed, i) alone: a shard runs its contiguous block of indices.
+  const int threads = worker_count(options.threads);
+  // Configuration i is drawn from (seed, i) alone: a shard runs its contiguous block of indices,
+  // in items of kChunk configurations.
+  constexpr std::int64_t kChunk = 1000;
   const std::int64_t first = options.shard.begin(options.configurations),
                      last = options.shard.end(options.configurations), n = last - first;
-  std::atomic<std::int64_t> next{first}, done{0};
   std::vector<std::array<Tally, kFamilies>> per_thread(threads);
   const auto start = std::chrono::steady_clock::now();
-  std::mutex progress_mutex;
-  double next_report = 0.0;  // seconds; progress at most once a second
-  auto worker = [&](int id) {
-    constexpr std::int64_t kChunk = 1000;
-    for (;;) {
-      const std::int64_t begin = next.fetch_add(kChunk);
-      if (begin >= last) return;
-      const std::int64_t end = std::min(last, begin + kChunk);
-      for (std::int64_t i = begin; i < end; ++i) {
-        // Alternate dimensions: even indices of a family in 2D, odd in 3D.
-        if ((i / kFamilies) % 2 == 0)
-          check_one<2>(options.seed, i, per_thread[id].data());
-        else
-          check_one<3>(options.seed, i, per_thread[id].data());
-      }
-      const std::int64_t d = done.fetch_add(end - begin) + (end - begin);
-      if (id == 0 && !options.quiet) {
-        const double secs =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (secs < next_report) continue;
-        next_report = secs + 1.0;
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        err << "\r[stress] " << d << " / " << n << " configurations, " << static_cast<long>(secs)
-            << " s" << std::flush;
-      }
-    }
+  auto seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
-  std::vector<std::thread> pool;
-  for (int i = 0; i < threads; ++i) pool.emplace_back(worker, i);
-  for (auto& th : pool) th.join();
-  const double secs =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  auto progress = [&](std::int64_t chunks) {
+    err << "\r[stress] " << std::min(n, chunks * kChunk) << " / " << n << " configurations, "
+        << static_cast<long>(seconds()) << " s" << std::flush;
+  };
+  parallel_for((n + kChunk - 1) / kChunk, threads,
+               [&](std::int64_t chunk, int worker) {
+                 const std::int64_t begin = first + chunk * kChunk,
+                                    end = std::min(last, begin + kChunk);
+                 for (std::int64_t i = begin; i < end; ++i) {
+                   // Alternate dimensions: even indices of a family in 2D, odd in 3D.
+                   if ((i / kFamilies) % 2 == 0)
+                     check_one<2>(options.seed, i, per_thread[worker].data());
+                   else
+                     check_one<3>(options.seed, i, per_thread[worker].data());
+                 }
+               },
+               options.quiet ? std::function<void(std::int64_t)>() : progress);
+  const double secs = seconds();
   if (!options.quiet)
     err << "\r[stress] " << n << " / " << n << " configurations, " << secs << " s\n";
 
@@ -573,12 +559,7 @@ int merge_stress(const std::vector<std::string>& shard_jsons, const std::string&
   double secs = 0.0;
   for (const std::string& path : shard_jsons) {
     try {
-      std::ifstream in(path);
-      if (!in) throw std::runtime_error("cannot be read");
-      const nlohmann::json doc = nlohmann::json::parse(in);
-      if (!doc.contains("shard")) throw std::runtime_error("is not the output of a --shard run");
-      shards.push_back(
-          {doc["shard"]["index"].get<std::int64_t>(), doc["shard"]["count"].get<std::int64_t>()});
+      const nlohmann::json doc = read_shard_output(path, &shards);
       if (shards.size() == 1) seed = doc["seed"].get<std::uint64_t>();
       if (doc["seed"].get<std::uint64_t>() != seed)
         throw std::runtime_error("comes from a run with another seed");

@@ -6,7 +6,7 @@
 #include <limits>
 #include <numbers>
 
-#include "solver/jet.hpp"
+#include "solver/taylor_series.hpp"
 #include "solver/thresholds.hpp"
 
 namespace uam {
@@ -89,10 +89,11 @@ void AcoshSquaredKernel::taylor(cplx c, int order, cplx* out) const {
     return;
   }
   // theta = acosh z, theta' = 1 / (sqrt(z - 1) sqrt(z + 1)) (principal roots), y = theta^2.
-  const Jet x = Jet::variable(order, c);
-  const Jet dtheta = pow(x - Jet(order, 1.0), -0.5) * pow(x + Jet(order, 1.0), -0.5);
-  const Jet theta = dtheta.integral(std::acosh(c));
-  const Jet y = theta * theta;
+  const TaylorSeries x = TaylorSeries::variable(order, c);
+  const TaylorSeries dtheta =
+      pow(x - TaylorSeries(order, 1.0), -0.5) * pow(x + TaylorSeries(order, 1.0), -0.5);
+  const TaylorSeries theta = dtheta.integral(std::acosh(c));
+  const TaylorSeries y = theta * theta;
   for (int k = 0; k <= order; ++k) out[k] = y[k];
 }
 
@@ -154,8 +155,8 @@ void CoshSqrtKernel::taylor(cplx c, int order, cplx* out) const {
     for (int k = 1; k <= order; ++k) out[k] = out[k - 1] * (t_ * t_ / ((2.0 * k - 1) * (2.0 * k)));
     return;
   }
-  const Jet w = t_ * pow(Jet::variable(order, c), 0.5);
-  const Jet y = 0.5 * (exp(w) + exp(-1.0 * w));
+  const TaylorSeries w = t_ * pow(TaylorSeries::variable(order, c), 0.5);
+  const TaylorSeries y = 0.5 * (exp(w) + exp(-1.0 * w));
   for (int k = 0; k <= order; ++k) out[k] = y[k];
 }
 
@@ -183,8 +184,8 @@ void SinhcSqrtKernel::taylor(cplx c, int order, cplx* out) const {
     for (int k = 1; k <= order; ++k) out[k] = out[k - 1] * (t_ * t_ / ((2.0 * k) * (2.0 * k + 1)));
     return;
   }
-  const Jet w = pow(Jet::variable(order, c), 0.5);
-  const Jet y = (0.5 * (exp(t_ * w) - exp(-t_ * w))) / w;
+  const TaylorSeries w = pow(TaylorSeries::variable(order, c), 0.5);
+  const TaylorSeries y = (0.5 * (exp(t_ * w) - exp(-t_ * w))) / w;
   for (int k = 0; k <= order; ++k) out[k] = y[k];
 }
 
@@ -253,7 +254,7 @@ void SinhRatioKernel::taylor(cplx c, int order, cplx* out) const {
     // Numerator sum n_k u^k and denominator sum d_k u^k in u = w^2:
     //   sinh(a w) / w = sum a^(2k+1) u^k / (2k+1)!,  w cosh(a w) / w... = sum a^(2k) u^k / (2k)!
     // (the derivative's numerator w cosh(a w) over the denominator's w), sinh(b w) / w likewise.
-    Jet num(order, 0.0), den(order, 0.0);
+    TaylorSeries num(order, 0.0), den(order, 0.0);
     cplx pa = derivative_ ? 1.0 : a_, pb = b_;
     for (int k = 0; k <= order; ++k) {
       num[k] = pa;
@@ -264,23 +265,23 @@ void SinhRatioKernel::taylor(cplx c, int order, cplx* out) const {
         pa *= a_ * a_ / ((2.0 * k + 2) * (2.0 * k + 3));
       pb *= b_ * b_ / ((2.0 * k + 2) * (2.0 * k + 3));
     }
-    const Jet y = num / den;
+    const TaylorSeries y = num / den;
     for (int k = 0; k <= order; ++k) out[k] = y[k];
     return;
   }
-  const Jet w = pow(Jet::variable(order, c), 0.5);
+  const TaylorSeries w = pow(TaylorSeries::variable(order, c), 0.5);
   if (std::abs(a_ * w[0].real()) > kRatioExponentForm && w[0].real() > 0.0) {
     // As in value(): the exponents combined, so that e^(a w) alone cannot overflow.
-    const Jet up = exp((a_ - b_) * w), down = exp((-a_ - b_) * w);
-    const Jet y =
-        (derivative_ ? w * (up + down) : up - down) / (Jet(order, 1.0) - exp(-2.0 * b_ * w));
+    const TaylorSeries up = exp((a_ - b_) * w), down = exp((-a_ - b_) * w);
+    const TaylorSeries y = (derivative_ ? w * (up + down) : up - down) /
+                           (TaylorSeries(order, 1.0) - exp(-2.0 * b_ * w));
     for (int k = 0; k <= order; ++k) out[k] = y[k];
     return;
   }
-  const Jet den = 0.5 * (exp(b_ * w) - exp(-b_ * w));
-  const Jet num =
+  const TaylorSeries den = 0.5 * (exp(b_ * w) - exp(-b_ * w));
+  const TaylorSeries num =
       derivative_ ? w * (0.5 * (exp(a_ * w) + exp(-a_ * w))) : 0.5 * (exp(a_ * w) - exp(-a_ * w));
-  const Jet y = num / den;
+  const TaylorSeries y = num / den;
   for (int k = 0; k <= order; ++k) out[k] = y[k];
 }
 

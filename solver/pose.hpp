@@ -125,6 +125,14 @@ double configuration_scale(const std::vector<Vertices<D>>& poses) {
   return std::max(diagonal, m);
 }
 
+/// The rotation of the plane by `radians`, counterclockwise.
+inline Lin<2> plane_rotation(double radians) {
+  const double c = std::cos(radians), s = std::sin(radians);
+  Lin<2> r;
+  r << c, -s, s, c;
+  return r;
+}
+
 /// Vertices of the frame F: p0 = translation column, pk = p0 + k-th linear column.
 template <int D>
 Vertices<D> vertices_of(const Hom<D>& frame) {
@@ -132,13 +140,6 @@ Vertices<D> vertices_of(const Hom<D>& frame) {
   v.col(0) = frame.template topRightCorner<D, 1>();
   for (int k = 1; k <= D; ++k) v.col(k) = v.col(0) + frame.template block<D, 1>(0, k - 1);
   return v;
-}
-
-/// Images of the vertex velocities (or accelerations) under a derivative F' of a frame:
-/// p0' = translation column, pk' = p0' + k-th linear column (same map as vertices_of).
-template <int D>
-Vertices<D> vertex_derivatives_of(const Hom<D>& frame_derivative) {
-  return vertices_of<D>(frame_derivative);
 }
 
 }  // namespace uam

@@ -36,7 +36,6 @@ struct Case {
 Eigen::Matrix2d m2(double a, double b, double c, double d) {
   return (Eigen::Matrix2d() << a, b, c, d).finished();
 }
-Eigen::Matrix2d rot(double a) { return Eigen::Rotation2Dd(a).toRotationMatrix(); }
 
 std::vector<Case> cases() {
   const double pi = std::numbers::pi;
@@ -51,7 +50,8 @@ std::vector<Case> cases() {
   cs.push_back({"shear-1e6", m2(1, 1e6, 0, 1), m2(1, 5e5, 0, 1), {true, true, true}, 1e-13});
   // Tiny turns: all eigenvalues within 1e-15 .. 1e-5 of the homogeneous 1.
   for (double a : {1e-15, 1e-10, 1e-5})
-    cs.push_back({"tiny-turn", rot(a), rot(a / 2), {true, true, true}, 1e-13});
+    cs.push_back(
+        {"tiny-turn", plane_rotation(a), plane_rotation(a / 2), {true, true, true}, 1e-13});
   // Two eigenvalues around the clustering distance kClusterFraction * radius of each other.
   for (double gap : {0.7, 0.74, 0.76, 0.8})
     cs.push_back({"cluster-threshold",
@@ -81,8 +81,11 @@ std::vector<Case> cases() {
   }
   // A complex pair just off the cut (-inf, -1]: exists, and is ill-conditioned like 1 / angle.
   for (double off : {1e-3, 1e-6})
-    cs.push_back(
-        {"pair-near-cut", 1.5 * rot(pi - off), 1.2 * rot(pi / 2), {true, true, true}, 1e-13 / off});
+    cs.push_back({"pair-near-cut",
+                  1.5 * plane_rotation(pi - off),
+                  1.2 * plane_rotation(pi / 2),
+                  {true, true, true},
+                  1e-13 / off});
   // Huge and tiny uniform scalings. Shrinking by s through its midpoint sqrt(s) is the SAM s^t;
   // as a UAM, e^(-t |ln s|) is the difference C(t) + V S(t) of terms of size e^(|ln s|) / 2
   // whose rounding (a few eps each) it keeps: 4 eps / s more.

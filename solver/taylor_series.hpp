@@ -9,13 +9,13 @@
 
 namespace uam {
 
-class Jet {
+class TaylorSeries {
  public:
   /// The series c + 0 eps + ... to `order` (coefficients 0..order).
-  Jet(int order, cplx c) : a_(order + 1, cplx(0.0)) { a_[0] = c; }
+  TaylorSeries(int order, cplx c) : a_(order + 1, cplx(0.0)) { a_[0] = c; }
   /// The identity centred at `c`: c + eps.
-  static Jet variable(int order, cplx c) {
-    Jet j(order, c);
+  static TaylorSeries variable(int order, cplx c) {
+    TaylorSeries j(order, c);
     if (order >= 1) j.a_[1] = 1.0;
     return j;
   }
@@ -24,27 +24,27 @@ class Jet {
   cplx operator[](int k) const { return a_[k]; }
   cplx& operator[](int k) { return a_[k]; }
 
-  friend Jet operator+(Jet x, const Jet& y) {
+  friend TaylorSeries operator+(TaylorSeries x, const TaylorSeries& y) {
     for (int k = 0; k <= x.order(); ++k) x.a_[k] += y.a_[k];
     return x;
   }
-  friend Jet operator-(Jet x, const Jet& y) {
+  friend TaylorSeries operator-(TaylorSeries x, const TaylorSeries& y) {
     for (int k = 0; k <= x.order(); ++k) x.a_[k] -= y.a_[k];
     return x;
   }
-  friend Jet operator*(cplx s, Jet x) {
+  friend TaylorSeries operator*(cplx s, TaylorSeries x) {
     for (auto& v : x.a_) v *= s;
     return x;
   }
-  friend Jet operator*(const Jet& x, const Jet& y) {
-    Jet r(x.order(), 0.0);
+  friend TaylorSeries operator*(const TaylorSeries& x, const TaylorSeries& y) {
+    TaylorSeries r(x.order(), 0.0);
     for (int k = 0; k <= x.order(); ++k)
       for (int i = 0; i <= k; ++i) r.a_[k] += x.a_[i] * y.a_[k - i];
     return r;
   }
   /// x / y, requires y[0] != 0.
-  friend Jet operator/(const Jet& x, const Jet& y) {
-    Jet r(x.order(), 0.0);
+  friend TaylorSeries operator/(const TaylorSeries& x, const TaylorSeries& y) {
+    TaylorSeries r(x.order(), 0.0);
     for (int k = 0; k <= x.order(); ++k) {
       cplx v = x.a_[k];
       for (int i = 1; i <= k; ++i) v -= y.a_[i] * r.a_[k - i];
@@ -54,8 +54,8 @@ class Jet {
   }
   /// x^alpha with the principal power at x[0] != 0:
   /// k x0 r_k = sum_{i=1..k} (alpha i - (k - i)) x_i r_{k-i}.
-  friend Jet pow(const Jet& x, double alpha) {
-    Jet r(x.order(), std::pow(x.a_[0], alpha));
+  friend TaylorSeries pow(const TaylorSeries& x, double alpha) {
+    TaylorSeries r(x.order(), std::pow(x.a_[0], alpha));
     for (int k = 1; k <= x.order(); ++k) {
       cplx v = 0.0;
       for (int i = 1; i <= k; ++i) v += (alpha * i - (k - i)) * x.a_[i] * r.a_[k - i];
@@ -64,8 +64,8 @@ class Jet {
     return r;
   }
   /// exp(x): k r_k = sum_{i=1..k} i x_i r_{k-i}.
-  friend Jet exp(const Jet& x) {
-    Jet r(x.order(), std::exp(x.a_[0]));
+  friend TaylorSeries exp(const TaylorSeries& x) {
+    TaylorSeries r(x.order(), std::exp(x.a_[0]));
     for (int k = 1; k <= x.order(); ++k) {
       cplx v = 0.0;
       for (int i = 1; i <= k; ++i) v += double(i) * x.a_[i] * r.a_[k - i];
@@ -74,8 +74,8 @@ class Jet {
     return r;
   }
   /// The antiderivative with constant term c.
-  Jet integral(cplx c) const {
-    Jet r(order(), c);
+  TaylorSeries integral(cplx c) const {
+    TaylorSeries r(order(), c);
     for (int k = 1; k <= order(); ++k) r.a_[k] = a_[k - 1] / double(k);
     return r;
   }
