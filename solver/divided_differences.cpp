@@ -8,10 +8,8 @@
 namespace uam {
 
 namespace {
-// Offsets d^j and coefficients c^-j of a series of `order` terms about a centre of radius 2^e
-// stay within 2^(|e| order); below 2^kSeriesRange (1e271) they are summed in plain units.
-// (The units are powers of two, so either way the sums are the same where both are in range.)
-constexpr int kSeriesRange = 900;
+// Series beyond 2^kSeriesRange are summed in units (thresholds::kSeriesRangeExponent).
+constexpr int kSeriesRange = thresholds::kSeriesRangeExponent;
 }  // namespace
 
 DividedDifferences::DividedDifferences(const Kernel& f, const Spectrum& s) : f_(f), s_(s) {

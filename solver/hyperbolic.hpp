@@ -16,6 +16,7 @@
 #include <complex>
 #include <limits>
 
+#include "solver/thresholds.hpp"
 #include "solver/types.hpp"
 
 namespace uam::hyperbolic {
@@ -40,11 +41,10 @@ inline cplx principal_acosh(cplx z) {
   return std::acosh(z);
 }
 
-/// Up to this |z| (the L1 size |Re z| + |Im z|) the series below are summed: their terms
-/// z^2j / (2j + 2)! fall below eps of the first by j = 12, and a direct (cosh z - 1) / z^2
-/// would cancel one digit at |z| = 2 and all of them as z -> 0.
-inline constexpr double kSeriesReach = 2.0;
-inline constexpr int kSeriesTerms = 12;
+/// Up to this |z| the series below are summed (thresholds::kHyperbolicSeriesReach), with
+/// kSeriesTerms terms.
+inline constexpr double kSeriesReach = thresholds::kHyperbolicSeriesReach;
+inline constexpr int kSeriesTerms = thresholds::kHyperbolicSeriesTerms;
 
 namespace detail {
 // c_j = 1 / (2j + offset)!, j < kSeriesTerms.
@@ -161,9 +161,9 @@ inline Lifted k_sinhc_lifted(cplx w, double t) {
   return {w * w * s, s};
 }
 
-/// Beyond this real part of w, sinh(w / 2) and sinh(a w) are formed from e^{-w} (no overflow;
-/// 1 - e^{-w} is then free of cancellation).
-inline constexpr double kExponentialForm = 64.0;
+/// Beyond this real part of w, sinh(w / 2) and sinh(a w) are formed from e^{-w}
+/// (thresholds::kHyperbolicExponentialForm).
+inline constexpr double kExponentialForm = thresholds::kHyperbolicExponentialForm;
 
 /// What R(a) and R'(a) need of a root w, whatever a: computed once per motion.
 struct RatioRoot {

@@ -75,7 +75,7 @@ TaylorCentre AcoshSquaredKernel::centre(cplx mean, double spread) const {
   // coefficients come from sqrt(z - 1) sqrt(z + 1), singular at 1 as well: keep 1 outside twice
   // the spread, or expand about 1 itself.
   const double to_one = std::abs(mean - 1.0);
-  if (to_one <= std::max(0.5, 2.0 * spread)) return {cplx(1.0), 2.0};
+  if (to_one <= std::max(thresholds::kAcoshCentreAtOne, 2.0 * spread)) return {cplx(1.0), 2.0};
   return {mean, std::min(distance_to_ray(mean, -1.0), to_one)};
 }
 
@@ -105,7 +105,9 @@ cplx ExpKernel::value(cplx z) const {
 }
 
 // Entire: a series about any centre converges; the radius caps |t (z - c)| so that few terms do.
-double ExpKernel::cluster_radius(cplx) const { return t_ == 0.0 ? kInf : 4.0 / std::abs(t_); }
+double ExpKernel::cluster_radius(cplx) const {
+  return t_ == 0.0 ? kInf : thresholds::kExpSeriesReach / std::abs(t_);
+}
 
 TaylorCentre ExpKernel::centre(cplx mean, double) const { return {mean, cluster_radius(mean)}; }
 
@@ -203,14 +205,13 @@ double distance_to_ratio_poles(double b, cplx u) {
 
 }  // namespace
 
-// Beyond this |Re(a w)|, e^(-2 |a w|) < 1e-17 and sinh(a w) = (e^(a w) - e^(-a w)) / 2 loses
-// nothing to cancellation; below it sinh(a w) is evaluated as such.
-constexpr double kRatioExponentForm = 20.0;
+// Beyond this |Re(a w)| sinh(a w) is formed from exponentials (thresholds::kRatioExponentForm).
+constexpr double kRatioExponentForm = thresholds::kRatioExponentForm;
 
 cplx SinhRatioKernel::value(cplx u) const {
   // Small |u|: the series about 0 (no cancellation in 1 - e^(-2 b w)).
   const double scale = std::max(a_ * a_, b_ * b_);
-  if (std::abs(u) * scale < 1e-2) {
+  if (std::abs(u) * scale < thresholds::kRatioSeriesReach) {
     std::array<cplx, 12> a;
     taylor(0.0, 11, a.data());
     cplx sum = 0.0;

@@ -29,36 +29,42 @@
 
 namespace uam {
 
+/// How a motion built from its generator is evaluated: on the generator's eigenbasis where that
+/// and the first pose are well conditioned (else divided differences), or by divided
+/// differences alone.
+enum class EvaluationPath { kEigenbasisWhereConditioned, kDividedDifferencesOnly };
+
 template <int D>
 class ClosedFormMotion {
  public:
   using CVec = typename EigenBasis<D>::CVec;
 
   /// The steady motion A(t) = exp(t L) from the frame F0 (L: homogeneous, corner 0).
-  /// `fast`: whether the eigenvector path may be used (false when the poses are poorly
+  /// `path`: whether the eigenvector path may be used (not when the poses are poorly
   /// conditioned, thresholds::kMaxFastFrameCondition).
-  static ClosedFormMotion steady(const Hom<D>& world_from_local0, const Hom<D>& log_motion,
-                                 bool fast = true) {
+  static ClosedFormMotion steady(
+      const Hom<D>& world_from_local0, const Hom<D>& log_motion,
+      EvaluationPath path = EvaluationPath::kEigenbasisWhereConditioned) {
     ClosedFormMotion m(world_from_local0, log_motion * log_motion, log_motion, true);
-    m.use_divided_differences(log_motion, fast);
+    m.use_divided_differences(log_motion, path);
     return m;
   }
   /// The uniformly accelerated motion with A(0) = I, A'(0) = V, A'' = A K from the frame F0.
-  static ClosedFormMotion accelerated(const Hom<D>& world_from_local0, const Hom<D>& k,
-                                      const Hom<D>& v, bool fast = true) {
+  static ClosedFormMotion accelerated(
+      const Hom<D>& world_from_local0, const Hom<D>& k, const Hom<D>& v,
+      EvaluationPath path = EvaluationPath::kEigenbasisWhereConditioned) {
     ClosedFormMotion m(world_from_local0, k, v, false);
-    m.use_divided_differences(k, fast);
+    m.use_divided_differences(k, path);
     return m;
   }
   /// The same motion when it passes through Gm at t = 1/2 and G1 at t = 1 (evaluated in the
   /// cancellation-free midpoint forms above).
-  static ClosedFormMotion accelerated_through_midpoint(const Hom<D>& world_from_local0,
-                                                       const Hom<D>& k, const Hom<D>& v,
-                                                       const Hom<D>& gm, const Hom<D>& g1,
-                                                       bool fast = true) {
+  static ClosedFormMotion accelerated_through_midpoint(
+      const Hom<D>& world_from_local0, const Hom<D>& k, const Hom<D>& v, const Hom<D>& gm,
+      const Hom<D>& g1, EvaluationPath path = EvaluationPath::kEigenbasisWhereConditioned) {
     ClosedFormMotion m(world_from_local0, k, v, false);
     m.set_midpoint(gm, g1);
-    m.use_divided_differences(k, fast);
+    m.use_divided_differences(k, path);
     return m;
   }
 
@@ -268,9 +274,11 @@ class ClosedFormMotion {
 
   // The divided-difference path for the generator (L or K), and its eigenbasis as well where
   // that is well conditioned and the first pose is well shaped.
-  void use_divided_differences(const Hom<D>& generator, bool fast) {
+  void use_divided_differences(const Hom<D>& generator, EvaluationPath path) {
     generator_.emplace(generator, homogeneous_spectrum<D>(generator));
-    if (!fast || !(frame_condition<D>(f0_) <= thresholds::kMaxFastFrameCondition)) return;
+    if (path == EvaluationPath::kDividedDifferencesOnly ||
+        !(frame_condition<D>(f0_) <= thresholds::kMaxFastFrameCondition))
+      return;
     const auto b = eigen_basis<D>(generator.template topLeftCorner<D, D>(), generator_->spectrum());
     if (!b) return;
     const CVec y = b->q_inv * generator.template topRightCorner<D, 1>().template cast<cplx>();

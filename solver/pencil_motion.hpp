@@ -86,7 +86,7 @@ cplx polish(const std::array<double, D + 1>& c, cplx l) {
   };
   cplx dp;
   cplx p = eval(l, &dp);
-  for (int it = 0; it < 8 && dp != cplx(0.0); ++it) {
+  for (int it = 0; it < thresholds::kPencilNewtonSteps && dp != cplx(0.0); ++it) {
     const cplx next = l - p / dp;
     cplx dn;
     const cplx pn = eval(next, &dn);

@@ -186,7 +186,8 @@ Result<ClosedFormMotion<D>> sam_of_frames(const std::array<Hom<D>, 2>& f) {
   }
   const auto l = principal_function<D>(g1, *s, LogKernel(), matrix, "log");
   if (!l) return l.failure();
-  ClosedFormMotion<D> m = ClosedFormMotion<D>::steady(f0, *l, false);
+  ClosedFormMotion<D> m =
+      ClosedFormMotion<D>::steady(f0, *l, EvaluationPath::kDividedDifferencesOnly);
   if (frame_condition<D>(f0, inv[0]) > thresholds::kFlatFirstPose)
     if (auto p = PencilMotion<D>::build(f0, f1, true)) m.use_pencil(*p);
   return m;
@@ -211,7 +212,8 @@ Result<ClosedFormMotion<D>> uam_rest_of_frames(const std::array<Hom<D>, 2>& f) {
   }
   const auto k = principal_function<D>(g1, *s, AcoshSquaredKernel(), matrix, "arccosh");
   if (!k) return k.failure();
-  ClosedFormMotion<D> m = ClosedFormMotion<D>::accelerated(f0, *k, Hom<D>::Zero(), false);
+  ClosedFormMotion<D> m = ClosedFormMotion<D>::accelerated(f0, *k, Hom<D>::Zero(),
+                                                           EvaluationPath::kDividedDifferencesOnly);
   if (frame_condition<D>(f0, inv[0]) > thresholds::kFlatFirstPose)
     if (auto p = PencilMotion<D>::build(f0, f1, false)) m.use_pencil(*p);
   return m;
@@ -251,7 +253,8 @@ Result<ClosedFormMotion<D>> uam_mid_of_frames(const std::array<Hom<D>, 3>& f) {
   const Hom<D> v = with_last_row<D>(
       gm * of_k(SinhRatioKernel(0.0, 0.5, true)) - of_k(SinhRatioKernel(-0.5, 0.5, true)), 0.0);
   if (auto fail = out_of_range<D>(v, "the initial velocity V")) return *fail;
-  return ClosedFormMotion<D>::accelerated_through_midpoint(f0, k, v, gm, g1, false);
+  return ClosedFormMotion<D>::accelerated_through_midpoint(f0, k, v, gm, g1,
+                                                           EvaluationPath::kDividedDifferencesOnly);
 }
 
 // The frame X = [[s Q, o0], [0, 1]] of the first pose's vertex o0 and the orthonormal Q of

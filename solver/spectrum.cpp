@@ -55,7 +55,7 @@ double principal_minors(const Eigen::Matrix3d& b) {
 // the cubic carries the rounding of its coefficients (of order eps |X|^3 for a large non-normal X);
 // it is replaced by the Rayleigh quotient v^T X v of the refined v.
 std::optional<Eigen::Matrix3d> deflation_basis(const Eigen::Matrix3d& x, double* mu) {
-  constexpr double kDeflationResidual = 8.0 * thresholds::kEps;
+  constexpr double kDeflationResidual = thresholds::kDeflationResidual * thresholds::kEps;
   Eigen::Matrix3d y = x - *mu * Eigen::Matrix3d::Identity();
   Eigen::Vector3d best = Eigen::Vector3d::Zero();
   for (int i = 0; i < 3; ++i)
@@ -136,10 +136,8 @@ static Spectrum spectrum_3x3_unit(const Eigen::Matrix3d& x) {
   double mu = m + y0;
   const double centre = m - 0.5 * y0;  // mean of the other two eigenvalues
   const double delta = 0.25 * y0 * y0 - prod;
-  // Distance from mu to the other two, relative to the spectrum (not to the entries, which a
-  // non-normal matrix may have far larger): deflation pays when mu is isolated; near a multiple
-  // eigenvalue the Newton form on close nodes is the more accurate (matrix_function.hpp).
-  constexpr double kIsolated = 1e-2;
+  // Distance from mu to the other two, relative to the spectrum (thresholds::kIsolatedRoot).
+  constexpr double kIsolated = thresholds::kIsolatedRoot;
   const cplx pair_root = std::sqrt(cplx(delta, 0.0));
   const double separation =
       std::min(std::abs(mu - (centre + pair_root)), std::abs(mu - (centre - pair_root)));

@@ -84,6 +84,11 @@ inline constexpr double kPencilBoundary = 64.0;
 // ~1e4 at h = 4e-8). Each column is formed from F1 where its eigenvalue is large, so the error
 // is ~kappa(X) eps of the poses' size (2e-10 at the bar below), far inside eps cond_F(E0).
 inline constexpr double kMaxPencilBasisCondition = 1e6;
+// Newton steps that polish an eigenvalue of the pencil (F1, F0) on its characteristic
+// polynomial, each kept only if it lowers |p|: from the double eigenvalue the error is squared
+// per step, so two or three reach rounding; eight bound the loop near a multiple root, where
+// convergence is linear.
+inline constexpr int kPencilNewtonSteps = 8;
 
 // Every solve checks its motion against its own poses (solve.hpp), by the residual
 // max_i |P(t_i) - P_i| / scale at t_i = 0, (1/2,) 1 (scale: configuration_scale, pose.hpp).
@@ -110,5 +115,43 @@ inline constexpr double kRangeSizeRatio = 1e100;
 
 // A computed eigenvector is accepted when |X v - lambda v| <= kBasisResidual eps |X| |v|.
 inline constexpr double kBasisResidual = 64.0;
+
+// --- Series and exponential forms of the scalar kernels (hyperbolic.hpp, kernels.cpp) ---
+// Up to this |z| (L1 size) (cosh z - 1) / z^2 and (sinh z / z - 1) / z^2 are summed as series:
+// their terms z^2j / (2j + 2)! fall below eps of the first by j = kHyperbolicSeriesTerms = 12,
+// and the direct forms cancel one digit at |z| = 2 and all of them as z -> 0.
+inline constexpr double kHyperbolicSeriesReach = 2.0;
+inline constexpr int kHyperbolicSeriesTerms = 12;
+// Beyond this Re w, sinh(w / 2) and sinh(a w) are formed from e^-w: no overflow, and
+// 1 - e^-w is free of cancellation (e^-64 ~ 1.6e-28, far below eps).
+inline constexpr double kHyperbolicExponentialForm = 64.0;
+// Beyond this |Re(a w)|, e^(-2 |a w|) < 1e-17 and sinh(a w) = (e^(a w) - e^(-a w)) / 2 loses
+// nothing to cancellation (the sinh ratio kernel of the midpoint forms).
+inline constexpr double kRatioExponentForm = 20.0;
+// Below this |u| max(a^2, b^2), the sinh ratio sinh(a sqrt u) / sinh(b sqrt u) is its 12-term
+// series about 0: the next term is below (1e-2)^12 / 24! of the first, and the direct form
+// would cancel in 1 - e^(-2 b w).
+inline constexpr double kRatioSeriesReach = 1e-2;
+// The exp kernel's cluster radius is this over |t|: a Taylor series of exp(t z) about a cluster
+// centre then needs |t (z - c)| <= 4, a few tens of terms for eps.
+inline constexpr double kExpSeriesReach = 4.0;
+// The arccosh^2 kernel expands about 1 itself when the cluster mean is within this of 1 (or
+// within twice its spread): there the series about 1 (radius 2, to the branch point -1)
+// converges at least as fast as one about the mean, whose coefficients sqrt(z - 1) makes
+// singular at 1.
+inline constexpr double kAcoshCentreAtOne = 0.5;
+
+// --- Divided differences and spectra (divided_differences.cpp, spectrum.cpp) ---
+// Offsets d^j and coefficients c^-j of a series of `order` terms about a centre of radius 2^e
+// stay within 2^(|e| order); below 2^900 (1e271) they are summed in plain units, beyond it in
+// units of the cluster's radius (powers of two: the sums agree where both are in range).
+inline constexpr int kSeriesRangeExponent = 900;
+// The deflation of a 3x3 eigenvalue accepts a refined eigenvector when |(X - mu) v| <= this eps
+// |X|: a few roundings of the product.
+inline constexpr double kDeflationResidual = 8.0;
+// Deflation pays when a root of the cubic is isolated: its distance to the other two, relative
+// to the spectrum (not to the entries, which a non-normal matrix may have far larger), at least
+// this; near a multiple eigenvalue the Newton form on close nodes is the more accurate.
+inline constexpr double kIsolatedRoot = 1e-2;
 
 }  // namespace uam::thresholds

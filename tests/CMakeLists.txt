@@ -79,10 +79,15 @@ add_test(NAME DefaultExperimentSet.RunsEveryPart
 set_tests_properties(PropertySuite.DefaultRun DefaultExperimentSet.RunsEveryPart PROPERTIES LABELS long)
 
 # The installed package as a user consumes it: examples/ built against uam::uam from a prefix.
-add_test(NAME Package.ExamplesBuildAgainstTheInstalledPackage
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(Package.ExamplesBuildAgainstTheInstalledPackage PROPERTIES
-  PASS_REGULAR_EXPRESSION "largest miss of Pm at t = 1/2")
+# (Not in the sanitized build: its instrumented libuam needs the sanitizer runtime, which a
+# plain consumer does not link.)
+if(NOT UAM_SANITIZE AND NOT UAM_BUILD_FUZZERS)
+  add_test(NAME Package.ExamplesBuildAgainstTheInstalledPackage
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Package.ExamplesBuildAgainstTheInstalledPackage PROPERTIES
+    PASS_REGULAR_EXPRESSION "largest miss of Pm at t = 1/2")
+endif()
 
 # The public API alone: one translation unit with <uam/uam.hpp>, linked against uam::uam only.
 add_executable(uam_public_api_tests test_public_api.cpp)

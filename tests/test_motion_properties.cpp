@@ -103,7 +103,8 @@ TYPED_TEST(MotionPropertiesD, MidpointMotionFromItsAccelerationIsTheSolvedOne) {
       const Hom<D> f0 = motion->world_from_local0();
       const Hom<D> gm = f0.inverse() * motion->pose(0.5), g1 = f0.inverse() * motion->pose(1.0);
       const auto rebuilt = ClosedFormMotion<D>::accelerated_through_midpoint(
-          f0, motion->local_acceleration(), motion->initial_velocity(), gm, g1, true);
+          f0, motion->local_acceleration(), motion->initial_velocity(), gm, g1,
+          EvaluationPath::kEigenbasisWhereConditioned);
       on_basis += rebuilt.uses_eigenbasis();
       const double scale = sampling::scale_of<D>(poses);
       for (double t : {0.0, 0.2, 0.5, 0.7, 1.0}) {
