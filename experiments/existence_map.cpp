@@ -487,35 +487,29 @@ int run_map(const MapOptions& o, std::ostream& out, std::ostream& err) {
 
 int merge_map(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
               std::ostream& out, std::ostream& err) {
-  std::vector<Shard> shards;
   json merged, order;
   std::map<std::string, std::pair<json, std::string>> by_name;  // slice -> (summary, shard dir)
-  for (const std::string& dir : shard_dirs) {
-    const std::string path = dir + "/map.json";
-    try {
-      json doc = read_shard_output(path, &shards);
-      if (merged.is_null()) {
-        order = doc["shard"]["slice_order"];
-        merged = doc;
-        merged.erase("shard");
-        merged["slices"] = json::array();
-      }
-      if (doc["grid"] != merged["grid"] || doc["seed"] != merged["seed"] ||
-          doc["near_branch_point"] != merged["near_branch_point"] ||
-          doc["shard"]["slice_order"] != order)
-        throw std::runtime_error("comes from another run (grid, seed or slices differ)");
-      for (const json& slice : doc["slices"])
-        by_name[slice["slice"].get<std::string>()] = {slice, dir};
-    } catch (const std::exception& e) {
-      err << "uam merge: " << path << " " << e.what() << "\n";
-      return exit_code::kBadInput;
-    }
-  }
+  std::vector<std::string> paths;
+  for (const std::string& dir : shard_dirs) paths.push_back(dir + "/map.json");
+  const std::int64_t shards = read_every_shard(
+      paths,
+      [&](const json& doc, std::size_t k) {
+        if (merged.is_null()) {
+          order = doc["shard"]["slice_order"];
+          merged = doc;
+          merged.erase("shard");
+          merged["slices"] = json::array();
+        }
+        if (doc["grid"] != merged["grid"] || doc["seed"] != merged["seed"] ||
+            doc["near_branch_point"] != merged["near_branch_point"] ||
+            doc["shard"]["slice_order"] != order)
+          throw std::runtime_error("comes from another run (grid, seed or slices differ)");
+        for (const json& slice : doc["slices"])
+          by_name[slice["slice"].get<std::string>()] = {slice, shard_dirs[k]};
+      },
+      err);
+  if (shards == 0) return exit_code::kBadInput;
   std::string error;
-  if (!covers_every_shard(shards, &error)) {
-    err << "uam merge: " << error << "\n";
-    return exit_code::kBadInput;
-  }
   bool failed = false;
   for (const json& name : order) {
     const auto it = by_name.find(name.get<std::string>());
@@ -543,8 +537,8 @@ int merge_map(const std::vector<std::string>& shard_dirs, const std::string& out
     err << "uam merge: " << error << "\n";
     return exit_code::kIoError;
   }
-  out << "merged " << shards.size() << " map shards (" << order.size() << " slices); wrote "
-      << out_dir << "/map-*.csv, map-*.png, map-*.svg, map.json"
+  out << "merged " << shards << " map shards (" << order.size() << " slices); wrote " << out_dir
+      << "/map-*.csv, map-*.png, map-*.svg, map.json"
       << (failed ? "; FAILED: a judged cell disagrees with the criterion or a reference "
                    "contradicts the solver\n"
                  : "\n");
@@ -735,46 +729,38 @@ int run_monte_carlo(const MonteCarloOptions& o, std::ostream& out, std::ostream&
 
 int merge_monte_carlo(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
                       std::ostream& out, std::ostream& err) {
-  std::vector<Shard> shards;
   std::vector<MonteCarloCount> total;
   std::string distribution;
   unsigned seed = 0;
-  for (const std::string& dir : shard_dirs) {
-    const std::string path = dir + "/monte-carlo.json";
-    json doc;
-    try {
-      doc = read_shard_output(path, &shards);
-      const auto& results = doc["results"];
-      if (total.empty()) {
-        distribution = doc["distribution"].get<std::string>();
-        seed = doc["seed"].get<unsigned>();
-        for (const auto& r : results)
-          total.push_back({r["dimension"].get<int>(), r["method"].get<std::string>()});
-      }
-      if (doc["distribution"] != distribution || doc["seed"] != seed ||
-          results.size() != total.size())
-        throw std::runtime_error("comes from another run (distribution, seed or methods differ)");
-      for (std::size_t k = 0; k < total.size(); ++k) {
-        const auto& r = results[k];
-        if (r["dimension"] != total[k].dimension || r["method"] != total[k].method)
-          throw std::runtime_error("lists other methods");
-        total[k].samples += r["samples"].get<std::int64_t>();
-        total[k].exists += r["exists"].get<std::int64_t>();
-        total[k].none += r["no_real_solution"].get<std::int64_t>();
-        total[k].degenerate += r["degenerate"].get<std::int64_t>();
-      }
-    } catch (const std::exception& e) {
-      err << "uam merge: " << path << " " << e.what() << "\n";
-      return exit_code::kBadInput;
-    }
-  }
-  std::string error;
-  if (!covers_every_shard(shards, &error)) {
-    err << "uam merge: " << error << "\n";
-    return exit_code::kBadInput;
-  }
-  out << "Monte-Carlo: merged " << shards.size() << " shards, distribution " << distribution
-      << ", seed " << seed << "\n";
+  std::vector<std::string> paths;
+  for (const std::string& dir : shard_dirs) paths.push_back(dir + "/monte-carlo.json");
+  const std::int64_t shards = read_every_shard(
+      paths,
+      [&](const json& doc, std::size_t) {
+        const auto& results = doc["results"];
+        if (total.empty()) {
+          distribution = doc["distribution"].get<std::string>();
+          seed = doc["seed"].get<unsigned>();
+          for (const auto& r : results)
+            total.push_back({r["dimension"].get<int>(), r["method"].get<std::string>()});
+        }
+        if (doc["distribution"] != distribution || doc["seed"] != seed ||
+            results.size() != total.size())
+          throw std::runtime_error("comes from another run (distribution, seed or methods differ)");
+        for (std::size_t k = 0; k < total.size(); ++k) {
+          const auto& r = results[k];
+          if (r["dimension"] != total[k].dimension || r["method"] != total[k].method)
+            throw std::runtime_error("lists other methods");
+          total[k].samples += r["samples"].get<std::int64_t>();
+          total[k].exists += r["exists"].get<std::int64_t>();
+          total[k].none += r["no_real_solution"].get<std::int64_t>();
+          total[k].degenerate += r["degenerate"].get<std::int64_t>();
+        }
+      },
+      err);
+  if (shards == 0) return exit_code::kBadInput;
+  out << "Monte-Carlo: merged " << shards << " shards, distribution " << distribution << ", seed "
+      << seed << "\n";
   return write_monte_carlo(distribution, seed, Shard{}, total, out_dir, out, err);
 }
 

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <stdexcept>
 
 namespace uam {
@@ -59,6 +60,26 @@ nlohmann::json read_shard_output(const std::string& path, std::vector<Shard>* sh
   shards->push_back(
       {doc["shard"]["index"].get<std::int64_t>(), doc["shard"]["count"].get<std::int64_t>()});
   return doc;
+}
+
+std::int64_t read_every_shard(
+    const std::vector<std::string>& paths,
+    const std::function<void(const nlohmann::json& doc, std::size_t k)>& take, std::ostream& err) {
+  std::vector<Shard> shards;
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    try {
+      take(read_shard_output(paths[k], &shards), k);
+    } catch (const std::exception& e) {
+      err << "uam merge: " << paths[k] << " " << e.what() << "\n";
+      return 0;
+    }
+  }
+  std::string error;
+  if (!covers_every_shard(shards, &error)) {
+    err << "uam merge: " << error << "\n";
+    return 0;
+  }
+  return static_cast<std::int64_t>(shards.size());
 }
 
 }  // namespace uam

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
+#include <iosfwd>
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
@@ -40,6 +42,14 @@ bool covers_every_shard(const std::vector<Shard>& shards, std::string* error);
 /// The JSON a shard wrote to `path`, its shard appended to *shards; throws std::runtime_error
 /// saying what is wrong (unreadable, not JSON, or not written by a --shard run).
 nlohmann::json read_shard_output(const std::string& path, std::vector<Shard>* shards);
+
+/// Reads the output of each shard at `paths` (read_shard_output) and hands it to `take` with its
+/// index k in `paths`, which throws std::runtime_error on content that does not belong to the run;
+/// then checks that the shards form the whole split (covers_every_shard). Returns the number of
+/// shards, or 0 with the reason on `err` ("uam merge: PATH what").
+std::int64_t read_every_shard(
+    const std::vector<std::string>& paths,
+    const std::function<void(const nlohmann::json& doc, std::size_t k)>& take, std::ostream& err);
 
 /// The largest N accepted: far beyond a job array's size, and small enough that every count
 /// stays exact in the JSON that shards write.

@@ -552,51 +552,42 @@ int run_stress(const StressOptions& options, std::ostream& out, std::ostream& er
 
 int merge_stress(const std::vector<std::string>& shard_jsons, const std::string& json_path,
                  std::ostream& out, std::ostream& err) {
-  std::vector<Shard> shards;
   std::array<Tally, kFamilies> total{};
   std::int64_t n = 0;
   std::uint64_t seed = 0;
   double secs = 0.0;
-  for (const std::string& path : shard_jsons) {
-    try {
-      const nlohmann::json doc = read_shard_output(path, &shards);
-      if (shards.size() == 1) seed = doc["seed"].get<std::uint64_t>();
-      if (doc["seed"].get<std::uint64_t>() != seed)
-        throw std::runtime_error("comes from a run with another seed");
-      const auto& families = doc["families"];
-      if (families.size() != kFamilies) throw std::runtime_error("lists other families");
-      n += doc["configurations"].get<std::int64_t>();
-      secs += doc["seconds"].get<double>();
-      for (int f = 0; f < kFamilies; ++f) {
-        const auto& j = families[static_cast<std::size_t>(f)];
-        if (j["family"] != family_name(static_cast<Family>(f)))
-          throw std::runtime_error("lists other families");
-        Tally t;
-        t.cases = j["cases"].get<std::int64_t>();
-        t.motions = j["motions"].get<std::int64_t>();
-        t.declined = j["declined"].get<std::int64_t>();
-        t.out_of_range = j["out_of_range"].get<std::int64_t>();
-        t.comparison_motions = j["comparison_motions"].get<std::int64_t>();
-        t.comparison_declined = j["comparison_declined"].get<std::int64_t>();
-        t.failures = j["check_failures"].get<std::int64_t>();
-        t.worst = j["worst_boundary_error"].get<double>();
-        t.worst_ratio = j["worst_error_over_tolerance"].get<double>();
-        t.first_failure = j["first_failure"].get<std::string>();
-        total[f].merge(t);
-      }
-    } catch (const std::exception& e) {
-      err << "uam merge: " << path << " " << e.what() << "\n";
-      return exit_code::kBadInput;
-    }
-  }
-  std::string error;
-  if (!covers_every_shard(shards, &error)) {
-    err << "uam merge: " << error << "\n";
-    return exit_code::kBadInput;
-  }
+  const std::int64_t shards = read_every_shard(
+      shard_jsons,
+      [&](const nlohmann::json& doc, std::size_t k) {
+        if (k == 0) seed = doc["seed"].get<std::uint64_t>();
+        if (doc["seed"].get<std::uint64_t>() != seed)
+          throw std::runtime_error("comes from a run with another seed");
+        const auto& families = doc["families"];
+        if (families.size() != kFamilies) throw std::runtime_error("lists other families");
+        n += doc["configurations"].get<std::int64_t>();
+        secs += doc["seconds"].get<double>();
+        for (int f = 0; f < kFamilies; ++f) {
+          const auto& j = families[static_cast<std::size_t>(f)];
+          if (j["family"] != family_name(static_cast<Family>(f)))
+            throw std::runtime_error("lists other families");
+          Tally t;
+          t.cases = j["cases"].get<std::int64_t>();
+          t.motions = j["motions"].get<std::int64_t>();
+          t.declined = j["declined"].get<std::int64_t>();
+          t.out_of_range = j["out_of_range"].get<std::int64_t>();
+          t.comparison_motions = j["comparison_motions"].get<std::int64_t>();
+          t.comparison_declined = j["comparison_declined"].get<std::int64_t>();
+          t.failures = j["check_failures"].get<std::int64_t>();
+          t.worst = j["worst_boundary_error"].get<double>();
+          t.worst_ratio = j["worst_error_over_tolerance"].get<double>();
+          t.first_failure = j["first_failure"].get<std::string>();
+          total[f].merge(t);
+        }
+      },
+      err);
+  if (shards == 0) return exit_code::kBadInput;
   // threads: one per shard is all the merged report can say; seconds: summed over shards.
-  return report(total, n, seed, static_cast<int>(shards.size()), secs, Shard{}, json_path, out,
-                err);
+  return report(total, n, seed, static_cast<int>(shards), secs, Shard{}, json_path, out, err);
 }
 
 }  // namespace uam

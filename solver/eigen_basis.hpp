@@ -243,9 +243,7 @@ class SpectralSum {
       Hom<D> r;
       r.template topLeftCorner<D, D>() = linear;
       r.template topRightCorner<D, 1>() = column;
-      r.row(D).setZero();
-      r(D, D) = corner;
-      return r;
+      return with_last_row<D>(r, corner);
     }
   };
 

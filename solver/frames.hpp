@@ -45,9 +45,7 @@ Hom<D> top_rows(const Hom<D>& a, const Hom<D>& b, const Hom<D>& c) {
       for (int j = 0; j <= D; ++j) sum += a(row, j) * b(j, col);
       r(row, col) = sum;
     }
-  r.row(D).setZero();
-  r(D, D) = 1.0;
-  return r;
+  return with_last_row<D>(r, 1.0);
 }
 }  // namespace frames_detail
 

@@ -133,8 +133,8 @@ inline Lifted exp_lifted(cplx l, double t) {
 /// C(t) = cosh(t w) and (C - 1) / w^2 = t^2 gamma(t w). (`value` - 1 is w^2 `over_node`, the
 /// form uniform_frames needs: its three-term recurrence amplifies the error of C(h) - I.)
 /// Beyond the series reach both come from one cosh(z) (cosh_excess's quotient). cosh_excess and
-/// sinhc_excess keep bodies of their own: routing them through one shared (value, excess) pair
-/// made the uam-mid evaluation 75 -> 87 ns (interleaved runs; R(a) calls them in its series).
+/// sinhc_excess keep bodies of their own, so that R(a), which calls them in its series, computes
+/// only the one it needs (docs/performance.md).
 inline Lifted cosh_lifted(cplx w, double t) {
   const cplx z = t * w;
   if (l1_size(z) <= kSeriesReach) {

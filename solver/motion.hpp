@@ -92,7 +92,7 @@ class ClosedFormMotion {
     m.set_midpoint(gm, g1);
     m.gm_sum_.emplace(basis, y, gm);
     m.g1_sum_.emplace(basis, y, g1);
-    m.v_ = with_zero_last_row(m.midpoint_form(0.0, true));
+    m.v_ = with_last_row<D>(m.midpoint_form(0.0, true), 0.0);
     return m;
   }
 
@@ -242,10 +242,6 @@ class ClosedFormMotion {
     return lifted([&](int i) { return hyperbolic::sinhc_lifted(root_[i], t); }, t);
   }
 
-  static Hom<D> with_zero_last_row(Hom<D> m) {
-    m.row(D).setZero();
-    return m;
-  }
   // The motion whose generator is [[Q diag(value) Q^-1, Q y], [0, 0]] (f(k) = k: f[k, 0] = 1):
   // L (steady; K = L^2, V = L) or K (V = 0 until the caller sets it).
   static ClosedFormMotion on_basis(const Hom<D>& f0, const EigenBasis<D>& b, const CVec& y,
@@ -347,9 +343,7 @@ class ClosedFormMotion {
       if (!v_.isZero())
         a += v_ * lifted([&](int i) { return hyperbolic::sinhc_lifted(root_[i], t); }, t);
     }
-    a.row(D).setZero();
-    a(D, D) = 1.0;
-    return a;
+    return with_last_row<D>(a, 1.0);
   }
   // A'(t) of a UAM: K S + V C, or the derivatives of the midpoint forms.
   Hom<D> basis_velocity(double t) const {
@@ -360,7 +354,7 @@ class ClosedFormMotion {
       v = lifted([&](int i) { return hyperbolic::k_sinhc_lifted(root_[i], t); }, 0.0);
       if (!v_.isZero()) v += v_ * own_cosh_part(t);
     }
-    return with_zero_last_row(v);
+    return with_last_row<D>(v, 0.0);
   }
 
   Hom<D> f0_;

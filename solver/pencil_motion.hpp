@@ -196,10 +196,7 @@ Hom<D> PencilMotion<D>::evaluate(double t, int order) const {
     if (from_f1_[i]) w /= lambda_[i];
     scaled.col(i) = columns_.col(i) * w;
   }
-  Hom<D> f = (scaled * x_inv_).real();
-  f.row(D).setZero();
-  f(D, D) = order == 0 ? 1.0 : 0.0;
-  return f;
+  return with_last_row<D>((scaled * x_inv_).real(), order == 0 ? 1.0 : 0.0);
 }
 
 template <int D>

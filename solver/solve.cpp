@@ -42,14 +42,6 @@ namespace {
 constexpr std::string_view kG1Name = "G1 = F0^-1 F1";
 constexpr std::string_view kCName = "c = Fm^-1 (F0 + F1) / 2";
 
-// Clears rounding from the last row of a homogeneous matrix: it is exactly [0 .. 0, corner].
-template <int D>
-Hom<D> with_last_row(Hom<D> m, double corner) {
-  m.row(D).setZero();
-  m(D, D) = corner;
-  return m;
-}
-
 // A relative motion (or a function of one) whose entries overflow: poses whose sizes differ by
 // more than the range of double precision (e.g. subnormal against unit coordinates). `what`
 // names the matrix, or (with `of`) the function of the matrix `of`.

@@ -18,6 +18,15 @@ inline double l1_size(cplx z) { return std::abs(z.real()) + std::abs(z.imag()); 
 template <int D>
 using Hom = Homogeneous<D>;
 
+/// m with its last row set to exactly [0 .. 0, corner], clearing the rounding that products
+/// leave there (corner 1 for frames and motions, 0 for velocities and accelerations).
+template <int D>
+Hom<D> with_last_row(Hom<D> m, double corner) {
+  m.row(D).setZero();
+  m(D, D) = corner;
+  return m;
+}
+
 /// Linear DxD block of a homogeneous matrix.
 template <int D>
 using Lin = Eigen::Matrix<double, D, D>;
