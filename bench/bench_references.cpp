@@ -28,9 +28,8 @@ void BM_MatfunSolve(benchmark::State& state) {
   const int m = static_cast<int>(state.range(0));
   const auto set = dynamic_set<D>(kMethods[m]);
   std::size_t i = 0;
-  std::string why;
   for (auto _ : state) {
-    auto r = reference::matfun_solve(m, set[i], &why);
+    auto r = reference::matfun_solve(kMethods[m], set[i]);
     benchmark::DoNotOptimize(r);
     if (++i == set.size()) i = 0;
   }
@@ -41,9 +40,8 @@ template <int D>
 void BM_MatfunEvaluate(benchmark::State& state) {
   const int m = static_cast<int>(state.range(0));
   std::vector<reference::MatfunMotion> motions;
-  std::string why;
   for (const auto& poses : dynamic_set<D>(kMethods[m]))
-    if (auto r = reference::matfun_solve(m, poses, &why)) motions.push_back(*r);
+    if (auto r = reference::matfun_solve(kMethods[m], poses)) motions.push_back(*r);
   cycle_with_times(state, motions, [](const reference::MatfunMotion& mm, double t) {
     return reference::DynamicMatrix(mm.relative_pose(t));
   });
@@ -55,9 +53,8 @@ void BM_MpfrSolve(benchmark::State& state) {
   const int m = static_cast<int>(state.range(0));
   const auto set = dynamic_set<D>(kMethods[m]);
   std::size_t i = 0;
-  std::string why;
   for (auto _ : state) {
-    auto r = reference::high_precision_solve(m, set[i], &why);
+    auto r = reference::high_precision_solve(kMethods[m], set[i]);
     benchmark::DoNotOptimize(r);
     if (++i == 4) i = 0;  // a few cases: each solve is milliseconds
   }
@@ -107,7 +104,7 @@ void BM_CeresFit(benchmark::State& state) {
   const auto set = pose_set<D>(kMethods[m], sampling::Regime::kGeneric);
   std::size_t i = 0;
   for (auto _ : state) {
-    auto fit = reference::fit_motion<D>(m, set[i]);
+    auto fit = reference::fit_motion<D>(kMethods[m], set[i]);
     benchmark::DoNotOptimize(fit);
     if (++i == set.size()) i = 0;
   }

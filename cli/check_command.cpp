@@ -2,7 +2,6 @@
 // robustness run (experiments/stress.hpp).
 #include <iostream>
 #include <memory>
-#include <optional>
 
 #include "cli/command.hpp"
 #include "experiments/property_suite.hpp"
@@ -15,20 +14,10 @@ namespace {
 struct CheckArguments {
   StressOptions stress;
   PropertyOptions properties;
-  std::string shard;
 };
 
 int run_check_command(CheckArguments& a, const std::string& command_line) {
   a.stress.quiet = a.properties.quiet;
-  if (!a.shard.empty()) {
-    const std::optional<Shard> shard = parse_shard(a.shard);
-    if (!shard || a.stress.configurations == 0) {
-      std::cerr << "uam check: --shard takes I/N with 0 <= I < N <= " << kMaxShards
-                << ", with --stress\n";
-      return exit_code::kBadInput;
-    }
-    a.stress.shard = *shard;
-  }
   if (a.stress.configurations > 0) return run_stress(a.stress, std::cout, std::cerr);
   if (a.stress.replay >= 0) {
     std::cerr << "uam check: --replay needs --stress\n";
@@ -78,12 +67,19 @@ Command add_check_command(CLI::App& app) {
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
   check->add_option("-o,--out", a->properties.out_dir,
                     "property suite: also write check.csv, check.json and check.png/.svg here");
-  check->add_option("--shard", a->shard,
-                    "with --stress: I/N, check shard I of N (0 <= I < N) of the run, a contiguous "
-                    "block of configurations, into --json FILE; `uam merge` combines the N");
+  const CLI::Option* shard = add_shard_option(
+      check,
+      "with --stress: I/N, check shard I of N (0 <= I < N) of the run, a contiguous block of "
+      "configurations, into --json FILE; `uam merge` combines the N",
+      &a->stress.shard);
   check->add_flag("-q,--quiet", a->properties.quiet, "no progress lines on stderr");
-  return {check,
-          [a](const std::string& command_line) { return run_check_command(*a, command_line); }};
+  return {check, [a, shard](const std::string& command_line) {
+            if (shard->count() > 0 && a->stress.configurations == 0) {
+              std::cerr << "uam check: --shard needs --stress\n";
+              return static_cast<int>(exit_code::kBadInput);
+            }
+            return run_check_command(*a, command_line);
+          }};
 }
 
 }  // namespace uam::cli

@@ -6,6 +6,8 @@
 #include <functional>
 #include <string>
 
+#include "experiments/shard.hpp"
+
 namespace uam::cli {
 
 struct Command {
@@ -18,6 +20,14 @@ struct Command {
 /// folder is marked incomplete until the body has returned and its manifest is written.
 int into_results_folder(const std::string& folder, const std::string& command_line,
                         const std::function<int()>& body);
+
+/// Adds `--grid NX NY` (4 to 1000 cells per axis) storing into *nx, *ny, whose values on entry
+/// are the defaults the help states; `cells` says what the cells are of.
+CLI::Option* add_grid_option(CLI::App* app, const std::string& cells, int* nx, int* ny);
+
+/// Adds `--shard I/N` storing into *shard; a value that is not I/N with 0 <= I < N <=
+/// kMaxShards is a usage error (exit 2). `help` says how the run is split.
+CLI::Option* add_shard_option(CLI::App* app, const std::string& help, Shard* shard);
 
 Command add_eval_command(CLI::App& app);
 Command add_demo_command(CLI::App& app);

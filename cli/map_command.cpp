@@ -2,8 +2,6 @@
 // frequencies (experiments/existence_map.hpp).
 #include <iostream>
 #include <memory>
-#include <optional>
-#include <vector>
 
 #include "cli/command.hpp"
 #include "experiments/existence_map.hpp"
@@ -15,8 +13,6 @@ namespace {
 struct MapArguments {
   MapOptions map;
   MonteCarloOptions monte_carlo;
-  std::vector<int> grid;
-  std::string shard;
 };
 
 }  // namespace
@@ -39,9 +35,7 @@ Command add_map_command(CLI::App& app) {
   auto a = std::make_shared<MapArguments>();
   map->add_option("-o,--out", a->map.out_dir, "results folder")->capture_default_str();
   map->add_option("--slice", a->map.slices, slice_help);
-  map->add_option("--grid", a->grid, "cells along x and y (default 161 121, at most 1000 each)")
-      ->expected(2)
-      ->check(CLI::Range(4, 1000));
+  add_grid_option(map, "cells", &a->map.nx, &a->map.ny);
   map->add_option("--confirm", a->map.confirm,
                   "cells per slice and method confirmed by a reference")
       ->check(CLI::Range(0, 10000))
@@ -55,22 +49,13 @@ Command add_map_command(CLI::App& app) {
                   "run the Monte-Carlo mode on N configurations per dimension")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 40));
   map->add_option("--distribution", a->monte_carlo.distribution, dist_help)->capture_default_str();
-  map->add_option("--shard", a->shard,
-                  "I/N: run shard I of N (0 <= I < N) of this run, for a job array: the slices "
-                  "dealt round-robin, or with --monte-carlo the chunks of configurations; "
-                  "`uam merge` combines the N outputs");
+  add_shard_option(map,
+                   "I/N: run shard I of N (0 <= I < N) of this run, for a job array: the slices "
+                   "dealt round-robin, or with --monte-carlo the chunks of configurations; "
+                   "`uam merge` combines the N outputs",
+                   &a->map.shard);
   map->add_flag("-q,--quiet", a->map.quiet, "no progress lines on stderr");
   return {map, [a](const std::string& command_line) {
-            if (a->grid.size() == 2) a->map.nx = a->grid[0], a->map.ny = a->grid[1];
-            if (!a->shard.empty()) {
-              const std::optional<Shard> shard = parse_shard(a->shard);
-              if (!shard) {
-                std::cerr << "uam map: --shard '" << a->shard
-                          << "' is not I/N with 0 <= I < N <= " << kMaxShards << "\n";
-                return static_cast<int>(exit_code::kBadInput);
-              }
-              a->map.shard = a->monte_carlo.shard = *shard;
-            }
             return into_results_folder(a->map.out_dir, command_line, [&] {
               if (a->monte_carlo.samples > 0) {
                 MonteCarloOptions& mc = a->monte_carlo;
@@ -78,6 +63,7 @@ Command add_map_command(CLI::App& app) {
                 mc.seed = a->map.seed;
                 mc.threads = a->map.threads;
                 mc.quiet = a->map.quiet;
+                mc.shard = a->map.shard;
                 return run_monte_carlo(mc, std::cout, std::cerr);
               }
               return run_map(a->map, std::cout, std::cerr);

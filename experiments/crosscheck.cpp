@@ -284,10 +284,10 @@ void check_config(const Draw<D>& c, int index, bool high_precision,
     }
     if (m > 0) {
       const auto s = clock::now();
-      const auto fit = reference::fit_motion<D>(m, poses);
+      const auto fit = reference::fit_motion<D>(methods[m], poses);
       std::vector<Hom<D>> path;
-      if (fit.converged)
-        path = reference::integrate_motion<D>(fit.k, fit.v,
+      if (fit)
+        path = reference::integrate_motion<D>(fit->k, fit->v,
                                               {kTimes[0], kTimes[1], kTimes[2], kTimes[3]}, {});
       const double secs = std::chrono::duration<double>(clock::now() - s).count();
       const Hom<D> f0 = closed.ok() ? closed->world_from_local0() : Hom<D>::Identity();
@@ -296,41 +296,38 @@ void check_config(const Draw<D>& c, int index, bool high_precision,
         return vertices_of<D>(Hom<D>(f0 * path[i]));
       };
       Pair& p = (*pairs)[kCeres];
-      if (!fit.converged && closed.ok()) {
+      if (!fit && closed.ok()) {
         // A local fit from the parabola start need not reach a far solution (|K| in the
         // hundreds on Jordan blocks): no answer, not evidence against existence.
-        no_answer(&p, label + ": " + fit.report);
-      } else if (fit.converged && !principal_branch<D>(methods[m], fit.k)) {
+        no_answer(&p, label + ": " + fit.failure().message);
+      } else if (fit && !principal_branch<D>(methods[m], fit->k)) {
         ++p.cases;
         ++p.other_branch;
       } else {
-        record(kCeres, fit.converged, secs, along_fit);
+        record(kCeres, fit.ok(), secs, along_fit);
       }
     }
     {
-      std::string why;
       const auto s = clock::now();
-      const auto ref = reference::matfun_solve(m, dyn, &why);
+      const auto ref = reference::matfun_solve(methods[m], dyn);
       const double secs = std::chrono::duration<double>(clock::now() - s).count();
       const Reference r = cond.confluent ? kMatfunConfluent : kMatfun;
-      if (why == "ill-conditioned") {
+      if (!ref && ref.failure().reason == Reason::kIllConditioned) {
         // It declined: its answer missed its own poses (reference/matfun.hpp).
         no_answer(&(*pairs)[r], label + ": declined");
         ++(*matfun_declines)[c.family];
       } else {
-        record(r, ref.has_value(), secs, [&](double t) { return Vertices<D>(ref->vertices(t)); });
+        record(r, ref.ok(), secs, [&](double t) { return Vertices<D>(ref->vertices(t)); });
       }
     }
     if (high_precision) {
-      std::string why;
       const auto s = clock::now();
-      const auto ref = reference::high_precision_solve(m, dyn, &why);
+      const auto ref = reference::high_precision_solve(methods[m], dyn);
       const double secs = std::chrono::duration<double>(clock::now() - s).count();
-      if (why == "no-convergence")
+      if (!ref && ref.failure().reason == Reason::kIllConditioned)
         no_answer(&(*pairs)[kMpfr], label + ": did not converge");
       else
-        record(kMpfr, ref.has_value(), secs,
-               [&](double t) { return Vertices<D>(ref->vertices(t)); });
+        record(kMpfr, ref.ok(), secs, [&](double t) { return Vertices<D>(ref->vertices(t)); });
     }
   }
 }

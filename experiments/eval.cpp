@@ -204,15 +204,9 @@ std::string general_answer(const std::string& id, Method method, const json& pos
                                                     std::to_string(k));
     vs.push_back(v);
   }
-  std::string why, message;
-  const auto motion = reference::matfun_solve(static_cast<int>(method), vs, &why, &message);
+  const auto motion = reference::matfun_solve(method, vs);
   if (!motion)
-    return failure_line(
-        id, why.c_str(),
-        why == "degenerate-pose"   ? "a pose is degenerate (its vertices do not span the space)"
-        : why == "ill-conditioned" ? message
-                                   : "a real eigenvalue lies on the branch cut of the method "
-                                     "(matfun solver)");
+    return failure_line(id, reason_name(motion.failure().reason), motion.failure().message);
   std::string out = motion_line(id, times, [&](double t) { return motion->vertices(t); });
   *exists = true;  // only once every frame is in range
   return out;

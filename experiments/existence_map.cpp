@@ -147,10 +147,11 @@ Confirmation confirm_cell(const std::string& method, const std::vector<Vertices<
                           bool exists, std::string* note) {
   if (method == "sam") {
     std::vector<reference::DynamicMatrix> dyn(poses.begin(), poses.end());
-    std::string why;
-    const auto m = reference::matfun_solve(0, dyn, &why);
+    const auto m = reference::matfun_solve(Method::kSam, dyn);
     if (!m) {
-      *note = "matfun: " + why;
+      *note = std::string("matfun: ") + reason_name(m.failure().reason);
+      // A declined answer (it missed its own poses) says nothing about existence.
+      if (m.failure().reason == Reason::kIllConditioned) return Confirmation::kInconclusive;
       return exists ? Confirmation::kContradicted : Confirmation::kConfirmed;
     }
     if (!exists) {
@@ -165,10 +166,11 @@ Confirmation confirm_cell(const std::string& method, const std::vector<Vertices<
     *note = "odeint misfit " + std::to_string(misfit);
     return misfit < kOdeConfirms ? Confirmation::kConfirmed : Confirmation::kInconclusive;
   }
-  const auto fit = reference::fit_motion<2>(method == "uam-rest" ? 1 : 2, poses);
-  *note = fit.converged ? "ceres converged, misfit " + std::to_string(fit.misfit)
-                        : "ceres: " + fit.report;
-  if (fit.converged) return exists ? Confirmation::kConfirmed : Confirmation::kContradicted;
+  const auto fit =
+      reference::fit_motion<2>(method == "uam-rest" ? Method::kUamRest : Method::kUamMid, poses);
+  *note = fit ? "ceres converged, misfit " + std::to_string(fit->misfit)
+              : "ceres: " + fit.failure().message;
+  if (fit) return exists ? Confirmation::kConfirmed : Confirmation::kContradicted;
   return exists ? Confirmation::kInconclusive : Confirmation::kConfirmed;
 }
 

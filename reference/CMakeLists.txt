@@ -13,5 +13,5 @@ add_library(uam_reference high_precision.cpp least_squares.cpp matfun.cpp ode.cp
 add_library(uam::reference ALIAS uam_reference)
 target_include_directories(uam_reference PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(uam_reference SYSTEM PRIVATE ${MPREAL_INCLUDE_DIR})
-target_link_libraries(uam_reference PUBLIC Eigen3::Eigen Boost::boost PRIVATE Ceres::ceres PkgConfig::MPFR gmp
+target_link_libraries(uam_reference PUBLIC uam_solver Eigen3::Eigen Boost::boost PRIVATE Ceres::ceres PkgConfig::MPFR gmp
                                                                           uam_warnings)

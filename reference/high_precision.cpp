@@ -3,6 +3,8 @@
 #include <mpreal.h>
 
 #include <algorithm>
+#include <sstream>
+#include <string>
 #include <unsupported/Eigen/MPRealSupport>
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -13,7 +15,7 @@ using MatR = Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic>;
 using VecR = Eigen::Matrix<Real, Eigen::Dynamic, 1>;
 
 struct HighPrecisionMotion::State {
-  int kind = 0;  // 0 sam, 1 uam-rest, 2 uam-mid
+  Method method = Method::kSam;
   int bits = kDefaultPrecisionBits;
   MatR f0;  // frame of the first pose, formed at the working precision
   MatR k;   // K (uam) or L (sam)
@@ -117,17 +119,17 @@ MatR pose_from_blocks(const MatR& e, const MatR& v) {
 // The unknowns are the top n rows of L or K (and of V for uam-mid): the last row of a
 // homogeneous velocity or acceleration is zero.
 struct Unknowns {
-  int kind;
+  Method method;
   Eigen::Index size;  // n + 1
 
-  Eigen::Index count() const { return (kind == 2 ? 2 : 1) * (size - 1) * size; }
+  Eigen::Index count() const { return (method == Method::kUamMid ? 2 : 1) * (size - 1) * size; }
   VecR pack(const MatR& k, const MatR& v) const {
     VecR x(count());
     Eigen::Index i = 0;
     for (Eigen::Index r = 0; r + 1 < size; ++r)
       for (Eigen::Index c = 0; c < size; ++c) {
         x(i++) = k(r, c);
-        if (kind == 2) x(i++) = v(r, c);
+        if (method == Method::kUamMid) x(i++) = v(r, c);
       }
     return x;
   }
@@ -138,7 +140,7 @@ struct Unknowns {
     for (Eigen::Index r = 0; r + 1 < size; ++r)
       for (Eigen::Index c = 0; c < size; ++c) {
         (*k)(r, c) = x(i++);
-        if (kind == 2) (*v)(r, c) = x(i++);
+        if (method == Method::kUamMid) (*v)(r, c) = x(i++);
       }
   }
 };
@@ -149,9 +151,9 @@ VecR misfit(const Unknowns& u, const VecR& x, const MatR& gm, const MatR& g1) {
   MatR k, v;
   u.unpack(x, &k, &v);
   std::vector<MatR> diffs;
-  if (u.kind == 0) {
+  if (u.method == Method::kSam) {
     diffs.push_back(exponential(k) - g1);
-  } else if (u.kind == 1) {
+  } else if (u.method == Method::kUamRest) {
     diffs.push_back(pose_from_blocks(chebyshev_blocks(k, Real(1)), v) - g1);
   } else {
     const MatR half = chebyshev_blocks(k, Real(0.5));
@@ -175,7 +177,7 @@ Eigen::VectorXd double_misfit(const Unknowns& u, const Eigen::VectorXd& x, const
   for (Eigen::Index r = 0; r + 1 < n; ++r)
     for (Eigen::Index c = 0; c < n; ++c) {
       k(r, c) = x(i++);
-      if (u.kind == 2) v(r, c) = x(i++);
+      if (u.method == Method::kUamMid) v(r, c) = x(i++);
     }
   auto pose = [&](double t) {
     DynamicMatrix b = DynamicMatrix::Zero(2 * n, 2 * n);
@@ -185,9 +187,9 @@ Eigen::VectorXd double_misfit(const Unknowns& u, const Eigen::VectorXd& x, const
     return DynamicMatrix(e.topLeftCorner(n, n) + v * e.bottomLeftCorner(n, n));
   };
   std::vector<DynamicMatrix> diffs;
-  if (u.kind == 0) diffs.push_back(DynamicMatrix(k.exp()) - g1);
-  if (u.kind == 1) diffs.push_back(pose(1.0) - g1);
-  if (u.kind == 2) {
+  if (u.method == Method::kSam) diffs.push_back(DynamicMatrix(k.exp()) - g1);
+  if (u.method == Method::kUamRest) diffs.push_back(pose(1.0) - g1);
+  if (u.method == Method::kUamMid) {
     diffs.push_back(pose(0.5) - gm);
     diffs.push_back(pose(1.0) - g1);
   }
@@ -254,19 +256,19 @@ bool refine(const Unknowns& u, VecR* x, const MatR& gm, const MatR& g1, const Re
 
 }  // namespace
 
-std::optional<HighPrecisionMotion> high_precision_solve(int method,
-                                                        const std::vector<DynamicMatrix>& poses,
-                                                        std::string* why, int bits) {
-  const auto start = matfun_start(method, poses, why);
-  if (!start) return std::nullopt;
+Result<HighPrecisionMotion> high_precision_solve(Method method,
+                                                 const std::vector<DynamicMatrix>& poses,
+                                                 int bits) {
+  const auto start = matfun_start(method, poses);
+  if (!start) return start.failure();
   const PrecisionScope scope(bits);
   auto s = std::make_shared<HighPrecisionMotion::State>();
-  s->kind = method;
+  s->method = method;
   s->bits = bits;
   s->f0 = frame_of(poses[0]);
   const MatR f0_inv = s->f0.inverse();
   const MatR g1 = f0_inv * frame_of(poses.back());
-  const MatR gm = method == 2 ? MatR(f0_inv * frame_of(poses[1])) : g1;
+  const MatR gm = method == Method::kUamMid ? MatR(f0_inv * frame_of(poses[1])) : g1;
 
   const Unknowns u{method, s->f0.rows()};
   const Real target = std::max(max_abs(g1), max_abs(gm));
@@ -278,17 +280,18 @@ std::optional<HighPrecisionMotion> high_precision_solve(int method,
   bool converged = false;
   if (start->theta.allFinite() && start->velocity.allFinite()) {
     const DynamicMatrix k0 =
-        method == 0 ? DynamicMatrix(start->theta.real()) : start->local_acceleration();
-    const DynamicMatrix v0 = method == 2 ? start->velocity : DynamicMatrix::Zero(u.size, u.size);
+        method == Method::kSam ? DynamicMatrix(start->theta.real()) : start->local_acceleration();
+    const DynamicMatrix v0 =
+        method == Method::kUamMid ? start->velocity : DynamicMatrix::Zero(u.size, u.size);
     x = u.pack(to_real(k0), to_real(v0));
     converged = refine(u, &x, gm, g1, tolerance, &s->iterations);
   }
   if (!converged) {
     const MatR id = MatR::Identity(u.size, u.size);
     const MatR w = g1 - id;
-    MatR k0 = method == 0 ? MatR(w - w * w / 2) : MatR(2 * w - w * w / 3);
+    MatR k0 = method == Method::kSam ? MatR(w - w * w / 2) : MatR(2 * w - w * w / 3);
     MatR v0 = MatR::Zero(u.size, u.size);
-    if (method == 2) {  // the parabola through I, Gm, G1 at t = 0, 1/2, 1
+    if (method == Method::kUamMid) {  // the parabola through I, Gm, G1 at t = 0, 1/2, 1
       k0 = 4 * (id - 2 * gm + g1);
       v0 = 4 * gm - 3 * id - g1;
     }
@@ -298,8 +301,11 @@ std::optional<HighPrecisionMotion> high_precision_solve(int method,
   const VecR r = misfit(u, x, gm, g1);
   s->residual = (inf_norm(r) / (1 + target)).toDouble();
   if (!converged) {
-    *why = "no-convergence";
-    return std::nullopt;
+    std::ostringstream message;
+    message.precision(3);
+    message << "Newton's method did not reach the working precision of " << bits
+            << " bits: residual " << s->residual << " after " << s->iterations << " steps";
+    return Failure{Reason::kIllConditioned, message.str()};
   }
   MatR k, v;
   u.unpack(x, &k, &v);
@@ -311,8 +317,8 @@ std::optional<HighPrecisionMotion> high_precision_solve(int method,
 DynamicMatrix HighPrecisionMotion::vertices(double t) const {
   const PrecisionScope scope(state_->bits);
   const State& s = *state_;
-  const MatR a = s.kind == 0 ? exponential(Real(t) * s.k)
-                             : pose_from_blocks(chebyshev_blocks(s.k, Real(t)), s.v);
+  const MatR a = s.method == Method::kSam ? exponential(Real(t) * s.k)
+                                          : pose_from_blocks(chebyshev_blocks(s.k, Real(t)), s.v);
   const MatR f = s.f0 * a;
   const Eigen::Index n = f.rows() - 1;
   MatR p(n, n + 1);
@@ -323,12 +329,12 @@ DynamicMatrix HighPrecisionMotion::vertices(double t) const {
 
 DynamicMatrix HighPrecisionMotion::local_acceleration() const {
   const PrecisionScope scope(state_->bits);
-  return to_double(state_->kind == 0 ? MatR(state_->k * state_->k) : state_->k);
+  return to_double(state_->method == Method::kSam ? MatR(state_->k * state_->k) : state_->k);
 }
 
 DynamicMatrix HighPrecisionMotion::initial_velocity() const {
   const PrecisionScope scope(state_->bits);
-  return to_double(state_->kind == 0 ? state_->k : state_->v);
+  return to_double(state_->method == Method::kSam ? state_->k : state_->v);
 }
 
 double HighPrecisionMotion::residual() const { return state_->residual; }

@@ -12,8 +12,6 @@
 #pragma once
 
 #include <memory>
-#include <optional>
-#include <string>
 #include <vector>
 
 #include "reference/matfun.hpp"
@@ -43,12 +41,11 @@ class HighPrecisionMotion {
   std::shared_ptr<const State> state_;
 };
 
-/// Solves method 0 (sam), 1 (uam-rest) or 2 (uam-mid) at `bits` of precision. On failure
-/// returns nothing and sets *why: "degenerate-pose" / "no-real-solution" (from the double
-/// reference's criteria) or "no-convergence" (Newton did not reach the working precision).
-std::optional<HighPrecisionMotion> high_precision_solve(int method,
-                                                        const std::vector<DynamicMatrix>& poses,
-                                                        std::string* why,
-                                                        int bits = kDefaultPrecisionBits);
+/// Solves the method at `bits` of precision. Fails with the double reference's kInvalidInput,
+/// kDegeneratePose or kNoRealSolution (matfun_start decides existence), or with kIllConditioned
+/// when Newton did not reach the working precision (the message gives the residual).
+Result<HighPrecisionMotion> high_precision_solve(Method method,
+                                                 const std::vector<DynamicMatrix>& poses,
+                                                 int bits = kDefaultPrecisionBits);
 
 }  // namespace uam::reference

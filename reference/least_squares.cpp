@@ -111,18 +111,19 @@ struct Relative {
 };
 
 template <int D>
-Relative<D> relative_motions(int method, const std::vector<Vertices<D>>& poses) {
+Relative<D> relative_motions(Method method, const std::vector<Vertices<D>>& poses) {
   const Hom<D> f0_inv = frame_of<D>(poses.front()).inverse();
   Relative<D> r;
   r.g1 = f0_inv * frame_of<D>(poses.back());
-  r.gm = method == 2 ? Hom<D>(f0_inv * frame_of<D>(poses[1])) : r.g1;
+  r.gm = method == Method::kUamMid ? Hom<D>(f0_inv * frame_of<D>(poses[1])) : r.g1;
   return r;
 }
 
 template <int D>
-Fit<D> solve_from(int method, const Relative<D>& rel, const Hom<D>& k0, const Hom<D>& v0) {
+Result<Fit<D>> solve_from(Method method, const Relative<D>& rel, const Hom<D>& k0,
+                          const Hom<D>& v0) {
   constexpr int n = PoseMisfit<D>::kUnknowns;
-  const bool mid = method == 2;
+  const bool mid = method == Method::kUamMid;
   double k[n], v[n];
   for (int r = 0; r < D; ++r)
     for (int c = 0; c <= D; ++c) {
@@ -152,23 +153,25 @@ Fit<D> solve_from(int method, const Relative<D>& rel, const Hom<D>& k0, const Ho
   fit.v = PoseMisfit<D>::unpack(v);
   fit.iterations = static_cast<int>(summary.iterations.size());
   fit.misfit = worst_misfit<D>(fit.k, fit.v, rel.gm, rel.g1, mid);
-  fit.converged = fit.misfit <= kFitConverged * (1.0 + rel.g1.cwiseAbs().maxCoeff());
-  if (!fit.converged)
-    fit.report = "misfit " + std::to_string(fit.misfit) + " after " +
-                 std::to_string(fit.iterations) + " iterations: " + summary.message;
-  return fit;
+  if (fit.misfit <= kFitConverged * (1.0 + rel.g1.cwiseAbs().maxCoeff())) return fit;
+  return Failure{Reason::kIllConditioned, "misfit " + std::to_string(fit.misfit) + " after " +
+                                              std::to_string(fit.iterations) +
+                                              " iterations: " + summary.message};
 }
 
 }  // namespace
 
 template <int D>
-Fit<D> fit_motion(int method, const std::vector<Vertices<D>>& poses, const Hom<D>* start_k,
-                  const Hom<D>* start_v) {
+Result<Fit<D>> fit_motion(Method method, const std::vector<Vertices<D>>& poses,
+                          const Hom<D>* start_k, const Hom<D>* start_v) {
+  if (method == Method::kSam || static_cast<int>(poses.size()) != pose_count(method))
+    return Failure{Reason::kInvalidInput,
+                   "the least-squares reference fits uam-rest (2 poses) or uam-mid (3 poses)"};
   const Relative<D> rel = relative_motions<D>(method, poses);
+  const bool mid = method == Method::kUamMid;
   const Hom<D> id = Hom<D>::Identity();
-  Hom<D> k0 =
-      method == 2 ? Hom<D>(4.0 * (id - 2.0 * rel.gm + rel.g1)) : Hom<D>(2.0 * (rel.g1 - id));
-  Hom<D> v0 = method == 2 ? Hom<D>(4.0 * rel.gm - 3.0 * id - rel.g1) : Hom<D>::Zero();
+  Hom<D> k0 = mid ? Hom<D>(4.0 * (id - 2.0 * rel.gm + rel.g1)) : Hom<D>(2.0 * (rel.g1 - id));
+  Hom<D> v0 = mid ? Hom<D>(4.0 * rel.gm - 3.0 * id - rel.g1) : Hom<D>::Zero();
   if (start_k) k0 = *start_k;
   if (start_v) v0 = *start_v;
   k0.row(D).setZero();
@@ -177,8 +180,9 @@ Fit<D> fit_motion(int method, const std::vector<Vertices<D>>& poses, const Hom<D
 }
 
 template <int D>
-std::vector<Branch<D>> multistart(int method, const std::vector<Vertices<D>>& poses, int starts,
+std::vector<Branch<D>> multistart(Method method, const std::vector<Vertices<D>>& poses, int starts,
                                   unsigned seed) {
+  if (method == Method::kSam || static_cast<int>(poses.size()) != pose_count(method)) return {};
   const Relative<D> rel = relative_motions<D>(method, poses);
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -194,8 +198,10 @@ std::vector<Branch<D>> multistart(int method, const std::vector<Vertices<D>>& po
         k0(r, c) = size * normal(rng) / std::sqrt(double(D));
         v0(r, c) = std::sqrt(size) * normal(rng) / std::sqrt(double(D));
       }
-    const Fit<D> fit = solve_from<D>(method, rel, k0, method == 2 ? v0 : Hom<D>::Zero());
-    if (!fit.converged) continue;
+    const Result<Fit<D>> converged =
+        solve_from<D>(method, rel, k0, method == Method::kUamMid ? v0 : Hom<D>::Zero());
+    if (!converged) continue;
+    const Fit<D>& fit = *converged;
     auto same = std::find_if(found.begin(), found.end(), [&](const Branch<D>& b) {
       return (b.fit.k - fit.k).cwiseAbs().maxCoeff() <=
              kSameBranch * (1.0 + fit.k.cwiseAbs().maxCoeff());
@@ -209,7 +215,7 @@ std::vector<Branch<D>> multistart(int method, const std::vector<Vertices<D>>& po
     b.found = 1;
     const auto path = integrate_motion<D>(fit.k, fit.v, {0.5, 1.0}, OdeOptions{});
     b.ode_misfit = (path[1] - rel.g1).cwiseAbs().maxCoeff();
-    if (method == 2)
+    if (method == Method::kUamMid)
       b.ode_misfit = std::max(b.ode_misfit, (path[0] - rel.gm).cwiseAbs().maxCoeff());
     found.push_back(b);
   }
@@ -218,10 +224,10 @@ std::vector<Branch<D>> multistart(int method, const std::vector<Vertices<D>>& po
   return found;
 }
 
-#define UAM_INSTANTIATE(D)                                                                 \
-  template Fit<D> fit_motion<D>(int, const std::vector<Vertices<D>>&, const Hom<D>*,       \
-                                const Hom<D>*);                                            \
-  template std::vector<Branch<D>> multistart<D>(int, const std::vector<Vertices<D>>&, int, \
+#define UAM_INSTANTIATE(D)                                                                      \
+  template Result<Fit<D>> fit_motion<D>(Method, const std::vector<Vertices<D>>&, const Hom<D>*, \
+                                        const Hom<D>*);                                         \
+  template std::vector<Branch<D>> multistart<D>(Method, const std::vector<Vertices<D>>&, int,   \
                                                 unsigned);
 UAM_INSTANTIATE(2)
 UAM_INSTANTIATE(3)

@@ -10,7 +10,6 @@
 // confirmed by the ODE reference.
 #pragma once
 
-#include <string>
 #include <vector>
 
 #include "solver/types.hpp"
@@ -21,21 +20,23 @@ namespace uam::reference {
 /// relative motion: the power series are exact to ~1e-16, so a true root leaves ~1e-15.
 constexpr double kFitConverged = 1e-12;
 
+/// A converged fit: its worst misfit is within kFitConverged.
 template <int D>
 struct Fit {
-  bool converged = false;
   Hom<D> k = Hom<D>::Zero(), v = Hom<D>::Zero();
   double misfit = 0.0;  // worst |A(t_i) - G_i| over the fitted poses
   int iterations = 0;
-  std::string report;  // why it did not converge (Ceres's termination message), else empty
 };
 
-/// Fits method 1 (uam-rest: poses P0, P1) or 2 (uam-mid: poses P0, Pm, P1). Starts from
-/// (*start_k, *start_v) when given, else from the parabola through the poses:
-/// K = 4 (I - 2 Gm + G1), V = 4 Gm - 3 I - G1 (uam-rest: K = 2 (G1 - I)).
+/// Fits uam-rest (poses P0, P1) or uam-mid (poses P0, Pm, P1). Starts from (*start_k, *start_v)
+/// when given, else from the parabola through the poses: K = 4 (I - 2 Gm + G1),
+/// V = 4 Gm - 3 I - G1 (uam-rest: K = 2 (G1 - I)). Fails with kIllConditioned when the fit does
+/// not converge (the message gives the misfit, the iterations and Ceres's termination message:
+/// a local fit missing a far solution is no evidence that none exists), and with kInvalidInput
+/// for sam or a wrong pose count.
 template <int D>
-Fit<D> fit_motion(int method, const std::vector<Vertices<D>>& poses,
-                  const Hom<D>* start_k = nullptr, const Hom<D>* start_v = nullptr);
+Result<Fit<D>> fit_motion(Method method, const std::vector<Vertices<D>>& poses,
+                          const Hom<D>* start_k = nullptr, const Hom<D>* start_v = nullptr);
 
 /// A distinct solution found by multistart, with its check against the ODE reference.
 template <int D>
@@ -49,7 +50,7 @@ struct Branch {
 /// (4 pi)^2 so that branches with extra turns are reachable) and returns the distinct converged
 /// solutions, smallest |K| first.
 template <int D>
-std::vector<Branch<D>> multistart(int method, const std::vector<Vertices<D>>& poses, int starts,
+std::vector<Branch<D>> multistart(Method method, const std::vector<Vertices<D>>& poses, int starts,
                                   unsigned seed);
 
 }  // namespace uam::reference

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 
 namespace uam::reference {
@@ -69,8 +70,8 @@ static void c_and_s(const DynamicMatrix& k, double t, DynamicMatrix* c, DynamicM
 }
 
 DynamicMatrix MatfunMotion::relative_pose(double t) const {
-  if (kind == 0) return Complex((t * theta).exp()).real();
-  if (kind == 1) return cosh_of(t * theta).real();
+  if (method == Method::kSam) return Complex((t * theta).exp()).real();
+  if (method == Method::kUamRest) return cosh_of(t * theta).real();
   DynamicMatrix c, s;
   c_and_s(acceleration, t, &c, &s);
   return c + velocity * s;
@@ -86,7 +87,7 @@ DynamicMatrix MatfunMotion::vertices(double t) const {
 }
 
 DynamicMatrix MatfunMotion::local_acceleration() const {
-  const double factor = kind == 2 ? 4.0 : 1.0;
+  const double factor = method == Method::kUamMid ? 4.0 : 1.0;
   return (factor * theta * theta).real();
 }
 
@@ -130,11 +131,11 @@ std::vector<DynamicMatrix> unit_scale_frames(const std::vector<DynamicMatrix>& p
   return frames;
 }
 
-// G1 = F0^-1 F1 (method 1) or c = 1/2 Fm^-1 (F0 + F1) (method 2), at unit scale.
-DynamicMatrix relative_of(int method, const std::vector<DynamicMatrix>& poses) {
+// G1 = F0^-1 F1 (uam-rest) or c = 1/2 Fm^-1 (F0 + F1) (uam-mid), at unit scale.
+DynamicMatrix relative_of(Method method, const std::vector<DynamicMatrix>& poses) {
   const std::vector<DynamicMatrix> f = unit_scale_frames(poses);
-  return method == 2 ? DynamicMatrix(0.5 * f[1].inverse() * (f[0] + f[2]))
-                     : DynamicMatrix(f[0].inverse() * f[1]);
+  return method == Method::kUamMid ? DynamicMatrix(0.5 * f[1].inverse() * (f[0] + f[2]))
+                                   : DynamicMatrix(f[0].inverse() * f[1]);
 }
 
 // How near 1 an eigenvalue of the linear part must be for the message to name it as the cause.
@@ -142,70 +143,69 @@ constexpr double kNearOne = 1e-3;
 
 }  // namespace
 
-std::optional<MatfunMotion> matfun_solve(int method, const std::vector<DynamicMatrix>& poses,
-                                         std::string* why, std::string* message) {
-  auto m = matfun_start(method, poses, why);
+Result<MatfunMotion> matfun_solve(Method method, const std::vector<DynamicMatrix>& poses) {
+  auto m = matfun_start(method, poses);
   if (!m) return m;
   const double residual = pose_residual(*m, poses);
   if (residual <= kMatfunResidual) return m;
-  *why = "ill-conditioned";
-  if (message) {
-    std::ostringstream s;
-    s.precision(3);
-    s << "the matrix-function reference misses its poses by " << residual
-      << " of their scale (its bar: " << kMatfunResidual << ")";
-    // Its arccosh takes sqrt(X - I); X - I is singular, with a Jordan block, when the linear
-    // part has the eigenvalue 1 (identical poses, translations, shears, 3D turns).
-    if (method != 0) {
-      const DynamicMatrix x = relative_of(method, poses);
-      const int n = static_cast<int>(x.rows()) - 1;
-      const Eigen::EigenSolver<DynamicMatrix> es(x.topLeftCorner(n, n), false);
-      for (int k = 0; k < n; ++k)
-        if (std::abs(es.eigenvalues()(k) - 1.0) <= kNearOne) {
-          s << "; its arccosh goes through sqrt(X - I), which does not exist or is "
-               "ill-conditioned here: the linear part of "
-            << (method == 1 ? "G1" : "c") << " has the eigenvalue " << es.eigenvalues()(k).real()
-            << " at or next to 1 (identical poses, a translation, a shear or a 3D turn); the "
-               "closed-form solver answers these";
-          break;
-        }
-    }
-    *message = s.str();
+  std::ostringstream s;
+  s.precision(3);
+  s << "the matrix-function reference misses its poses by " << residual
+    << " of their scale (its bar: " << kMatfunResidual << ")";
+  // Its arccosh takes sqrt(X - I); X - I is singular, with a Jordan block, when the linear
+  // part has the eigenvalue 1 (identical poses, translations, shears, 3D turns).
+  if (method != Method::kSam) {
+    const DynamicMatrix x = relative_of(method, poses);
+    const int n = static_cast<int>(x.rows()) - 1;
+    const Eigen::EigenSolver<DynamicMatrix> es(x.topLeftCorner(n, n), false);
+    for (int k = 0; k < n; ++k)
+      if (std::abs(es.eigenvalues()(k) - 1.0) <= kNearOne) {
+        s << "; its arccosh goes through sqrt(X - I), which does not exist or is "
+             "ill-conditioned here: the linear part of "
+          << (method == Method::kUamRest ? "G1" : "c") << " has the eigenvalue "
+          << es.eigenvalues()(k).real()
+          << " at or next to 1 (identical poses, a translation, a shear or a 3D turn); the "
+             "closed-form solver answers these";
+        break;
+      }
   }
-  return std::nullopt;
+  return Failure{Reason::kIllConditioned, s.str()};
 }
 
-std::optional<MatfunMotion> matfun_start(int method, const std::vector<DynamicMatrix>& poses,
-                                         std::string* why) {
+Result<MatfunMotion> matfun_start(Method method, const std::vector<DynamicMatrix>& poses) {
+  if (static_cast<int>(poses.size()) != pose_count(method))
+    return Failure{Reason::kInvalidInput, std::string(method_name(method)) + " takes " +
+                                              std::to_string(pose_count(method)) + " poses"};
+  for (const auto& p : poses)
+    if (p.rows() < 1 || p.cols() != p.rows() + 1 || p.rows() != poses[0].rows())
+      return Failure{Reason::kInvalidInput,
+                     "a pose in n dimensions is an n x (n+1) matrix of vertices, the same n for "
+                     "every pose"};
   std::vector<DynamicMatrix> frames;
   for (const auto& p : poses) {
     frames.push_back(frame_of(p));
-    if (degenerate(frames.back())) {
-      *why = "degenerate-pose";
-      return std::nullopt;
-    }
+    if (degenerate(frames.back()))
+      return Failure{Reason::kDegeneratePose,
+                     "a pose is degenerate (its vertices do not span the space)"};
   }
   MatfunMotion m;
-  m.kind = method;
+  m.method = method;
   m.f0 = frames[0];
   // The relative motions are invariant under a common scaling of the world: work at unit
   // scale, so that the frames' inverses neither overflow (poses of size 1e-308) nor underflow.
   frames = unit_scale_frames(poses);
   const DynamicMatrix f0_inv = frames[0].inverse();
-  if (method == 0 || method == 1) {
+  const Failure on_the_cut{Reason::kNoRealSolution,
+                           "a real eigenvalue lies on the branch cut of the method (matfun "
+                           "solver)"};
+  if (method != Method::kUamMid) {
     const DynamicMatrix g1 = f0_inv * frames[1];
-    if (on_cut(g1, method == 0 ? 0.0 : -1.0)) {
-      *why = "no-real-solution";
-      return std::nullopt;
-    }
-    m.theta = method == 0 ? Complex(g1.cast<std::complex<double>>().log()) : arccosh(g1);
+    if (on_cut(g1, method == Method::kSam ? 0.0 : -1.0)) return on_the_cut;
+    m.theta = method == Method::kSam ? Complex(g1.cast<std::complex<double>>().log()) : arccosh(g1);
     return m;
   }
   const DynamicMatrix c = 0.5 * frames[1].inverse() * (frames[0] + frames[2]);
-  if (on_cut(c, -1.0)) {
-    *why = "no-real-solution";
-    return std::nullopt;
-  }
+  if (on_cut(c, -1.0)) return on_the_cut;
   m.theta = arccosh(c);
   m.acceleration = (4.0 * m.theta * m.theta).real();
   DynamicMatrix c_half, s_half;

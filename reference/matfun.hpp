@@ -12,8 +12,7 @@
 #pragma once
 
 #include <Eigen/Dense>
-#include <optional>
-#include <string>
+#include <uam/uam.hpp>
 #include <vector>
 
 namespace uam::reference {
@@ -25,7 +24,7 @@ struct MatfunMotion {
   DynamicMatrix f0;                      // frame of the first pose ((n+1) x (n+1))
   Eigen::MatrixXcd theta;                // log G1 (SAM) or arccosh G1 / arccosh c (UAM), complex
   DynamicMatrix acceleration, velocity;  // uam-mid only: K and V
-  int kind = 0;                          // 0 sam, 1 uam-rest, 2 uam-mid
+  Method method = Method::kSam;
 
   /// A(t) relative to the first pose (real part of the complex evaluation).
   DynamicMatrix relative_pose(double t) const;
@@ -41,16 +40,15 @@ struct MatfunMotion {
 /// a log across a scattered cluster fails (misses of 1e-3 up to 1e143 and NaN).
 constexpr double kMatfunResidual = 1e-8;
 
-/// Solves method 0 (sam), 1 (uam-rest) or 2 (uam-mid) for poses given as n x (n+1) vertex
-/// matrices; on failure returns nothing and sets *why to the reason ("no-real-solution",
-/// "degenerate-pose", or "ill-conditioned": the motion misses its poses at t = 0, (1/2,) 1 by
-/// more than kMatfunResidual of their scale) and, if given, *message to what it found.
-std::optional<MatfunMotion> matfun_solve(int method, const std::vector<DynamicMatrix>& poses,
-                                         std::string* why, std::string* message = nullptr);
+/// Solves the method for poses given as n x (n+1) vertex matrices (pose_count(method) of them).
+/// Fails with kDegeneratePose, kNoRealSolution (a real eigenvalue of the linear part of G1, or
+/// of c for uam-mid, on the method's cut), kIllConditioned (the motion misses its poses at
+/// t = 0, (1/2,) 1 by more than kMatfunResidual of their scale; the message says by how much and
+/// names an eigenvalue at 1 when there is one), or kInvalidInput (wrong pose count or shape).
+Result<MatfunMotion> matfun_solve(Method method, const std::vector<DynamicMatrix>& poses);
 
 /// The same without the check at the poses: a start for Newton's method (high_precision.hpp),
-/// which verifies its own residual.
-std::optional<MatfunMotion> matfun_start(int method, const std::vector<DynamicMatrix>& poses,
-                                         std::string* why);
+/// which verifies its own residual. Never fails with kIllConditioned.
+Result<MatfunMotion> matfun_start(Method method, const std::vector<DynamicMatrix>& poses);
 
 }  // namespace uam::reference

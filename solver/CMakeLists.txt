@@ -7,7 +7,8 @@ add_library(uam_solver
   pose.cpp
   public_api.cpp
   solve.cpp
-  spectrum.cpp)
+  spectrum.cpp
+  vocabulary.cpp)
 add_library(uam::uam ALIAS uam_solver)
 add_library(uam::solver ALIAS uam_solver)
 target_include_directories(uam_solver PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

@@ -8,20 +8,6 @@
 
 namespace uam {
 
-const char* reason_name(Reason r) {
-  switch (r) {
-    case Reason::kNoRealSolution:
-      return "no-real-solution";
-    case Reason::kDegeneratePose:
-      return "degenerate-pose";
-    case Reason::kInvalidInput:
-      return "invalid-input";
-    case Reason::kIllConditioned:
-      return "ill-conditioned";
-  }
-  return "invalid-input";
-}
-
 std::optional<Failure> branch_cut_failure(const Spectrum& linear, double cut_end,
                                           std::string_view matrix, std::string_view function) {
   // The size below which an eigenvalue's rounding is not resolved: 1 for arccosh, whose branch

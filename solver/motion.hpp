@@ -23,9 +23,9 @@
 #include "solver/hyperbolic.hpp"
 #include "solver/kernels.hpp"
 #include "solver/matrix_function.hpp"
-#include "solver/motion_state.hpp"
 #include "solver/pencil_motion.hpp"
 #include "solver/pose.hpp"
+#include "solver/types.hpp"
 
 namespace uam {
 

@@ -18,10 +18,10 @@
 #include <complex>
 #include <optional>
 
-#include "solver/motion_state.hpp"
 #include "solver/pose.hpp"
 #include "solver/spectrum.hpp"
 #include "solver/thresholds.hpp"
+#include "solver/types.hpp"
 
 namespace uam {
 

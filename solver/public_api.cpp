@@ -40,6 +40,10 @@ Homogeneous<D> Motion<D>::relative_acceleration(double t) const {
   return evaluator_->relative_state(t).acceleration;
 }
 template <int D>
+MotionState<D> Motion<D>::relative_state(double t) const {
+  return evaluator_->relative_state(t);
+}
+template <int D>
 const Homogeneous<D>& Motion<D>::local_acceleration() const {
   return evaluator_->local_acceleration();
 }

@@ -15,27 +15,6 @@
 
 namespace uam {
 
-const char* method_name(Method m) {
-  switch (m) {
-    case Method::kSam:
-      return "sam";
-    case Method::kUamRest:
-      return "uam-rest";
-    case Method::kUamMid:
-      return "uam-mid";
-  }
-  return "sam";
-}
-
-std::optional<Method> parse_method(std::string_view name) {
-  for (Method m : {Method::kSam, Method::kUamRest, Method::kUamMid}) {
-    if (name == method_name(m)) return m;
-  }
-  return std::nullopt;
-}
-
-int pose_count(Method m) { return m == Method::kUamMid ? 3 : 2; }
-
 namespace {
 
 // The matrices whose function a motion is, as failures name them.

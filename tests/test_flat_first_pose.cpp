@@ -36,10 +36,9 @@ TEST(FlatFirstPose, PencilMotionMatchesHighPrecisionAlongTheMotion) {
       const auto motion = solve_closed_form<3>(m, {p0, p1});
       if (!motion) continue;
       pencil += motion->uses_pencil();
-      std::string why;
-      const auto truth = reference::high_precision_solve(m == Method::kSam ? 0 : 1, {p0, p1}, &why);
+      const auto truth = reference::high_precision_solve(m, {p0, p1});
       if (!truth) {
-        ++no_truth[why];
+        ++no_truth[reason_name(truth.failure().reason)];
         continue;
       }
       ++compared;

@@ -84,6 +84,11 @@ TEST(PublicApi, MotionsMeetTheirPosesAndHaveConstantLocalAcceleration) {
         EXPECT_LT((motion->relative_acceleration(t) - a * k).norm(), 1e-12 * (1 + k_size));
         const Homogeneous<3> first = (motion->relative(t + h) - motion->relative(t - h)) / (2 * h);
         EXPECT_LT((first - v).norm(), first_bound);
+        // One evaluation of all three agrees with the three separate ones to rounding.
+        const uam::MotionState<3> state = motion->relative_state(t);
+        EXPECT_LT((state.pose - a).norm(), 1e-13 * (1 + a.norm()));
+        EXPECT_LT((state.velocity - v).norm(), 1e-13 * (1 + v.norm()));
+        EXPECT_LT((state.acceleration - a * k).norm(), 1e-12 * (1 + k_size));
       }
       EXPECT_LT((motion->first_frame() * motion->relative(0.3) - motion->frame(0.3)).norm(), 1e-12);
       const Homogeneous<3> v0 = motion->relative_velocity(0.0);

@@ -56,12 +56,12 @@ Tally compare_regime(sampling::Regime regime, int count, unsigned seed, double t
       std::vector<Vertices<D>> poses = {c.p0, c.p1};
       if (k == 2) poses = {c.p0, c.pm, c.p1};
       const auto ours = solve_closed_form<D>(methods[k], poses);
-      std::string why;
       const std::vector<reference::DynamicMatrix> dyn(poses.begin(), poses.end());
-      const auto truth = reference::high_precision_solve(k, dyn, &why);
-      EXPECT_NE(why, "no-convergence") << sampling::regime_name(regime) << " #" << i;
+      const auto truth = reference::high_precision_solve(methods[k], dyn);
+      EXPECT_TRUE(truth || truth.failure().reason != Reason::kIllConditioned)
+          << sampling::regime_name(regime) << " #" << i << ": " << truth.failure().message;
       if (!ours || !truth) {
-        EXPECT_EQ(ours.ok(), truth.has_value()) << sampling::regime_name(regime) << " #" << i;
+        EXPECT_EQ(ours.ok(), truth.ok()) << sampling::regime_name(regime) << " #" << i;
         ++tally.absent;
         continue;
       }
@@ -148,15 +148,15 @@ void compare_structured(unsigned seed) {
         ++declined;
         continue;
       }
-      std::string why;
       const std::vector<reference::DynamicMatrix> dyn(poses.begin(), poses.end());
-      const auto truth = reference::high_precision_solve(k, dyn, &why);
+      const auto truth = reference::high_precision_solve(methods[k], dyn);
       const bool on_cut = map == sampling::StructuredMap::kHalfTurn ||
                           map == sampling::StructuredMap::kReflection ||
                           map == sampling::StructuredMap::kJordan;
       if (!ours || !truth) {
         if (!on_cut) {
-          EXPECT_EQ(ours.ok(), truth.has_value()) << D << "D " << where << " " << why;
+          EXPECT_EQ(ours.ok(), truth.ok())
+              << D << "D " << where << " " << (truth ? "" : truth.failure().message);
         }
         continue;
       }

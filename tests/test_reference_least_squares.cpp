@@ -20,56 +20,56 @@ constexpr double kRecovered = 1e-8;
 constexpr double kRecoveryRate = 0.95;
 
 template <int D>
-void recovery(int method, unsigned seed, int count) {
+void recovery(Method method, unsigned seed, int count) {
   sampling::ConfigurationSampler<D> sampler(seed);
   int attempted = 0, recovered = 0;
   for (int i = 0; i < count; ++i) {
     const auto c = sampler.sample(sampling::Regime::kGeneric);
     std::vector<Vertices<D>> poses = {c.p0, c.p1};
-    if (method == 2) poses = {c.p0, c.pm, c.p1};
-    const auto closed =
-        solve_closed_form<D>(method == 2 ? Method::kUamMid : Method::kUamRest, poses);
+    if (method == Method::kUamMid) poses = {c.p0, c.pm, c.p1};
+    const auto closed = solve_closed_form<D>(method, poses);
     if (!closed) continue;
     ++attempted;
     const auto fit = reference::fit_motion<D>(method, poses);
     const Hom<D>& k = closed->local_acceleration();
     const Hom<D>& v = closed->initial_velocity();
-    const double err = std::max((fit.k - k).cwiseAbs().maxCoeff() / (1 + k.cwiseAbs().maxCoeff()),
-                                (fit.v - v).cwiseAbs().maxCoeff() / (1 + v.cwiseAbs().maxCoeff()));
-    if (err <= kRecovered) {
-      ++recovered;
-      continue;
-    }
     // Reported with its cause: no convergence (Ceres's message), or another real UAM through
     // the same poses (converged, confirmed by the ODE path, different K).
-    std::string cause = fit.report;
-    if (fit.converged) {
-      const auto path = reference::integrate_motion<D>(fit.k, fit.v, {1.0}, {});
+    std::string cause = fit ? "" : fit.failure().message;
+    if (fit) {
+      const double err =
+          std::max((fit->k - k).cwiseAbs().maxCoeff() / (1 + k.cwiseAbs().maxCoeff()),
+                   (fit->v - v).cwiseAbs().maxCoeff() / (1 + v.cwiseAbs().maxCoeff()));
+      if (err <= kRecovered) {
+        ++recovered;
+        continue;
+      }
+      const auto path = reference::integrate_motion<D>(fit->k, fit->v, {1.0}, {});
       const Hom<D> g1 = closed->relative_pose(1.0);
       cause = "converged to another solution (|K - K_closed| = " + std::to_string(err) +
               ", ODE misfit " + std::to_string((path[0] - g1).cwiseAbs().maxCoeff()) + ")";
     }
-    std::cout << "[ceres] " << D << "D method " << method << " #" << i
+    std::cout << "[ceres] " << D << "D " << method_name(method) << " #" << i
               << " not recovered: " << cause << "\n";
   }
   const double rate = double(recovered) / attempted;
-  std::cout << "[ceres] " << D << "D " << (method == 2 ? "uam-mid" : "uam-rest") << ": recovered "
-            << recovered << " of " << attempted << " (" << 100 * rate << "%)\n";
+  std::cout << "[ceres] " << D << "D " << method_name(method) << ": recovered " << recovered
+            << " of " << attempted << " (" << 100 * rate << "%)\n";
   EXPECT_GE(rate, kRecoveryRate);
   EXPECT_GE(attempted, count * 9 / 10);
 }
 
 TEST(ReferenceLeastSquares, RecoversUamMidFromTheParabolaStart2D) {
-  recovery<2>(2, testing::test_seed() + 61, 200);
+  recovery<2>(Method::kUamMid, testing::test_seed() + 61, 200);
 }
 TEST(ReferenceLeastSquares, RecoversUamMidFromTheParabolaStart3D) {
-  recovery<3>(2, testing::test_seed() + 62, 100);
+  recovery<3>(Method::kUamMid, testing::test_seed() + 62, 100);
 }
 TEST(ReferenceLeastSquares, RecoversUamRestFromTheParabolaStart2D) {
-  recovery<2>(1, testing::test_seed() + 63, 200);
+  recovery<2>(Method::kUamRest, testing::test_seed() + 63, 200);
 }
 TEST(ReferenceLeastSquares, RecoversUamRestFromTheParabolaStart3D) {
-  recovery<3>(1, testing::test_seed() + 64, 100);
+  recovery<3>(Method::kUamRest, testing::test_seed() + 64, 100);
 }
 
 // A rotation-dominated configuration: the triangle turns by 100 degrees and back to 60 at the
@@ -85,7 +85,8 @@ TEST(ReferenceLeastSquares, MultistartFindsSeveralUamsThroughTheSamePoses) {
   const Vertices<2> p0 = (Vertices<2>() << 0, 1, 0.2, 0, 0, 0.9).finished();
   const Vertices<2> pm = sampling::moved<2>(p0, turned(60, 1.1));
   const Vertices<2> p1 = sampling::moved<2>(p0, turned(100, 1.2));
-  const auto branches = reference::multistart<2>(2, {p0, pm, p1}, 200, testing::test_seed() + 65);
+  const auto branches =
+      reference::multistart<2>(Method::kUamMid, {p0, pm, p1}, 200, testing::test_seed() + 65);
   ASSERT_GE(branches.size(), 2u);
   for (const auto& b : branches) {
     std::cout << "[ceres] branch |K| = " << b.fit.k.norm() << ", found by " << b.found

@@ -40,10 +40,8 @@ void closed_form_against_matfun(unsigned seed) {
       if (k == 2) poses = {c.p0, c.pm, c.p1};
       const auto ours = solve_closed_form<D>(methods[k], poses);
       std::vector<reference::DynamicMatrix> dyn(poses.begin(), poses.end());
-      std::string why;
-      const auto ref = reference::matfun_solve(k, dyn, &why);
-      ASSERT_EQ(ours.ok(), ref.has_value())
-          << sampling::regime_name(r) << " " << method_name(methods[k]);
+      const auto ref = reference::matfun_solve(methods[k], dyn);
+      ASSERT_EQ(ours.ok(), ref.ok()) << sampling::regime_name(r) << " " << method_name(methods[k]);
       if (!ours) continue;
       ++compared;
       double size = 0.0;
@@ -82,16 +80,15 @@ TEST(ReferenceMatfun, FourDimensionalMotionsMeetTheirPosesWithConstantAccelerati
   for (int trial = 0; trial < 60; ++trial) {
     const reference::DynamicMatrix p0 = random_pose(nullptr, 0.2);
     const reference::DynamicMatrix pm = random_pose(&p0, 0.2), p1 = random_pose(&p0, 0.4);
-    for (int method : {0, 1, 2}) {
+    for (Method method : {Method::kSam, Method::kUamRest, Method::kUamMid}) {
       std::vector<reference::DynamicMatrix> poses = {p0, p1};
-      if (method == 2) poses = {p0, pm, p1};
-      std::string why;
-      const auto m = reference::matfun_solve(method, poses, &why);
+      if (method == Method::kUamMid) poses = {p0, pm, p1};
+      const auto m = reference::matfun_solve(method, poses);
       if (!m) continue;
       ++solved;
       EXPECT_LT((m->vertices(0.0) - p0).cwiseAbs().maxCoeff(), 1e-12);
       EXPECT_LT((m->vertices(1.0) - p1).cwiseAbs().maxCoeff(), 1e-11);
-      if (method == 2) {
+      if (method == Method::kUamMid) {
         EXPECT_LT((m->vertices(0.5) - pm).cwiseAbs().maxCoeff(), 1e-11);
       }
       const reference::DynamicMatrix k = m->local_acceleration();
@@ -102,7 +99,7 @@ TEST(ReferenceMatfun, FourDimensionalMotionsMeetTheirPosesWithConstantAccelerati
             (m->relative_pose(t + h) - 2.0 * a + m->relative_pose(t - h)) / (h * h);
         // Truncation h^2 |A K^2| / 12 plus rounding 4 eps' |A| / h^2 with eps' = 1e-14.
         const double bound = 2.0 * (h * h / 12.0 * (a * k * k).norm() + 4e-14 * a.norm() / (h * h));
-        EXPECT_LT((dda - a * k).norm(), bound) << "method " << method << " t=" << t;
+        EXPECT_LT((dda - a * k).norm(), bound) << method_name(method) << " t=" << t;
       }
     }
   }
@@ -124,26 +121,23 @@ TEST(ReferenceMatfun, DeclinesRatherThanMissingItsPoses) {
   for (auto map : sampling::all_structured_maps())
     for (int i = 0; i < 20; ++i) {
       const auto c = sampler.sample(map, i % 2 == 0, i % 4 >= 2);
-      for (int method = 0; method < 3; ++method) {
+      for (Method method : {Method::kSam, Method::kUamRest, Method::kUamMid}) {
         std::vector<reference::DynamicMatrix> poses = {c.p0, c.p1};
-        if (method == 2) poses = {c.p0, c.pm, c.p1};
-        std::string why, message;
-        const auto m = reference::matfun_solve(method, poses, &why, &message);
+        if (method == Method::kUamMid) poses = {c.p0, c.pm, c.p1};
+        const auto m = reference::matfun_solve(method, poses);
         if (!m) {
-          if (why == "ill-conditioned") {
-            ++declined;
-            EXPECT_FALSE(message.empty());
-          }
+          EXPECT_FALSE(m.failure().message.empty());
+          if (m.failure().reason == Reason::kIllConditioned) ++declined;
           continue;
         }
         ++answered;
-        const double scale = method == 2 ? sampling::scale_of<2>({c.p0, c.pm, c.p1})
-                                         : sampling::scale_of<2>({c.p0, c.p1});
+        const double scale = method == Method::kUamMid ? sampling::scale_of<2>({c.p0, c.pm, c.p1})
+                                                       : sampling::scale_of<2>({c.p0, c.p1});
         for (std::size_t k = 0; k < poses.size(); ++k) {
           const double t = poses.size() == 2 ? double(k) : 0.5 * double(k);
           EXPECT_LE((m->vertices(t) - poses[k]).cwiseAbs().maxCoeff(),
                     reference::kMatfunResidual * scale)
-              << sampling::structured_map_name(map) << " #" << i << " method " << method;
+              << sampling::structured_map_name(map) << " #" << i << " " << method_name(method);
         }
       }
     }

@@ -91,6 +91,15 @@ class Result {
   std::variant<T, Failure> v_;
 };
 
+/// A frame and its first two time derivatives at one time: A(t), A'(t), A''(t) (or F, F', F''
+/// for world frames).
+template <int D>
+struct MotionState {
+  Homogeneous<D> pose;
+  Homogeneous<D> velocity;
+  Homogeneous<D> acceleration;
+};
+
 template <int D>
 class ClosedFormMotion;  // the evaluator behind Motion (solver/motion.hpp)
 
@@ -121,6 +130,8 @@ class Motion {
   Homogeneous<D> relative_velocity(double t) const;
   /// A''(t) = A(t) K.
   Homogeneous<D> relative_acceleration(double t) const;
+  /// A(t), A'(t) and A''(t) together, for the cost of one of them.
+  MotionState<D> relative_state(double t) const;
 
   /// K = A^-1 A'', constant (L^2 for a SAM); corner 0.
   const Homogeneous<D>& local_acceleration() const;
@@ -133,9 +144,6 @@ class Motion {
   std::vector<Homogeneous<D>> uniform_frames(int n, double t0 = 0.0, double t1 = 1.0) const;
   /// vertices(t) at the same uniform times.
   std::vector<Vertices<D>> uniform_vertices(int n, double t0 = 0.0, double t1 = 1.0) const;
-
-  /// The evaluator itself (internal: its interface is not stable).
-  const ClosedFormMotion<D>& evaluator() const { return *evaluator_; }
 
  private:
   Method method_;
