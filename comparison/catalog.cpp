@@ -62,20 +62,32 @@ Result<std::shared_ptr<const AnyMotion<D>>> checked(
 
 }  // namespace
 
+Result<const MotionKind*> kind_named(const std::string& name) {
+  if (const MotionKind* kind = find_motion_kind(name)) return kind;
+  std::string known;
+  for (const auto& k : motion_kinds()) known += (known.empty() ? "" : ", ") + k.name;
+  return Failure{Reason::kInvalidInput,
+                 "unknown method \"" + name + "\" (expected one of " + known + ")"};
+}
+
+std::optional<Failure> wrong_pose_count(const MotionKind& kind, std::size_t count) {
+  const auto n = static_cast<long long>(count);
+  if (n >= kind.min_poses && (kind.max_poses < 0 || n <= kind.max_poses)) return std::nullopt;
+  return Failure{Reason::kInvalidInput, "method " + kind.name + " takes " +
+                                            (kind.max_poses == kind.min_poses
+                                                 ? std::to_string(kind.min_poses)
+                                                 : "at least " + std::to_string(kind.min_poses)) +
+                                            " poses, got " + std::to_string(n)};
+}
+
 template <int D>
 Result<std::shared_ptr<const AnyMotion<D>>> make_motion(const std::string& name,
                                                         const std::vector<Vertices<D>>& poses) {
   using Ptr = std::shared_ptr<const AnyMotion<D>>;
-  const MotionKind* kind = find_motion_kind(name);
-  if (!kind) return Failure{Reason::kInvalidInput, "unknown method '" + name + "'"};
-  const int n = static_cast<int>(poses.size());
-  if (n < kind->min_poses || (kind->max_poses >= 0 && n > kind->max_poses))
-    return Failure{
-        Reason::kInvalidInput,
-        name + " takes " +
-            (kind->max_poses == kind->min_poses ? std::to_string(kind->min_poses)
-                                                : "at least " + std::to_string(kind->min_poses)) +
-            " poses, got " + std::to_string(n)};
+  const Result<const MotionKind*> named = kind_named(name);
+  if (!named) return named.failure();
+  const MotionKind* kind = *named;
+  if (auto fail = wrong_pose_count(*kind, poses.size())) return *fail;
   if (kind->closed_form) {
     const Method m = *parse_method(name);  // a closed-form kind is a method name
     auto motion = solve_closed_form<D>(m, poses);

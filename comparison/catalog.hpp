@@ -2,7 +2,9 @@
 // the closed forms (sam, uam-rest, uam-mid) and the comparison motions.
 #pragma once
 
+#include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <uam/uam.hpp>
 #include <vector>
@@ -22,6 +24,10 @@ struct MotionKind {
 const std::vector<MotionKind>& motion_kinds();
 /// The kind of that name, or nullptr.
 const MotionKind* find_motion_kind(const std::string& name);
+/// The kind of that name, or invalid-input naming the methods there are.
+Result<const MotionKind*> kind_named(const std::string& name);
+/// invalid-input ("method uam-mid takes 3 poses, got 2") unless the kind takes `count` poses.
+std::optional<Failure> wrong_pose_count(const MotionKind& kind, std::size_t count);
 
 /// The motion `name` through `poses` (at equal time steps over [0, 1]; uam-mid and bisam through
 /// their middle pose at t = 1/2), or why it does not exist. Bad names and pose counts fail

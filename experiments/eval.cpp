@@ -238,12 +238,9 @@ std::string eval_line(const std::string& line, bool* invalid, bool* exists) {
     if (!in.contains("method") || !in["method"].is_string())
       throw InputError{"field \"method\" is missing or not a string"};
     const std::string name = in["method"].get<std::string>();
-    const MotionKind* kind = find_motion_kind(name);
-    if (!kind) {
-      std::string known;
-      for (const auto& k : motion_kinds()) known += (known.empty() ? "" : ", ") + k.name;
-      throw InputError{"unknown method \"" + name + "\" (expected one of " + known + ")"};
-    }
+    const Result<const MotionKind*> named = kind_named(name);
+    if (!named) throw InputError{named.failure().message};
+    const MotionKind* kind = *named;
     const Method method = parse_method(name).value_or(Method::kSam);  // (closed forms only)
     bool general = false;  // "solver": "closed-form" (default) or "matfun"
     if (in.contains("solver")) {
@@ -259,13 +256,7 @@ std::string eval_line(const std::string& line, bool* invalid, bool* exists) {
     if (poses.size() > kMaxPoses)
       throw InputError{"field \"poses\" has " + std::to_string(poses.size()) +
                        " poses, more than the " + std::to_string(kMaxPoses) + " a line may have"};
-    const int n = static_cast<int>(poses.size());
-    if (n < kind->min_poses || (kind->max_poses >= 0 && n > kind->max_poses))
-      throw InputError{"method " + name + " takes " +
-                       (kind->max_poses == kind->min_poses
-                            ? std::to_string(kind->min_poses)
-                            : "at least " + std::to_string(kind->min_poses)) +
-                       " poses, got " + std::to_string(n)};
+    if (auto fail = wrong_pose_count(*kind, poses.size())) throw InputError{fail->message};
     const int d = pose_dimension(poses[0], "pose 0", general);
     for (std::size_t p = 1; p < poses.size(); ++p)
       if (pose_dimension(poses[p], "pose " + std::to_string(p), general) != d)

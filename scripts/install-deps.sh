@@ -13,6 +13,8 @@ packages=(
   libcli11-dev       # command line of `uam`
   libmpfr-dev libmpfrc++-dev  # high-precision reference (mpreal with Eigen)
   libcairo2-dev      # PNG figures
+  pybind11-dev python3-dev python3-numpy  # the Python module (python/)
+  python3-pytest python3-matplotlib       # its tests and examples/notebook.py
   clang-14 libclang-rt-14-dev  # libFuzzer targets (scripts/fuzz.sh)
 )
 missing=()

@@ -93,3 +93,23 @@ endif()
 add_executable(uam_public_api_tests test_public_api.cpp)
 target_link_libraries(uam_public_api_tests PRIVATE uam::uam GTest::gtest_main uam_warnings)
 gtest_discover_tests(uam_public_api_tests DISCOVERY_TIMEOUT 60)
+
+# The Python module against `uam eval` (tests/python), with Debian's pytest and NumPy.
+if(TARGET uam_python)
+  execute_process(COMMAND ${UAM_PYTHON_EXECUTABLE} -c "import pytest, numpy, matplotlib"
+                  RESULT_VARIABLE uam_python_test_modules OUTPUT_QUIET ERROR_QUIET)
+  if(NOT uam_python_test_modules EQUAL 0)
+    message(FATAL_ERROR "uam: the Python tests need python3-pytest, python3-numpy and python3-matplotlib "
+                        "(or run scripts/install-deps.sh)")
+  endif()
+  add_test(NAME Python.ModuleAgreesWithUamEval
+           COMMAND ${UAM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.ModuleAgreesWithUamEval PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;UAM_BINARY=$<TARGET_FILE:uam>;UAM_GOLDEN=${UAM_GOLDEN_DIR}")
+  add_test(NAME Python.NotebookExampleWritesItsFigure
+           COMMAND ${UAM_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/notebook.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/notebook.png)
+  set_tests_properties(Python.NotebookExampleWritesItsFigure PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+endif()

@@ -15,6 +15,13 @@ if find "$work/prefix/include" -name '*.hpp' ! -path '*/uam/uam.hpp' | grep -q .
   echo "install_consumer: internal headers were installed" >&2
   exit 1
 fi
+# The Python module, where it was built, imports from the prefix's dist-packages alone.
+module=$(find "$work/prefix" -name 'uam.cpython-*.so' | head -n 1)
+if [ -n "$module" ]; then
+  python=$(command -v /usr/bin/python3 || command -v python3)
+  (cd "$work" && PYTHONPATH="$(dirname "$module")" "$python" -c \
+     "import uam; assert uam.__file__.startswith('$work'), uam.__file__; print('python module', uam.__version__)")
+fi
 # Copied out of the source tree, so that nothing but the prefix can be found.
 cp -r "$source/examples" "$work/examples"
 cmake -S "$work/examples" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" \

@@ -1,0 +1,225 @@
+"""The Python module against `uam eval`, the contract it mirrors.
+
+Run by ctest (Python.Module): PYTHONPATH holds build/python, UAM_BINARY is the `uam` command and
+UAM_GOLDEN the golden cases' folder. Every comparison with `uam eval` is exact: eval prints 17
+significant digits, which read back to the same double.
+"""
+
+import json
+import os
+import subprocess
+import threading
+
+import numpy as np
+import pytest
+
+import uam
+
+UAM = os.environ["UAM_BINARY"]
+GOLDEN = os.environ["UAM_GOLDEN"]
+TIMES = [0.0, 0.2, 0.5, 0.8, 1.0]
+
+
+def run_eval(cases):
+    """Each case {"method", "poses", "times"[, "solver"]} answered by `uam eval`, in order."""
+    lines = "".join(json.dumps(dict(c, id=i)) + "\n" for i, c in enumerate(cases))
+    out = subprocess.run([UAM, "eval"], input=lines, capture_output=True, text=True).stdout
+    answers = [json.loads(line) for line in out.splitlines()]
+    assert [a["id"] for a in answers] == list(range(len(cases)))
+    return answers
+
+
+def random_affine(rng, d, spread):
+    """A map x -> M x + b in world coordinates: I plus a random matrix, any direction."""
+    return np.eye(d) + spread * rng.standard_normal((d, d)), rng.standard_normal(d)
+
+
+def random_poses(rng, d, count):
+    """A random simplex moved by random affine maps: general position, world coordinates. The
+    first is the unit simplex perturbed, so that its frame has a real log (alexa needs one)."""
+    unit = np.vstack([np.zeros(d), np.eye(d)])
+    p0 = unit + 0.3 * rng.standard_normal((d + 1, d)) + rng.standard_normal(d)
+    poses = [p0]
+    for _ in range(count - 1):
+        m, b = random_affine(rng, d, 0.6)
+        poses.append(p0 @ m.T + b)
+    return np.array(poses)
+
+
+def pose_count(method):
+    low, high = uam.METHODS[method]
+    return low if high is not None else max(low, 4)
+
+
+def random_cases(seed, per_method):
+    rng = np.random.default_rng(seed)
+    cases = []
+    for method in uam.METHODS:
+        for i in range(per_method):
+            d = 2 + i % 2
+            poses = random_poses(rng, d, pose_count(method))
+            cases.append({"method": method, "poses": poses.tolist(), "times": TIMES})
+    for method in ("sam", "uam-rest", "uam-mid"):  # the general path, in 2D, 3D and 4D
+        for d in (2, 3, 4):
+            poses = random_poses(rng, d, 3 if method == "uam-mid" else 2)
+            cases.append(
+                {"method": method, "solver": "matfun", "poses": poses.tolist(), "times": TIMES}
+            )
+    return cases
+
+
+EXCEPTION_OF = {
+    "no-real-solution": uam.NoRealSolution,
+    "degenerate-pose": uam.DegeneratePose,
+    "invalid-input": uam.InvalidInput,
+    "ill-conditioned": uam.IllConditioned,
+}
+
+
+def check_against_eval(case, answer):
+    """The module's motion (or exception) is `uam eval`'s answer, bit for bit."""
+    solver = case.get("solver", "closed-form")
+    if answer["exists"]:
+        motion = uam.solve(case["method"], np.array(case["poses"]), solver=solver)
+        ours = motion.vertices(np.array(case["times"]))
+        assert np.array_equal(ours, np.array(answer["frames"])), case
+    else:
+        with pytest.raises(EXCEPTION_OF[answer["reason"]]) as raised:
+            motion = uam.solve(case["method"], np.array(case["poses"]), solver=solver)
+            motion.vertices(np.array(case["times"]))
+        assert str(raised.value) == answer["message"], case
+
+
+def test_version():
+    assert uam.__version__.count(".") == 2
+
+
+def test_golden_cases_agree_with_uam_eval_to_the_last_bit():
+    cases = []
+    with open(os.path.join(GOLDEN, "cases.jsonl")) as f:
+        for line in f:
+            c = json.loads(line)
+            cases.append({"method": c["method"], "poses": c["poses"], "times": c["times"]})
+    answers = run_eval(cases)
+    assert sum(a["exists"] for a in answers) > len(cases) // 2
+    for case, answer in zip(cases, answers):
+        check_against_eval(case, answer)
+
+
+def test_random_cases_of_every_method_agree_with_uam_eval():
+    cases = random_cases(seed=20261217, per_method=12)
+    answers = run_eval(cases)
+    seen = {c["method"] for c, a in zip(cases, answers) if a["exists"]}
+    assert seen == set(uam.METHODS)
+    for case, answer in zip(cases, answers):
+        check_against_eval(case, answer)
+
+
+def test_failures_raise_the_reason_of_uam_eval():
+    p0 = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
+    half_turn = -p0
+    flat = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]])
+    cases = [
+        {"method": "sam", "poses": [p0.tolist(), half_turn.tolist()], "times": [0.5]},
+        {"method": "uam-rest", "poses": [p0.tolist(), flat.tolist()], "times": [0.5]},
+        {"method": "uam-mid", "poses": [p0.tolist()] * 2, "times": [0.5]},
+    ]
+    answers = run_eval(cases)
+    assert [a["reason"] for a in answers] == ["no-real-solution", "degenerate-pose", "invalid-input"]
+    for case, answer in zip(cases, answers):
+        check_against_eval(case, answer)
+    assert issubclass(uam.NoRealSolution, uam.Error)
+
+
+def test_motion_derivatives_meet_central_differences():
+    rng = np.random.default_rng(5)
+    poses = random_poses(rng, 3, 3)
+    motion = uam.solve("uam-mid", poses)
+    h = 1e-4
+    for t in (0.3, 0.7):
+        v = (motion.vertices(t + h) - motion.vertices(t - h)) / (2 * h)
+        a = (motion.vertices(t + h) - 2 * motion.vertices(t) + motion.vertices(t - h)) / h**2
+        assert np.abs(motion.velocity(t) - v).max() < 1e-6
+        assert np.abs(motion.acceleration(t) - a).max() < 1e-4
+    assert motion.K.shape == (4, 4) and motion.V.shape == (4, 4)
+    frames = motion.frames(5)
+    assert frames.shape == (5, 4, 4)
+    assert np.array_equal(frames[-1], motion.frame(1.0))
+
+
+def test_batch_calls_equal_the_loop_of_single_calls():
+    rng = np.random.default_rng(11)
+    batch = np.array([random_poses(rng, 2, 3) for _ in range(200)])
+    batch[7] = batch[7][0]  # three identical poses: the motion stands still
+    batch[9, 1] = [[0, 0], [1, 1], [2, 2]]  # a degenerate middle pose
+    times = np.linspace(-0.5, 1.5, 9)
+    status, motions = uam.solve_many("uam-mid", batch)
+    status_v, vertices = uam.vertices_many("uam-mid", batch, times)
+    assert status.shape == (200,) and vertices.shape == (200, 9, 3, 2)
+    assert uam.STATUS_NAMES[status[9]] == "degenerate-pose"
+    for i in range(200):
+        try:
+            single = uam.solve("uam-mid", batch[i]).vertices(times)
+            assert status[i] == status_v[i] == 0
+            assert motions[i] is not None
+            assert np.array_equal(motions[i].vertices(times), single)
+            assert np.array_equal(vertices[i], single)
+        except uam.Error as e:
+            assert type(e) is EXCEPTION_OF[uam.STATUS_NAMES[status[i]]]
+            assert motions[i] is None and np.isnan(vertices[i]).all()
+
+
+def test_batch_calls_are_safe_from_several_python_threads():
+    rng = np.random.default_rng(13)
+    batch = np.array([random_poses(rng, 3, 2) for _ in range(2000)])
+    times = np.linspace(0, 1, 5)
+    expected = uam.vertices_many("sam", batch, times, threads=1)
+    results = [None] * 4
+
+    def work(k):
+        results[k] = uam.vertices_many("sam", batch, times, threads=2)
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for status, vertices in results:
+        assert np.array_equal(status, expected[0])
+        assert np.array_equal(vertices, expected[1], equal_nan=True)
+
+
+@pytest.mark.parametrize(
+    "poses, words",
+    [
+        (np.zeros((2, 3)), "shape"),
+        (np.zeros((2, 3, 3)), "D+1 points"),
+        (np.zeros((2, 5, 4)), "D = 2 or 3"),
+        (np.array([[["a", "b"]] * 3] * 2), "real numbers"),
+        (np.full((2, 3, 2), np.nan), "not finite"),
+        (np.array([[[0, 0], [1, 0], [0, np.inf]]] * 2), "not finite"),
+        ("poses", "real numbers"),
+        (np.zeros((2, 3, 2), dtype=complex), "real numbers"),
+        (np.zeros((3, 3, 2)), "takes 2"),
+    ],
+)
+def test_bad_arrays_raise_invalid_input(poses, words):
+    with pytest.raises(uam.InvalidInput) as raised:
+        uam.solve("sam", poses)
+    assert words in str(raised.value)
+
+
+def test_bad_arguments_raise_invalid_input():
+    poses = random_poses(np.random.default_rng(1), 2, 2)
+    with pytest.raises(uam.InvalidInput):
+        uam.solve("no-such-method", poses)
+    with pytest.raises(uam.InvalidInput):
+        uam.solve("sam", poses, solver="magic")
+    with pytest.raises(uam.InvalidInput):
+        uam.solve("sam", poses).vertices(np.nan)
+    with pytest.raises(uam.InvalidInput):
+        uam.solve_many("sam", poses)  # one configuration is not a batch
+    with pytest.raises(uam.InvalidInput):
+        uam.vertices_many("sam", poses[None], [[0.5]])
+    with pytest.raises(uam.InvalidInput):
+        uam.solve("sam", poses).frames(1)
