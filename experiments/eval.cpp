@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "comparison/catalog.hpp"
+#include "experiments/eval_case.hpp"
+#include "parallel/parallel_for.hpp"
 #include "reference/matfun.hpp"
 #include "solver/solve.hpp"
 
@@ -80,9 +82,6 @@ int nesting_depth(const std::string& line) {
   return deepest;
 }
 
-// Largest dimension the general ("matfun") solver accepts.
-constexpr int kMaxGeneralDimension = 16;
-
 // Dimension of a pose: its number of points minus one, checked against its points' lengths.
 // The closed form takes D = 2 or 3, the general solver 1 <= D <= kMaxGeneralDimension.
 int pose_dimension(const json& pose, const std::string& where, bool general) {
@@ -103,14 +102,19 @@ int pose_dimension(const json& pose, const std::string& where, bool general) {
   return d;
 }
 
-template <int D>
-Vertices<D> read_pose(const json& pose, const std::string& where) {
-  Vertices<D> v;
-  for (int i = 0; i <= D; ++i)
-    for (int k = 0; k < D; ++k)
+// The D x (D + 1) matrix of a pose whose shape pose_dimension() has checked.
+Eigen::MatrixXd read_pose(const json& pose, int d, const std::string& where) {
+  Eigen::MatrixXd v(d, d + 1);
+  for (int i = 0; i <= d; ++i)
+    for (int k = 0; k < d; ++k)
       v(k, i) = finite_number(
           pose[i][k], where + " point " + std::to_string(i) + " coordinate " + std::to_string(k));
   return v;
+}
+
+template <int D>
+std::vector<Vertices<D>> fixed_size(const std::vector<Eigen::MatrixXd>& poses) {
+  return std::vector<Vertices<D>>(poses.begin(), poses.end());
 }
 
 // The answer line of an existing motion: its vertices (a D x (D+1) matrix per time, from
@@ -142,11 +146,8 @@ std::string motion_line(const std::string& id, const std::vector<double>& times,
 }
 
 template <int D>
-std::string answer(const std::string& id, Method method, const json& poses,
+std::string answer(const std::string& id, Method method, const std::vector<Vertices<D>>& vs,
                    const std::vector<double>& times, bool* exists) {
-  std::vector<Vertices<D>> vs;
-  for (std::size_t p = 0; p < poses.size(); ++p)
-    vs.push_back(read_pose<D>(poses[p], "pose " + std::to_string(p)));
   const Result<ClosedFormMotion<D>> motion = solve_closed_form<D>(method, vs);
   // Poses outside what double precision can relate are invalid input (exit status 2).
   if (!motion && motion.failure().reason == Reason::kInvalidInput)
@@ -161,11 +162,9 @@ std::string answer(const std::string& id, Method method, const json& poses,
 
 // The answer of a comparison motion (comparison/catalog.hpp), defined on t in [0, 1].
 template <int D>
-std::string comparison_answer(const std::string& id, const std::string& name, const json& poses,
-                              const std::vector<double>& times, bool* exists) {
-  std::vector<Vertices<D>> vs;
-  for (std::size_t p = 0; p < poses.size(); ++p)
-    vs.push_back(read_pose<D>(poses[p], "pose " + std::to_string(p)));
+std::string comparison_answer(const std::string& id, const std::string& name,
+                              const std::vector<Vertices<D>>& vs, const std::vector<double>& times,
+                              bool* exists) {
   for (std::size_t i = 0; i < times.size(); ++i)
     if (!(times[i] >= 0.0 && times[i] <= 1.0))
       throw InputError{"times[" + std::to_string(i) + "]: the comparison motion " + name +
@@ -192,18 +191,9 @@ std::string comparison_answer(const std::string& id, const std::string& name, co
 }
 
 // The same answer through the general matrix-function path (reference/matfun.hpp), any D.
-std::string general_answer(const std::string& id, Method method, const json& poses, int d,
+std::string general_answer(const std::string& id, Method method,
+                           const std::vector<Eigen::MatrixXd>& vs,
                            const std::vector<double>& times, bool* exists) {
-  std::vector<reference::DynamicMatrix> vs;
-  for (std::size_t p = 0; p < poses.size(); ++p) {
-    reference::DynamicMatrix v(d, d + 1);
-    for (int i = 0; i <= d; ++i)
-      for (int k = 0; k < d; ++k)
-        v(k, i) = finite_number(poses[p][i][k], "pose " + std::to_string(p) + " point " +
-                                                    std::to_string(i) + " coordinate " +
-                                                    std::to_string(k));
-    vs.push_back(v);
-  }
   const auto motion = reference::matfun_solve(method, vs);
   if (!motion)
     return failure_line(id, reason_name(motion.failure().reason), motion.failure().message);
@@ -214,69 +204,90 @@ std::string general_answer(const std::string& id, Method method, const json& pos
 
 }  // namespace
 
-std::string eval_line(const std::string& line, bool* invalid, bool* exists) {
+namespace {
+
+// The case of any line, read by nlohmann::json, or the InputError that words what is wrong with
+// it, checked in the order the contract documents; *id is set as soon as the line gives one.
+EvalCase read_json_case(const std::string& line, std::string* id) {
+  if (line.size() > kMaxLineBytes) throw InputError{too_long(line.size())};
+  if (line.find('\0') != std::string::npos)
+    throw InputError{"the line contains a NUL byte at offset " + std::to_string(line.find('\0'))};
+  if (nesting_depth(line) > kMaxNesting)
+    throw InputError{"the line nests lists and objects more than " + std::to_string(kMaxNesting) +
+                     " levels deep"};
+  json in;
+  try {
+    in = json::parse(line);
+  } catch (const json::parse_error& e) {
+    throw InputError{std::string("the line is not valid JSON: ") + e.what()};
+  } catch (const json::out_of_range& e) {
+    throw InputError{std::string("a number is out of the range of double: ") + e.what()};
+  }
+  if (!in.is_object()) throw InputError{"the line is not a JSON object"};
+  EvalCase c;
+  if (in.contains("id")) *id = c.id = in["id"].dump(-1, ' ', false, json::error_handler_t::replace);
+  if (!in.contains("method") || !in["method"].is_string())
+    throw InputError{"field \"method\" is missing or not a string"};
+  const Result<const MotionKind*> named = kind_named(in["method"].get<std::string>());
+  if (!named) throw InputError{named.failure().message};
+  c.kind = *named;
+  if (in.contains("solver")) {  // "closed-form" (the default) or "matfun"
+    if (!in["solver"].is_string() || (in["solver"] != "closed-form" && in["solver"] != "matfun"))
+      throw InputError{"field \"solver\" must be \"closed-form\" or \"matfun\""};
+    c.general = in["solver"] == "matfun";
+    if (c.general && !c.kind->closed_form)
+      throw InputError{"the matfun solver takes sam, uam-rest and uam-mid only"};
+  }
+  if (!in.contains("poses") || !in["poses"].is_array())
+    throw InputError{"field \"poses\" is missing or not a list"};
+  const json& poses = in["poses"];
+  if (poses.size() > kMaxPoses)
+    throw InputError{"field \"poses\" has " + std::to_string(poses.size()) +
+                     " poses, more than the " + std::to_string(kMaxPoses) + " a line may have"};
+  if (auto fail = wrong_pose_count(*c.kind, poses.size())) throw InputError{fail->message};
+  c.dimension = pose_dimension(poses[0], "pose 0", c.general);
+  for (std::size_t p = 1; p < poses.size(); ++p)
+    if (pose_dimension(poses[p], "pose " + std::to_string(p), c.general) != c.dimension)
+      throw InputError{"pose " + std::to_string(p) + " is not " + std::to_string(c.dimension) +
+                       "D like pose 0 (mixed dimensions)"};
+  if (!in.contains("times") || !in["times"].is_array())
+    throw InputError{"field \"times\" is missing or not a list"};
+  if (in["times"].size() > kMaxTimes)
+    throw InputError{"field \"times\" has " + std::to_string(in["times"].size()) +
+                     " times, more than the " + std::to_string(kMaxTimes) + " a line may have"};
+  for (std::size_t i = 0; i < in["times"].size(); ++i)
+    c.times.push_back(finite_number(in["times"][i], "times[" + std::to_string(i) + "]"));
+  for (std::size_t p = 0; p < poses.size(); ++p)
+    c.poses.push_back(read_pose(poses[p], c.dimension, "pose " + std::to_string(p)));
+  return c;
+}
+
+// The answer to a case, whichever reader made it; throws InputError for what the solve finds
+// out of range.
+std::string answer_case(const EvalCase& c, bool* exists) {
+  const std::string& name = c.kind->name;
+  if (!c.kind->closed_form)
+    return c.dimension == 2
+               ? comparison_answer<2>(c.id, name, fixed_size<2>(c.poses), c.times, exists)
+               : comparison_answer<3>(c.id, name, fixed_size<3>(c.poses), c.times, exists);
+  const Method method = *parse_method(name);  // a closed-form kind is a method name
+  if (c.general) return general_answer(c.id, method, c.poses, c.times, exists);
+  return c.dimension == 2 ? answer<2>(c.id, method, fixed_size<2>(c.poses), c.times, exists)
+                          : answer<3>(c.id, method, fixed_size<3>(c.poses), c.times, exists);
+}
+
+// The answer to a line: through the plain-line reader when `plain_first` and the line is plain,
+// else through the JSON reader.
+std::string answer_line(const std::string& line, bool plain_first, bool* invalid, bool* exists) {
   *invalid = false;
   *exists = false;
   std::string id = "null";
   try {
-    if (line.size() > kMaxLineBytes) throw InputError{too_long(line.size())};
-    if (line.find('\0') != std::string::npos)
-      throw InputError{"the line contains a NUL byte at offset " + std::to_string(line.find('\0'))};
-    if (nesting_depth(line) > kMaxNesting)
-      throw InputError{"the line nests lists and objects more than " + std::to_string(kMaxNesting) +
-                       " levels deep"};
-    json in;
-    try {
-      in = json::parse(line);
-    } catch (const json::parse_error& e) {
-      throw InputError{std::string("the line is not valid JSON: ") + e.what()};
-    } catch (const json::out_of_range& e) {
-      throw InputError{std::string("a number is out of the range of double: ") + e.what()};
-    }
-    if (!in.is_object()) throw InputError{"the line is not a JSON object"};
-    if (in.contains("id")) id = in["id"].dump(-1, ' ', false, json::error_handler_t::replace);
-    if (!in.contains("method") || !in["method"].is_string())
-      throw InputError{"field \"method\" is missing or not a string"};
-    const std::string name = in["method"].get<std::string>();
-    const Result<const MotionKind*> named = kind_named(name);
-    if (!named) throw InputError{named.failure().message};
-    const MotionKind* kind = *named;
-    const Method method = parse_method(name).value_or(Method::kSam);  // (closed forms only)
-    bool general = false;  // "solver": "closed-form" (default) or "matfun"
-    if (in.contains("solver")) {
-      if (!in["solver"].is_string() || (in["solver"] != "closed-form" && in["solver"] != "matfun"))
-        throw InputError{"field \"solver\" must be \"closed-form\" or \"matfun\""};
-      general = in["solver"] == "matfun";
-      if (general && !kind->closed_form)
-        throw InputError{"the matfun solver takes sam, uam-rest and uam-mid only"};
-    }
-    if (!in.contains("poses") || !in["poses"].is_array())
-      throw InputError{"field \"poses\" is missing or not a list"};
-    const json& poses = in["poses"];
-    if (poses.size() > kMaxPoses)
-      throw InputError{"field \"poses\" has " + std::to_string(poses.size()) +
-                       " poses, more than the " + std::to_string(kMaxPoses) + " a line may have"};
-    if (auto fail = wrong_pose_count(*kind, poses.size())) throw InputError{fail->message};
-    const int d = pose_dimension(poses[0], "pose 0", general);
-    for (std::size_t p = 1; p < poses.size(); ++p)
-      if (pose_dimension(poses[p], "pose " + std::to_string(p), general) != d)
-        throw InputError{"pose " + std::to_string(p) + " is not " + std::to_string(d) +
-                         "D like pose 0 (mixed dimensions)"};
-    if (!in.contains("times") || !in["times"].is_array())
-      throw InputError{"field \"times\" is missing or not a list"};
-    if (in["times"].size() > kMaxTimes)
-      throw InputError{"field \"times\" has " + std::to_string(in["times"].size()) +
-                       " times, more than the " + std::to_string(kMaxTimes) + " a line may have"};
-    std::vector<double> times;
-    for (std::size_t i = 0; i < in["times"].size(); ++i)
-      times.push_back(finite_number(in["times"][i], "times[" + std::to_string(i) + "]"));
-    if (!kind->closed_form)
-      return d == 2 ? comparison_answer<2>(id, name, poses, times, exists)
-                    : comparison_answer<3>(id, name, poses, times, exists);
-    std::string out = general  ? general_answer(id, method, poses, d, times, exists)
-                      : d == 2 ? answer<2>(id, method, poses, times, exists)
-                               : answer<3>(id, method, poses, times, exists);
-    return out;
+    std::optional<EvalCase> plain;
+    if (plain_first) plain = read_plain_case(line);
+    const EvalCase c = plain ? std::move(*plain) : read_json_case(line, &id);
+    id = c.id;
+    return answer_case(c, exists);
   } catch (const InputError& e) {
     *invalid = true;
     return failure_line(id, "invalid-input", e.message);
@@ -288,6 +299,16 @@ std::string eval_line(const std::string& line, bool* invalid, bool* exists) {
     return failure_line(id, "invalid-input",
                         "answering the line needs more memory than this process may have");
   }
+}
+
+}  // namespace
+
+std::string eval_line(const std::string& line, bool* invalid, bool* exists) {
+  return answer_line(line, true, invalid, exists);
+}
+
+std::string eval_line_by_json_reader(const std::string& line, bool* invalid, bool* exists) {
+  return answer_line(line, false, invalid, exists);
 }
 
 namespace {
@@ -313,22 +334,67 @@ bool read_line(std::istream& in, std::string* line, std::size_t limit, std::size
 
 }  // namespace
 
+namespace {
+
+// A batch of lines answered together, in parallel: the lines already waiting in the input
+// (never waiting for more, so that a caller feeding one line at a time gets each answer), up to
+// kBatchLines of them or kBatchBytes of input. The bytes bound the answers held at once: an
+// answer is at most ~130 times its line (a time "0," answered by D (D + 1) numbers).
+constexpr std::size_t kBatchLines = 1024;
+constexpr std::size_t kBatchBytes = std::size_t{1} << 20;
+// A line buffer larger than this is released after its batch, not kept for the next one.
+constexpr std::size_t kKeptLineBytes = std::size_t{64} << 10;
+// Fewer lines than this are answered on the calling thread: starting threads costs more.
+constexpr std::size_t kParallelLines = 16;
+
+struct PendingLine {
+  std::string text;
+  std::size_t length = 0;  // over kMaxLineBytes: only that much of it is in `text`
+  std::string answer;
+  bool invalid = false, exists = false;
+};
+
+void answer_pending(PendingLine* p) {
+  if (p->length > kMaxLineBytes) {
+    p->invalid = true;
+    p->answer = failure_line("null", "invalid-input", too_long(p->length));
+  } else {
+    p->answer = eval_line(p->text, &p->invalid, &p->exists);
+  }
+}
+
+}  // namespace
+
 EvalSummary run_eval(std::istream& in, std::ostream& out) {
   EvalSummary s;
-  std::string line;
-  std::size_t length = 0;
-  while (read_line(in, &line, kMaxLineBytes, &length)) {
-    bool invalid = false, exists = false;
-    if (length > kMaxLineBytes) {
-      invalid = true;
-      out << failure_line("null", "invalid-input", too_long(length)) << '\n';
-    } else {
-      out << eval_line(line, &invalid, &exists) << '\n';
+  std::vector<PendingLine> batch(kBatchLines);
+  for (;;) {
+    std::size_t count = 0, bytes = 0;
+    while (count < kBatchLines && bytes < kBatchBytes &&
+           (count == 0 || in.rdbuf()->in_avail() > 0)) {
+      PendingLine& p = batch[count];
+      if (!read_line(in, &p.text, kMaxLineBytes, &p.length)) break;
+      bytes += p.text.size() + 1;
+      ++count;
     }
-    ++s.lines;
-    s.invalid += invalid;
-    s.exists += exists;
+    if (count == 0) break;
+    if (count < kParallelLines) {
+      for (std::size_t i = 0; i < count; ++i) answer_pending(&batch[i]);
+    } else {
+      parallel_for(static_cast<std::int64_t>(count), 0,
+                   [&](std::int64_t i, int) { answer_pending(&batch[static_cast<std::size_t>(i)]); });
+    }
+    for (std::size_t i = 0; i < count && out; ++i) {
+      PendingLine& p = batch[i];
+      out << p.answer << '\n';
+      ++s.lines;
+      s.invalid += p.invalid;
+      s.exists += p.exists;
+      std::string().swap(p.answer);  // a long answer is not kept for the next batch
+      if (p.text.capacity() > kKeptLineBytes) std::string().swap(p.text);
+    }
     if (!out) break;  // nobody reads the answers any more: stop computing them
+    if (in.rdbuf()->in_avail() <= 0) out.flush();  // the caller may be waiting for these
   }
   out.flush();
   s.write_failed = !out;

@@ -19,6 +19,8 @@ inline constexpr std::size_t kMaxLineBytes = std::size_t{8} << 20;  // 8 MiB of 
 inline constexpr int kMaxNesting = 32;            // [ and { levels (a pose list needs 3)
 inline constexpr std::size_t kMaxPoses = 1000;    // poses per line
 inline constexpr std::size_t kMaxTimes = 100000;  // sample times per line
+// Largest dimension the general ("matfun") solver accepts.
+inline constexpr int kMaxGeneralDimension = 16;
 
 struct EvalSummary {
   long lines = 0;             // input lines answered
@@ -35,6 +37,11 @@ EvalSummary run_eval(std::istream& in, std::ostream& out);
 
 /// The answer to one input line (without the trailing newline); `invalid` is set when the line
 /// was answered with reason invalid-input.
+/// Lines in the documented form are read by a strict scanner (eval_case.hpp), the others by
+/// nlohmann::json, which words every error.
 std::string eval_line(const std::string& line, bool* invalid, bool* exists);
+
+/// The same answer through the JSON reader alone: what eval_line must equal byte for byte.
+std::string eval_line_by_json_reader(const std::string& line, bool* invalid, bool* exists);
 
 }  // namespace uam

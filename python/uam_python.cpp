@@ -389,6 +389,29 @@ py::tuple solve_many(const std::string& method, const py::object& poses, const s
   return py::make_tuple(status_array(b.status), motions);
 }
 
+// The closed-form motion of one configuration sampled at the times into `out` (nt x (D+1) x D),
+// on fixed-size matrices; false when it does not exist or a pose is not finite.
+template <int D>
+bool sample_closed_form(Method method, const double* data, py::ssize_t poses, const double* t,
+                        py::ssize_t nt, double* out) {
+  std::vector<Vertices<D>> vs(static_cast<std::size_t>(poses));
+  for (py::ssize_t p = 0; p < poses; ++p)
+    for (int i = 0; i <= D; ++i)
+      for (int k = 0; k < D; ++k) {
+        const double x = data[(p * (D + 1) + i) * D + k];
+        if (!std::isfinite(x)) return false;
+        vs[static_cast<std::size_t>(p)](k, i) = x;
+      }
+  const Result<Motion<D>> m = solve<D>(method, vs);
+  if (!m) return false;
+  for (py::ssize_t j = 0; j < nt; ++j) {
+    const Vertices<D> v = m->vertices(t[j]);
+    for (int i = 0; i <= D; ++i)
+      for (int k = 0; k < D; ++k) *out++ = v(k, i);
+  }
+  return true;
+}
+
 py::tuple vertices_many(const std::string& method, const py::object& poses, const py::object& t,
                         const std::string& solver, int threads) {
   const bool matfun = use_matfun(solver);
@@ -400,34 +423,55 @@ py::tuple vertices_many(const std::string& method, const py::object& poses, cons
   for (py::ssize_t j = 0; j < nt; ++j)
     if (!std::isfinite(times.data()[j]))
       throw InvalidInput("times[" + std::to_string(j) + "] is not finite");
-  Batch b = solve_batch(method, array, d, matfun, threads);
+  std::vector<std::int8_t> status(static_cast<std::size_t>(count), kInvalid);
   py::array_t<double> out(
       {count, nt, static_cast<py::ssize_t>(d + 1), static_cast<py::ssize_t>(d)});
   double* o = out.mutable_data();
+  const double* data = array.data();
   const double* tt = times.data();
-  const py::ssize_t block = nt * (d + 1) * d;
+  const py::ssize_t block = nt * (d + 1) * d, stride = array.shape(1) * (d + 1) * d;
+  const py::ssize_t count_of_poses = array.shape(1);
+  // sam, uam-rest and uam-mid (with their pose count, in 2D or 3D) go straight to the
+  // fixed-size solver; any other case, and any failure, through the general path, which words it.
+  std::optional<Method> closed = matfun ? std::nullopt : parse_method(method);
+  if (closed && count_of_poses != pose_count(*closed)) closed.reset();
   {
+    // Each configuration is solved and sampled in one go, its motion not kept: the memory is
+    // the output's alone.
     py::gil_scoped_release release;
     parallel_for(count, threads, [&](std::int64_t i, int) {
       double* w = o + i * block;
       const auto at = static_cast<std::size_t>(i);
-      const auto& m = b.motions[at];
-      bool ok = m.has_value();
-      for (py::ssize_t j = 0; j < nt && ok; ++j) {
-        try {
-          check_time(*m, tt[j], static_cast<std::size_t>(j));
-          const DynamicMatrix x = m->vertices(tt[j]);
-          for (int r = 0; r <= d; ++r)
-            for (int c = 0; c < d; ++c) w[(j * (d + 1) + r) * d + c] = x(c, r);
-        } catch (const ReasonError& e) {
-          b.status[at] = status_of(e.reason);
-          ok = false;
+      if (closed) {
+        const double* poses_i = data + i * stride;
+        if (d == 2 ? sample_closed_form<2>(*closed, poses_i, count_of_poses, tt, nt, w)
+                   : sample_closed_form<3>(*closed, poses_i, count_of_poses, tt, nt, w)) {
+          status[at] = kExists;
+          return;
         }
       }
-      if (!ok) std::fill(w, w + block, std::nan(""));
+      try {
+        const Result<MotionImpl> m =
+            solve_any(method, read_poses(data + i * stride, count_of_poses, d), matfun);
+        if (!m) {
+          status[at] = status_of(m.failure().reason);
+        } else {
+          for (py::ssize_t j = 0; j < nt; ++j) {
+            check_time(*m, tt[j], static_cast<std::size_t>(j));
+            const DynamicMatrix x = m->vertices(tt[j]);
+            for (int r = 0; r <= d; ++r)
+              for (int c = 0; c < d; ++c) w[(j * (d + 1) + r) * d + c] = x(c, r);
+          }
+          status[at] = kExists;
+          return;
+        }
+      } catch (const ReasonError& e) {
+        status[at] = status_of(e.reason);
+      }
+      std::fill(w, w + block, std::nan(""));
     });
   }
-  return py::make_tuple(status_array(b.status), out);
+  return py::make_tuple(status_array(status), out);
 }
 
 }  // namespace

@@ -37,6 +37,7 @@ add_executable(uam_driver_tests
   test_comparison_motions.cpp
   test_crosscheck.cpp
   test_eval.cpp
+  test_eval_plain_reader.cpp
   test_existence_map.cpp
   test_figures.cpp
   test_golden.cpp
