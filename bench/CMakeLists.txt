@@ -1,8 +1,10 @@
 # Google Benchmark suites: the closed form against the numeric references (docs/performance.md).
 find_package(benchmark QUIET)
 uam_require(benchmark_FOUND libbenchmark-dev)
-add_executable(uam_bench bench_batch.cpp bench_closed_form.cpp bench_references.cpp inputs.cpp)
-target_link_libraries(uam_bench PRIVATE uam_testing uam_parallel uam::reference benchmark::benchmark
+add_executable(uam_bench bench_batch.cpp bench_closed_form.cpp bench_eval.cpp bench_references.cpp
+                         inputs.cpp)
+target_link_libraries(uam_bench PRIVATE uam_testing uam_parallel uam::reference uam_experiments
+                                        benchmark::benchmark
                                         uam_warnings)
 set_target_properties(uam_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

@@ -89,6 +89,13 @@ int main(int argc, char** argv) {
       row(std::to_string(d) + "D " + methods[m] + " sampling 10^6 frames, per frame",
           ns("frames/" + std::to_string(d) + "d/" + std::to_string(m) + "/1000000") / 1e6, " ns",
           10, false);
+  // uam eval on 2D uam-mid lines with 3 times (bench_eval.cpp): a line against the solve and
+  // evaluations it prints, and the whole command (4096 lines, all cores) against the JSON
+  // reader on one core, which is how it ran before the plain-line reader.
+  row("2D uam-mid eval line / solve + 3 evaluations", ns("eval-line/plain") / ns("solve-evaluate"),
+      "x", 3, false);
+  row("uam eval cases/s, all cores / JSON reader on one core",
+      ns("eval-line/json") / (ns("run-eval/real_time") / 4096.0), "x", 4, true);
   for (int m = 0; m < 3; ++m)
     row(std::string("3D / 2D solve, ") + methods[m],
         ns("solve/3d/" + std::to_string(m) + "/0") / ns("solve/2d/" + std::to_string(m) + "/0"),

@@ -1,9 +1,11 @@
 #include "experiments/eval.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <istream>
+#include <memory>
 #include <new>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -125,6 +127,10 @@ std::string motion_line(const std::string& id, const std::vector<double>& times,
   std::string out = "{\"id\":" + id + ",\"exists\":true,\"frames\":[";
   for (std::size_t i = 0; i < times.size(); ++i) {
     const auto v = vertices_at(times[i]);
+    // A number takes at most 24 characters and its separator; a frame adds 2 per point.
+    if (i == 0)
+      out.reserve(out.size() +
+                  times.size() * static_cast<std::size_t>(25 * v.size() + 2 * v.cols() + 3) + 2);
     if (!v.allFinite()) {
       std::ostringstream msg;
       msg.precision(17);
@@ -192,8 +198,8 @@ std::string comparison_answer(const std::string& id, const std::string& name,
 
 // The same answer through the general matrix-function path (reference/matfun.hpp), any D.
 std::string general_answer(const std::string& id, Method method,
-                           const std::vector<Eigen::MatrixXd>& vs,
-                           const std::vector<double>& times, bool* exists) {
+                           const std::vector<Eigen::MatrixXd>& vs, const std::vector<double>& times,
+                           bool* exists) {
   const auto motion = reference::matfun_solve(method, vs);
   if (!motion)
     return failure_line(id, reason_name(motion.failure().reason), motion.failure().message);
@@ -313,24 +319,66 @@ std::string eval_line_by_json_reader(const std::string& line, bool* invalid, boo
 
 namespace {
 
-// Reads one line (without its newline) into *line, at most `limit` bytes of it: the rest of a
-// longer line is skipped, not stored, and *length says how long it was. False at the end.
-bool read_line(std::istream& in, std::string* line, std::size_t limit, std::size_t* length) {
-  line->clear();
-  *length = 0;
-  std::streambuf* buf = in.rdbuf();
-  bool any = false;
-  for (;;) {
-    const int c = buf->sbumpc();
-    if (c == std::char_traits<char>::eof()) {
-      in.setstate(std::ios::eofbit);
-      return any;
+// The input's lines, read in blocks of what is already available (never waiting for more than
+// one byte), so that lines can be taken in bulk without blocking a caller that sends one at a
+// time.
+class LineReader {
+ public:
+  explicit LineReader(std::istream& in) : in_(in) {}
+
+  // The next line (without its newline) into *line, at most `limit` bytes of it: the rest of a
+  // longer line is skipped, not stored, and *length says how long it was. False at the end.
+  bool next(std::string* line, std::size_t limit, std::size_t* length) {
+    line->clear();
+    *length = 0;
+    bool any = false;
+    for (;;) {
+      if (begin_ == end_ && !fill()) return any;
+      any = true;
+      const char* start = buffer_.data() + begin_;
+      const char* stop = buffer_.data() + end_;
+      const char* newline = std::find(start, stop, '\n');
+      const auto n = static_cast<std::size_t>(newline - start);
+      if (*length < limit) line->append(start, std::min(n, limit - *length));
+      *length += n;
+      begin_ += n;
+      if (newline != stop) {
+        ++begin_;
+        return true;
+      }
     }
-    any = true;
-    if (c == '\n') return true;
-    if (++*length <= limit) line->push_back(static_cast<char>(c));
   }
-}
+
+  // True when more input is waiting: in the block read, or in the stream's own buffer.
+  bool waiting() const { return begin_ < end_ || in_.rdbuf()->in_avail() > 0; }
+
+ private:
+  // Reads the next block: what the stream has available, else (waiting) one byte first.
+  bool fill() {
+    begin_ = end_ = 0;
+    std::streambuf* buf = in_.rdbuf();
+    std::streamsize available = buf->in_avail();
+    if (available <= 0) {
+      const int c = buf->sbumpc();
+      if (c == std::char_traits<char>::eof()) {
+        in_.setstate(std::ios::eofbit);
+        return false;
+      }
+      buffer_[end_++] = static_cast<char>(c);
+      available = buf->in_avail();
+    }
+    if (available > 0) {
+      const auto room = static_cast<std::streamsize>(buffer_.size() - end_);
+      end_ +=
+          static_cast<std::size_t>(buf->sgetn(buffer_.data() + end_, std::min(available, room)));
+    }
+    return true;
+  }
+
+  std::istream& in_;
+  std::array<char, std::size_t{64} << 10> buffer_{};
+  std::size_t begin_ = 0, end_ = 0;
+};
 
 }  // namespace
 
@@ -368,12 +416,12 @@ void answer_pending(PendingLine* p) {
 EvalSummary run_eval(std::istream& in, std::ostream& out) {
   EvalSummary s;
   std::vector<PendingLine> batch(kBatchLines);
+  const auto reader = std::make_unique<LineReader>(in);  // its 64 KiB block off the stack
   for (;;) {
     std::size_t count = 0, bytes = 0;
-    while (count < kBatchLines && bytes < kBatchBytes &&
-           (count == 0 || in.rdbuf()->in_avail() > 0)) {
+    while (count < kBatchLines && bytes < kBatchBytes && (count == 0 || reader->waiting())) {
       PendingLine& p = batch[count];
-      if (!read_line(in, &p.text, kMaxLineBytes, &p.length)) break;
+      if (!reader->next(&p.text, kMaxLineBytes, &p.length)) break;
       bytes += p.text.size() + 1;
       ++count;
     }
@@ -381,8 +429,9 @@ EvalSummary run_eval(std::istream& in, std::ostream& out) {
     if (count < kParallelLines) {
       for (std::size_t i = 0; i < count; ++i) answer_pending(&batch[i]);
     } else {
-      parallel_for(static_cast<std::int64_t>(count), 0,
-                   [&](std::int64_t i, int) { answer_pending(&batch[static_cast<std::size_t>(i)]); });
+      parallel_for(static_cast<std::int64_t>(count), 0, [&](std::int64_t i, int) {
+        answer_pending(&batch[static_cast<std::size_t>(i)]);
+      });
     }
     for (std::size_t i = 0; i < count && out; ++i) {
       PendingLine& p = batch[i];
@@ -393,8 +442,8 @@ EvalSummary run_eval(std::istream& in, std::ostream& out) {
       std::string().swap(p.answer);  // a long answer is not kept for the next batch
       if (p.text.capacity() > kKeptLineBytes) std::string().swap(p.text);
     }
-    if (!out) break;  // nobody reads the answers any more: stop computing them
-    if (in.rdbuf()->in_avail() <= 0) out.flush();  // the caller may be waiting for these
+    if (!out) break;                      // nobody reads the answers any more: stop computing them
+    if (!reader->waiting()) out.flush();  // the caller may be waiting for these
   }
   out.flush();
   s.write_failed = !out;

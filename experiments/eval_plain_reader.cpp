@@ -4,6 +4,7 @@
 // numbers convert as nlohmann::json's do (an integer token through int64, any other through a
 // correctly rounded decimal conversion), ids are kept only where their JSON text is what the
 // JSON writer prints, and a key given twice declines.
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -193,21 +194,31 @@ class Scanner {
 
 // [[x, y(, z)], ...] of D + 1 points into a D x (D + 1) matrix; D from the first pose.
 bool read_pose(Scanner* s, int* dimension, bool general, Eigen::MatrixXd* pose) {
-  std::vector<double> coordinates;
-  std::vector<std::size_t> lengths;
+  std::array<double, kMaxPoseNumbers> coordinates;
+  std::array<int, kMaxGeneralDimension + 2> lengths;
+  std::size_t count = 0;
+  int points = 0;
   if (!s->take('[')) return false;
   do {
-    const std::size_t before = coordinates.size();
-    if (!s->numbers(&coordinates, kMaxPoseNumbers)) return false;
-    lengths.push_back(coordinates.size() - before);
+    if (points == static_cast<int>(lengths.size()) || !s->take('[')) return false;
+    const std::size_t before = count;
+    if (!s->peek(']')) {
+      do {
+        const auto x = s->number();
+        if (!x || count == coordinates.size()) return false;
+        coordinates[count++] = *x;
+      } while (s->take(','));
+    }
+    if (!s->take(']')) return false;
+    lengths[static_cast<std::size_t>(points++)] = static_cast<int>(count - before);
   } while (s->take(','));
   if (!s->take(']')) return false;
-  const int d = static_cast<int>(lengths.size()) - 1;
+  const int d = points - 1;
   if (*dimension == 0) *dimension = d;
   if (d != *dimension) return false;
   if (general ? (d < 1 || d > kMaxGeneralDimension) : (d != 2 && d != 3)) return false;
-  for (std::size_t n : lengths)
-    if (static_cast<int>(n) != d) return false;
+  for (int i = 0; i < points; ++i)
+    if (lengths[static_cast<std::size_t>(i)] != d) return false;
   *pose = Eigen::Map<const Eigen::MatrixXd>(coordinates.data(), d, d + 1);
   return true;
 }
@@ -253,6 +264,7 @@ std::optional<EvalCase> read_plain_case(std::string_view line) {
         if (have_poses) return std::nullopt;
         have_poses = true;
         if (!s.take('[')) return std::nullopt;
+        c.poses.reserve(3);
         if (!s.peek(']')) {
           do {
             Eigen::MatrixXd pose;
@@ -265,6 +277,7 @@ std::optional<EvalCase> read_plain_case(std::string_view line) {
       } else if (*key == "times") {
         if (have_times) return std::nullopt;
         have_times = true;
+        c.times.reserve(8);
         if (!s.numbers(&c.times, kMaxTimes)) return std::nullopt;
       } else if (!s.skip_value(0)) {  // other fields are ignored, as by the JSON reader
         return std::nullopt;

@@ -54,8 +54,8 @@ class LineWriter {
     const MotionKind& kind = kinds[pick(kinds.size())];
     const bool matfun = kind.closed_form && pick(4) == 0;
     const int d = matfun ? 1 + static_cast<int>(pick(4)) : 2 + static_cast<int>(pick(2));
-    const int poses = kind.max_poses < 0 ? kind.min_poses + static_cast<int>(pick(3))
-                                         : kind.min_poses;
+    const int poses =
+        kind.max_poses < 0 ? kind.min_poses + static_cast<int>(pick(3)) : kind.min_poses;
     std::vector<std::string> fields;
     fields.push_back(key("method") + quoted(kind.name));
     if (matfun) fields.push_back(key("solver") + quoted("matfun"));
@@ -84,7 +84,8 @@ class LineWriter {
     t << ']';
     fields.push_back(key("times") + t.str());
     if (pick(2)) fields.push_back(key("category") + quoted("generic"));
-    if (pick(3) == 0) fields.push_back(key("note") + R"({"a": [1, 2.5e3, true, null], "b": "x\ty"})");
+    if (pick(3) == 0)
+      fields.push_back(key("note") + R"({"a": [1, 2.5e3, true, null], "b": "x\ty"})");
     std::shuffle(fields.begin(), fields.end(), rng_);
     std::ostringstream out;
     out << space() << '{';
@@ -93,7 +94,9 @@ class LineWriter {
     return out.str();
   }
 
-  std::size_t pick(std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng_); }
+  std::size_t pick(std::size_t n) {
+    return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng_);
+  }
 
   std::string number(double x) {
     std::ostringstream s;
