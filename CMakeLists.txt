@@ -89,6 +89,9 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Steady and uniformly accelerated affine m
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libeigen3-dev")
+if(TARGET uam_python)  # the module in /usr/lib/python3/dist-packages
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", python3, python3-numpy")
+endif()
 include(CPack)
 
 if(UAM_BUILD_FUZZERS)
