@@ -4,12 +4,14 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <future>
 #include <istream>
 #include <memory>
 #include <new>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
+#include <system_error>
 
 #include "comparison/catalog.hpp"
 #include "experiments/eval_case.hpp"
@@ -386,8 +388,9 @@ namespace {
 
 // A batch of lines answered together, in parallel: the lines already waiting in the input
 // (never waiting for more, so that a caller feeding one line at a time gets each answer), up to
-// kBatchLines of them or kBatchBytes of input. The bytes bound the answers held at once: an
-// answer is at most ~130 times its line (a time "0," answered by D (D + 1) numbers).
+// kBatchLines of them or kBatchBytes of input. One batch is answered while the next is read, so
+// two are held at once; the bytes bound their answers: an answer is at most ~130 times its line
+// (a time "0," answered by D (D + 1) numbers).
 constexpr std::size_t kBatchLines = 1024;
 constexpr std::size_t kBatchBytes = std::size_t{1} << 20;
 // A line buffer larger than this is released after its batch, not kept for the next one.
@@ -413,37 +416,76 @@ void answer_pending(PendingLine* p) {
 
 }  // namespace
 
+namespace {
+
+struct Batch {
+  std::vector<PendingLine> lines = std::vector<PendingLine>(kBatchLines);
+  std::size_t count = 0;
+};
+
+// The next batch: one line (waiting for it if need be), then the lines already waiting.
+void read_batch(LineReader* reader, Batch* b) {
+  b->count = 0;
+  std::size_t bytes = 0;
+  while (b->count < kBatchLines && bytes < kBatchBytes && (b->count == 0 || reader->waiting())) {
+    PendingLine& p = b->lines[b->count];
+    if (!reader->next(&p.text, kMaxLineBytes, &p.length)) break;
+    bytes += p.text.size() + 1;
+    ++b->count;
+  }
+}
+
+void answer_batch(Batch* b) {
+  if (b->count < kParallelLines) {
+    for (std::size_t i = 0; i < b->count; ++i) answer_pending(&b->lines[i]);
+    return;
+  }
+  parallel_for(static_cast<std::int64_t>(b->count), 0, [b](std::int64_t i, int) {
+    answer_pending(&b->lines[static_cast<std::size_t>(i)]);
+  });
+}
+
+// Writes the batch's answers in order; false once `out` has failed.
+bool write_batch(Batch* b, std::ostream& out, EvalSummary* s) {
+  for (std::size_t i = 0; i < b->count && out; ++i) {
+    PendingLine& p = b->lines[i];
+    out << p.answer << '\n';
+    ++s->lines;
+    s->invalid += p.invalid;
+    s->exists += p.exists;
+    std::string().swap(p.answer);  // a long answer is not kept for the next batch
+    if (p.text.capacity() > kKeptLineBytes) std::string().swap(p.text);
+  }
+  return static_cast<bool>(out);
+}
+
+}  // namespace
+
 EvalSummary run_eval(std::istream& in, std::ostream& out) {
   EvalSummary s;
-  std::vector<PendingLine> batch(kBatchLines);
   const auto reader = std::make_unique<LineReader>(in);  // its 64 KiB block off the stack
-  for (;;) {
-    std::size_t count = 0, bytes = 0;
-    while (count < kBatchLines && bytes < kBatchBytes && (count == 0 || reader->waiting())) {
-      PendingLine& p = batch[count];
-      if (!reader->next(&p.text, kMaxLineBytes, &p.length)) break;
-      bytes += p.text.size() + 1;
-      ++count;
+  auto batches = std::make_unique<std::array<Batch, 2>>();
+  Batch* current = &(*batches)[0];
+  Batch* next = &(*batches)[1];
+  read_batch(reader.get(), current);
+  while (current->count > 0) {
+    // The batch is answered while the next one is read, as far as input is already waiting.
+    std::future<void> answering;
+    try {
+      if (current->count >= kParallelLines)
+        answering = std::async(std::launch::async, answer_batch, current);
+    } catch (const std::system_error&) {  // no thread to spare: answered below
     }
-    if (count == 0) break;
-    if (count < kParallelLines) {
-      for (std::size_t i = 0; i < count; ++i) answer_pending(&batch[i]);
-    } else {
-      parallel_for(static_cast<std::int64_t>(count), 0, [&](std::int64_t i, int) {
-        answer_pending(&batch[static_cast<std::size_t>(i)]);
-      });
+    if (!answering.valid()) answer_batch(current);
+    next->count = 0;
+    if (reader->waiting()) read_batch(reader.get(), next);
+    if (answering.valid()) answering.get();
+    if (!write_batch(current, out, &s)) break;  // nobody reads the answers: stop computing them
+    if (next->count == 0) {
+      out.flush();  // nothing more was waiting: the caller may be waiting for these
+      read_batch(reader.get(), next);
     }
-    for (std::size_t i = 0; i < count && out; ++i) {
-      PendingLine& p = batch[i];
-      out << p.answer << '\n';
-      ++s.lines;
-      s.invalid += p.invalid;
-      s.exists += p.exists;
-      std::string().swap(p.answer);  // a long answer is not kept for the next batch
-      if (p.text.capacity() > kKeptLineBytes) std::string().swap(p.text);
-    }
-    if (!out) break;                      // nobody reads the answers any more: stop computing them
-    if (!reader->waiting()) out.flush();  // the caller may be waiting for these
+    std::swap(current, next);
   }
   out.flush();
   s.write_failed = !out;
