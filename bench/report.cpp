@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
   row("2D uam-mid eval line / solve + 3 evaluations", ns("eval-line/plain") / ns("solve-evaluate"),
       "x", 3, false);
   row("uam eval cases/s, all cores / JSON reader on one core",
-      ns("eval-line/json") / (ns("run-eval/real_time") / 4096.0), "x", 4, true);
+      ns("eval-line/json") / (ns("run-eval") / 4096.0), "x", 4, true);
   for (int m = 0; m < 3; ++m)
     row(std::string("3D / 2D solve, ") + methods[m],
         ns("solve/3d/" + std::to_string(m) + "/0") / ns("solve/2d/" + std::to_string(m) + "/0"),
