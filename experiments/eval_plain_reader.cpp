@@ -178,7 +178,7 @@ class Scanner {
       }
       if (c < 0x20 || c > 0x7e) return false;
       if (c != '\\') continue;
-      // Escapes other than \uXXXX (which the JSON reader checks for surrogate pairs).
+      // \uXXXX declines: the JSON reader checks that surrogates pair up.
       if (++i_ >= s_.size()) return false;
       const char e = s_[i_];
       if (e != '"' && e != '\\' && e != '/' && e != 'b' && e != 'f' && e != 'n' && e != 'r' &&
@@ -193,7 +193,8 @@ class Scanner {
 };
 
 // [[x, y(, z)], ...] of D + 1 points into a D x (D + 1) matrix; D from the first pose.
-bool read_pose(Scanner* s, int* dimension, bool general, Eigen::MatrixXd* pose) {
+// Any D up to kMaxGeneralDimension: the solver, which may come later, decides (read_plain_case).
+bool read_pose(Scanner* s, int* dimension, Eigen::MatrixXd* pose) {
   std::array<double, kMaxPoseNumbers> coordinates;
   std::array<int, kMaxGeneralDimension + 2> lengths;
   std::size_t count = 0;
@@ -216,7 +217,7 @@ bool read_pose(Scanner* s, int* dimension, bool general, Eigen::MatrixXd* pose) 
   const int d = points - 1;
   if (*dimension == 0) *dimension = d;
   if (d != *dimension) return false;
-  if (general ? (d < 1 || d > kMaxGeneralDimension) : (d != 2 && d != 3)) return false;
+  if (d < 1 || d > kMaxGeneralDimension) return false;
   for (int i = 0; i < points; ++i)
     if (lengths[static_cast<std::size_t>(i)] != d) return false;
   *pose = Eigen::Map<const Eigen::MatrixXd>(coordinates.data(), d, d + 1);
@@ -268,7 +269,7 @@ std::optional<EvalCase> read_plain_case(std::string_view line) {
         if (!s.peek(']')) {
           do {
             Eigen::MatrixXd pose;
-            if (c.poses.size() >= kMaxPoses || !read_pose(&s, &dimension, true, &pose))
+            if (c.poses.size() >= kMaxPoses || !read_pose(&s, &dimension, &pose))
               return std::nullopt;
             c.poses.push_back(std::move(pose));
           } while (s.take(','));

@@ -62,30 +62,12 @@ struct IllConditioned : ReasonError {
   throw InvalidInput(f.message);
 }
 
-// Status codes of the batch calls: the index into STATUS_NAMES.
-enum Status : std::int8_t {
-  kExists = 0,
-  kNoReal = 1,
-  kDegenerate = 2,
-  kInvalid = 3,
-  kIll = 4,
-};
-constexpr const char* kStatusNames[] = {"exists", "no-real-solution", "degenerate-pose",
-                                        "invalid-input", "ill-conditioned"};
-
-std::int8_t status_of(Reason r) {
-  switch (r) {
-    case Reason::kNoRealSolution:
-      return kNoReal;
-    case Reason::kDegeneratePose:
-      return kDegenerate;
-    case Reason::kIllConditioned:
-      return kIll;
-    case Reason::kInvalidInput:
-      break;
-  }
-  return kInvalid;
-}
+// Status codes of the batch calls: 0 for a motion, else 1 + the Reason, so that
+// STATUS_NAMES[status] is "exists" or reason_name of it.
+constexpr std::int8_t kExists = 0;
+constexpr int kReasons = 4;  // Reason's values, kNoRealSolution .. kIllConditioned
+std::int8_t status_of(Reason r) { return static_cast<std::int8_t>(1 + static_cast<int>(r)); }
+const std::int8_t kInvalid = status_of(Reason::kInvalidInput);
 
 // One solved motion of any method, behind functions of t. Vertices are D x (D+1) (one column a
 // point); Python sees their transpose, (D+1, D).
@@ -390,26 +372,26 @@ py::tuple solve_many(const std::string& method, const py::object& poses, const s
 }
 
 // The closed-form motion of one configuration sampled at the times into `out` (nt x (D+1) x D),
-// on fixed-size matrices; false when it does not exist or a pose is not finite.
+// on fixed-size matrices; its status (only the batch status is kept, so no message is needed).
 template <int D>
-bool sample_closed_form(Method method, const double* data, py::ssize_t poses, const double* t,
-                        py::ssize_t nt, double* out) {
+std::int8_t sample_closed_form(Method method, const double* data, py::ssize_t poses,
+                               const double* t, py::ssize_t nt, double* out) {
   std::vector<Vertices<D>> vs(static_cast<std::size_t>(poses));
   for (py::ssize_t p = 0; p < poses; ++p)
     for (int i = 0; i <= D; ++i)
       for (int k = 0; k < D; ++k) {
         const double x = data[(p * (D + 1) + i) * D + k];
-        if (!std::isfinite(x)) return false;
+        if (!std::isfinite(x)) return kInvalid;
         vs[static_cast<std::size_t>(p)](k, i) = x;
       }
   const Result<Motion<D>> m = solve<D>(method, vs);
-  if (!m) return false;
+  if (!m) return status_of(m.failure().reason);
   for (py::ssize_t j = 0; j < nt; ++j) {
     const Vertices<D> v = m->vertices(t[j]);
     for (int i = 0; i <= D; ++i)
       for (int k = 0; k < D; ++k) *out++ = v(k, i);
   }
-  return true;
+  return kExists;
 }
 
 py::tuple vertices_many(const std::string& method, const py::object& poses, const py::object& t,
@@ -444,11 +426,10 @@ py::tuple vertices_many(const std::string& method, const py::object& poses, cons
       const auto at = static_cast<std::size_t>(i);
       if (closed) {
         const double* poses_i = data + i * stride;
-        if (d == 2 ? sample_closed_form<2>(*closed, poses_i, count_of_poses, tt, nt, w)
-                   : sample_closed_form<3>(*closed, poses_i, count_of_poses, tt, nt, w)) {
-          status[at] = kExists;
-          return;
-        }
+        status[at] = d == 2 ? sample_closed_form<2>(*closed, poses_i, count_of_poses, tt, nt, w)
+                            : sample_closed_form<3>(*closed, poses_i, count_of_poses, tt, nt, w);
+        if (status[at] != kExists) std::fill(w, w + block, std::nan(""));
+        return;
       }
       try {
         const Result<MotionImpl> m =
@@ -491,8 +472,10 @@ PYBIND11_MODULE(uam, module) {
   py::register_exception<InvalidInput>(module, "InvalidInput", error.ptr());
   py::register_exception<IllConditioned>(module, "IllConditioned", error.ptr());
 
-  py::tuple names(std::size(kStatusNames));
-  for (std::size_t i = 0; i < std::size(kStatusNames); ++i) names[i] = kStatusNames[i];
+  py::tuple names(1 + kReasons);
+  names[0] = "exists";
+  for (int r = 0; r < kReasons; ++r)
+    names[static_cast<std::size_t>(1 + r)] = uam::reason_name(static_cast<uam::Reason>(r));
   module.attr("STATUS_NAMES") = names;
   // Each method with the pose counts it takes: (min, max), max None for any number.
   py::dict methods;

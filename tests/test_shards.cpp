@@ -142,9 +142,9 @@ TEST(Shards, MergeRefusesAnIncompleteSplit) {
   EXPECT_EQ(run("map --monte-carlo 100 --shard 0/300 --out " + (dir / "x").string()), 2);
   // Not I/N with 0 <= I < N, or a shard of what is not sharded: usage errors, nothing run.
   for (const char* bad : {"2/2", "-1/2", "1/0", "1", "a/b"})
-    EXPECT_EQ(run(std::string("map --monte-carlo 100 --shard ") + bad + " --out " +
-                  (dir / "y").string()),
-              2)
+    EXPECT_EQ(
+        run(std::string("map --monte-carlo 100 --shard ") + bad + " --out " + (dir / "y").string()),
+        2)
         << bad;
   EXPECT_FALSE(fs::exists(dir / "y"));
   EXPECT_EQ(run("check --shard 0/2 --json " + (dir / "z.json").string()), 2);
