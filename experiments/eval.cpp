@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <future>
 #include <istream>
@@ -15,6 +14,7 @@
 
 #include "comparison/catalog.hpp"
 #include "experiments/eval_case.hpp"
+#include "io/number_text.hpp"
 #include "parallel/parallel_for.hpp"
 #include "reference/matfun.hpp"
 #include "solver/solve.hpp"
@@ -37,9 +37,8 @@ std::string dump_text(const std::string& text) {
 }
 
 void append_number(std::string& out, double x) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 17);
-  out.append(buf, r.ptr);
+  char buf[kNumberTextRoom];
+  out.append(buf, write_17_digits(buf, x));
 }
 
 std::string failure_line(const std::string& id, const char* reason, const std::string& message) {

@@ -43,6 +43,7 @@ add_executable(uam_driver_tests
   test_golden.cpp
   test_hostile_input.cpp
   test_measures.cpp
+  test_number_text.cpp
   test_property_suite.cpp
   test_shards.cpp)
 target_link_libraries(uam_driver_tests PRIVATE uam_test_support uam_experiments GTest::gtest_main
