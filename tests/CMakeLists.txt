@@ -31,6 +31,8 @@ add_executable(uam_reference_tests
   test_thesis_transcription.cpp)
 target_link_libraries(uam_reference_tests PRIVATE uam::solver uam::reference uam_testing
                                                   uam_analysis GTest::gtest_main uam_warnings)
+# The thesis ledger test reads docs/thesis-ledger.csv, docs/thesis-errata.md and README.md.
+target_compile_definitions(uam_reference_tests PRIVATE UAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(uam_driver_tests
   test_compare.cpp
