@@ -9,6 +9,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <complex>
 #include <fstream>
@@ -196,6 +197,87 @@ Abc abc3(const Truth& q) {  // 5.95-5.97
 }
 C cosh_half(const Abc& k) {
   return (4.0 * k.a * k.a + 4.0 * k.b * k.b - k.c * k.c) / (8.0 * k.a * k.b);
+}
+
+// The projections on the eigen-directions (5.29-5.56): for the row (a, b) on lambda1 and lambda3,
+// and for the row (d, e) on lambda1 and lambda3, at t = 1 (A) and t = 1/2 (M).
+struct Projections {
+  C w1, u2, w3, u4;  // c2 / (y + z), c3 / (y - z), c2 / (y - z), c3 / (y + z)
+  C A1, M1, A2, M2, A3, M3, A4, M4;
+};
+Projections projections(const Truth& q) {
+  Projections p;
+  p.w1 = q.c2 / (q.y + q.z);
+  p.u2 = q.c3 / (q.y - q.z);
+  p.w3 = q.c2 / (q.y - q.z);
+  p.u4 = q.c3 / (q.y + q.z);
+  p.A1 = q.a11 + q.a12 * p.w1;
+  p.M1 = q.m11 + q.m12 * p.w1;
+  p.A2 = q.a22 + q.a21 * p.u2;
+  p.M2 = q.m22 + q.m21 * p.u2;
+  p.A3 = q.a11 - q.a12 * p.w3;
+  p.M3 = q.m11 - q.m12 * p.w3;
+  p.A4 = q.a21 * p.u4 - q.a22;
+  p.M4 = q.m21 * p.u4 - q.m22;
+  return p;
+}
+
+// The equations for cosh(lambda / 2) of one eigenvalue, numbered `n` (5.84-5.88 for lambda1,
+// 5.101-5.107 for lambda3): E a - E_half b = c (5.84), O d - O_half e = 0 (5.85), the same in
+// cosh and sinh (5.86, 5.87), both squared (5.88: two equations; 5.105, 5.106), and for lambda3
+// their difference 4 a^2 + 4 b^2 - 8 a b cosh(l - l/2) = c^2 (5.107; for lambda1 unnumbered).
+std::vector<Equation> half_angle_equations(bool lambda3) {
+  const std::array<const char*, 7> n =
+      lambda3 ? std::array<const char*, 7>{"5.101", "5.102", "5.103", "5.104",
+                                           "5.105", "5.106", "5.107"}
+              : std::array<const char*, 7>{"5.84", "5.85", "5.86", "5.87", "5.88", "5.88", ""};
+  auto l = [lambda3](const Truth& q) { return lambda3 ? q.l3 : q.l1; };
+  auto k = [lambda3](const Truth& q) { return lambda3 ? abc3(q) : abc1(q); };
+  // d and e of 5.81-5.82 (5.98-5.99): the projection at t = 1/2, and at t = 1 plus one.
+  auto d = [lambda3](const Truth& q) { return lambda3 ? projections(q).M3 : projections(q).M1; };
+  auto e = [lambda3](const Truth& q) {
+    return (lambda3 ? projections(q).A3 : projections(q).A1) + 1.0;
+  };
+  auto c = [k](const Truth& q) { return k(q).c; };
+  auto zero = [](const Truth&) { return C(0.0); };
+  std::vector<Equation> eqs = {
+      {n[0], false, [=](const Truth& q) { return q.E(l(q), 1) * k(q).a - q.E(l(q), 0.5) * k(q).b; },
+       c},
+      {n[1], false, [=](const Truth& q) { return q.O(l(q), 1) * d(q) - q.O(l(q), 0.5) * e(q); },
+       zero},
+      {n[2], false,
+       [=](const Truth& q) {
+         return 2.0 * std::cosh(l(q)) * k(q).a - 2.0 * std::cosh(l(q) / 2.0) * k(q).b;
+       },
+       c},
+      {n[3], false,
+       [=](const Truth& q) {
+         return 2.0 * std::sinh(l(q)) * d(q) - 2.0 * std::sinh(l(q) / 2.0) * e(q);
+       },
+       zero},
+      {n[4], false,
+       [=](const Truth& q) {
+         const C ch = std::cosh(l(q)), chh = std::cosh(l(q) / 2.0), a = k(q).a, b = k(q).b;
+         return 4.0 * ch * ch * a * a + 4.0 * chh * chh * b * b - 8.0 * ch * chh * a * b;
+       },
+       [=](const Truth& q) { return square(k(q).c); }},
+      {n[5], false,
+       [=](const Truth& q) {
+         const C sh = std::sinh(l(q)), shh = std::sinh(l(q) / 2.0), a = k(q).a;
+         const C ratio = e(q) / d(q);  // printed e^2 / d^2 and e / d
+         return 4.0 * sh * sh * a * a + 4.0 * shh * shh * ratio * ratio * a * a -
+                8.0 * sh * shh * ratio * a * a;
+       },
+       zero},
+  };
+  if (lambda3)
+    eqs.push_back({n[6], false,
+                   [=](const Truth& q) {
+                     const C a = k(q).a, b = k(q).b;
+                     return 4.0 * a * a + 4.0 * b * b - 8.0 * a * b * std::cosh(l(q) - l(q) / 2.0);
+                   },
+                   [=](const Truth& q) { return square(k(q).c); }});
+  return eqs;
 }
 
 // The printed equations that hold.
@@ -440,13 +522,190 @@ std::vector<Equation> holding() {
          return q.E(q.l3, 1) * 2.0 * q.y / q.c2 * r2(q) - q.E(q.l3, 0.5) * 2.0 * q.y / q.c2;
        },
        [](const Truth& q) { return abc3(q).c; }},
+      // The rest of the elimination, 5.31-5.55, in the projections' notation.
+      {"5.31", false,
+       [](const Truth& q) {
+         const auto p = projections(q);
+         return q.ep * q.O(q.l1, 1) / q.l1 + q.dp * q.O(q.l1, 1) / q.l1 * p.u2 + q.E(q.l1, 1);
+       },
+       [](const Truth& q) { return 2.0 * projections(q).A2; }},
+      {"5.32", false,
+       [](const Truth& q) {
+         const auto p = projections(q);
+         return q.ep * q.O(q.l1, 0.5) / q.l1 + q.dp * q.O(q.l1, 0.5) / q.l1 * p.u2 + q.E(q.l1, 0.5);
+       },
+       [](const Truth& q) { return 2.0 * projections(q).M2; }},
+      {"5.33", false,
+       [](const Truth& q) {
+         return q.ap + q.bp * projections(q).w1 + q.l1 * q.E(q.l1, 1) / q.O(q.l1, 1);
+       },
+       [](const Truth& q) { return 2.0 * projections(q).A1 * q.l1 / q.O(q.l1, 1); }},
+      {"5.34", false,
+       [](const Truth& q) {
+         return q.ap + q.bp * projections(q).w1 + q.l1 * q.E(q.l1, 0.5) / q.O(q.l1, 0.5);
+       },
+       [](const Truth& q) { return 2.0 * projections(q).M1 * q.l1 / q.O(q.l1, 0.5); }},
+      {"5.37", false,
+       [](const Truth& q) {
+         return q.ep + q.dp * projections(q).u2 + q.l1 * q.E(q.l1, 1) / q.O(q.l1, 1);
+       },
+       [](const Truth& q) { return 2.0 * projections(q).A2 * q.l1 / q.O(q.l1, 1); }},
+      {"5.38", false,
+       [](const Truth& q) {
+         return q.ep + q.dp * projections(q).u2 + q.l1 * q.E(q.l1, 0.5) / q.O(q.l1, 0.5);
+       },
+       [](const Truth& q) { return 2.0 * projections(q).M2 * q.l1 / q.O(q.l1, 0.5); }},
+      {"5.41", false,
+       [](const Truth& q) {
+         const auto p = projections(q);
+         return (p.A1 + 1.0) / p.M1;
+       },
+       [](const Truth& q) {
+         const auto p = projections(q);
+         return (p.A2 + 1.0) / p.M2;
+       }},
+      {"5.43", false,
+       [](const Truth& q) {
+         const auto p = projections(q);
+         return q.ap * q.O(q.l3, 1) / q.l3 - q.bp * q.O(q.l3, 1) / q.l3 * p.w3 + q.E(q.l3, 1);
+       },
+       [](const Truth& q) { return 2.0 * projections(q).A3; }},
+      {"5.45", false,
+       [](const Truth& q) {
+         const auto p = projections(q);
+         return -q.ep * q.O(q.l3, 1) / q.l3 + q.dp * q.O(q.l3, 1) / q.l3 * p.u4 - q.E(q.l3, 1);
+       },
+       [](const Truth& q) { return 2.0 * projections(q).A4; }},
+      {"5.46", false,
+       [](const Truth& q) {
+         const auto p = projections(q);
+         return -q.ep * q.O(q.l3, 0.5) / q.l3 + q.dp * q.O(q.l3, 0.5) / q.l3 * p.u4 -
+                q.E(q.l3, 0.5);
+       },
+       [](const Truth& q) { return 2.0 * projections(q).M4; }},
+      {"5.47", false,
+       [](const Truth& q) {
+         return q.ap - q.bp * projections(q).w3 + q.l3 * q.E(q.l3, 1) / q.O(q.l3, 1);
+       },
+       [](const Truth& q) { return 2.0 * projections(q).A3 * q.l3 / q.O(q.l3, 1); }},
+      {"5.48", false,
+       [](const Truth& q) {
+         return q.ap - q.bp * projections(q).w3 + q.l3 * q.E(q.l3, 0.5) / q.O(q.l3, 0.5);
+       },
+       [](const Truth& q) { return 2.0 * projections(q).M3 * q.l3 / q.O(q.l3, 0.5); }},
+      // 5.51 has a stray "+" before its closing parenthesis, read as nothing.
+      {"5.51", false,
+       [](const Truth& q) {
+         return -q.ep + q.dp * projections(q).u4 - q.l3 * q.E(q.l3, 1) / q.O(q.l3, 1);
+       },
+       [](const Truth& q) { return 2.0 * projections(q).A4 * q.l3 / q.O(q.l3, 1); }},
+      {"5.52", false,
+       [](const Truth& q) {
+         return -q.ep + q.dp * projections(q).u4 - q.l3 * q.E(q.l3, 0.5) / q.O(q.l3, 0.5);
+       },
+       [](const Truth& q) { return 2.0 * projections(q).M4 * q.l3 / q.O(q.l3, 0.5); }},
+      {"5.54", false, [](const Truth& q) { return q.O(q.l3, 1) / q.O(q.l3, 0.5); },
+       [](const Truth& q) {
+         const auto p = projections(q);
+         return (p.A4 - 1.0) / p.M4;
+       }},
+      {"5.55", false,
+       [](const Truth& q) {
+         const auto p = projections(q);
+         return (p.A3 + 1.0) / p.M3;
+       },
+       [](const Truth& q) {
+         const auto p = projections(q);
+         return (p.A4 - 1.0) / p.M4;
+       }},
+      {"5.62", false, [](const Truth& q) { return -p3(q); },
+       [](const Truth& q) { return p1(q) * (q.y - q.z) / q.c2 + p2(q) * q.c2 / (q.y - q.z); }},
+      {"5.63", false, [](const Truth& q) { return p3(q); },
+       [](const Truth& q) { return p2(q) * (q.y - q.z) / q.c3 + p1(q) * q.c3 / (q.y - q.z); }},
+      // The poses at t = 1/2 (5.70-5.73) with sinh(l t) = r sinh(l) at t = 1/2, and their
+      // combinations with 5.66, 5.68 (5.74, 5.75, 5.91, 5.92).
+      {"5.70", false, [](const Truth& q) { return 4.0 * q.m11 * q.y / q.c2; },
+       [](const Truth& q) {
+         const C g1 = q.O(q.l1, 1) / q.l1, g3 = q.O(q.l3, 1) / q.l3;
+         return q.ap * ((q.y + q.z) / q.c2 * g1 * r1(q) + (q.y - q.z) / q.c2 * g3 * r2(q)) +
+                q.bp * (r1(q) * g1 - r2(q) * g3) + (q.y + q.z) / q.c2 * q.E(q.l1, 0.5) +
+                (q.y - q.z) / q.c2 * q.E(q.l3, 0.5);
+       }},
+      {"5.72", false, [](const Truth& q) { return 4.0 * q.m12 * q.y / q.c3; },
+       [](const Truth& q) {
+         const C g1 = q.O(q.l1, 1) / q.l1, g3 = q.O(q.l3, 1) / q.l3;
+         return q.ap * (r1(q) * g1 - r2(q) * g3) + (q.E(q.l1, 0.5) - q.E(q.l3, 0.5)) +
+                q.bp * (r1(q) * (q.y - q.z) / q.c3 * g1 + r2(q) * (q.y + q.z) / q.c3 * g3);
+       }},
+      {"5.73", false, [](const Truth& q) { return 4.0 * q.m21 * q.y / q.c2; },
+       [](const Truth& q) {
+         const C g1 = q.O(q.l1, 1) / q.l1, g3 = q.O(q.l3, 1) / q.l3;
+         return q.ep * (r1(q) * g1 - r2(q) * g3) + (q.E(q.l1, 0.5) - q.E(q.l3, 0.5)) +
+                q.dp * (r1(q) * (q.y + q.z) / q.c2 * g1 + r2(q) * (q.y - q.z) / q.c2 * g3);
+       }},
+      {"5.74", false,
+       [](const Truth& q) { return 4.0 * q.a11 * q.y * r1(q) / q.c2 - 4.0 * q.m11 * q.y / q.c2; },
+       [](const Truth& q) {
+         const C g3 = q.O(q.l3, 1) / q.l3;
+         return q.ap * ((q.y - q.z) / q.c2 * g3 * (r1(q) - r2(q))) + q.bp * (g3 * (r2(q) - r1(q))) +
+                (q.y + q.z) / q.c2 * q.E(q.l1, 1) * r1(q) +
+                (q.y - q.z) / q.c2 * q.E(q.l3, 1) * r1(q) - (q.y + q.z) / q.c2 * q.E(q.l1, 0.5) -
+                (q.y - q.z) / q.c2 * q.E(q.l3, 0.5);
+       }},
+      {"5.75", false,
+       [](const Truth& q) { return 4.0 * q.a12 * q.y * r1(q) / q.c3 - 4.0 * q.m12 * q.y / q.c3; },
+       [](const Truth& q) {
+         const C g3 = q.O(q.l3, 1) / q.l3;
+         return q.ap * (g3 * (r2(q) - r1(q))) + q.bp * ((q.y + q.z) / q.c3 * g3 * (r1(q) - r2(q))) +
+                q.E(q.l1, 1) * r1(q) - q.E(q.l3, 1) * r1(q) - q.E(q.l1, 0.5) + q.E(q.l3, 0.5);
+       }},
+      {"5.91", false,
+       [](const Truth& q) { return 4.0 * q.a11 * q.y * r2(q) / q.c2 - 4.0 * q.m11 * q.y / q.c2; },
+       [](const Truth& q) {
+         const C g1 = q.O(q.l1, 1) / q.l1;
+         return q.ap * ((q.y + q.z) / q.c2 * g1 * (r2(q) - r1(q))) + q.bp * (g1 * (r2(q) - r1(q))) +
+                (q.y + q.z) / q.c2 * q.E(q.l1, 1) * r2(q) +
+                (q.y - q.z) / q.c2 * q.E(q.l3, 1) * r2(q) - (q.y + q.z) / q.c2 * q.E(q.l1, 0.5) -
+                (q.y - q.z) / q.c2 * q.E(q.l3, 0.5);
+       }},
+      {"5.92", false,
+       [](const Truth& q) { return 4.0 * q.a12 * q.y * r2(q) / q.c3 - 4.0 * q.m12 * q.y / q.c3; },
+       [](const Truth& q) {
+         const C g1 = q.O(q.l1, 1) / q.l1;
+         return q.ap * (g1 * (r2(q) - r1(q))) + q.bp * ((q.y - q.z) / q.c3 * g1 * (r2(q) - r1(q))) +
+                q.E(q.l1, 1) * r2(q) - q.E(q.l3, 1) * r2(q) - q.E(q.l1, 0.5) + q.E(q.l3, 0.5);
+       }},
+      // The equations for cosh(lambda / 2): 5.77, 5.84-5.88 for lambda1 (a, b, c of
+      // 5.78-5.80; d, e of 5.81-5.82), 5.94, 5.101-5.107 for lambda3.
+      {"5.77", false,
+       [](const Truth& q) {
+         const auto p = projections(q);
+         return q.O(q.l1, 1) * p.M1 - q.O(q.l1, 0.5) * (p.A1 + 1.0);
+       },
+       [](const Truth&) { return C(0.0); }},
+      {"5.94", false,
+       [](const Truth& q) {
+         const auto p = projections(q);
+         return q.O(q.l3, 1) * p.M3 - q.O(q.l3, 0.5) * (p.A3 + 1.0);
+       },
+       [](const Truth&) { return C(0.0); }},
       {"5.50", false, [](const Truth& q) { return q.O(q.l3, 1) / q.O(q.l3, 0.5); },
        [](const Truth& q) {
          const C w = q.c2 / (q.y - q.z);
          return (q.a11 - q.a12 * w + 1.0) / (q.m11 - q.m12 * w);
        }},
   };
+  for (const bool lambda3 : {false, true})
+    for (Equation& e : half_angle_equations(lambda3)) eqs.push_back(std::move(e));
   return eqs;
+}
+
+// 4 a'22 sqrt(dc) / c3 as 5.71 prints it, with `last` in its last term's (.. ) / c3 E(l3, 1/2).
+C pose_22_at_half(const Truth& q, C last) {
+  const C g1 = q.O(q.l1, 1) / q.l1, g3 = q.O(q.l3, 1) / q.l3;
+  return q.ep * (r1(q) * (q.y - q.z) / q.c3 * g1 + r2(q) * (q.y + q.z) / q.c3 * g3) +
+         q.dp * (r1(q) * g1 - r2(q) * g3) + (q.y - q.z) / q.c3 * q.E(q.l1, 0.5) +
+         last / q.c3 * q.E(q.l3, 0.5);
 }
 
 // The printed equations that do not hold, each with the form that does.
@@ -524,6 +783,26 @@ std::vector<Erratum> errata() {
                  q.dp * (q.O(q.l1, 1) / q.l1 - q.O(q.l3, 1) / q.l3) +
                  (q.y - q.z) / q.c3 * q.E(q.l1, 1) + (q.y + q.z) / q.c3 * q.E(q.l3, 1);
         }}},
+      // 5.44 has 5.30's misprint for lambda3: the first bracket is e^{l3/2} - e^{l3/2} (zero).
+      {{"5.44", false,
+        [](const Truth& q) {
+          const auto p = projections(q);
+          const C zero = std::exp(q.l3 / 2.0) - std::exp(q.l3 / 2.0);
+          return q.ap * zero / q.l3 - q.bp * q.O(q.l3, 0.5) / q.l3 * p.w3 + q.E(q.l3, 0.5);
+        },
+        [](const Truth& q) { return 2.0 * projections(q).M3; }},
+       {"5.44", false,
+        [](const Truth& q) {
+          const auto p = projections(q);
+          return q.ap * q.O(q.l3, 0.5) / q.l3 - q.bp * q.O(q.l3, 0.5) / q.l3 * p.w3 +
+                 q.E(q.l3, 0.5);
+        },
+        [](const Truth& q) { return 2.0 * projections(q).M3; }}},
+      // 5.71 is 5.67 at t = 1/2 and keeps its misprint: the last term is (y + z) / c3 E(l3, 1/2).
+      {{"5.71", false, [](const Truth& q) { return 4.0 * q.m22 * q.y / q.c3; },
+        [](const Truth& q) { return pose_22_at_half(q, q.y - q.z); }},
+       {"5.71", false, [](const Truth& q) { return 4.0 * q.m22 * q.y / q.c3; },
+        [](const Truth& q) { return pose_22_at_half(q, q.y + q.z); }}},
       // sqrt(dc) from lambda1, lambda3: printed (lambda1 - lambda3) / 2; from 5.110-5.111 it is
       // (lambda1^2 - lambda3^2) / 2 (the thesis's own 3.50).
       {{"5.112", false, [](const Truth& q) { return q.y; },
@@ -531,6 +810,42 @@ std::vector<Erratum> errata() {
        {"5.112", false, [](const Truth& q) { return q.y; },
         [](const Truth& q) { return (q.l1 * q.l1 - q.l3 * q.l3) / 2.0; }}},
   };
+}
+
+// Printed equations whose flattened fractions read two ways: the first reading fails, the
+// second holds. 5.35, 5.39, 5.49 and 5.53 print "= 2 (X) / sinh-term - (Y) / sinh-term", where
+// the 2 multiplies both terms.
+std::vector<Erratum> ambiguous_readings() {
+  struct Pair {
+    const char* number;
+    C Projections::*at_one;
+    C Projections::*at_half;
+    bool lambda3;
+  };
+  std::vector<Erratum> out;
+  for (const Pair& pr : {Pair{"5.35", &Projections::A1, &Projections::M1, false},
+                         Pair{"5.39", &Projections::A2, &Projections::M2, false},
+                         Pair{"5.49", &Projections::A3, &Projections::M3, true},
+                         Pair{"5.53", &Projections::A4, &Projections::M4, true}}) {
+    const bool swapped = std::string(pr.number) == "5.53";  // its left side is the negative
+    auto lhs = [=](const Truth& q) {
+      const C l = pr.lambda3 ? q.l3 : q.l1;
+      const C d = q.E(l, 1) / q.O(l, 1) - q.E(l, 0.5) / q.O(l, 0.5);
+      return swapped ? -d : d;
+    };
+    auto one_two = [=](const Truth& q) {
+      const C l = pr.lambda3 ? q.l3 : q.l1;
+      const auto p = projections(q);
+      return 2.0 * (p.*pr.at_one) / q.O(l, 1) - (p.*pr.at_half) / q.O(l, 0.5);
+    };
+    auto both = [=](const Truth& q) {
+      const C l = pr.lambda3 ? q.l3 : q.l1;
+      const auto p = projections(q);
+      return 2.0 * ((p.*pr.at_one) / q.O(l, 1) - (p.*pr.at_half) / q.O(l, 0.5));
+    };
+    out.push_back({{pr.number, false, lhs, one_two}, {pr.number, false, lhs, both}});
+  }
+  return out;
 }
 
 // Chapter 3's equations in time: a true 2D UAM A(t) = [[a, b, c], [d, e, f], [0, 0, 1]] with
@@ -813,6 +1128,23 @@ TEST(ThesisErrata, PrintedEquationsThatHoldHoldOnRandomUams) {
             << " of 200 samples\n";
 }
 
+TEST(ThesisErrata, AmbiguousReadingsOneFailsOneHolds) {
+  std::mt19937_64 rng(testing::test_seed() + 85);
+  for (const Erratum& e : ambiguous_readings()) {
+    double other_worst = 0.0;
+    std::mt19937_64 local(rng());
+    for (int s = 0; s < 200; ++s) {
+      const Truth q = sample(local, false);
+      other_worst = std::max(other_worst, relative_gap(e.printed, q));
+      EXPECT_LT(relative_gap(e.corrected, q), kHolds)
+          << "eq. " << e.printed.number << " read as it holds";
+    }
+    std::cout << "[errata] eq. " << e.printed.number << " read the other way: worst relative gap "
+              << other_worst << "\n";
+    EXPECT_GT(other_worst, kFails) << "eq. " << e.printed.number << " holds read either way";
+  }
+}
+
 TEST(ThesisErrata, Chapter3EquationsHoldInTimeOnTrueMotions) {
   std::mt19937_64 rng(testing::test_seed() + 83);
   for (int s = 0; s < 100; ++s) {
@@ -949,6 +1281,16 @@ TEST(ThesisLedger, RowsAreWellFormedAndNameTestsThatExist) {
   }
 }
 
+TEST(ThesisLedger, HasEveryNumberedEquation) {
+  std::set<std::string> in_ledger;
+  for (const LedgerRow& row : ledger()) in_ledger.insert(row.equation);
+  for (const auto& [chapter, last] : {std::pair{3, 72}, std::pair{5, 138}})
+    for (int n = 1; n <= last; ++n) {
+      const std::string eq = std::to_string(chapter) + "." + std::to_string(n);
+      EXPECT_TRUE(in_ledger.count(eq)) << "eq. " << eq << " is not in docs/thesis-ledger.csv";
+    }
+}
+
 // Each equation a test above evaluates is in the ledger as checked, and a row that names one of
 // those tests is among the equations it evaluates.
 TEST(ThesisLedger, AgreesWithTheEquationsTheTestsEvaluate) {
@@ -957,6 +1299,8 @@ TEST(ThesisLedger, AgreesWithTheEquationsTheTestsEvaluate) {
     evaluated["ThesisErrata.PrintedEquationsThatHoldHoldOnRandomUams"].insert(e.number);
   for (const Erratum& e : errata())
     evaluated["ThesisErrata.PrintedErrataFailAndTheirCorrectionsHold"].insert(e.printed.number);
+  for (const Erratum& e : ambiguous_readings())
+    evaluated["ThesisErrata.AmbiguousReadingsOneFailsOneHolds"].insert(e.printed.number);
   for (const TimedEquation& e : chapter3_in_time())
     evaluated["ThesisErrata.Chapter3EquationsHoldInTimeOnTrueMotions"].insert(e.number);
   evaluated["ThesisErrata.PrintedLocalAccelerationRepeatsItsFirstRow"].insert(
@@ -1044,6 +1388,7 @@ TEST(ThesisLedger, ErrataPageAndReadmeAgreeWithIt) {
        {"accounts for " + std::to_string(numbered) + " of the thesis's 210",
         std::to_string(count_of("definition")) + " definitions",
         std::to_string(count_of("holds")) + " that hold",
+        std::to_string(count_of("ambiguous")) + " whose text reads two ways",
         std::to_string(errata_rows.size()) + " that do not hold as printed"})
     EXPECT_NE(readme.find(claim), std::string::npos) << "README.md does not say '" << claim << "'";
 }
