@@ -17,6 +17,7 @@
 #include "io/number_text.hpp"
 #include "parallel/parallel_for.hpp"
 #include "reference/matfun.hpp"
+#include "solver/key_times.hpp"
 #include "solver/solve.hpp"
 
 namespace uam {
@@ -167,6 +168,25 @@ std::string answer(const std::string& id, Method method, const std::vector<Verti
   return out;
 }
 
+// The answer of uam-mid at key times (t0, t1, t2): the UAM through the poses at s = 0, tau, 1
+// (solver/key_times.hpp), its frames at s = (t - t0) / (t2 - t0).
+template <int D>
+std::string key_time_answer(const std::string& id, const std::vector<Vertices<D>>& vs,
+                            const std::vector<double>& key_times, const std::vector<double>& times,
+                            bool* exists) {
+  const std::array<double, 3> keys = {key_times[0], key_times[1], key_times[2]};
+  const Result<ClosedFormMotion<D>> motion = solve_uam_at_tau<D>(vs, key_time_fraction(keys));
+  if (!motion && motion.failure().reason == Reason::kInvalidInput)
+    throw InputError{motion.failure().message};
+  if (!motion)
+    return failure_line(id, reason_name(motion.failure().reason), motion.failure().message);
+  const double span = keys[2] - keys[0];
+  std::string out =
+      motion_line(id, times, [&](double t) { return motion->vertices((t - keys[0]) / span); });
+  *exists = true;
+  return out;
+}
+
 // The answer of a comparison motion (comparison/catalog.hpp), defined on t in [0, 1].
 template <int D>
 std::string comparison_answer(const std::string& id, const std::string& name,
@@ -266,6 +286,30 @@ EvalCase read_json_case(const std::string& line, std::string* id) {
     c.times.push_back(finite_number(in["times"][i], "times[" + std::to_string(i) + "]"));
   for (std::size_t p = 0; p < poses.size(); ++p)
     c.poses.push_back(read_pose(poses[p], c.dimension, "pose " + std::to_string(p)));
+  if (in.contains("key_times")) {  // one increasing time per pose (solver/key_times.hpp)
+    const json& keys = in["key_times"];
+    if (c.kind->name != "uam-mid") throw InputError{"field \"key_times\" is taken by uam-mid only"};
+    if (c.general) throw InputError{"the matfun solver takes no \"key_times\""};
+    if (!keys.is_array()) throw InputError{"field \"key_times\" is not a list"};
+    if (keys.size() != poses.size())
+      throw InputError{"field \"key_times\" has " + std::to_string(keys.size()) +
+                       " times; it takes one per pose (" + std::to_string(poses.size()) + ")"};
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      c.key_times.push_back(finite_number(keys[i], "key_times[" + std::to_string(i) + "]"));
+      if (i > 0 && !(c.key_times[i] > c.key_times[i - 1])) {
+        std::ostringstream msg;
+        msg.precision(17);
+        msg << "field \"key_times\" must increase: key_times[" << i << "] = " << c.key_times[i]
+            << " is not above key_times[" << i - 1 << "] = " << c.key_times[i - 1];
+        throw InputError{msg.str()};
+      }
+    }
+    const double tau = key_time_fraction({c.key_times[0], c.key_times[1], c.key_times[2]});
+    if (!(tau > 0.0 && tau < 1.0) || !std::isfinite(c.key_times[2] - c.key_times[0]))
+      throw InputError{
+          "field \"key_times\" spans more than double range, or its middle time "
+          "rounds onto an end"};
+  }
   return c;
 }
 
@@ -279,6 +323,10 @@ std::string answer_case(const EvalCase& c, bool* exists) {
                : comparison_answer<3>(c.id, name, fixed_size<3>(c.poses), c.times, exists);
   const Method method = *parse_method(name);  // a closed-form kind is a method name
   if (c.general) return general_answer(c.id, method, c.poses, c.times, exists);
+  if (!c.key_times.empty())
+    return c.dimension == 2
+               ? key_time_answer<2>(c.id, fixed_size<2>(c.poses), c.key_times, c.times, exists)
+               : key_time_answer<3>(c.id, fixed_size<3>(c.poses), c.key_times, c.times, exists);
   return c.dimension == 2 ? answer<2>(c.id, method, fixed_size<2>(c.poses), c.times, exists)
                           : answer<3>(c.id, method, fixed_size<3>(c.poses), c.times, exists);
 }

@@ -20,6 +20,7 @@ struct EvalCase {
   int dimension = 0;
   std::vector<Eigen::MatrixXd> poses;  // dimension x (dimension + 1): a column per point
   std::vector<double> times;
+  std::vector<double> key_times;  // "key_times": one time per pose (uam-mid), or none
 };
 
 /// The case of a line that is plainly valid: one JSON object whose id (if any) is an integer of
@@ -27,8 +28,8 @@ struct EvalCase {
 /// strings naming a known method and solver; poses with the method's pose count, each of
 /// D + 1 points of D numbers (D = 2 or 3, or 1 to kMaxGeneralDimension for matfun); times
 /// a list of numbers; other fields ASCII JSON within a few levels of nesting; no key twice;
-/// every number normal or zero in double (no overflow, no subnormal). Its numbers are the
-/// doubles the JSON reader would give. Any other line gives nothing: the JSON reader then
+/// every number normal or zero in double (no overflow, no subnormal); no "key_times". Its numbers
+/// are the doubles the JSON reader would give. Any other line gives nothing: the JSON reader then
 /// answers it, with its messages.
 std::optional<EvalCase> read_plain_case(std::string_view line);
 

@@ -4,6 +4,7 @@ add_library(uam_solver
   divided_differences.cpp
   existence.cpp
   kernels.cpp
+  key_times.cpp
   pose.cpp
   public_api.cpp
   solve.cpp

@@ -154,4 +154,32 @@ inline constexpr double kDeflationResidual = 8.0;
 // this; near a multiple eigenvalue the Newton form on close nodes is the more accurate.
 inline constexpr double kIsolatedRoot = 1e-2;
 
+// Key times (key_times.hpp). C(t) and S(t) of any matrix by Taylor series on an argument of
+// norm at most 1 after halvings of t: 12 terms leave a remainder below 1 / 24! ~ 1.6e-24; at
+// most 60 halvings (norms up to 4^60 ~ 1e36, far beyond any motion within double range).
+inline constexpr int kKeyTimeTaylorTerms = 12;
+inline constexpr int kKeyTimeMaxDoublings = 60;
+// Newton's method has converged when max |F(K)| is within this many eps of the poses' relative
+// motions: F is computed to tens of eps of them (the doublings add a few eps each), and the
+// solution is then checked at the poses through the closed-form evaluation.
+inline constexpr double kKeyTimeNewtonTolerance = 256.0;
+// Or when its update is within this many eps of K: for a large K the evaluation of F rounds
+// above the tolerance above, and Newton's method then stops at that rounding.
+inline constexpr double kKeyTimeUpdateTolerance = 64.0;
+// Newton steps on F evaluated by the closed form, after the series' Newton has converged, while
+// the motion misses its poses by more than kPoseResidual eps: one or two correct the
+// difference in rounding between the two evaluations.
+inline constexpr int kKeyTimePolishSteps = 2;
+// Newton steps per continuation step: from a secant predictor it converges quadratically in
+// 3 to 5; more than this means the step left the basin, and it is halved.
+inline constexpr int kKeyTimeNewtonSteps = 12;
+// A continuation's step (in its path parameter, 0 to 1) grows by this factor after a success;
+// below kKeyTimeMinStep the branch is taken to end (a fold, where dF/dK is singular).
+inline constexpr double kKeyTimeStepGrowth = 1.5;
+inline constexpr double kKeyTimeMinStep = 1e-6;
+// And a path that needs more steps than this is abandoned as well (at most 129, failed ones
+// included, on 8000 configurations sampled from true UAMs): it bounds the time one line of
+// `uam eval` may take.
+inline constexpr int kKeyTimeMaxSteps = 400;
+
 }  // namespace uam::thresholds

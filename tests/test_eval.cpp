@@ -143,6 +143,61 @@ TEST(Eval, UnknownFieldsAreIgnoredAndIdsOfAnyTypeAreEchoed) {
   EXPECT_NEAR(a[0]["frames"][0][1][0].get<double>(), std::sqrt(2.0), 1e-15);  // 2^(1/2)
 }
 
+// "key_times" declares when uam-mid meets its poses (solver/key_times.hpp). At (0, 1/2, 1) the
+// answer is the one without it, byte for byte; elsewhere the frames at the key times are the
+// poses, in the key times' own units.
+TEST(Eval, KeyTimesPlaceThePosesAndAtOneHalfChangeNothing) {
+  const std::string poses = std::string("[") + kTriangle + "," + kMid + "," + kMoved + "]";
+  const std::string plain = case_line("k", "uam-mid", poses, "[-0.5, 0, 0.25, 0.5, 1, 1.5]");
+  std::string keyed = plain;
+  keyed.insert(keyed.rfind('}'), R"(, "key_times": [0, 0.5, 1])");
+  std::string shifted = case_line("s", "uam-mid", poses, "[2, 2.6, 4]");
+  shifted.insert(shifted.rfind('}'), R"(, "key_times": [2, 2.6, 4])");
+  const auto r = testing::run_process(testing::uam_binary() + " eval", plain + keyed + shifted);
+  EXPECT_EQ(r.exit_status, 0);
+  std::istringstream lines(r.out);
+  std::string first, second, third;
+  std::getline(lines, first);
+  std::getline(lines, second);
+  std::getline(lines, third);
+  EXPECT_EQ(first, second);
+  const json a = json::parse(third);
+  ASSERT_TRUE(a["exists"].get<bool>()) << third;
+  const json p[] = {json::parse(kTriangle), json::parse(kMid), json::parse(kMoved)};
+  for (int f = 0; f < 3; ++f)
+    for (int v = 0; v < 3; ++v)
+      for (int k = 0; k < 2; ++k)
+        EXPECT_NEAR(a["frames"][f][v][k].get<double>(), p[f][v][k].get<double>(), 1e-13);
+}
+
+TEST(Eval, BadKeyTimesAreInvalidInputWithAMessage) {
+  const std::string poses = std::string("[") + kTriangle + "," + kMid + "," + kMoved + "]";
+  const std::pair<std::string, std::string> cases[] = {
+      {R"([0, 0.5])", "has 2 times; it takes one per pose (3)"},
+      {R"([0, 0.5, 1, 2])", "has 4 times"},
+      {R"([0, 0, 1])", "must increase: key_times[1] = 0 is not above key_times[0] = 0"},
+      {R"([0, 1, 0.5])", "must increase"},
+      {R"([0, "a", 1])", "key_times[1] is not a number"},
+      {R"([0, 0.5, 1e999])", "out of the range of double"},
+      {R"({"a": 1})", "is not a list"},
+  };
+  for (const auto& [keys, message] : cases) {
+    std::string line = case_line("x", "uam-mid", poses);
+    line.insert(line.rfind('}'), R"(, "key_times": )" + keys);
+    const auto r = testing::run_process(testing::uam_binary() + " eval", line);
+    EXPECT_EQ(r.exit_status, 2) << keys;
+    const auto a = answers(r.out);
+    ASSERT_EQ(a.size(), 1u);
+    EXPECT_EQ(a[0]["reason"], "invalid-input") << keys;
+    EXPECT_NE(a[0]["message"].get<std::string>().find(message), std::string::npos)
+        << keys << ": " << a[0]["message"];
+  }
+  std::string sam = case_line("y", "sam", std::string("[") + kTriangle + "," + kMoved + "]");
+  sam.insert(sam.rfind('}'), R"(, "key_times": [0, 1])");
+  const auto r = testing::run_process(testing::uam_binary() + " eval", sam);
+  EXPECT_NE(r.out.find("is taken by uam-mid only"), std::string::npos) << r.out;
+}
+
 // "solver": "matfun" routes a case through Eigen's general matrix functions (any dimension);
 // in 2D it agrees with the closed form, in 4D it meets its poses.
 TEST(Eval, MatfunSolverAgreesInTwoDimensionsAndRunsInFour) {

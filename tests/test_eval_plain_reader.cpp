@@ -174,6 +174,17 @@ TEST(EvalPlainReader, RandomLinesOfEveryMethodAreAnsweredAsByTheJsonReader) {
   EXPECT_GT(plain, kLines / 2);
 }
 
+// A line with "key_times" is the JSON reader's to check and word (experiments/eval.cpp).
+TEST(EvalPlainReader, DeclinesKeyTimes) {
+  LineWriter w(testing::test_seed() + 83);
+  for (int i = 0; i < 20; ++i) {
+    std::string line = w.line();
+    line.insert(line.rfind('}'), R"(, "key_times": [0, 0.5, 1])");
+    EXPECT_FALSE(read_plain_case(line).has_value()) << line;
+    expect_same_answer(line);
+  }
+}
+
 TEST(EvalPlainReader, DamagedLinesAreAnsweredAsByTheJsonReader) {
   LineWriter w(testing::test_seed() + 82);
   const std::string alphabet = "{}[]\",:-+.eE0123456789 \\\"a\x01\x7f\xc3";

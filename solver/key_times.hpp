@@ -1,0 +1,32 @@
+// The UAM through three poses at key times of the caller's choosing (docs/math.md, "Key
+// times"). With t normalised to s = (t - t0) / (t2 - t0) the poses are met at s = 0, tau and 1,
+// tau = (t1 - t0) / (t2 - t0). There is no doubling formula off tau = 1/2: K is found by Newton's
+// method on
+//   F(K) = C(tau) + V(K) S(tau) - Ga = 0,   V(K) = (Gb - C(1)) S(1)^-1,
+// Ga = F0^-1 F1, Gb = F0^-1 F2, C(t) = cosh(t sqrt K), S(t) = sinh(t sqrt K) / sqrt K, continued
+// in tau from the closed form at tau = 1/2 (solve.hpp's uam-mid).
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "solver/motion.hpp"
+
+namespace uam {
+
+/// The UAM A'' = A K through poses[0..2] at s = 0, tau, 1 (0 < tau < 1), in normalised time:
+/// evaluate it at s = (t - t0) / (t2 - t0). At tau = 1/2 it is solve_closed_form(kUamMid), the
+/// same motion. Elsewhere it is the solution on the branch continued from that closed form
+/// (where several real UAMs meet the poses, the one connected to the principal tau = 1/2
+/// motion); it fails with the reason of the closed form where that fails, kNoRealSolution where
+/// the branch folds (two real solutions meet and leave the reals) before reaching tau, and
+/// kIllConditioned where the motion found misses its poses.
+template <int D>
+Result<ClosedFormMotion<D>> solve_uam_at_tau(const std::vector<Vertices<D>>& poses, double tau);
+
+/// tau = (t1 - t0) / (t2 - t0) of three increasing key times.
+inline double key_time_fraction(const std::array<double, 3>& t) {
+  return (t[1] - t[0]) / (t[2] - t[0]);
+}
+
+}  // namespace uam
