@@ -153,37 +153,27 @@ std::string motion_line(const std::string& id, const std::vector<double>& times,
   return out + "]}";
 }
 
+// The answer of a closed-form method. With key times (t0, t1, t2), uam-mid only, the motion is
+// the UAM through the poses at s = 0, tau, 1 (solver/key_times.hpp), framed at
+// s = (t - t0) / (t2 - t0).
 template <int D>
 std::string answer(const std::string& id, Method method, const std::vector<Vertices<D>>& vs,
-                   const std::vector<double>& times, bool* exists) {
-  const Result<ClosedFormMotion<D>> motion = solve_closed_form<D>(method, vs);
+                   const std::vector<double>& key_times, const std::vector<double>& times,
+                   bool* exists) {
+  const bool keyed = !key_times.empty();
+  const Result<ClosedFormMotion<D>> motion =
+      keyed ? solve_uam_at_tau<D>(vs, key_time_fraction({key_times[0], key_times[1], key_times[2]}))
+            : solve_closed_form<D>(method, vs);
   // Poses outside what double precision can relate are invalid input (exit status 2).
   if (!motion && motion.failure().reason == Reason::kInvalidInput)
     throw InputError{motion.failure().message};
   if (!motion)
     return failure_line(id, reason_name(motion.failure().reason), motion.failure().message);
-
-  std::string out = motion_line(id, times, [&](double t) { return motion->vertices(t); });
+  const double t0 = keyed ? key_times.front() : 0.0;
+  const double span = keyed ? key_times.back() - t0 : 1.0;
+  std::string out = motion_line(
+      id, times, [&](double t) { return motion->vertices(keyed ? (t - t0) / span : t); });
   *exists = true;  // only once every frame is in range
-  return out;
-}
-
-// The answer of uam-mid at key times (t0, t1, t2): the UAM through the poses at s = 0, tau, 1
-// (solver/key_times.hpp), its frames at s = (t - t0) / (t2 - t0).
-template <int D>
-std::string key_time_answer(const std::string& id, const std::vector<Vertices<D>>& vs,
-                            const std::vector<double>& key_times, const std::vector<double>& times,
-                            bool* exists) {
-  const std::array<double, 3> keys = {key_times[0], key_times[1], key_times[2]};
-  const Result<ClosedFormMotion<D>> motion = solve_uam_at_tau<D>(vs, key_time_fraction(keys));
-  if (!motion && motion.failure().reason == Reason::kInvalidInput)
-    throw InputError{motion.failure().message};
-  if (!motion)
-    return failure_line(id, reason_name(motion.failure().reason), motion.failure().message);
-  const double span = keys[2] - keys[0];
-  std::string out =
-      motion_line(id, times, [&](double t) { return motion->vertices((t - keys[0]) / span); });
-  *exists = true;
   return out;
 }
 
@@ -323,12 +313,9 @@ std::string answer_case(const EvalCase& c, bool* exists) {
                : comparison_answer<3>(c.id, name, fixed_size<3>(c.poses), c.times, exists);
   const Method method = *parse_method(name);  // a closed-form kind is a method name
   if (c.general) return general_answer(c.id, method, c.poses, c.times, exists);
-  if (!c.key_times.empty())
-    return c.dimension == 2
-               ? key_time_answer<2>(c.id, fixed_size<2>(c.poses), c.key_times, c.times, exists)
-               : key_time_answer<3>(c.id, fixed_size<3>(c.poses), c.key_times, c.times, exists);
-  return c.dimension == 2 ? answer<2>(c.id, method, fixed_size<2>(c.poses), c.times, exists)
-                          : answer<3>(c.id, method, fixed_size<3>(c.poses), c.times, exists);
+  return c.dimension == 2
+             ? answer<2>(c.id, method, fixed_size<2>(c.poses), c.key_times, c.times, exists)
+             : answer<3>(c.id, method, fixed_size<3>(c.poses), c.key_times, c.times, exists);
 }
 
 // The answer to a line: through the plain-line reader when `plain_first` and the line is plain,

@@ -51,8 +51,8 @@ void write_8_digits(char* out, std::uint32_t n) {
   }
 }
 
-// q = floor(m 10^k / 2^s) and whether the discarded part is above, at or below one half;
-// m < 2^53, k <= 21 and s < 128 keep m 10^k below 2^124.
+// m 10^k / 2^s rounded to nearest (ties to even) when its integer part has exactly 17 digits,
+// else which way it misses; m < 2^53, k <= 21 and s < 128 keep m 10^k below 2^124.
 struct Scaled {
   std::uint64_t digits;  // the quotient, rounded to nearest, ties to even
   bool overflow;         // the unrounded quotient has more than 17 digits
