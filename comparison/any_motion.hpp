@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "solver/motion.hpp"
+#include "solver/uam_spline.hpp"
 
 namespace uam {
 
@@ -52,6 +53,21 @@ class NamedClosedForm final : public AnyMotion<D> {
  private:
   std::string name_;
   ClosedFormMotion<D> motion_;
+};
+
+/// A uam-spline (solver/uam_spline.hpp) at key times spanning [0, 1], its knots.
+template <int D>
+class NamedUamSpline final : public AnyMotion<D> {
+ public:
+  explicit NamedUamSpline(UamSpline<D> spline) : spline_(std::move(spline)) {}
+  std::string name() const override { return "uam-spline"; }
+  std::vector<double> knots() const override { return spline_.key_times(); }
+  Hom<D> piece_pose(int piece, double t) const override { return spline_.piece_pose(piece, t); }
+  std::optional<MotionState<D>> analytic_state(double t) const override { return spline_.state(t); }
+  const UamSpline<D>& spline() const { return spline_; }
+
+ private:
+  UamSpline<D> spline_;
 };
 
 }  // namespace uam

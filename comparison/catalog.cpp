@@ -23,6 +23,7 @@ const std::vector<MotionKind>& motion_kinds() {
       {"polysam", 2, -1, false, "piecewise SAM through consecutive poses"},
       {"polysam-four-point", 2, -1, false, "polysam through SAM four-point subdivision"},
       {"polyuam", 4, -1, false, "blended UAMs over consecutive triples (thesis ch. 6)"},
+      {"uam-spline", 2, -1, false, "C1 UAM pieces through every pose, least acceleration jumps"},
   };
   return kinds;
 }
@@ -100,6 +101,11 @@ Result<std::shared_ptr<const AnyMotion<D>>> make_motion(const std::string& name,
   if (name == "bisam") return checked<D>(make_bisam<D>(poses[0], poses[1], poses[2]), poses);
   if (name == "polysam") return checked<D>(make_polysam<D>(poses), poses);
   if (name == "polysam-four-point") return checked<D>(make_polysam_four_point<D>(poses), poses);
+  if (name == "uam-spline") {  // checked at its poses by its solver, at these same times
+    auto spline = solve_uam_spline<D>(poses);
+    if (!spline) return spline.failure();
+    return Ptr(std::make_shared<NamedUamSpline<D>>(std::move(*spline)));
+  }
   return checked<D>(make_polyuam<D>(poses), poses);
 }
 

@@ -20,7 +20,8 @@ struct MotionKind {
   const char* summary;
 };
 
-/// sam, uam-rest, uam-mid, lerp, polar, alexa, bisam, polysam, polysam-four-point, polyuam.
+/// sam, uam-rest, uam-mid, lerp, polar, alexa, bisam, polysam, polysam-four-point, polyuam,
+/// uam-spline.
 const std::vector<MotionKind>& motion_kinds();
 /// The kind of that name, or nullptr.
 const MotionKind* find_motion_kind(const std::string& name);

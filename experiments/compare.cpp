@@ -148,7 +148,7 @@ bool compare_one(const NamedConfiguration<D>& c, const CompareOptions& o, std::o
   for (const auto& m : motions)
     if (m) present.push_back(m.get());
   const auto box = view_bounds<D>(present, {c.p0, c.pm, c.p1});
-  const int cols = 5, rows_n = 2;
+  const int cols = 6, rows_n = (static_cast<int>(rows.size()) + cols - 1) / cols;
   const double pw = 250, ph = 220;
   Canvas canvas(cols * pw + 20, rows_n * (ph + 40) + 60);
   canvas.text({12, 24},

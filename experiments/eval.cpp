@@ -19,6 +19,7 @@
 #include "reference/matfun.hpp"
 #include "solver/key_times.hpp"
 #include "solver/solve.hpp"
+#include "solver/uam_spline.hpp"
 
 namespace uam {
 
@@ -177,6 +178,22 @@ std::string answer(const std::string& id, Method method, const std::vector<Verti
   return out;
 }
 
+// The answer of uam-spline (solver/uam_spline.hpp) at its key times (default: uniform over
+// [0, 1]); its end pieces extend it to any t.
+template <int D>
+std::string spline_answer(const std::string& id, const std::vector<Vertices<D>>& vs,
+                          const std::vector<double>& key_times, const std::vector<double>& times,
+                          bool* exists) {
+  const Result<UamSpline<D>> spline = solve_uam_spline<D>(vs, key_times);
+  if (!spline && spline.failure().reason == Reason::kInvalidInput)
+    throw InputError{spline.failure().message};
+  if (!spline)
+    return failure_line(id, reason_name(spline.failure().reason), spline.failure().message);
+  std::string out = motion_line(id, times, [&](double t) { return spline->vertices(t); });
+  *exists = true;
+  return out;
+}
+
 // The answer of a comparison motion (comparison/catalog.hpp), defined on t in [0, 1].
 template <int D>
 std::string comparison_answer(const std::string& id, const std::string& name,
@@ -278,7 +295,9 @@ EvalCase read_json_case(const std::string& line, std::string* id) {
     c.poses.push_back(read_pose(poses[p], c.dimension, "pose " + std::to_string(p)));
   if (in.contains("key_times")) {  // one increasing time per pose (solver/key_times.hpp)
     const json& keys = in["key_times"];
-    if (c.kind->name != "uam-mid") throw InputError{"field \"key_times\" is taken by uam-mid only"};
+    const bool spline = c.kind->name == "uam-spline";
+    if (c.kind->name != "uam-mid" && !spline)
+      throw InputError{"field \"key_times\" is taken by uam-mid and uam-spline only"};
     if (c.general) throw InputError{"the matfun solver takes no \"key_times\""};
     if (!keys.is_array()) throw InputError{"field \"key_times\" is not a list"};
     if (keys.size() != poses.size())
@@ -294,11 +313,22 @@ EvalCase read_json_case(const std::string& line, std::string* id) {
         throw InputError{msg.str()};
       }
     }
-    const double tau = key_time_fraction({c.key_times[0], c.key_times[1], c.key_times[2]});
-    if (!(tau > 0.0 && tau < 1.0) || !std::isfinite(c.key_times[2] - c.key_times[0]))
-      throw InputError{
-          "field \"key_times\" spans more than double range, or its middle time "
-          "rounds onto an end"};
+    if (!std::isfinite(c.key_times.back() - c.key_times.front()))
+      throw InputError{"field \"key_times\" spans more than double range"};
+    for (std::size_t i = 1; i + 1 < keys.size(); ++i) {
+      // Each inner time must stay apart from its neighbours in the times each piece runs on.
+      const double before = (c.key_times[i] - c.key_times[i - 1]),
+                   after = (c.key_times[i + 1] - c.key_times[i]);
+      const double fraction = before / (before + after);
+      if (!(fraction > 0.0 && fraction < 1.0))
+        throw InputError{"field \"key_times\": key_times[" + std::to_string(i) +
+                         "] rounds onto a neighbour"};
+    }
+    if (!spline) {
+      const double tau = key_time_fraction({c.key_times[0], c.key_times[1], c.key_times[2]});
+      if (!(tau > 0.0 && tau < 1.0))
+        throw InputError{"field \"key_times\": its middle time rounds onto an end"};
+    }
   }
   return c;
 }
@@ -307,6 +337,10 @@ EvalCase read_json_case(const std::string& line, std::string* id) {
 // out of range.
 std::string answer_case(const EvalCase& c, bool* exists) {
   const std::string& name = c.kind->name;
+  if (name == "uam-spline")
+    return c.dimension == 2
+               ? spline_answer<2>(c.id, fixed_size<2>(c.poses), c.key_times, c.times, exists)
+               : spline_answer<3>(c.id, fixed_size<3>(c.poses), c.key_times, c.times, exists);
   if (!c.kind->closed_form)
     return c.dimension == 2
                ? comparison_answer<2>(c.id, name, fixed_size<2>(c.poses), c.times, exists)

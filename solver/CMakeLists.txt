@@ -9,6 +9,7 @@ add_library(uam_solver
   public_api.cpp
   solve.cpp
   spectrum.cpp
+  uam_spline.cpp
   vocabulary.cpp)
 add_library(uam::uam ALIAS uam_solver)
 add_library(uam::solver ALIAS uam_solver)

@@ -182,4 +182,26 @@ inline constexpr double kKeyTimeMinStep = 1e-6;
 // `uam eval` may take.
 inline constexpr int kKeyTimeMaxSteps = 400;
 
+// uam-spline (uam_spline.hpp). Its SQP with the joins' curvature converges quadratically near a
+// minimiser: 2 to 10 steps on poses of one UAM and on generic ones; more than kSplineIterations
+// from a start, or kSplineHomotopyIterations within a homotopy step, means no convergence, and
+// the homotopy gives up after kSplineHomotopySteps steps (they bound one line's time in
+// `uam eval` on poses with no spline). It has converged when a step moves no K entry by more than
+// kSplineUpdateTolerance eps of the largest (the rounding of the KKT solve) and the joins' local
+// velocities agree within kSplineJoinTolerance eps of the largest velocity (C and S are
+// evaluated to tens of eps, and the velocities divide by S(1)).
+inline constexpr int kSplineIterations = 30;
+inline constexpr int kSplineHomotopyIterations = 12;
+inline constexpr int kSplineHomotopySteps = 100;
+inline constexpr double kSplineUpdateTolerance = 1024.0;
+inline constexpr double kSplineJoinTolerance = 4096.0;
+// Where the KKT system is poorly conditioned its solve rounds at cond(KKT) eps, above the
+// tolerance above (up to 1.5e-11 of K seen on poses sampled from one UAM): a step below this
+// fraction of K that no longer halves the previous one is taken as that rounding. The K found is
+// then within about this of the minimiser; the joins and the poses are held to their own bars.
+inline constexpr double kSplineStagnation = 1e-10;
+// The central-difference step of the joins' curvature (uam_spline.cpp), relative to 1 + |K|:
+// about eps^(1/3), which balances truncation (step^2) against rounding (eps / step).
+inline constexpr double kSplineCurvatureStep = 6e-6;
+
 }  // namespace uam::thresholds

@@ -18,7 +18,8 @@ add_executable(uam_solver_tests
   test_motion_properties.cpp
   test_pose.cpp
   test_spectrum.cpp
-  test_structured_family.cpp)
+  test_structured_family.cpp
+  test_uam_spline.cpp)
 target_link_libraries(uam_solver_tests PRIVATE uam::solver uam_testing uam_analysis
                                                GTest::gtest_main quadmath uam_warnings)
 

@@ -24,7 +24,7 @@ TEST(Compare, MeasuresEveryMotionOnEveryNamedConfiguration) {
   for (const auto& c : doc) {
     const std::string name = c["configuration"];
     EXPECT_TRUE(std::filesystem::exists(o.out_dir + "/compare-" + name + ".png")) << name;
-    ASSERT_EQ(c["motions"].size(), 10u);
+    ASSERT_EQ(c["motions"].size(), 11u);
     for (const auto& m : c["motions"]) {
       if (!m["exists"].get<bool>()) continue;
       EXPECT_LT(m["boundary_error"].get<double>(), 1e-12) << name << " " << m["method"];

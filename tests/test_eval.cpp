@@ -195,7 +195,50 @@ TEST(Eval, BadKeyTimesAreInvalidInputWithAMessage) {
   std::string sam = case_line("y", "sam", std::string("[") + kTriangle + "," + kMoved + "]");
   sam.insert(sam.rfind('}'), R"(, "key_times": [0, 1])");
   const auto r = testing::run_process(testing::uam_binary() + " eval", sam);
-  EXPECT_NE(r.out.find("is taken by uam-mid only"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("is taken by uam-mid and uam-spline only"), std::string::npos) << r.out;
+  // uam-spline takes the same checks, for any number of poses.
+  const std::string four =
+      std::string("[") + kTriangle + "," + kMid + "," + kMoved + "," + kTriangle + "]";
+  for (const auto& [keys, message] : std::vector<std::pair<std::string, std::string>>{
+           {R"([0, 0.5, 1])", "has 3 times; it takes one per pose (4)"},
+           {R"([0, 0.5, 0.5, 1])", "must increase"},
+           {R"([0, 1, 2, 1e999])", "out of the range of double"}}) {
+    std::string line = case_line("z", "uam-spline", four);
+    line.insert(line.rfind('}'), R"(, "key_times": )" + keys);
+    const auto bad = testing::run_process(testing::uam_binary() + " eval", line);
+    EXPECT_EQ(bad.exit_status, 2) << keys;
+    EXPECT_NE(bad.out.find(message), std::string::npos) << keys << ": " << bad.out;
+  }
+}
+
+// uam-spline meets its poses at its key times (default: uniform over [0, 1]), and extends past
+// its ends; its two-pose spline is the SAM, byte for byte.
+TEST(Eval, UamSplineMeetsItsPosesAtItsKeyTimes) {
+  const std::string four =
+      std::string("[") + kTriangle + "," + kMid + "," + kMoved + "," + kTriangle + "]";
+  std::string keyed = case_line("k", "uam-spline", four, "[-1, 0, 0.5, 2, 3, 4]");
+  keyed.insert(keyed.rfind('}'), R"(, "key_times": [0, 0.5, 2, 3])");
+  const std::string uniform =
+      case_line("u", "uam-spline", four, "[0, 0.3333333333333333, 0.6666666666666666, 1]");
+  const std::string two = std::string("[") + kTriangle + "," + kMoved + "]";
+  const std::string in = keyed + uniform + case_line("s", "uam-spline", two, "[-0.5, 0.3, 1.2]") +
+                         case_line("s", "sam", two, "[-0.5, 0.3, 1.2]");
+  const auto r = testing::run_process(testing::uam_binary() + " eval", in);
+  EXPECT_EQ(r.exit_status, 0) << r.out;
+  const auto a = answers(r.out);
+  ASSERT_EQ(a.size(), 4u);
+  const json p[] = {json::parse(kTriangle), json::parse(kMid), json::parse(kMoved),
+                    json::parse(kTriangle)};
+  for (int line = 0; line < 2; ++line) {
+    ASSERT_TRUE(a[line]["exists"].get<bool>()) << a[line];
+    for (int f = 0; f < 4; ++f)
+      for (int v = 0; v < 3; ++v)
+        for (int k = 0; k < 2; ++k)
+          EXPECT_NEAR(a[line]["frames"][line == 0 ? f + 1 : f][v][k].get<double>(),
+                      p[f][v][k].get<double>(), 1e-13)
+              << line << " " << f;
+  }
+  EXPECT_EQ(a[2]["frames"], a[3]["frames"]);
 }
 
 // "solver": "matfun" routes a case through Eigen's general matrix functions (any dimension);

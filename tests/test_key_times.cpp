@@ -1,21 +1,19 @@
 // uam-mid at key times (solver/key_times.hpp) on poses sampled from true UAMs in world
-// coordinates: a random well-shaped first pose anywhere, a random K and V, and the frames
-// F0 [I V] exp(s [[0, K], [I, 0]]) from Eigen's matrix exponential (never the solver's own
-// evaluation) at s = 0, tau, 1. Every answer needs no oracle: the poses are met, and
-// A^-1 A'' = K by finite differences. UAM_KEY_TIME_SAMPLES sets the number of configurations
-// per (tau, dimension) (default 200; the acceptance run of docs/math.md uses 10000).
+// coordinates (testing/true_uam.hpp) at s = 0, tau, 1. Every answer needs no oracle: the poses are
+// met, and A^-1 A'' = K by finite differences. UAM_KEY_TIME_SAMPLES sets the number of
+// configurations per (tau, dimension) (default 200; the acceptance run of docs/math.md uses 10000).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <iostream>
 #include <random>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "solver/key_times.hpp"
 #include "solver/pose.hpp"
 #include "solver/solve.hpp"
 #include "testing/sampling.hpp"
 #include "testing/seed.hpp"
+#include "testing/true_uam.hpp"
 
 namespace uam {
 namespace {
@@ -25,41 +23,8 @@ int samples() {
   return n ? std::max(1, std::atoi(n)) : 200;
 }
 
-template <int D>
-struct TrueUam {
-  Hom<D> f0, k, v;
-  // A(s) from the (2D + 2)-square exponential: [A A'](s) = [I V] exp(s W).
-  Hom<D> relative(double s) const {
-    constexpr int n = D + 1;
-    Eigen::Matrix<double, 2 * n, 2 * n> w = Eigen::Matrix<double, 2 * n, 2 * n>::Zero();
-    w.template topRightCorner<n, n>() = k;
-    w.template bottomLeftCorner<n, n>().setIdentity();
-    Eigen::Matrix<double, n, 2 * n> start;
-    start << Hom<D>::Identity(), v;
-    return (start * (s * w).exp()).template leftCols<n>();
-  }
-  std::vector<Vertices<D>> poses(double tau) const {
-    std::vector<Vertices<D>> out;
-    for (double s : {0.0, tau, 1.0}) out.push_back(vertices_of<D>(Hom<D>(f0 * relative(s))));
-    return out;
-  }
-};
-
-template <int D>
-TrueUam<D> sample_uam(sampling::ConfigurationSampler<D>& s) {
-  TrueUam<D> u;
-  auto f0 = world_from_local<D>(s.random_pose(), "pose 0");
-  u.f0 = *f0;
-  u.f0.template topRightCorner<D, 1>() *= 10.0;  // away from the world origin
-  u.k.setZero();
-  u.v.setZero();
-  for (int r = 0; r < D; ++r)
-    for (int c = 0; c <= D; ++c) {
-      u.k(r, c) = 0.8 * s.normal();
-      u.v(r, c) = 0.8 * s.normal();
-    }
-  return u;
-}
+using testing::sample_uam;
+using testing::TrueUam;
 
 // A''(t) by the sixth-order central difference of A at step h: truncation ~ (h^2 |K|)^3 |A K| /
 // 560 and rounding ~ 6 delta M / h^2 (delta ~ 1e-15, the evaluation's error relative to its

@@ -1,0 +1,85 @@
+// C(t) = cosh(t sqrt K) and S(t) = sinh(t sqrt K) / sqrt K of any homogeneous K, with their
+// Frechet derivatives, by Taylor series and doubling (docs/math.md, "Key times"): entire
+// functions of K, so no square root of K is formed. The Newton solvers of key_times.hpp and
+// uam_spline.hpp take their Jacobians from these derivatives.
+#pragma once
+
+#include <vector>
+
+#include "solver/thresholds.hpp"
+#include "solver/types.hpp"
+
+namespace uam {
+
+// C(t) = cosh(t sqrt K) and S(t) = sinh(t sqrt K) / sqrt K, and their Frechet derivatives in
+// the directions E_j (L_C(K, E_j), L_S(K, E_j)).
+template <int D>
+struct CoshSinhc {
+  Hom<D> c, s;
+  std::vector<Hom<D>> dc, ds;
+};
+
+// C(t), S(t) of K, entire in K: their Taylor series in Y = (t / 2^m)^2 K with |Y|_inf <= 1
+// (kKeyTimeTaylorTerms terms: the remainder is below 1 / (2 n)! < 1e-24) by Horner's rule, then
+// m doublings C(2h) = 2 C(h)^2 - I, S(2h) = 2 S(h) C(h). The derivatives in each direction E
+// follow each step by the product rule (dY = h^2 E), which is the block-triangular identity
+// f([[K, E], [0, K]]) = [[f(K), L_f(K, E)], [0, f(K)]] carried out block by block.
+template <int D>
+inline CoshSinhc<D> cosh_sinhc(const Hom<D>& k, double t, const std::vector<Hom<D>>& directions) {
+  const double size = t * t * k.cwiseAbs().rowwise().sum().maxCoeff();
+  int doublings = 0;
+  double h = t;
+  while (size > std::ldexp(1.0, 2 * doublings) && doublings < thresholds::kKeyTimeMaxDoublings) {
+    ++doublings;
+    h *= 0.5;
+  }
+  const Hom<D> y = h * h * k, identity = Hom<D>::Identity();
+  const std::size_t n = directions.size();
+  CoshSinhc<D> r{identity, identity, std::vector<Hom<D>>(n, Hom<D>::Zero()),
+                 std::vector<Hom<D>>(n, Hom<D>::Zero())};
+  // Horner in Y: C = sum Y^k / (2k)!, S / h = sum Y^k / (2k + 1)!.
+  for (int j = thresholds::kKeyTimeTaylorTerms; j >= 1; --j) {
+    const double to_c = 1.0 / double((2 * j) * (2 * j - 1)),
+                 to_s = 1.0 / double((2 * j + 1) * (2 * j));
+    for (std::size_t i = 0; i < n; ++i) {
+      const Hom<D> dy = h * h * directions[i];
+      r.dc[i] = (dy * r.c + y * r.dc[i]) * to_c;
+      r.ds[i] = (dy * r.s + y * r.ds[i]) * to_s;
+    }
+    r.c = identity + y * r.c * to_c;
+    r.s = identity + y * r.s * to_s;
+  }
+  r.s *= h;
+  for (std::size_t i = 0; i < n; ++i) r.ds[i] *= h;
+  for (int m = 0; m < doublings; ++m) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const Hom<D> dc = r.dc[i];
+      r.dc[i] = 2.0 * (dc * r.c + r.c * dc);
+      r.ds[i] = 2.0 * (r.ds[i] * r.c + r.s * dc);
+    }
+    r.s = 2.0 * r.s * r.c;
+    r.c = 2.0 * r.c * r.c - identity;
+  }
+  return r;
+}
+
+constexpr int kUnknowns(int d) { return d * (d + 1); }
+
+// The unknowns: K's top D rows, row by row.
+template <int D>
+inline Eigen::Matrix<double, kUnknowns(D), 1> unknowns_of(const Hom<D>& m) {
+  Eigen::Matrix<double, kUnknowns(D), 1> u;
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c <= D; ++c) u(r * (D + 1) + c) = m(r, c);
+  return u;
+}
+
+template <int D>
+inline Hom<D> matrix_of(const Eigen::Matrix<double, kUnknowns(D), 1>& u) {
+  Hom<D> m = Hom<D>::Zero();
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c <= D; ++c) m(r, c) = u(r * (D + 1) + c);
+  return m;
+}
+
+}  // namespace uam
