@@ -3,11 +3,19 @@
 //   key-times-solve/<d>/<tau percent>  the continued Newton solve, the poses declared at tau
 //   key-times-solve/<d>/50             the same call at tau = 1/2: the closed form
 //   key-times-evaluate/<d>             A(t) of the motion found at tau = 0.3
+//   ceres-key-time-fit/<d>/<tau percent>  the Ceres fit at the same key times, from its
+//                                       parabola start (reference/least_squares.hpp)
+//   uam-spline-solve/<d>/<N>   uam-spline (solver/uam_spline.hpp) through N poses of one true
+//                              UAM at random key times, and through the same poses moved by 2%
+//   uam-spline-evaluate/<d>    F(t) of an 8-pose uam-spline
 // The Ceres fit at t = 1/2 on generic uam-mid poses is ceres-fit/<d>/2 (bench_references.cpp).
 #include <benchmark/benchmark.h>
 
 #include "bench/inputs.hpp"
+#include "reference/least_squares.hpp"
 #include "solver/key_times.hpp"
+#include "solver/uam_spline.hpp"
+#include "testing/true_uam.hpp"
 
 namespace uam::bench {
 namespace {
@@ -37,6 +45,83 @@ void BM_KeyTimeEvaluate(benchmark::State& state) {
                    [](const ClosedFormMotion<D>& m, double t) { return m.pose(t); });
 }
 
+template <int D>
+void BM_CeresKeyTimeFit(benchmark::State& state) {
+  const auto set = pose_set<D>(Method::kUamMid, sampling::Regime::kGeneric);
+  const double tau = static_cast<double>(state.range(0)) / 100.0;
+  int fitted = 0, calls = 0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto f = reference::fit_at_key_time<D>(set[i], tau);
+    fitted += f.ok();
+    ++calls;
+    benchmark::DoNotOptimize(f);
+    if (++i == set.size()) i = 0;
+  }
+  state.counters["fitted"] = calls ? double(fitted) / calls : 0.0;
+}
+
+// Spline inputs: 16 true UAMs (testing/true_uam.hpp) sampled at N random increasing key times,
+// range(1) = 0 as they are, 1 with every vertex moved by up to 2% of the first pose's size.
+template <int D>
+struct SplineInput {
+  std::vector<Vertices<D>> poses;
+  std::vector<double> keys;
+};
+
+template <int D>
+std::vector<SplineInput<D>> spline_inputs(int n, bool moved) {
+  sampling::ConfigurationSampler<D> sampler(20261217);
+  std::vector<SplineInput<D>> out;
+  for (int c = 0; c < 16; ++c) {
+    const auto truth = testing::sample_uam<D>(sampler);
+    SplineInput<D> in{{}, {0.0}};
+    for (int i = 1; i < n; ++i) in.keys.push_back(in.keys.back() + sampler.uniform(0.5, 1.5));
+    std::vector<double> s;
+    for (double t : in.keys) s.push_back(t / in.keys.back());
+    in.poses = truth.poses_at(s);
+    if (moved) {
+      const double size = (in.poses[0].col(1) - in.poses[0].col(0)).norm();
+      for (auto& p : in.poses)
+        for (int r = 0; r < D; ++r)
+          for (int k = 0; k <= D; ++k) p(r, k) += 0.02 * size * sampler.uniform(-1.0, 1.0);
+    }
+    out.push_back(in);
+  }
+  return out;
+}
+
+template <int D>
+void BM_SplineSolve(benchmark::State& state) {
+  const auto set = spline_inputs<D>(static_cast<int>(state.range(0)), state.range(1) != 0);
+  int solved = 0, calls = 0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto s = solve_uam_spline<D>(set[i].poses, set[i].keys);
+    solved += s.ok();
+    ++calls;
+    benchmark::DoNotOptimize(s);
+    if (++i == set.size()) i = 0;
+  }
+  state.counters["solved"] = calls ? double(solved) / calls : 0.0;
+}
+
+template <int D>
+void BM_SplineEvaluate(benchmark::State& state) {
+  std::vector<UamSpline<D>> splines;
+  for (const auto& in : spline_inputs<D>(8, true))
+    if (auto s = solve_uam_spline<D>(in.poses, in.keys)) splines.push_back(*s);
+  std::size_t i = 0;
+  double t = 0.0;
+  for (auto _ : state) {
+    const UamSpline<D>& s = splines[i];
+    benchmark::DoNotOptimize(s.pose(t * s.key_times().back()));
+    t += 0.0137;
+    if (t > 1.0) t -= 1.0;
+    if (++i == splines.size()) i = 0;
+  }
+}
+
 BENCHMARK(BM_KeyTimeSolve<2>)
     ->Arg(50)
     ->Arg(30)
@@ -51,6 +136,30 @@ BENCHMARK(BM_KeyTimeSolve<3>)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_KeyTimeEvaluate<2>)->Name("key-times-evaluate/2d");
 BENCHMARK(BM_KeyTimeEvaluate<3>)->Name("key-times-evaluate/3d");
+BENCHMARK(BM_CeresKeyTimeFit<2>)
+    ->Arg(30)
+    ->Arg(90)
+    ->Name("ceres-key-time-fit/2d")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CeresKeyTimeFit<3>)
+    ->Arg(30)
+    ->Arg(90)
+    ->Name("ceres-key-time-fit/3d")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SplineSolve<2>)
+    ->Args({4, 0})
+    ->Args({8, 0})
+    ->Args({8, 1})
+    ->Name("uam-spline-solve/2d")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SplineSolve<3>)
+    ->Args({4, 0})
+    ->Args({8, 0})
+    ->Args({8, 1})
+    ->Name("uam-spline-solve/3d")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SplineEvaluate<2>)->Name("uam-spline-evaluate/2d");
+BENCHMARK(BM_SplineEvaluate<3>)->Name("uam-spline-evaluate/3d");
 
 }  // namespace
 }  // namespace uam::bench

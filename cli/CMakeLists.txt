@@ -1,7 +1,7 @@
 # The `uam` command: main only runs the command line, which registers one file per command.
 add_library(uam_cli command.cpp command_line.cpp check_command.cpp compare_command.cpp
                     crosscheck_command.cpp demo_command.cpp eval_command.cpp
-                    experiments_command.cpp figure_command.cpp map_command.cpp
+                    experiments_command.cpp figure_command.cpp key_times_command.cpp map_command.cpp
                     merge_command.cpp)
 target_include_directories(uam_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uam_cli PUBLIC uam_experiments PRIVATE CLI11::CLI11 uam_warnings)

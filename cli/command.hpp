@@ -38,5 +38,6 @@ Command add_merge_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 Command add_figure_command(CLI::App& app);
 Command add_experiments_command(CLI::App& app);
+Command add_key_times_command(CLI::App& app);
 
 }  // namespace uam::cli

@@ -8,6 +8,7 @@
 #include "experiments/demo.hpp"
 #include "experiments/existence_map.hpp"
 #include "experiments/figures.hpp"
+#include "experiments/key_time_map.hpp"
 #include "experiments/property_suite.hpp"
 #include "io/output.hpp"
 
@@ -97,6 +98,17 @@ int run_experiment_set(const ExperimentSetOptions& o, std::ostream& out, std::os
     step("comparison of the motions (compare/)", s);
     index << "## Comparison motions: `compare/`\n\n`compare.txt` (table), `compare.csv`, "
              "`compare.json`, and `compare-<configuration>.png` with every motion's trails.\n\n";
+  }
+  // Existence at key times off the midpoint.
+  {
+    std::ostringstream log;
+    KeyTimeMapOptions k;
+    k.out_dir = o.out_dir + "/key-times";
+    step("uam-mid at key times (key-times/)", run_key_time_map(k, log, err));
+    index << "## Key times: `key-times/`\n\n`key-time-map.png` / `.svg`: over (tau, theta), where "
+             "the Newton solve and the independent Ceres fit find a UAM through the three poses "
+             "at (0, tau, 1), and whether they agree; `key-time-map.csv` (every cell) and "
+             "`key-time-map.json` (the counts).\n\n";
   }
   // The thesis's figures.
   {

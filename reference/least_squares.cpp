@@ -74,6 +74,7 @@ struct PoseMisfit {
   static constexpr int kUnknowns = D * (D + 1);
   Hom<D> gm, g1;
   bool through_midpoint;
+  double tau;  // the intermediate pose's time
 
   template <typename T>
   static Eigen::Matrix<T, D + 1, D + 1> unpack(const T* x) {
@@ -91,17 +92,17 @@ struct PoseMisfit {
       for (int r = 0; r < D; ++r)
         for (int c = 0; c <= D; ++c) residual[i++] = a(r, c) - T(g(r, c));
     };
-    if (through_midpoint) add(pose_at<D, T>(k, v, 0.5), gm);
+    if (through_midpoint) add(pose_at<D, T>(k, v, tau), gm);
     add(pose_at<D, T>(k, v, 1.0), g1);
     return true;
   }
 };
 
 template <int D>
-double worst_misfit(const Hom<D>& k, const Hom<D>& v, const Hom<D>& gm, const Hom<D>& g1,
-                    bool mid) {
+double worst_misfit(const Hom<D>& k, const Hom<D>& v, const Hom<D>& gm, const Hom<D>& g1, bool mid,
+                    double tau) {
   double w = (pose_at<D, double>(k, v, 1.0) - g1).cwiseAbs().maxCoeff();
-  if (mid) w = std::max(w, (pose_at<D, double>(k, v, 0.5) - gm).cwiseAbs().maxCoeff());
+  if (mid) w = std::max(w, (pose_at<D, double>(k, v, tau) - gm).cwiseAbs().maxCoeff());
   return std::isfinite(w) ? w : HUGE_VAL;
 }
 
@@ -120,8 +121,8 @@ Relative<D> relative_motions(Method method, const std::vector<Vertices<D>>& pose
 }
 
 template <int D>
-Result<Fit<D>> solve_from(Method method, const Relative<D>& rel, const Hom<D>& k0,
-                          const Hom<D>& v0) {
+Result<Fit<D>> solve_from(Method method, const Relative<D>& rel, const Hom<D>& k0, const Hom<D>& v0,
+                          double tau = 0.5) {
   constexpr int n = PoseMisfit<D>::kUnknowns;
   const bool mid = method == Method::kUamMid;
   double k[n], v[n];
@@ -131,7 +132,7 @@ Result<Fit<D>> solve_from(Method method, const Relative<D>& rel, const Hom<D>& k
       v[r * (D + 1) + c] = mid ? v0(r, c) : 0.0;
     }
   ceres::Problem problem;
-  auto* functor = new PoseMisfit<D>{rel.gm, rel.g1, mid};
+  auto* functor = new PoseMisfit<D>{rel.gm, rel.g1, mid, tau};
   ceres::CostFunction* cost =
       mid ? static_cast<ceres::CostFunction*>(
                 new ceres::AutoDiffCostFunction<PoseMisfit<D>, 2 * n, n, n>(functor))
@@ -152,7 +153,7 @@ Result<Fit<D>> solve_from(Method method, const Relative<D>& rel, const Hom<D>& k
   fit.k = PoseMisfit<D>::unpack(k);
   fit.v = PoseMisfit<D>::unpack(v);
   fit.iterations = static_cast<int>(summary.iterations.size());
-  fit.misfit = worst_misfit<D>(fit.k, fit.v, rel.gm, rel.g1, mid);
+  fit.misfit = worst_misfit<D>(fit.k, fit.v, rel.gm, rel.g1, mid, tau);
   if (fit.misfit <= kFitConverged * (1.0 + rel.g1.cwiseAbs().maxCoeff())) return fit;
   return Failure{Reason::kIllConditioned, "misfit " + std::to_string(fit.misfit) + " after " +
                                               std::to_string(fit.iterations) +
@@ -177,6 +178,25 @@ Result<Fit<D>> fit_motion(Method method, const std::vector<Vertices<D>>& poses,
   k0.row(D).setZero();
   v0.row(D).setZero();
   return solve_from<D>(method, rel, k0, v0);
+}
+
+template <int D>
+Result<Fit<D>> fit_at_key_time(const std::vector<Vertices<D>>& poses, double tau,
+                               const Hom<D>* start_k, const Hom<D>* start_v) {
+  if (poses.size() != 3 || !(tau > 0.0 && tau < 1.0))
+    return Failure{
+        Reason::kInvalidInput,
+        "the key-time fit takes 3 poses and an intermediate time strictly inside (0, 1)"};
+  const Relative<D> rel = relative_motions<D>(Method::kUamMid, poses);
+  // The parabola I + V s + K s^2 / 2 through Ga at s = tau and Gb at s = 1.
+  const Hom<D> id = Hom<D>::Identity();
+  Hom<D> k0 = 2.0 * (rel.gm - id - tau * (rel.g1 - id)) / (tau * (tau - 1.0));
+  Hom<D> v0 = rel.g1 - id - 0.5 * k0;
+  if (start_k) k0 = *start_k;
+  if (start_v) v0 = *start_v;
+  k0.row(D).setZero();
+  v0.row(D).setZero();
+  return solve_from<D>(Method::kUamMid, rel, k0, v0, tau);
 }
 
 template <int D>
@@ -228,7 +248,9 @@ std::vector<Branch<D>> multistart(Method method, const std::vector<Vertices<D>>&
   template Result<Fit<D>> fit_motion<D>(Method, const std::vector<Vertices<D>>&, const Hom<D>*, \
                                         const Hom<D>*);                                         \
   template std::vector<Branch<D>> multistart<D>(Method, const std::vector<Vertices<D>>&, int,   \
-                                                unsigned);
+                                                unsigned);                                      \
+  template Result<Fit<D>> fit_at_key_time<D>(const std::vector<Vertices<D>>&, double,           \
+                                             const Hom<D>*, const Hom<D>*);
 UAM_INSTANTIATE(2)
 UAM_INSTANTIATE(3)
 #undef UAM_INSTANTIATE

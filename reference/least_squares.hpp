@@ -4,10 +4,10 @@
 //   A(t) = C(t) + V S(t),  C(t) = sum_k (t^2 K)^k / (2k)!,  S(t) = t sum_k (t^2 K)^k / (2k+1)!,
 // summed on t / 2^j with |t^2 K / 4^j| <= 1 and doubled back with C(2t) = 2 C(t)^2 - I,
 // S(2t) = 2 C(t) S(t) (cosh and sinh doubling). Residuals: A(1) - G1 (uam-rest, V held at 0),
-// or A(1/2) - Gm and A(1) - G1 (uam-mid), top rows. The default start is the parabola through
-// the poses; a caller may pass its own (e.g. the closed form's answer). A multistart mode
-// collects the distinct solutions from random starts (docs/math.md: other branches exist), each
-// confirmed by the ODE reference.
+// or A(1/2) - Gm and A(1) - G1 (uam-mid; A(tau) - Gm at other key times), top rows. The default
+// start is the parabola through the poses; a caller may pass its own (e.g. the closed form's
+// answer). A multistart mode collects the distinct solutions from random starts (docs/math.md:
+// other branches exist), each confirmed by the ODE reference.
 #pragma once
 
 #include <vector>
@@ -37,6 +37,15 @@ struct Fit {
 template <int D>
 Result<Fit<D>> fit_motion(Method method, const std::vector<Vertices<D>>& poses,
                           const Hom<D>* start_k = nullptr, const Hom<D>* start_v = nullptr);
+
+/// Fits the UAM through three poses at s = 0, tau, 1 (solver/key_times.hpp's problem), with the
+/// residuals A(tau) - Ga and A(1) - Gb; starts from (*start_k, *start_v) when given, else from
+/// the parabola I + V s + K s^2 / 2 through the poses at those times,
+/// K = 2 (Ga - I - tau (Gb - I)) / (tau (tau - 1)), V = Gb - I - K / 2. Fails as fit_motion does,
+/// and with kInvalidInput for a pose count other than 3 or tau outside (0, 1).
+template <int D>
+Result<Fit<D>> fit_at_key_time(const std::vector<Vertices<D>>& poses, double tau,
+                               const Hom<D>* start_k = nullptr, const Hom<D>* start_v = nullptr);
 
 /// A distinct solution found by multistart, with its check against the ODE reference.
 template <int D>

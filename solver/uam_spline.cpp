@@ -355,8 +355,18 @@ Result<UamSpline<D>> solve_uam_spline(const std::vector<Vertices<D>>& poses,
       return Failure{Reason::kIllConditioned, "piece " + std::to_string(i) +
                                                   " has a singular S(1): its velocity is not "
                                                   "determined by its poses"};
-    const Hom<D> w = with_last_row<D>((pb.g[u] - unit.cosh_part(1.0)) * s1.inverse(), 0.0);
-    pieces.push_back(ClosedFormMotion<D>::accelerated(frames[u], k_hat, w));
+    const Hom<D> s1_inverse = s1.inverse();
+    Hom<D> w = with_last_row<D>((pb.g[u] - unit.cosh_part(1.0)) * s1_inverse, 0.0);
+    // One step of refinement on the piece's own end pose, A(1) = G: W += (G - A(1)) S(1)^-1
+    // (the rounding of W is amplified by cond(S(1)) at the end), kept where it helps.
+    auto piece = ClosedFormMotion<D>::accelerated(frames[u], k_hat, w);
+    const Hom<D> end_miss = pb.g[u] - piece.relative_pose(1.0);
+    const Hom<D> refined_w = with_last_row<D>(w + end_miss * s1_inverse, 0.0);
+    auto refined = ClosedFormMotion<D>::accelerated(frames[u], k_hat, refined_w);
+    if ((pb.g[u] - refined.relative_pose(1.0)).cwiseAbs().maxCoeff() <
+        end_miss.cwiseAbs().maxCoeff())
+      piece = std::move(refined);
+    pieces.push_back(std::move(piece));
     for (int end = 0; end < 2; ++end) {
       const Vertices<D> v = pieces.back().vertices(end);
       const double e =

@@ -10,6 +10,7 @@
 
 #include "analysis/existence_criteria.hpp"
 #include "experiments/existence_map.hpp"
+#include "experiments/key_time_map.hpp"
 
 namespace uam {
 namespace {
@@ -131,6 +132,30 @@ TEST(MonteCarlo, TalliesEveryConfigurationWithAnInterval) {
   }
   o.distribution = "nonsense";
   EXPECT_EQ(run_monte_carlo(o, out, err), 2);
+}
+
+// The key-time map writes its files; Newton and the independent Ceres fit find a UAM in most
+// cells and agree in most of those (the 48 x 36 default: 1283 agree, 166 on other branches,
+// 227 Newton only, 42 Ceres only, 10 neither). The Ceres-only cells, where the continued Newton
+// solve misses a UAM, lie in the band of turns near a full turn (theta above 340 degrees).
+TEST(KeyTimeMap, WritesItsFilesAndTheTwoSolversMostlyAgree) {
+  KeyTimeMapOptions o;
+  o.out_dir = ::testing::TempDir() + "/uam-key-time-map-test";
+  o.nx = 16;
+  o.ny = 12;
+  std::ostringstream out, err;
+  ASSERT_EQ(run_key_time_map(o, out, err), 0) << err.str();
+  for (const char* f : {"/key-time-map.csv", "/key-time-map.png", "/key-time-map.svg"})
+    EXPECT_TRUE(std::filesystem::exists(o.out_dir + f)) << f;
+  std::ifstream in(o.out_dir + "/key-time-map.json");
+  const auto doc = nlohmann::json::parse(in);
+  const auto& n = doc["counts"];
+  const int cells = 16 * 12;
+  EXPECT_EQ(n["both-agree"].get<int>() + n["both-other-branch"].get<int>() +
+                n["newton-only"].get<int>() + n["ceres-only"].get<int>() + n["neither"].get<int>(),
+            cells);
+  EXPECT_GE(n["both-agree"].get<int>(), cells / 2);
+  EXPECT_LE(n["ceres-only"].get<int>(), cells / 10);
 }
 
 }  // namespace

@@ -1,15 +1,19 @@
 // The Ceres fit (reference/least_squares.hpp): recovery of the closed form's K and V from the
-// parabola start, and multistart finding several real UAMs through the same poses.
+// parabola start, and multistart finding several real UAMs through the same poses; at key times,
+// agreement with solver/key_times.hpp's Newton solve, and both confirmed by the ODE reference.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <iostream>
 #include <numbers>
 
 #include "reference/least_squares.hpp"
 #include "reference/ode.hpp"
+#include "solver/key_times.hpp"
 #include "solver/solve.hpp"
 #include "testing/sampling.hpp"
 #include "testing/seed.hpp"
+#include "testing/true_uam.hpp"
 
 namespace uam {
 namespace {
@@ -97,6 +101,77 @@ TEST(ReferenceLeastSquares, MultistartFindsSeveralUamsThroughTheSamePoses) {
   const auto closed = solve_closed_form<2>(Method::kUamMid, {p0, pm, p1});
   ASSERT_TRUE(closed.ok());
   EXPECT_LT((branches[0].fit.k - closed->local_acceleration()).cwiseAbs().maxCoeff(), 1e-8);
+}
+
+int key_time_samples() {
+  const char* n = std::getenv("UAM_KEY_TIME_SAMPLES");
+  return n ? std::max(1, std::atoi(n)) : 60;
+}
+
+// uam-mid at key times (0, tau, 1) on poses of true UAMs (testing/true_uam.hpp): the Ceres fit
+// from its own parabola start and the Newton solve agree on K and V within 1e-8 where the fit
+// converges to the same branch; a fit on another branch must still meet the poses, and every
+// Newton answer is confirmed by integrating its ODE (reference/ode.hpp) to s = tau and 1.
+template <int D>
+void key_time_agreement(double tau, unsigned seed) {
+  sampling::ConfigurationSampler<D> sampler(seed);
+  int solved = 0, fitted = 0, agreed = 0, other_branch = 0;
+  double worst = 0.0, worst_ode = 0.0;
+  for (int i = 0; i < key_time_samples(); ++i) {
+    const auto truth = testing::sample_uam<D>(sampler);
+    const auto poses = truth.poses(tau);
+    const auto motion = solve_uam_at_tau<D>(poses, tau);
+    if (!motion) continue;
+    ++solved;
+    const Hom<D> k = motion->local_acceleration(), v = motion->initial_velocity();
+    const Hom<D> ga = motion->relative_pose(tau), gb = motion->relative_pose(1.0);
+    const auto path = reference::integrate_motion<D>(k, v, {tau, 1.0}, {});
+    const double ode =
+        std::max((path[0] - ga).cwiseAbs().maxCoeff(), (path[1] - gb).cwiseAbs().maxCoeff()) /
+        std::max(1.0, gb.cwiseAbs().maxCoeff());
+    worst_ode = std::max(worst_ode, ode);
+    EXPECT_LT(ode, 1e-9) << D << "D tau " << tau << " #" << i;
+    const auto fit = reference::fit_at_key_time<D>(poses, tau);
+    if (!fit) continue;
+    ++fitted;
+    const double err = std::max((fit->k - k).cwiseAbs().maxCoeff() / (1 + k.cwiseAbs().maxCoeff()),
+                                (fit->v - v).cwiseAbs().maxCoeff() / (1 + v.cwiseAbs().maxCoeff()));
+    if (err <= kRecovered) {
+      ++agreed;
+      worst = std::max(worst, err);
+      continue;
+    }
+    ++other_branch;  // converged, so within kFitConverged of the poses: another real UAM
+    EXPECT_LE(fit->misfit, 1e-9) << D << "D tau " << tau << " #" << i;
+  }
+  std::cout << "[ceres key times] " << D << "D tau " << tau << ": " << solved << " solved, "
+            << fitted << " fitted, " << agreed << " agree (worst " << worst << "), " << other_branch
+            << " on another branch; worst ODE misfit " << worst_ode << "\n";
+  EXPECT_GE(agreed, 0.8 * fitted) << D << "D tau " << tau;
+}
+
+TEST(ReferenceLeastSquares, AgreesWithTheKeyTimeSolve2D) {
+  for (double tau : {0.1, 0.3, 0.7, 0.9}) key_time_agreement<2>(tau, testing::test_seed() + 501);
+}
+TEST(ReferenceLeastSquares, AgreesWithTheKeyTimeSolve3D) {
+  for (double tau : {0.1, 0.3, 0.7, 0.9}) key_time_agreement<3>(tau, testing::test_seed() + 502);
+}
+
+// At tau = 1/2 the key-time fit is the uam-mid fit.
+TEST(ReferenceLeastSquares, KeyTimeFitAtOneHalfIsTheMidpointFit) {
+  sampling::ConfigurationSampler<2> sampler(testing::test_seed() + 503);
+  for (int i = 0; i < 10; ++i) {
+    const auto poses = testing::sample_uam<2>(sampler).poses(0.5);
+    const auto a = reference::fit_motion<2>(Method::kUamMid, poses);
+    const auto b = reference::fit_at_key_time<2>(poses, 0.5);
+    ASSERT_EQ(a.ok(), b.ok());
+    if (a) {
+      EXPECT_EQ(a->k, b->k);
+      EXPECT_EQ(a->v, b->v);
+    }
+  }
+  const auto poses = testing::sample_uam<2>(sampler).poses(0.3);
+  EXPECT_FALSE(reference::fit_at_key_time<2>(poses, 1.0).ok());
 }
 
 }  // namespace
