@@ -199,8 +199,8 @@ void check_affine_invariance(unsigned seed) {
       mapped.push_back(q);
     }
     const auto a = solve_uam_spline<D>(g.poses, g.keys), b = solve_uam_spline<D>(mapped, g.keys);
-    ASSERT_EQ(a.ok(), b.ok()) << "case " << c;
-    if (!a) continue;
+    EXPECT_EQ(a.ok(), b.ok()) << "D " << D << " case " << c;
+    if (!a || !b) continue;
     ++compared;
     const double scale = configuration_scale<D>(mapped);
     for (int j = 0; j <= 16; ++j) {
@@ -230,15 +230,16 @@ void check_reversal(unsigned seed) {
     std::vector<double> keys;
     for (auto it = g.keys.rbegin(); it != g.keys.rend(); ++it) keys.push_back(-*it);
     const auto a = solve_uam_spline<D>(g.poses, g.keys), b = solve_uam_spline<D>(back, keys);
-    ASSERT_EQ(a.ok(), b.ok()) << "case " << c;
-    if (!a) continue;
+    EXPECT_EQ(a.ok(), b.ok()) << "D " << D << " case " << c;
+    if (!a || !b) continue;
     ++compared;
     const double scale = configuration_scale<D>(g.poses);
+    double worst = 0.0;
     for (int j = 0; j <= 16; ++j) {
       const double t = g.keys.front() + (g.keys.back() - g.keys.front()) * (-0.1 + 1.2 * j / 16.0);
-      EXPECT_LT(frame_gap<D>(a->pose(t), b->pose(-t), scale), 1e-10)
-          << "D " << D << " case " << c << " t " << t;
+      worst = std::max(worst, frame_gap<D>(a->pose(t), b->pose(-t), scale));
     }
+    EXPECT_LT(worst, 1e-10) << "D " << D << " case " << c;
   }
   EXPECT_GE(compared, 0.9 * samples());
 }
