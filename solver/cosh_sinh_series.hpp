@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "solver/pose.hpp"
 #include "solver/thresholds.hpp"
 #include "solver/types.hpp"
 
@@ -80,6 +81,18 @@ inline Hom<D> matrix_of(const Eigen::Matrix<double, kUnknowns(D), 1>& u) {
   for (int r = 0; r < D; ++r)
     for (int c = 0; c <= D; ++c) m(r, c) = u(r * (D + 1) + c);
   return m;
+}
+
+/// The pose miss a motion found by Newton's method on these series may leave, relative to the
+/// configuration's scale: kConditionedResidual eps times the largest cond_F(E) of its frames
+/// (at least 1), never beyond kMaxPoseResidual (solve.cpp's bound without the branch-cut
+/// factor, which has no meaning without a square root of K).
+template <int D>
+inline double newton_pose_bound(const std::vector<Hom<D>>& frames) {
+  double kappa = 1.0;
+  for (const Hom<D>& f : frames) kappa = std::max(kappa, frame_condition<D>(f));
+  return std::min(thresholds::kConditionedResidual * thresholds::kEps * kappa,
+                  thresholds::kMaxPoseResidual);
 }
 
 }  // namespace uam

@@ -245,10 +245,7 @@ Result<ClosedFormMotion<D>> solve_uam_at_tau(const std::vector<Vertices<D>>& pos
         Reason::kIllConditioned,
         "the UAM found has a singular S(1) = sinh(sqrt K) / sqrt K: its initial velocity "
         "is not determined by its poses"};
-  double bound = 1.0;
-  for (const Hom<D>& frame : frames) bound = std::max(bound, frame_condition<D>(frame));
-  bound = std::min(thresholds::kConditionedResidual * thresholds::kEps * bound,
-                   thresholds::kMaxPoseResidual);
+  const double bound = newton_pose_bound<D>(std::vector<Hom<D>>(frames.begin(), frames.end()));
   if (miss <= bound) return *motion;
   std::ostringstream msg;
   msg.precision(3);

@@ -341,10 +341,8 @@ Result<UamSpline<D>> solve_uam_spline(const std::vector<Vertices<D>>& poses,
   // The pieces, with W from the closed form's own C(1) and S(1), checked at their poses.
   std::vector<ClosedFormMotion<D>> pieces;
   const double scale = configuration_scale<D>(poses);
-  double bound = 1.0, miss = 0.0;
-  for (const Hom<D>& f : frames) bound = std::max(bound, frame_condition<D>(f));
-  bound = std::min(thresholds::kConditionedResidual * thresholds::kEps * bound,
-                   thresholds::kMaxPoseResidual);
+  const double bound = newton_pose_bound<D>(frames);
+  double miss = 0.0;
   int worst = 0;
   for (int i = 0; i < n; ++i) {
     const auto u = static_cast<std::size_t>(i);
