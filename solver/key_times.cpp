@@ -22,7 +22,7 @@ struct Residual {
 // F(K) and V(K) at tau (key_times.hpp), from C and S at tau and at 1.
 template <int D>
 Residual<D> residual(const Hom<D>& k, double tau, const Hom<D>& ga, const Hom<D>& gb) {
-  const CoshSinhc<D> at_tau = cosh_sinhc<D>(k, tau, {}), at_one = cosh_sinhc<D>(k, 1.0, {});
+  const CoshSinhc<D> at_tau = cosh_sinhc<D>(k, tau), at_one = cosh_sinhc<D>(k, 1.0);
   Eigen::FullPivLU<Hom<D>> lu(at_one.s);
   if (!lu.isInvertible()) return {};
   Residual<D> r;
@@ -37,11 +37,8 @@ Residual<D> residual(const Hom<D>& k, double tau, const Hom<D>& ga, const Hom<D>
 template <int D>
 Eigen::Matrix<double, kUnknowns(D), kUnknowns(D)> jacobian(const Hom<D>& k, double tau,
                                                            const Hom<D>& v) {
-  constexpr int n = D + 1;
-  std::vector<Hom<D>> directions(kUnknowns(D), Hom<D>::Zero());
-  for (int col = 0; col < kUnknowns(D); ++col) directions[col](col / n, col % n) = 1.0;
-  const CoshSinhc<D> at_tau = cosh_sinhc<D>(k, tau, directions),
-                     at_one = cosh_sinhc<D>(k, 1.0, directions);
+  const CoshSinhc<D> at_tau = cosh_sinhc_derivatives<D>(k, tau),
+                     at_one = cosh_sinhc_derivatives<D>(k, 1.0);
   const Hom<D> carry = at_one.s.fullPivLu().solve(at_tau.s);
   Eigen::Matrix<double, kUnknowns(D), kUnknowns(D)> j;
   for (int col = 0; col < kUnknowns(D); ++col) {

@@ -193,6 +193,11 @@ inline constexpr int kKeyTimeMaxSteps = 400;
 inline constexpr int kSplineIterations = 30;
 inline constexpr int kSplineHomotopyIterations = 12;
 inline constexpr int kSplineHomotopySteps = 100;
+// A homotopy step below this is taken as a fold of the path in p, which the natural-parameter
+// continuation cannot pass. On 8 x 300 generic configurations (UamSpline.MeetsGenericPoses*) no
+// homotopy that reached p = 1 needed a step below 0.023, while those that failed went on halving
+// it to 1e-6; of 160 random lines of `uam eval`, one homotopy needed 1.2e-3 and reached p = 1.
+inline constexpr double kSplineHomotopyMinStep = 1.0 / 1024.0;
 inline constexpr double kSplineUpdateTolerance = 1024.0;
 inline constexpr double kSplineJoinTolerance = 4096.0;
 // Where the KKT system is poorly conditioned its solve rounds at cond(KKT) eps, above the

@@ -30,10 +30,8 @@ template <int D>
 PieceVelocities<D> piece_velocities(const Hom<D>& k, double h, const Hom<D>& g,
                                     const Hom<D>& g_inverse) {
   constexpr int m = kUnknowns(D);
-  std::vector<Hom<D>> directions(m, Hom<D>::Zero());
-  for (int j = 0; j < m; ++j) directions[j](j / (D + 1), j % (D + 1)) = h * h;
   const Hom<D> k_hat = h * h * k;
-  const CoshSinhc<D> cs = cosh_sinhc<D>(k_hat, 1.0, directions);
+  const CoshSinhc<D> cs = cosh_sinhc_derivatives<D>(k_hat, 1.0, h * h);
   const Eigen::FullPivLU<Hom<D>> lu(cs.s);
   PieceVelocities<D> p;
   if (!lu.isInvertible()) return p;
@@ -46,8 +44,11 @@ PieceVelocities<D> piece_velocities(const Hom<D>& k, double h, const Hom<D>& g,
   for (std::size_t j = 0; j < static_cast<std::size_t>(m); ++j) {
     const Hom<D> dw = with_last_row<D>(-(cs.dc[j] + w * cs.ds[j]) * s_inverse, 0.0);
     p.d_start[j] = dw / h;
-    p.d_end[j] = with_last_row<D>(
-        g_inverse * (directions[j] * cs.s + k_hat * cs.ds[j] + dw * cs.c + w * cs.dc[j]) / h, 0.0);
+    p.d_end[j] = with_last_row<D>(g_inverse *
+                                      (unit_direction<D>(static_cast<int>(j), h * h) * cs.s +
+                                       k_hat * cs.ds[j] + dw * cs.c + w * cs.dc[j]) /
+                                      h,
+                                  0.0);
   }
   p.ok = p.start.allFinite() && p.end.allFinite();
   return p;
@@ -214,8 +215,8 @@ std::optional<Eigen::VectorXd> join_gaps(const std::vector<Hom<D>>& k, const Pro
 // The homotopy from the pieces' SAMs, which meet the poses with velocity gaps c0 at the joins:
 // minimise the jumps subject to c = (1 - p) c0 for p from 0 to 1, each step from the last
 // solution in at most kSplineHomotopyIterations; steps grow by kKeyTimeStepGrowth after a
-// success and halve after a failure, down to kKeyTimeMinStep (the continuation rules of
-// key_times.cpp), and number at most kSplineHomotopySteps.
+// success (as in key_times.cpp) and halve after a failure, down to kSplineHomotopyMinStep, and
+// number at most kSplineHomotopySteps.
 template <int D>
 std::optional<std::vector<Hom<D>>> continue_from(const std::vector<Hom<D>>& start,
                                                  const Problem<D>& pb, int* iterations) {
@@ -236,7 +237,7 @@ std::optional<std::vector<Hom<D>>> continue_from(const std::vector<Hom<D>>& star
       continue;
     }
     step *= 0.5;
-    if (step < thresholds::kKeyTimeMinStep) return std::nullopt;
+    if (step < thresholds::kSplineHomotopyMinStep) return std::nullopt;
   }
   if (at < 1.0) return std::nullopt;
   return k;
