@@ -205,8 +205,8 @@ inline constexpr double kSplineJoinTolerance = 4096.0;
 // fraction of K that no longer halves the previous one is taken as that rounding. The K found is
 // then within about this of the minimiser; the joins and the poses are held to their own bars.
 inline constexpr double kSplineStagnation = 1e-10;
-// The central-difference step of the joins' curvature (uam_spline.cpp), relative to 1 + |K|:
-// about eps^(1/3), which balances truncation (step^2) against rounding (eps / step).
-inline constexpr double kSplineCurvatureStep = 6e-6;
+// The forward-difference step of the joins' curvature (uam_spline.cpp), relative to 1 + |K|:
+// about sqrt(eps), which balances truncation (step) against rounding (eps / step).
+inline constexpr double kSplineCurvatureStep = 1.5e-8;
 
 }  // namespace uam::thresholds

@@ -76,30 +76,28 @@ Eigen::Matrix<double, kUnknowns(D), 1> join_gradient(const PieceVelocities<D>& p
 }
 
 // The joins' curvature sum_j lambda_j Hess c_j, block diagonal in the pieces (c_j involves
-// K_j and K_j+1 separately), by central differences of join_gradient with step
-// kSplineCurvatureStep (1 + |K_i|): its truncation and rounding errors, ~step^2 and eps / step,
-// are then both ~1e-10 relative, which keeps Newton's convergence fast where the jumps and
-// hence the multipliers are large (Gauss-Newton alone, without this term, converges linearly
-// at rates up to 0.9 there). Nothing where a perturbed piece has no velocity.
+// K_j and K_j+1 separately), by forward differences of join_gradient from the pieces `at` K,
+// with step kSplineCurvatureStep (1 + |K_i|): its truncation and rounding errors, ~step and
+// eps / step, are then both ~1e-8 relative, which keeps Newton's convergence fast where the
+// jumps and hence the multipliers are large (Gauss-Newton alone, without this term, converges
+// linearly at rates up to 0.9 there). Nothing where a perturbed piece has no velocity.
 template <int D>
-std::optional<Eigen::MatrixXd> join_curvature(const std::vector<Hom<D>>& k, const Problem<D>& pb,
-                                              const Eigen::VectorXd& lambda) {
+std::optional<Eigen::MatrixXd> join_curvature(const std::vector<Hom<D>>& k,
+                                              const std::vector<PieceVelocities<D>>& at,
+                                              const Problem<D>& pb, const Eigen::VectorXd& lambda) {
   constexpr int m = kUnknowns(D);
   const int n = static_cast<int>(k.size());
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(n * m, n * m);
   for (int i = 0; i < n; ++i) {
     const auto u = static_cast<std::size_t>(i);
     const double step = thresholds::kSplineCurvatureStep * (1.0 + k[u].cwiseAbs().maxCoeff());
+    const auto gradient = join_gradient<D>(at[u], lambda, i, n);
     Eigen::Matrix<double, m, m> block;
     for (int l = 0; l < m; ++l) {
-      Hom<D> dk = Hom<D>::Zero();
-      dk(l / (D + 1), l % (D + 1)) = step;
-      const auto plus = piece_velocities<D>(Hom<D>(k[u] + dk), pb.h[u], pb.g[u], pb.g_inverse[u]);
-      const auto minus = piece_velocities<D>(Hom<D>(k[u] - dk), pb.h[u], pb.g[u], pb.g_inverse[u]);
-      if (!plus.ok || !minus.ok) return std::nullopt;
-      block.col(l) =
-          (join_gradient<D>(plus, lambda, i, n) - join_gradient<D>(minus, lambda, i, n)) /
-          (2.0 * step);
+      const auto moved = piece_velocities<D>(Hom<D>(k[u] + unit_direction<D>(l, step)), pb.h[u],
+                                             pb.g[u], pb.g_inverse[u]);
+      if (!moved.ok) return std::nullopt;
+      block.col(l) = (join_gradient<D>(moved, lambda, i, n) - gradient) / step;
     }
     h.block(i * m, i * m, m, m) = 0.5 * (block + block.transpose());
   }
@@ -176,7 +174,7 @@ std::optional<std::vector<Hom<D>>> minimise_jumps(std::vector<Hom<D>> k, const P
     rhs.tail(joins * m) = kkt.bottomLeftCorner(joins * m, n * m) * x - c;
     kkt.topLeftCorner(n * m, n * m) = laplacian;
     if (lambda.size() > 0) {
-      if (const auto h = join_curvature<D>(k, pb, lambda)) {
+      if (const auto h = join_curvature<D>(k, p, pb, lambda)) {
         kkt.topLeftCorner(n * m, n * m) += *h;
         rhs.head(n * m) = *h * x;
       }
