@@ -7,9 +7,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/configure-sanitized.sh
 cmake --build build-sanitize -j"$(nproc)"
-# The sampled Newton-solver suites run on fewer configurations here (their default counts are
-# for statistics, which the plain build's run already gives; here every code path is what counts).
-UAM_SPLINE_SAMPLES=20 UAM_KEY_TIME_SAMPLES=100 \
+# The sampled suites run on fewer configurations here (testing/seed.hpp: their default counts
+# are for statistics, which the plain build's run already gives; here every code path counts).
+UAM_SPLINE_SAMPLES=10 UAM_KEY_TIME_SAMPLES=100 UAM_PLAIN_READER_LINES=300 \
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions="$PWD/tests/lsan-suppressions.txt" \
   ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" --label-exclude long

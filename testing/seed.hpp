@@ -1,6 +1,9 @@
-// The seed of a test run: UAM_SEED if set, else a fixed default; printed on first use.
+// The seed of a test run: UAM_SEED if set, else a fixed default; printed on first use. And the
+// sample counts of the sampled suites, each set by its own variable (scripts/test-sanitizers.sh
+// lowers them: there every code path counts, not the statistics the plain run gives).
 #pragma once
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 
@@ -14,6 +17,11 @@ inline unsigned test_seed() {
     return s;
   }();
   return seed;
+}
+
+inline int sample_count(const char* variable, int fallback) {
+  const char* n = std::getenv(variable);
+  return n ? std::max(1, std::atoi(n)) : fallback;
 }
 
 }  // namespace uam::testing

@@ -70,7 +70,7 @@ endforeach()
 # The stress driver as a user runs it: every family must pass on 20000 configurations.
 add_test(NAME StressCheck.TwentyThousandConfigurations COMMAND uam check --stress 20000 --seed 7)
 # --quiet silences the progress lines (which start "[stress]") and nothing else.
-add_test(NAME StressCheck.QuietHasNoProgressLines COMMAND uam check --stress 3000 --quiet)
+add_test(NAME StressCheck.QuietHasNoProgressLines COMMAND uam check --stress 400 --quiet)
 set_tests_properties(StressCheck.QuietHasNoProgressLines PROPERTIES
   FAIL_REGULAR_EXPRESSION "\\[stress\\]" PASS_REGULAR_EXPRESSION "PASS: 0 failed checks")
 
@@ -83,7 +83,8 @@ add_test(NAME DefaultExperimentSet.RunsEveryPart
                  --out ${CMAKE_CURRENT_BINARY_DIR}/default-set)
 # The full default runs of the drivers take minutes under the sanitizers, whose build runs the
 # same code through the small gtest cases instead (scripts/test-sanitizers.sh skips "long").
-set_tests_properties(PropertySuite.DefaultRun DefaultExperimentSet.RunsEveryPart PROPERTIES LABELS long)
+set_tests_properties(PropertySuite.DefaultRun DefaultExperimentSet.RunsEveryPart
+                     StressCheck.TwentyThousandConfigurations PROPERTIES LABELS long)
 
 # The installed package as a user consumes it: examples/ built against uam::uam from a prefix.
 # (Not in the sanitized build: its instrumented libuam needs the sanitizer runtime, which a

@@ -160,18 +160,21 @@ class LineWriter {
   std::mt19937_64 rng_;
 };
 
+// UAM_PLAIN_READER_LINES sets the number of random lines of the two tests below (default 3000).
+int random_lines() { return testing::sample_count("UAM_PLAIN_READER_LINES", 3000); }
+
 TEST(EvalPlainReader, RandomLinesOfEveryMethodAreAnsweredAsByTheJsonReader) {
   LineWriter w(testing::test_seed() + 81);
   int plain = 0;
-  constexpr int kLines = 3000;
-  for (int i = 0; i < kLines; ++i) {
+  const int lines = random_lines();
+  for (int i = 0; i < lines; ++i) {
     const std::string line = w.line();
     plain += read_plain_case(line).has_value();
     expect_same_answer(line);
     if (::testing::Test::HasFatalFailure()) return;
   }
   // Most random lines are in the plain form (the exceptions: escaped, float and 23-digit ids).
-  EXPECT_GT(plain, kLines / 2);
+  EXPECT_GT(plain, lines / 2);
 }
 
 // A line with "key_times" is the JSON reader's to check and word (experiments/eval.cpp).
@@ -188,7 +191,7 @@ TEST(EvalPlainReader, DeclinesKeyTimes) {
 TEST(EvalPlainReader, DamagedLinesAreAnsweredAsByTheJsonReader) {
   LineWriter w(testing::test_seed() + 82);
   const std::string alphabet = "{}[]\",:-+.eE0123456789 \\\"a\x01\x7f\xc3";
-  for (int i = 0; i < 3000; ++i) {
+  for (int i = 0, lines = random_lines(); i < lines; ++i) {
     std::string line = w.line();
     for (int edits = 1 + static_cast<int>(w.pick(3)); edits > 0 && !line.empty(); --edits) {
       const std::size_t at = w.pick(line.size());

@@ -4,7 +4,6 @@
 // configurations per (tau, dimension) (default 200; the acceptance run of docs/math.md uses 10000).
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <iostream>
 #include <random>
 
@@ -18,10 +17,7 @@
 namespace uam {
 namespace {
 
-int samples() {
-  const char* n = std::getenv("UAM_KEY_TIME_SAMPLES");
-  return n ? std::max(1, std::atoi(n)) : 200;
-}
+int samples() { return testing::sample_count("UAM_KEY_TIME_SAMPLES", 200); }
 
 using testing::sample_uam;
 using testing::TrueUam;

@@ -3,7 +3,6 @@
 // agreement with solver/key_times.hpp's Newton solve, and both confirmed by the ODE reference.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <iostream>
 #include <numbers>
 
@@ -103,10 +102,7 @@ TEST(ReferenceLeastSquares, MultistartFindsSeveralUamsThroughTheSamePoses) {
   EXPECT_LT((branches[0].fit.k - closed->local_acceleration()).cwiseAbs().maxCoeff(), 1e-8);
 }
 
-int key_time_samples() {
-  const char* n = std::getenv("UAM_KEY_TIME_SAMPLES");
-  return n ? std::max(1, std::atoi(n)) : 60;
-}
+int key_time_samples() { return testing::sample_count("UAM_KEY_TIME_SAMPLES", 60); }
 
 // uam-mid at key times (0, tau, 1) on poses of true UAMs (testing/true_uam.hpp): the Ceres fit
 // from its own parabola start and the Newton solve agree on K and V within 1e-8 where the fit

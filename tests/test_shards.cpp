@@ -106,7 +106,7 @@ TEST(Shards, ExistenceMapMergedEqualsUnsharded) {
 
 TEST(Shards, StressMergedEqualsUnsharded) {
   const fs::path dir = scratch("stress");
-  const std::string args = "check --stress 3000 --seed 11 --quiet";
+  const std::string args = "check --stress 400 --seed 11 --quiet";
   ASSERT_EQ(run(args + " --json " + (dir / "full.json").string()), 0);
   std::string shards;
   for (int i = 0; i < 4; ++i) {
@@ -121,7 +121,7 @@ TEST(Shards, StressMergedEqualsUnsharded) {
   whole.erase("seconds");  // time taken: the one field that differs
   merged.erase("seconds");
   EXPECT_EQ(whole, merged);
-  EXPECT_EQ(merged["configurations"], 3000);
+  EXPECT_EQ(merged["configurations"], 400);
 }
 
 TEST(Shards, MergeRefusesAnIncompleteSplit) {

@@ -6,7 +6,6 @@
 // acceptance run of docs/math.md uses 1000).
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <iostream>
 
 #include "solver/key_times.hpp"
@@ -23,10 +22,7 @@ namespace {
 using testing::sample_uam;
 using testing::TrueUam;
 
-int samples() {
-  const char* n = std::getenv("UAM_SPLINE_SAMPLES");
-  return n ? std::max(1, std::atoi(n)) : 40;
-}
+int samples() { return testing::sample_count("UAM_SPLINE_SAMPLES", 40); }
 
 // N increasing key times from a random start, with gaps of random size summing to about 1.
 template <int D>
