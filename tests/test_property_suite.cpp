@@ -7,6 +7,7 @@
 
 #include "comparison/catalog.hpp"
 #include "experiments/property_suite.hpp"
+#include "testing/seed.hpp"
 
 namespace uam {
 namespace {
@@ -39,7 +40,7 @@ MotionFactory<D> broken_uam_mid() {
 
 PropertyOptions small() {
   PropertyOptions o;
-  o.configurations = 6;
+  o.configurations = testing::sample_count("UAM_PROPERTY_CONFIGURATIONS", 6);
   o.quiet = true;
   return o;
 }

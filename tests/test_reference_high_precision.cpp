@@ -88,14 +88,16 @@ Tally compare_regime(sampling::Regime regime, int count, unsigned seed, double t
 }
 
 TEST(ReferenceHighPrecision, ClosedFormMatchesOnGenericConfigurations2D) {
-  const Tally t = compare_regime<2>(sampling::Regime::kGeneric, 500, testing::test_seed() + 51,
+  const int n = testing::sample_count("UAM_HIGH_PRECISION_SAMPLES", 500);
+  const Tally t = compare_regime<2>(sampling::Regime::kGeneric, n, testing::test_seed() + 51,
                                     kGroundTruthAgreement);
-  EXPECT_GT(t.motions, 1000);
+  EXPECT_GT(t.motions, 2 * n);  // several methods per configuration, most of them existing
 }
 TEST(ReferenceHighPrecision, ClosedFormMatchesOnGenericConfigurations3D) {
-  const Tally t = compare_regime<3>(sampling::Regime::kGeneric, 500, testing::test_seed() + 52,
+  const int n = testing::sample_count("UAM_HIGH_PRECISION_SAMPLES", 500);
+  const Tally t = compare_regime<3>(sampling::Regime::kGeneric, n, testing::test_seed() + 52,
                                     kGroundTruthAgreement);
-  EXPECT_GT(t.motions, 1000);
+  EXPECT_GT(t.motions, 2 * n);  // several methods per configuration, most of them existing
 }
 
 // Near-confluent and structured spectra, where the closed form switches to Taylor series of its

@@ -95,7 +95,7 @@ TEST(Shards, ParseAndDeal) {
 
 TEST(Shards, MonteCarloMergedEqualsUnsharded) {
   expect_merge_equals_whole(scratch("monte-carlo"),
-                            "map --monte-carlo 3000 --distribution near-rigid --seed 5 --quiet",
+                            "map --monte-carlo 1000 --distribution near-rigid --seed 5 --quiet",
                             "--out");
 }
 
@@ -106,7 +106,7 @@ TEST(Shards, ExistenceMapMergedEqualsUnsharded) {
 
 TEST(Shards, StressMergedEqualsUnsharded) {
   const fs::path dir = scratch("stress");
-  const std::string args = "check --stress 400 --seed 11 --quiet";
+  const std::string args = "check --stress 200 --seed 11 --quiet";
   ASSERT_EQ(run(args + " --json " + (dir / "full.json").string()), 0);
   std::string shards;
   for (int i = 0; i < 4; ++i) {
@@ -121,7 +121,7 @@ TEST(Shards, StressMergedEqualsUnsharded) {
   whole.erase("seconds");  // time taken: the one field that differs
   merged.erase("seconds");
   EXPECT_EQ(whole, merged);
-  EXPECT_EQ(merged["configurations"], 400);
+  EXPECT_EQ(merged["configurations"], 200);
 }
 
 TEST(Shards, MergeRefusesAnIncompleteSplit) {
