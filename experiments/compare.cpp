@@ -11,6 +11,7 @@
 #include "analysis/measures.hpp"
 #include "analysis/named_configurations.hpp"
 #include "comparison/catalog.hpp"
+#include "experiments/measures_json.hpp"
 #include "io/output.hpp"
 #include "plotting/canvas.hpp"
 #include "plotting/motion_drawing.hpp"
@@ -28,8 +29,6 @@ struct Row {
   MotionMeasures m;
   double boundary_error = 0.0;
 };
-
-json finite_or_string(double v) { return std::isfinite(v) ? json(v) : json(v > 0 ? "inf" : "nan"); }
 
 // compare.csv: one row per configuration and motion.
 constexpr std::string_view kCsvHeader =
@@ -113,30 +112,11 @@ bool compare_one(const NamedConfiguration<D>& c, const CompareOptions& o, std::o
         << ',' << r.m.volume_sign_changes << ',' << r.m.volume_zero_touches << ','
         << r.m.min_signed_volume << ',' << r.m.rigidity_deviation << ',' << r.m.similarity_deviation
         << '\n';
-    json verts = json::array();
-    for (const auto& v : r.m.vertices)
-      verts.push_back({{"arc_length", v.arc_length},
-                       {"peak_speed", v.peak_speed},
-                       {"min_curvature", finite_or_string(v.min_curvature)},
-                       {"max_curvature", finite_or_string(v.max_curvature)},
-                       {"cusps", v.cusps},
-                       {"cusp_times", v.cusp_times}});
-    motions_json.push_back({{"method", r.method},
-                            {"exists", true},
-                            {"analytic_derivatives", r.m.analytic},
-                            {"boundary_error", r.boundary_error},
-                            {"local_acceleration_mean_norm", r.m.accel_mean_norm},
-                            {"local_acceleration_deviation_max", r.m.accel_deviation_max},
-                            {"local_acceleration_deviation_integral", r.m.accel_deviation_integral},
-                            {"unsteadiness_max", finite_or_string(r.m.unsteadiness_max)},
-                            {"unsteadiness_integral", finite_or_string(r.m.unsteadiness_integral)},
-                            {"vertices", verts},
-                            {"min_signed_volume", r.m.min_signed_volume},
-                            {"max_signed_volume", r.m.max_signed_volume},
-                            {"volume_sign_changes", r.m.volume_sign_changes},
-                            {"volume_zero_touches", r.m.volume_zero_touches},
-                            {"rigidity_deviation", r.m.rigidity_deviation},
-                            {"similarity_deviation", r.m.similarity_deviation}});
+    json motion = measures_json(r.m);
+    motion["method"] = r.method;
+    motion["exists"] = true;
+    motion["boundary_error"] = r.boundary_error;
+    motions_json.push_back(std::move(motion));
   }
   doc.push_back({{"configuration", c.name},
                  {"dimension", D},

@@ -379,6 +379,19 @@ std::string answer_line(const std::string& line, bool plain_first, bool* invalid
 
 }  // namespace
 
+std::optional<EvalCase> read_eval_case(const std::string& line, std::string* id,
+                                       std::string* error) {
+  *id = "null";
+  try {
+    return read_json_case(line, id);
+  } catch (const InputError& e) {
+    *error = e.message;
+  } catch (const json::exception& e) {
+    *error = std::string("malformed input: ") + e.what();
+  }
+  return std::nullopt;
+}
+
 std::string eval_line(const std::string& line, bool* invalid, bool* exists) {
   return answer_line(line, true, invalid, exists);
 }

@@ -33,4 +33,10 @@ struct EvalCase {
 /// answers it, with its messages.
 std::optional<EvalCase> read_plain_case(std::string_view line);
 
+/// The case of any line, read and checked as `uam eval` reads it (the JSON reader), or nothing,
+/// with the message of its invalid-input answer in *error. *id is the line's id as JSON text
+/// ("null" when it gives none), set even when the line is invalid.
+std::optional<EvalCase> read_eval_case(const std::string& line, std::string* id,
+                                       std::string* error);
+
 }  // namespace uam
