@@ -39,5 +39,6 @@ Command add_compare_command(CLI::App& app);
 Command add_figure_command(CLI::App& app);
 Command add_experiments_command(CLI::App& app);
 Command add_key_times_command(CLI::App& app);
+Command add_view_command(CLI::App& app);
 
 }  // namespace uam::cli

@@ -16,6 +16,8 @@ packages=(
   pybind11-dev python3-dev python3-numpy  # the Python module (python/)
   python3-pytest python3-matplotlib       # its tests and examples/notebook.py
   clang-14 libclang-rt-14-dev  # libFuzzer targets (scripts/fuzz.sh)
+  libcpp-httplib-dev  # `uam view`'s HTTP server (viewer/)
+  chromium chromium-driver python3-selenium  # the viewer's page tests (tests/browser)
 )
 missing=()
 for p in "${packages[@]}"; do

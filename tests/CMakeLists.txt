@@ -56,6 +56,27 @@ target_link_libraries(uam_driver_tests PRIVATE uam_test_support uam_experiments 
 target_compile_definitions(uam_driver_tests PRIVATE UAM_GOLDEN_DIR="${UAM_GOLDEN_DIR}")
 add_dependencies(uam_driver_tests uam)
 
+# `uam view`'s server and API over HTTP on loopback (cpp-httplib's client).
+add_executable(uam_viewer_tests test_viewer_server.cpp)
+target_link_libraries(uam_viewer_tests PRIVATE uam_viewer uam_experiments PkgConfig::HTTPLIB
+                                               GTest::gtest_main uam_warnings)
+
+# The viewer's page in headless Chromium, driven through Selenium (tests/browser).
+find_program(UAM_CHROMIUM chromium)
+find_program(UAM_CHROMEDRIVER chromedriver)
+execute_process(COMMAND /usr/bin/python3 -c "import selenium, pytest" RESULT_VARIABLE uam_selenium
+                OUTPUT_QUIET ERROR_QUIET)
+if(NOT UAM_CHROMIUM OR NOT UAM_CHROMEDRIVER OR NOT uam_selenium EQUAL 0)
+  message(FATAL_ERROR "uam: the browser tests need chromium, chromium-driver, python3-selenium "
+                      "and python3-pytest (or run scripts/install-deps.sh)")
+endif()
+add_test(NAME Browser.ViewerPage
+         COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/browser)
+set_tests_properties(Browser.ViewerPage PROPERTIES
+  ENVIRONMENT "UAM_BINARY=$<TARGET_FILE:uam>;UAM_VIEWER_ASSETS=${PROJECT_SOURCE_DIR}/viewer/assets"
+  LABELS browser TIMEOUT 600)
+
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   # quadmath.h (the quad-precision oracles) lives in GCC's own include directory, which clang
   # does not search: added after every other one, so that nothing else is taken from it.
@@ -63,7 +84,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
                   OUTPUT_STRIP_TRAILING_WHITESPACE)
   target_compile_options(uam_solver_tests PRIVATE -idirafter ${uam_gcc_include})
 endif()
-foreach(suite uam_solver_tests uam_reference_tests uam_driver_tests)
+foreach(suite uam_solver_tests uam_reference_tests uam_driver_tests uam_viewer_tests)
   gtest_discover_tests(${suite} DISCOVERY_TIMEOUT 60)
 endforeach()
 

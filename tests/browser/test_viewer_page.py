@@ -1,0 +1,291 @@
+"""`uam view`'s page in headless Chromium (Debian's chromium and chromium-driver, python3-selenium).
+
+The page is driven as a user drives it (pointer drags, keys, the scrubber) and read through its
+hook (window.uam) and the data attributes of what it draws, never from pixels. What it draws is
+checked against `uam eval` run as a separate process on the same poses.
+"""
+import json
+import math
+import os
+import signal
+import subprocess
+import time
+
+import pytest
+from selenium import webdriver
+from selenium.webdriver.chrome.service import Service
+from selenium.webdriver.common.action_chains import ActionChains
+from selenium.webdriver.common.by import By
+from selenium.webdriver.common.keys import Keys
+from selenium.webdriver.support.ui import WebDriverWait
+
+UAM = os.environ["UAM_BINARY"]
+ASSETS = os.environ["UAM_VIEWER_ASSETS"]
+AGREEMENT = 1e-9  # page's frames vs `uam eval`'s (both are the same doubles; JSON round trip)
+
+
+@pytest.fixture(scope="module")
+def server():
+    proc = subprocess.Popen([UAM, "view", "--port", "0", "--assets", ASSETS],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    first = proc.stdout.readline()
+    assert "serving http://127.0.0.1:" in first, first + proc.stderr.read()
+    url = first.split("serving ")[1].split(" ")[0]
+    yield url
+    # Ctrl-C stops the server cleanly: exit status 0 and its last word.
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=20)
+    assert proc.returncode == 0, err
+    assert "uam view: stopped" in out
+
+
+@pytest.fixture(scope="module")
+def browser():
+    options = webdriver.ChromeOptions()
+    options.binary_location = "/usr/bin/chromium"
+    for flag in ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                 "--no-first-run", "--disable-background-networking",
+                 "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage",
+                 "--window-size=1400,900"]:
+        options.add_argument(flag)
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=options)
+    driver.set_script_timeout(60)
+    yield driver
+    driver.quit()
+
+
+def settle(driver):
+    """Waits until the page has its answers for what it shows."""
+    WebDriverWait(driver, 30).until(
+        lambda d: d.execute_script("return !!(window.uam && window.uam.ready)"))
+    driver.execute_async_script(
+        "const done = arguments[arguments.length - 1];"
+        "window.uam.ready.then(() => window.uam.idle()).then(() => done(true));")
+
+
+def open_page(driver, url):
+    driver.get(url)
+    settle(driver)
+
+
+def config(driver):
+    return driver.execute_script("return window.uam.config")
+
+
+def results(driver):
+    return driver.execute_script("return window.uam.results()")
+
+
+def severe_logs(driver):
+    return [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
+
+
+def uam_eval(lines):
+    out = subprocess.run([UAM, "eval"], input=lines, capture_output=True, text=True, check=False)
+    return [json.loads(l) for l in out.stdout.splitlines()]
+
+
+def largest_difference(a, b):
+    """Largest |a - b| over nested lists of numbers of the same shape."""
+    if isinstance(a, (int, float)):
+        return abs(a - b)
+    assert len(a) == len(b)
+    return max((largest_difference(x, y) for x, y in zip(a, b)), default=0.0)
+
+
+def vertex(driver, pose, index):
+    return driver.find_element(
+        By.CSS_SELECTOR, f'#panels svg circle.vertex[data-pose="{pose}"][data-vertex="{index}"]')
+
+
+def test_page_loads_with_every_default_motion_and_no_console_errors(browser, server):
+    open_page(browser, server)
+    drawn = {e.get_attribute("data-method")
+             for e in browser.find_elements(By.CSS_SELECTOR, "#panels polygon.frame")}
+    assert drawn == set(config(browser)["methods"])
+    assert severe_logs(browser) == []
+
+
+def test_a_dragged_vertex_moves_by_the_pixels_and_the_drawing_matches_uam_eval(browser, server):
+    open_page(browser, server)
+    before = config(browser)["poses"]["2"][1][0]
+    ppu = browser.execute_script("return window.uam.views()[0].ppu")
+    ActionChains(browser).drag_and_drop_by_offset(vertex(browser, 1, 0), 40, -30).perform()
+    settle(browser)
+    after = config(browser)["poses"]["2"][1][0]
+    assert abs(after[0] - (before[0] + 40 / ppu)) < 1e-9 * (1 + abs(before[0]))
+    assert abs(after[1] - (before[1] + 30 / ppu)) < 1e-9 * (1 + abs(before[1]))
+
+    # The trails and frames the page drew are `uam eval`'s on the same poses.
+    lines = browser.execute_script("return window.uam.evalLines()")
+    answers = {a["id"]: a for a in uam_eval(lines)}
+    page = results(browser)
+    t = config(browser)["t"]
+    assert set(answers) == set(config(browser)["methods"])
+    for method, answer in answers.items():
+        assert answer["exists"], answer
+        assert largest_difference(page[method]["trail"]["frames"], answer["frames"]) < AGREEMENT
+        line = next(json.loads(l) for l in lines.splitlines() if json.loads(l)["id"] == method)
+        line["times"] = [t]
+        current = uam_eval(json.dumps(line) + "\n")[0]
+        assert largest_difference(page[method]["frame"]["vertices"], current["frames"][0]) < AGREEMENT
+
+    # The polylines on screen are those frames, to the 0.01 px the page writes.
+    view = browser.execute_script("const v = window.uam.views()[0];"
+                                  "return [v.center, v.ppu, v.width, v.height];")
+    (cx, cy), ppu, width, height = view
+    for method, answer in answers.items():
+        for index in range(3):
+            polyline = browser.find_element(
+                By.CSS_SELECTOR,
+                f'polyline.trail[data-method="{method}"][data-vertex="{index}"]')
+            points = [tuple(map(float, p.split(","))) for p in
+                      polyline.get_attribute("points").split()]
+            world = [[cx + (x - width / 2) / ppu, cy - (y - height / 2) / ppu] for x, y in points]
+            expected = [frame[index] for frame in answer["frames"]]
+            assert largest_difference(world, expected) < 0.006 / ppu
+    assert severe_logs(browser) == []
+
+
+def test_play_pause_and_scrub_change_t_as_shown(browser, server):
+    open_page(browser, server)
+    shown = lambda: float(browser.find_element(By.ID, "t-value").text)
+    play = browser.find_element(By.ID, "play")
+    start = config(browser)["t"]
+    play.click()
+    time.sleep(1.0)
+    play.click()  # pause
+    settle(browser)
+    paused = config(browser)["t"]
+    assert paused != start
+    assert abs(shown() - paused) < 1e-3
+    time.sleep(0.6)
+    assert config(browser)["t"] == paused
+
+    # The scrubber: a position of 250 of 1000 on [0, 1] is t = 0.25, and the frame is drawn there.
+    browser.execute_script(
+        "const s = document.getElementById('scrubber'); s.value = 250;"
+        "s.dispatchEvent(new Event('input'));")
+    settle(browser)
+    assert abs(config(browser)["t"] - 0.25) < 1e-12
+    assert abs(shown() - 0.25) < 1e-12
+    assert all(abs(r["frame"]["t"] - 0.25) < 1e-12 for r in results(browser).values())
+    # Keys step it: End is the end of the range, and a left arrow 0.01 before it.
+    body = browser.find_element(By.TAG_NAME, "body")
+    body.send_keys(Keys.END)
+    body.send_keys(Keys.ARROW_LEFT)
+    settle(browser)
+    assert abs(config(browser)["t"] - 0.99) < 1e-12
+    assert browser.find_element(By.ID, "scrubber").get_attribute("value") == "990"
+
+
+def test_space_shows_and_hides_the_help(browser, server):
+    open_page(browser, server)
+    help_box = browser.find_element(By.ID, "help")
+    assert not help_box.is_displayed()
+    browser.find_element(By.TAG_NAME, "body").send_keys(" ")
+    assert help_box.is_displayed()
+    assert "existence overlay" in help_box.text
+    browser.find_element(By.TAG_NAME, "body").send_keys(" ")
+    assert not help_box.is_displayed()
+
+
+def test_the_url_holds_the_configuration(browser, server):
+    open_page(browser, server)
+    ActionChains(browser).drag_and_drop_by_offset(vertex(browser, 2, 1), -25, 15).perform()
+    settle(browser)
+    time.sleep(0.7)  # the address is rewritten at most twice a second
+    moved = config(browser)["poses"]["2"]
+    url = browser.current_url
+    assert "#" in url
+    browser.get("about:blank")
+    open_page(browser, url)
+    assert config(browser)["poses"]["2"] == moved
+
+
+def test_a_motion_that_does_not_exist_says_why_where_it_would_be_drawn(browser, server):
+    # P1 is P0 mirrored: its relative motion has a negative eigenvalue, so no real SAM exists.
+    state = {"poses": {"2": [[[0, 0], [1, 0], [0, 1]], [[2, 1], [3, 1.5], [2.2, 2]],
+                             [[0, 0], [-1, 0], [0, 1]]]},
+             "methods": ["sam", "uam-mid"]}
+    open_page(browser, server + "#" + json.dumps(state).replace(" ", ""))
+    missing = browser.find_element(By.CSS_SELECTOR, 'text.missing[data-method="sam"]')
+    assert "no-real-solution" in missing.text
+    assert "eigenvalue" in missing.text
+    line = json.loads(browser.execute_script("return window.uam.evalLines()").splitlines()[0])
+    assert uam_eval(json.dumps(line) + "\n")[0]["reason"] == "no-real-solution"
+    assert severe_logs(browser) == []
+
+
+def test_dragging_a_vertex_maps_where_it_can_go(browser, server):
+    open_page(browser, server)
+    actions = ActionChains(browser)
+    actions.click_and_hold(vertex(browser, 1, 2)).move_by_offset(12, 8).perform()
+    settle(browser)
+    grid = browser.execute_script("return window.uam.existence()")
+    ActionChains(browser).release().perform()
+    settle(browser)
+    assert grid is not None and len(grid["cells"]) == grid["grid"]["nx"] * grid["grid"]["ny"]
+    assert grid["method"] == "uam-mid" and grid["drag"] == {"pose": 1, "vertex": 2}
+    assert browser.find_elements(By.CSS_SELECTOR, "#panels image.existence")
+    # The cell under the vertex says what `uam eval` says of the poses with the vertex at the
+    # cell's centre.
+    poses = config(browser)["poses"]["2"]
+    x, y = poses[1][2]
+    g = grid["grid"]
+    col = math.floor((x - g["x"][0]) / (g["x"][1] - g["x"][0]) * g["nx"])
+    row = math.floor((y - g["y"][0]) / (g["y"][1] - g["y"][0]) * g["ny"])
+    poses[1][2] = [g["x"][0] + (col + 0.5) * (g["x"][1] - g["x"][0]) / g["nx"],
+                   g["y"][0] + (row + 0.5) * (g["y"][1] - g["y"][0]) / g["ny"]]
+    answer = uam_eval(json.dumps({"method": "uam-mid", "poses": poses, "times": [0.5]}) + "\n")[0]
+    assert (grid["cells"][row * g["nx"] + col] == 0) == answer["exists"]
+
+
+def test_three_d_drags_a_vertex_in_the_view_plane(browser, server):
+    open_page(browser, server)
+    browser.find_element(By.TAG_NAME, "body").send_keys("d")
+    settle(browser)
+    assert config(browser)["dim"] == 3
+    frames = results(browser)["uam-mid"]["trail"]["frames"]
+    assert len(frames[0]) == 4 and len(frames[0][0]) == 3
+    before = config(browser)["poses"]["3"][0][3]
+    basis = browser.execute_script(
+        "const v = window.uam.views()[0]; return [v.right, v.up, v.forward, v.ppu];")
+    right, up, forward, ppu = basis
+    ActionChains(browser).drag_and_drop_by_offset(vertex(browser, 0, 3), 30, 20).perform()
+    settle(browser)
+    after = config(browser)["poses"]["3"][0][3]
+    delta = [a - b for a, b in zip(after, before)]
+    dot = lambda a, b: sum(x * y for x, y in zip(a, b))
+    assert abs(dot(delta, forward)) < 1e-9
+    assert abs(dot(delta, right) - 30 / ppu) < 1e-9
+    assert abs(dot(delta, up) + 20 / ppu) < 1e-9
+    lines = browser.execute_script("return window.uam.evalLines()")
+    answers = {a["id"]: a for a in uam_eval(lines)}
+    page = results(browser)
+    for method, answer in answers.items():
+        if answer["exists"]:
+            assert largest_difference(page[method]["trail"]["frames"], answer["frames"]) < AGREEMENT
+    assert severe_logs(browser) == []
+
+
+def test_dragging_a_key_time_moves_the_middle_pose_of_uam_mid(browser, server):
+    open_page(browser, server)
+    marker = browser.find_element(By.CSS_SELECTOR, "#key-times path.inner")
+    ActionChains(browser).drag_and_drop_by_offset(marker, -60, 0).perform()
+    settle(browser)
+    keys = config(browser)["keyTimes"]
+    assert keys is not None and 0 < keys[1] < 0.5
+    line = next(json.loads(l) for l in
+                browser.execute_script("return window.uam.evalLines()").splitlines()
+                if json.loads(l)["id"] == "uam-mid")
+    assert line["key_times"] == keys
+    answer = uam_eval(json.dumps(line) + "\n")[0]
+    assert largest_difference(results(browser)["uam-mid"]["trail"]["frames"],
+                              answer["frames"]) < AGREEMENT
+    # The motion meets its middle pose at the new key time.
+    line["times"] = [keys[1]]
+    at = uam_eval(json.dumps(line) + "\n")[0]["frames"][0]
+    assert largest_difference(at, config(browser)["poses"]["2"][1]) < 1e-9
+    assert severe_logs(browser) == []

@@ -1,0 +1,42 @@
+// The JSON API of `uam view` (docs/viewer.md), apart from HTTP: each function takes a request
+// body and answers it. The body of every endpoint but /api/eval is one `uam eval` line (read as
+// `uam eval` reads it, experiments/eval_case.hpp) with the endpoint's own fields beside it.
+//   /api/eval       lines of `uam eval` -> its answers, the same bytes (application/x-ndjson)
+//   /api/state      F, F', F'' at the line's times -> vertices, their velocities and
+//                   accelerations, and the local acceleration F^-1 F''
+//   /api/existence  + "drag": {"pose": i, "vertex": j}, "grid": {"x": [lo, hi], "y": [lo, hi],
+//                   "nx": n, "ny": m} (+ in 3D "plane": {"origin", "u", "v"}) -> whether the
+//                   motion exists with that vertex moved to each cell's centre
+//   /api/measures   the measures of `uam compare` (analysis/measures.hpp) of the line's motion
+//   /api/methods    the methods and how many poses each takes
+#pragma once
+
+#include <chrono>
+#include <string>
+
+namespace uam::viewer {
+
+using Clock = std::chrono::steady_clock;
+
+struct ApiAnswer {
+  int status = 200;  // 200, 400 (invalid input), 503 (past the deadline)
+  std::string content_type = "application/json";
+  std::string body;
+};
+
+/// Largest existence grid, cells per axis: 256 x 256 solves stay well inside a second for the
+/// closed forms, and finer than the pixels the overlay is drawn with.
+inline constexpr int kMaxGridCells = 256;
+/// Largest number of measure samples per smooth piece a request may ask for (the default is
+/// kDefaultSamplesPerPiece); the measures' cost is linear in it.
+inline constexpr int kMaxMeasureSamples = 5000;
+/// Lines of /api/eval answered between two looks at the deadline: a few milliseconds of work.
+inline constexpr std::size_t kEvalLinesPerDeadlineCheck = 64;
+
+ApiAnswer answer_eval(const std::string& body, Clock::time_point deadline);
+ApiAnswer answer_state(const std::string& body, Clock::time_point deadline);
+ApiAnswer answer_existence(const std::string& body, Clock::time_point deadline);
+ApiAnswer answer_measures(const std::string& body, Clock::time_point deadline);
+ApiAnswer answer_methods();
+
+}  // namespace uam::viewer
