@@ -104,6 +104,36 @@ def test_page_loads_with_every_default_motion_and_no_console_errors(browser, ser
     drawn = {e.get_attribute("data-method")
              for e in browser.find_elements(By.CSS_SELECTOR, "#panels polygon.frame")}
     assert drawn == set(config(browser)["methods"])
+    # The readout: K(t) is constant along each of the default motions (SAM and UAMs), and the
+    # measures of `uam compare` agree.
+    page = results(browser)
+    for method in config(browser)["methods"]:
+        spread = browser.find_element(By.CSS_SELECTOR, f'.spread[data-method="{method}"]')
+        k = page[method]["state"]["local_acceleration"]
+        assert float(spread.get_attribute("data-spread")) < 1e-9 * (1 + max(map(abs, sum(k, []))))
+        measures = page[method]["measures"]
+        assert measures["exists"]
+        assert measures["local_acceleration_deviation_max"] < \
+            1e-8 * (1 + measures["local_acceleration_mean_norm"])
+        assert browser.find_elements(By.CSS_SELECTOR, f'tr.measures[data-method="{method}"]')
+    assert severe_logs(browser) == []
+
+
+def test_t_outside_the_poses_extends_the_closed_forms_and_not_the_blends(browser, server):
+    state = {"methods": ["uam-mid", "lerp"], "range": [-0.5, 1.5], "t": 1.3}
+    open_page(browser, server + "#" + json.dumps(state).replace(" ", ""))
+    page = results(browser)
+    assert page["uam-mid"]["frame"]["t"] == 1.3
+    lines = [json.loads(l) for l in browser.execute_script("return window.uam.evalLines()").splitlines()]
+    uam_mid = next(l for l in lines if l["id"] == "uam-mid")
+    assert uam_mid["times"][0] == -0.5 and uam_mid["times"][-1] == 1.5
+    lerp = next(l for l in lines if l["id"] == "lerp")
+    assert lerp["times"][0] == 0 and lerp["times"][-1] == 1
+    uam_mid["times"] = [1.3]
+    answer = uam_eval(json.dumps(uam_mid) + "\n")[0]
+    assert largest_difference(page["uam-mid"]["frame"]["vertices"], answer["frames"][0]) < AGREEMENT
+    missing = browser.find_element(By.CSS_SELECTOR, 'text.missing[data-method="lerp"]')
+    assert "defined on [0, 1] only" in missing.text
     assert severe_logs(browser) == []
 
 
@@ -117,16 +147,21 @@ def test_a_dragged_vertex_moves_by_the_pixels_and_the_drawing_matches_uam_eval(b
     assert abs(after[0] - (before[0] + 40 / ppu)) < 1e-9 * (1 + abs(before[0]))
     assert abs(after[1] - (before[1] + 30 / ppu)) < 1e-9 * (1 + abs(before[1]))
 
-    # The trails and frames the page drew are `uam eval`'s on the same poses.
-    lines = browser.execute_script("return window.uam.evalLines()")
-    answers = {a["id"]: a for a in uam_eval(lines)}
+    # The trails and frames the page drew are `uam eval`'s on the poses it holds (lines made
+    # here, not by the page: two-pose methods take P0 and P2, uam-mid all three).
     page = results(browser)
     t = config(browser)["t"]
-    assert set(answers) == set(config(browser)["methods"])
-    for method, answer in answers.items():
+    poses = config(browser)["poses"]["2"]
+    answers = {}
+    for method in config(browser)["methods"]:
+        line = {"id": method, "method": method,
+                "poses": poses if method == "uam-mid" else [poses[0], poses[2]]}
+        line["times"] = page[method]["trail"]["times"]
+        assert line["times"][0] == 0 and line["times"][-1] == 1 and len(line["times"]) > 100
+        answer = uam_eval(json.dumps(line) + "\n")[0]
         assert answer["exists"], answer
         assert largest_difference(page[method]["trail"]["frames"], answer["frames"]) < AGREEMENT
-        line = next(json.loads(l) for l in lines.splitlines() if json.loads(l)["id"] == method)
+        answers[method] = answer
         line["times"] = [t]
         current = uam_eval(json.dumps(line) + "\n")[0]
         assert largest_difference(page[method]["frame"]["vertices"], current["frames"][0]) < AGREEMENT

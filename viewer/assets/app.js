@@ -87,6 +87,15 @@ async function fetchAnswers(what) {
         if (a.exists) r.trail = { times, frames: a.frames };
         else r.failure = a;
       }));
+      // The measures of `uam compare`, once the drag is over (they take longer than a frame).
+      if (!app.drag) {
+        jobs.push(api.measures({ ...line, times: [] }).then((m) => {
+          r.measures = m.exists ? m : null;
+        }));
+      } else {
+        r.measures = old.measures;
+        r.measuresStale = true;
+      }
       const rt = readoutTimes(kind);
       if (rt.length > 0)
         jobs.push(api.state({ ...line, times: rt }).then((s) => {
@@ -339,7 +348,26 @@ function readoutHtml() {
       out += `<div class="spread" data-method="${k.name}" data-spread="${spread}">spread ${spread.toExponential(2)}</div>`;
     }
   }
+  out += measuresHtml();
   return out;
+}
+
+// uam compare's measures of each shown motion over [0, 1] (analysis/measures.hpp).
+function measuresHtml() {
+  const rows = shown()
+    .map((k) => [k, (app.results[k.name] || {}).measures])
+    .filter(([, m]) => m);
+  if (rows.length === 0) return "";
+  const stale = shown().some((k) => (app.results[k.name] || {}).measuresStale);
+  let out = `<h3>Measures over [0, 1]${stale ? " (before the drag)" : ""}</h3>`;
+  out += "<table><tr><td>method</td><td>|dK|max</td><td>&#8747;|W'|</td><td>arc</td><td>cusps</td><td>flips</td></tr>";
+  for (const [k, m] of rows) {
+    const arc = m.vertices.reduce((s, v) => s + v.arc_length, 0);
+    const cusps = m.vertices.reduce((s, v) => s + v.cusps, 0);
+    const unsteady = typeof m.unsteadiness_integral === "number" ? fmt(m.unsteadiness_integral) : m.unsteadiness_integral;
+    out += `<tr class="measures" data-method="${k.name}"><td style="color:${METHOD_COLOURS[k.name]}">${k.name}</td><td>${fmt(m.local_acceleration_deviation_max)}</td><td>${unsteady}</td><td>${fmt(arc)}</td><td>${cusps}</td><td>${m.volume_sign_changes}</td></tr>`;
+  }
+  return out + "</table><p>|dK|max: largest |K(t) - mean K|; &#8747;|W'|: unsteadiness; arc: summed over the vertices; flips: sign changes of the area (volume).</p>";
 }
 
 function render() {
@@ -606,8 +634,9 @@ function attachPointer(svg) {
     refresh();
   });
   const end = () => {
-    if (app.drag && !["pan", "orbit"].includes(app.drag.kind)) refresh();
+    const moved = app.drag && !["pan", "orbit"].includes(app.drag.kind);
     app.drag = null;
+    if (moved) refresh();
   };
   svg.addEventListener("pointerup", end);
   svg.addEventListener("pointercancel", end);
