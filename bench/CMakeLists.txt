@@ -2,9 +2,10 @@
 find_package(benchmark QUIET)
 uam_require(benchmark_FOUND libbenchmark-dev)
 add_executable(uam_bench bench_batch.cpp bench_closed_form.cpp bench_eval.cpp bench_key_times.cpp
-                         bench_references.cpp
+                         bench_references.cpp bench_viewer.cpp
                          inputs.cpp)
 target_link_libraries(uam_bench PRIVATE uam_testing uam_parallel uam::reference uam_experiments
+                                        uam_viewer PkgConfig::HTTPLIB
                                         benchmark::benchmark
                                         uam_warnings)
 set_target_properties(uam_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -96,6 +96,12 @@ int main(int argc, char** argv) {
       "x", 3, false);
   row("uam eval cases/s, all cores / JSON reader on one core",
       ns("eval-line/json") / (ns("run-eval") / 4096.0), "x", 4, true);
+  // uam view (bench_viewer.cpp): the page's trail request over HTTP against answering it in
+  // process, and a drag frame (trails and a 64 x 48 existence grid) against a 60 Hz frame.
+  row("uam view trails (3 motions x 121 frames): HTTP / in process",
+      ns("viewer-trails/http") / ns("viewer-trails/direct"), "x", 3, false);
+  row("uam view drag frame: trails + 64 x 48 existence over HTTP",
+      (ns("viewer-trails/http") + ns("viewer-existence/http")) / 1e6, " ms", 16.7, false);
   for (int m = 0; m < 3; ++m)
     row(std::string("3D / 2D solve, ") + methods[m],
         ns("solve/3d/" + std::to_string(m) + "/0") / ns("solve/2d/" + std::to_string(m) + "/0"),

@@ -121,12 +121,15 @@ bool Server::bind(std::string* error) {
                                                  : "the request was refused";
     res.set_content(std::to_string(res.status) + " " + what + "\n", "text/plain; charset=utf-8");
   });
-  // SO_REUSEADDR only: httplib's default also sets SO_REUSEPORT, with which a second server on
-  // the same port would bind too, and silently share the first one's requests.
+  // SO_REUSEADDR, not httplib's default SO_REUSEPORT too, with which a second server on the
+  // same port would bind as well and silently share the first one's requests.
   s.http.set_socket_options([](socket_t sock) {
     int yes = 1;
     ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
   });
+  // Answers go out as soon as they are written: with Nagle's algorithm an answer's last
+  // segment waits for the client's delayed acknowledgement (~40 ms a request on loopback).
+  s.http.set_tcp_nodelay(true);
   s.http.set_payload_max_length(s.options.max_body_bytes);
   // A client that stops sending or reading is dropped after this long (the computing time of a
   // request is bounded by request_seconds, above).
