@@ -4,6 +4,7 @@ The page is driven as a user drives it (pointer drags, keys, the scrubber) and r
 hook (window.uam) and the data attributes of what it draws, never from pixels. What it draws is
 checked against `uam eval` run as a separate process on the same poses.
 """
+import base64
 import json
 import math
 import os
@@ -323,4 +324,78 @@ def test_dragging_a_key_time_moves_the_middle_pose_of_uam_mid(browser, server):
     line["times"] = [keys[1]]
     at = uam_eval(json.dumps(line) + "\n")[0]["frames"][0]
     assert largest_difference(at, config(browser)["poses"]["2"][1]) < 1e-9
+    assert severe_logs(browser) == []
+
+
+def centroid(pose):
+    return [sum(p[k] for p in pose) / len(pose) for k in range(len(pose[0]))]
+
+
+def distances(pose):
+    return [math.dist(pose[i], pose[j]) for i in range(len(pose)) for j in range(i)]
+
+
+def handle(driver, kind, pose):
+    return driver.find_element(By.CSS_SELECTOR, f'#panels svg .handle.{kind}[data-pose="{pose}"]')
+
+
+def test_the_handles_move_turn_and_scale_a_whole_pose(browser, server):
+    open_page(browser, server)
+    ppu = browser.execute_script("return window.uam.views()[0].ppu")
+    before = config(browser)["poses"]["2"][2]
+    ActionChains(browser).drag_and_drop_by_offset(handle(browser, "translate", 2), 20, 10).perform()
+    settle(browser)
+    moved = config(browser)["poses"]["2"][2]
+    for p, q in zip(before, moved):
+        assert abs(q[0] - p[0] - 20 / ppu) < 1e-9 and abs(q[1] - p[1] + 10 / ppu) < 1e-9
+    # The circle turns the pose about its centroid: a rigid turn, the centroid fixed.
+    ActionChains(browser).drag_and_drop_by_offset(handle(browser, "rotate", 2), 25, 20).perform()
+    settle(browser)
+    turned = config(browser)["poses"]["2"][2]
+    assert largest_difference(centroid(turned), centroid(moved)) < 1e-9
+    assert largest_difference(distances(turned), distances(moved)) < 1e-9
+    assert largest_difference(turned, moved) > 1e-3
+    # The diamond scales it about its centroid: every distance by one factor.
+    ActionChains(browser).drag_and_drop_by_offset(handle(browser, "scale", 2), 15, 0).perform()
+    settle(browser)
+    scaled = config(browser)["poses"]["2"][2]
+    assert largest_difference(centroid(scaled), centroid(turned)) < 1e-9
+    ratios = [a / b for a, b in zip(distances(scaled), distances(turned))]
+    assert max(ratios) - min(ratios) < 1e-9 and ratios[0] > 1.05
+    assert severe_logs(browser) == []
+
+
+def test_added_poses_give_polyuam_and_uam_spline_as_uam_eval_does(browser, server):
+    state = {"methods": ["polyuam", "polysam", "uam-spline"]}
+    open_page(browser, server + "#" + json.dumps(state).replace(" ", ""))
+    missing = browser.find_element(By.CSS_SELECTOR, 'text.missing[data-method="polyuam"]')
+    assert "at least 4 poses" in missing.text
+    body = browser.find_element(By.TAG_NAME, "body")
+    body.send_keys("a")
+    body.send_keys("a")
+    settle(browser)
+    poses = config(browser)["poses"]["2"]
+    assert len(poses) == 5
+    page = results(browser)
+    for method in state["methods"]:
+        line = {"method": method, "poses": poses, "times": page[method]["trail"]["times"]}
+        answer = uam_eval(json.dumps(line) + "\n")[0]
+        assert answer["exists"], answer
+        assert largest_difference(page[method]["trail"]["frames"], answer["frames"]) < AGREEMENT
+    body.send_keys("r")
+    settle(browser)
+    assert len(config(browser)["poses"]["2"]) == 4
+    assert severe_logs(browser) == []
+
+
+def test_the_view_exports_as_svg_and_png(browser, server):
+    open_page(browser, server)
+    svg = browser.execute_script("return window.uam.svg()")
+    assert svg.startswith("<svg") and 'xmlns="http://www.w3.org/2000/svg"' in svg
+    assert svg.count("<polyline") == 3 * len(config(browser)["methods"])
+    png = browser.execute_async_script(
+        "const done = arguments[arguments.length - 1]; window.uam.png().then(done);")
+    assert png.startswith("data:image/png;base64,")
+    data = base64.b64decode(png.split(",", 1)[1])
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 5000
     assert severe_logs(browser) == []

@@ -256,7 +256,7 @@ function handlesSvg(view, p, i) {
   const [cx, cy] = view.toScreen(c);
   out += `<rect class="handle translate" data-pose="${i}" x="${cx - 5}" y="${cy - 5}" width="10" height="10" fill="#444"/>`;
   if (dim === 2) {
-    out += `<circle class="handle rotate" data-pose="${i}" cx="${cx}" cy="${cy - 28}" r="5" fill="none" stroke="#444" stroke-width="2"/>`;
+    out += `<circle class="handle rotate" data-pose="${i}" cx="${cx}" cy="${cy - 28}" r="5" fill="none" stroke="#444" stroke-width="2" pointer-events="all"/>`;
     out += `<path class="handle scale" data-pose="${i}" d="M ${cx + 28} ${cy - 6} l 6 6 l -6 6 l -6 -6 z" fill="#444"/>`;
   }
   out += `<text x="${cx + 8}" y="${cy + 16}" font-size="12" fill="#333">P${i} (t = ${fmt(keyTimes(app.config)[i])})</text>`;
@@ -499,20 +499,30 @@ function svgText() {
   return new XMLSerializer().serializeToString(clone);
 }
 
-function exportPng() {
+// The first panel as PNG (a Blob): its SVG drawn on a white canvas of the panel's size.
+function pngBlob() {
   const svg = $("panels").children[0];
-  const image = new Image();
-  image.onload = () => {
-    const canvas = document.createElement("canvas");
-    canvas.width = svg.clientWidth;
-    canvas.height = svg.clientHeight;
-    const ctx = canvas.getContext("2d");
-    ctx.fillStyle = "white";
-    ctx.fillRect(0, 0, canvas.width, canvas.height);
-    ctx.drawImage(image, 0, 0);
-    canvas.toBlob((blob) => download("uam-view.png", "image/png", blob));
-  };
-  image.src = "data:image/svg+xml;charset=utf-8," + encodeURIComponent(svgText());
+  return new Promise((resolve, reject) => {
+    const image = new Image();
+    image.onload = () => {
+      const canvas = document.createElement("canvas");
+      canvas.width = svg.clientWidth;
+      canvas.height = svg.clientHeight;
+      const ctx = canvas.getContext("2d");
+      ctx.fillStyle = "white";
+      ctx.fillRect(0, 0, canvas.width, canvas.height);
+      ctx.drawImage(image, 0, 0);
+      canvas.toBlob(resolve, "image/png");
+    };
+    image.onerror = () => reject(new Error("the view could not be drawn as PNG"));
+    image.src = "data:image/svg+xml;charset=utf-8," + encodeURIComponent(svgText());
+  });
+}
+
+function exportPng() {
+  pngBlob()
+    .then((blob) => download("uam-view.png", "image/png", blob))
+    .catch((e) => setStatus(e.message));
 }
 
 const KEYS = [
@@ -747,6 +757,12 @@ window.uam = {
   arrowScales: () => app.arrowScales,
   evalLines: evalLinesText,
   svg: svgText,
+  // The PNG export's bytes, base64 (for tests: the file the G key downloads).
+  png: () => pngBlob().then((blob) => new Promise((resolve) => {
+    const reader = new FileReader();
+    reader.onload = () => resolve(reader.result);
+    reader.readAsDataURL(blob);
+  })),
   setT,
   idle,
   get playing() { return app.playing; },
