@@ -1,7 +1,9 @@
 #include "solver/uam_spline.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "solver/cosh_sinh_series.hpp"
 #include "solver/key_times.hpp"
@@ -241,37 +243,13 @@ std::optional<std::vector<Hom<D>>> continue_from(const std::vector<Hom<D>>& star
   return k;
 }
 
-}  // namespace
-
+// The accelerations K_i (real time) of the spline through `poses` (frames `frames`) at
+// `key_times`, and the Gauss-Newton steps taken, or nothing when no start converges.
 template <int D>
-Result<UamSpline<D>> solve_uam_spline(const std::vector<Vertices<D>>& poses,
-                                      std::vector<double> key_times) {
-  const int count = static_cast<int>(poses.size());
-  if (count < 2)
-    return Failure{Reason::kInvalidInput,
-                   "uam-spline takes at least 2 poses, not " + std::to_string(count)};
-  if (key_times.empty())
-    for (int i = 0; i < count; ++i) key_times.push_back(double(i) / (count - 1));
-  if (static_cast<int>(key_times.size()) != count)
-    return Failure{Reason::kInvalidInput, "uam-spline takes one key time per pose"};
-  for (int i = 0; i < count; ++i) {
-    const auto u = static_cast<std::size_t>(i);
-    if (!std::isfinite(key_times[u]) || (i > 0 && !(key_times[u] - key_times[u - 1] > 0.0)))
-      return Failure{Reason::kInvalidInput,
-                     "the key times of uam-spline must be finite and increase"};
-  }
-  std::vector<Hom<D>> frames;
-  for (int i = 0; i < count; ++i) {
-    auto f = world_from_local<D>(poses[static_cast<std::size_t>(i)], "pose " + std::to_string(i));
-    if (!f) return f.failure();
-    frames.push_back(*f);
-  }
-  const int n = count - 1;
-  if (n == 1) {  // no join: the steady UAM through both poses
-    auto sam = solve_closed_form<D>(Method::kSam, poses);
-    if (!sam) return sam.failure();
-    return UamSpline<D>(std::move(key_times), {std::move(*sam)}, 0);
-  }
+std::optional<std::pair<std::vector<Hom<D>>, int>> find_accelerations(
+    const std::vector<Vertices<D>>& poses, const std::vector<Hom<D>>& frames,
+    const std::vector<double>& key_times) {
+  const int n = static_cast<int>(poses.size()) - 1;
   Problem<D> pb;
   for (int i = 0; i < n; ++i) {
     const auto u = static_cast<std::size_t>(i);
@@ -330,12 +308,78 @@ Result<UamSpline<D>> solve_uam_spline(const std::vector<Vertices<D>>& poses,
       break;
   }
   if (!k) k = continue_from<D>(from_sam, pb, &iterations);
-  if (!k)
+  if (!k) return std::nullopt;
+  return std::make_pair(std::move(*k), iterations);
+}
+
+}  // namespace
+
+template <int D>
+Result<UamSpline<D>> solve_uam_spline(const std::vector<Vertices<D>>& poses,
+                                      std::vector<double> key_times) {
+  const int count = static_cast<int>(poses.size());
+  if (count < 2)
+    return Failure{Reason::kInvalidInput,
+                   "uam-spline takes at least 2 poses, not " + std::to_string(count)};
+  if (key_times.empty())
+    for (int i = 0; i < count; ++i) key_times.push_back(double(i) / (count - 1));
+  if (static_cast<int>(key_times.size()) != count)
+    return Failure{Reason::kInvalidInput, "uam-spline takes one key time per pose"};
+  for (int i = 0; i < count; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    if (!std::isfinite(key_times[u]) || (i > 0 && !(key_times[u] - key_times[u - 1] > 0.0)))
+      return Failure{Reason::kInvalidInput,
+                     "the key times of uam-spline must be finite and increase"};
+  }
+  std::vector<Hom<D>> frames;
+  for (int i = 0; i < count; ++i) {
+    auto f = world_from_local<D>(poses[static_cast<std::size_t>(i)], "pose " + std::to_string(i));
+    if (!f) return f.failure();
+    frames.push_back(*f);
+  }
+  const int n = count - 1;
+  if (n == 1) {  // no join: the steady UAM through both poses
+    auto sam = solve_closed_form<D>(Method::kSam, poses);
+    if (!sam) return sam.failure();
+    return UamSpline<D>(std::move(key_times), {std::move(*sam)}, 0);
+  }
+  // Time reversal maps the problem to itself with the pieces in reverse order and each K_i
+  // unchanged (docs/math.md, "UAM splines"), but the starts and their convergence are not
+  // symmetric. So the K_i are searched for in a fixed orientation of the poses, the one of the
+  // two that comes first in lexicographic order, then in the other if that finds none: poses
+  // and their reversal (at key times -t_N-1 < ... < -t_0, whose gaps are the same doubles) run
+  // the same computation and give the same K_i.
+  const bool backwards = std::lexicographical_compare(
+      poses.rbegin(), poses.rend(), poses.begin(), poses.end(),
+      [](const Vertices<D>& a, const Vertices<D>& b) {
+        return std::lexicographical_compare(a.data(), a.data() + a.size(), b.data(),
+                                            b.data() + b.size());
+      });
+  const auto search = [&](bool reversed) {
+    if (!reversed) return find_accelerations<D>(poses, frames, key_times);
+    std::vector<double> keys;
+    for (auto t = key_times.rbegin(); t != key_times.rend(); ++t) keys.push_back(-*t);
+    auto found = find_accelerations<D>({poses.rbegin(), poses.rend()},
+                                       {frames.rbegin(), frames.rend()}, keys);
+    if (found) std::reverse(found->first.begin(), found->first.end());
+    return found;
+  };
+  auto found = search(backwards);
+  if (!found) found = search(!backwards);
+  if (!found)
     return Failure{Reason::kNoRealSolution,
                    "no real C1 UAM spline through the poses was found: Gauss-Newton on the "
                    "piece accelerations converged from none of its starts (the triples' UAMs "
                    "at key times, and the pieces' SAMs), nor along the homotopy that closes "
-                   "the SAMs' velocity gaps"};
+                   "the SAMs' velocity gaps, in either time direction"};
+  const std::vector<Hom<D>>& k = found->first;
+  const int iterations = found->second;
+  Problem<D> pb;
+  for (int i = 0; i < n; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    pb.h.push_back(key_times[u + 1] - key_times[u]);
+    pb.g.push_back(relative_motion<D>(frames[u], frames[u + 1]));
+  }
 
   // The pieces, with W from the closed form's own C(1) and S(1), checked at their poses.
   std::vector<ClosedFormMotion<D>> pieces;
@@ -345,7 +389,7 @@ Result<UamSpline<D>> solve_uam_spline(const std::vector<Vertices<D>>& poses,
   int worst = 0;
   for (int i = 0; i < n; ++i) {
     const auto u = static_cast<std::size_t>(i);
-    const Hom<D> k_hat = pb.h[u] * pb.h[u] * (*k)[u];
+    const Hom<D> k_hat = pb.h[u] * pb.h[u] * k[u];
     const auto unit = ClosedFormMotion<D>::accelerated(Hom<D>::Identity(), k_hat, Hom<D>::Zero());
     const Eigen::FullPivLU<Hom<D>> s1(unit.sinhc_part(1.0));
     if (!s1.isInvertible())

@@ -215,11 +215,13 @@ TEST(UamSpline, CommutesWithWorldAffineMapsIn3D) {
   check_affine_invariance<3>(testing::test_seed() + 406);
 }
 
-// Reversal: the poses in reverse order at key times -t_N-1 < ... < -t_0 give F(-t).
+// Reversal: the poses in reverse order at key times -t_N-1 < ... < -t_0 give F(-t), and one is
+// found exactly when the other is.
 template <int D>
 void check_reversal(unsigned seed) {
   sampling::ConfigurationSampler<D> sampler(seed);
   int compared = 0;
+  double worst_of_all = 0.0;
   for (int c = 0; c < samples(); ++c) {
     const Generic<D> g = generic_poses<D>(sampler, 6);
     std::vector<Vertices<D>> back(g.poses.rbegin(), g.poses.rend());
@@ -236,7 +238,10 @@ void check_reversal(unsigned seed) {
       worst = std::max(worst, frame_gap<D>(a->pose(t), b->pose(-t), scale));
     }
     EXPECT_LT(worst, 1e-10) << "D " << D << " case " << c;
+    worst_of_all = std::max(worst_of_all, worst);
   }
+  std::cout << "[uam-spline reversal] D=" << D << ": " << compared << " of " << samples()
+            << " solved both ways, frames apart by at most " << worst_of_all << " of the scale\n";
   EXPECT_GE(compared, 0.9 * samples());
 }
 
