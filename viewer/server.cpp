@@ -86,7 +86,7 @@ bool Server::bind(std::string* error) {
     return false;
   }
   const auto limit = std::chrono::duration<double>(s.options.request_seconds);
-  const auto api = [&s, limit](ApiAnswer (*answer)(const std::string&, Clock::time_point)) {
+  const auto api = [limit](ApiAnswer (*answer)(const std::string&, Clock::time_point)) {
     return [answer, limit](const httplib::Request& req, httplib::Response& res) {
       const ApiAnswer a =
           answer(req.body, Clock::now() + std::chrono::duration_cast<Clock::duration>(limit));
