@@ -151,61 +151,6 @@ Result<ClosedFormMotion<D>> solve_uam_at_tau(const std::vector<Vertices<D>>& pos
   const FrameInverse<D> inv0 = inverse_of<D>(frames[0]);
   const Hom<D> ga = relative_motion<D>(inv0, frames[1]), gb = relative_motion<D>(inv0, frames[2]);
 
-  // The branches tried, in order (docs/math.md, "Key times"): from the closed form at
-  // tau = 1/2 along tau, then along the intermediate pose at tau from that motion's own pose
-  // there to Ga; then, along the intermediate pose likewise, from the UAM from rest and from the
-  // SAM through the first and last poses (which need no tau = 1/2 motion to exist). The first
-  // branch that reaches the poses is the one returned.
-  std::ostringstream tried;
-  std::optional<Hom<D>> found;
-  auto along_pose = [&](const ClosedFormMotion<D>& from, const char* name) {
-    if (found) return;
-    const Hom<D> on_it = from.relative_pose(tau);
-    double reached = 0.0;
-    found = continue_path<D>(
-        from.local_acceleration(),
-        [&](double p) {
-          return Stop<D>{tau, Hom<D>((1.0 - p) * on_it + p * ga)};
-        },
-        gb, &reached);
-    if (!found)
-      tried << "; from the " << name << " along the intermediate pose, to " << reached
-            << " of the way";
-  };
-  if (half) {
-    double reached = 0.0;
-    found = continue_path<D>(
-        half->local_acceleration(),
-        [&](double p) {
-          return Stop<D>{0.5 + p * (tau - 0.5), ga};
-        },
-        gb, &reached);
-    if (!found)
-      tried << "; from the closed form at tau = 1/2 along tau, to tau = "
-            << 0.5 + reached * (tau - 0.5);
-    along_pose(*half, "closed form at tau = 1/2");
-  } else {
-    tried << "; none from tau = 1/2 (" << half.failure().message << ")";
-  }
-  const std::vector<Vertices<D>> ends = {poses[0], poses[2]};
-  for (const auto& [method, name] :
-       {std::pair{Method::kUamRest, "UAM from rest through the first and last poses"},
-        std::pair{Method::kSam, "SAM through the first and last poses"}}) {
-    if (found) break;
-    const auto start = solve_closed_form<D>(method, ends);
-    if (start)
-      along_pose(*start, name);
-    else
-      tried << "; none from the " << name << " (it does not exist)";
-  }
-  if (!found) {
-    std::ostringstream msg;
-    msg << "no real UAM meets the poses at tau = " << tau
-        << " on the branches continued from known motions (Newton's method finds no solution"
-        << " beyond where each ends, where two real solutions meet)" << tried.str();
-    return Failure{Reason::kNoRealSolution, msg.str()};
-  }
-  const Hom<D> k = *found;
   // The motion of K, with V and F taken from the closed form's own C and S; then Newton steps
   // on that F (the series and the closed form round differently, by up to hundreds of eps),
   // keeping the K whose motion misses its poses least.
@@ -219,24 +164,99 @@ Result<ClosedFormMotion<D>> solve_uam_at_tau(const std::vector<Vertices<D>>& pos
     if (!v.allFinite() || !f->allFinite()) return std::nullopt;
     return ClosedFormMotion<D>::accelerated(frames[0], kk, v);
   };
-  Hom<D> f, best_k = k;
-  std::optional<ClosedFormMotion<D>> motion = motion_of(k, &f);
-  double miss = motion ? pose_miss<D>(*motion, poses, tau) : HUGE_VAL;
-  for (int step = 0; step < thresholds::kKeyTimePolishSteps && motion &&
-                     miss > thresholds::kPoseResidual * thresholds::kEps;
-       ++step) {
-    const Residual<D> r = residual<D>(best_k, tau, ga, gb);
-    if (!r.ok) break;
-    const auto lu = jacobian<D>(best_k, tau, r.v).fullPivLu();
-    if (!lu.isInvertible()) break;
-    const Hom<D> polished = best_k - matrix_of<D>(lu.solve(unknowns_of<D>(f)));
-    Hom<D> polished_f;
-    auto candidate = motion_of(polished, &polished_f);
-    if (!candidate) break;
-    const double candidate_miss = pose_miss<D>(*candidate, poses, tau);
-    if (!(candidate_miss < miss)) break;
-    motion = std::move(candidate), miss = candidate_miss, best_k = polished, f = polished_f;
+  struct Polished {
+    std::optional<ClosedFormMotion<D>> motion;
+    double miss = HUGE_VAL;
+  };
+  auto polish = [&](const Hom<D>& k) {
+    Hom<D> f, best_k = k;
+    Polished p{motion_of(k, &f)};
+    if (p.motion) p.miss = pose_miss<D>(*p.motion, poses, tau);
+    for (int step = 0; step < thresholds::kKeyTimePolishSteps && p.motion &&
+                       p.miss > thresholds::kPoseResidual * thresholds::kEps;
+         ++step) {
+      const Residual<D> r = residual<D>(best_k, tau, ga, gb);
+      if (!r.ok) break;
+      const auto lu = jacobian<D>(best_k, tau, r.v).fullPivLu();
+      if (!lu.isInvertible()) break;
+      const Hom<D> polished = best_k - matrix_of<D>(lu.solve(unknowns_of<D>(f)));
+      Hom<D> polished_f;
+      auto candidate = motion_of(polished, &polished_f);
+      if (!candidate) break;
+      const double candidate_miss = pose_miss<D>(*candidate, poses, tau);
+      if (!(candidate_miss < p.miss)) break;
+      p.motion = std::move(candidate), p.miss = candidate_miss, best_k = polished, f = polished_f;
+    }
+    return p;
+  };
+
+  // The branches tried, in order (docs/math.md, "Key times"): from the closed form at
+  // tau = 1/2 along tau, then along the intermediate pose at tau from that motion's own pose
+  // there to Ga; then, along the intermediate pose likewise, from the UAM from rest and from the
+  // SAM through the first and last poses (which need no tau = 1/2 motion to exist). The first
+  // branch whose motion meets the poses within kPoseResidual eps is returned; where none does
+  // (a branch of large K, whose evaluation rounds above it), the one that meets them best.
+  std::ostringstream tried;
+  Polished best;
+  bool reached_any = false;
+  const auto take = [&](const std::optional<Hom<D>>& k) {
+    if (!k) return;
+    reached_any = true;
+    Polished p = polish(*k);
+    if (p.motion && p.miss < best.miss) best = std::move(p);
+  };
+  const auto done = [&] { return best.miss <= thresholds::kPoseResidual * thresholds::kEps; };
+  auto along_pose = [&](const ClosedFormMotion<D>& from, const char* name) {
+    if (done()) return;
+    const Hom<D> on_it = from.relative_pose(tau);
+    double reached = 0.0;
+    const auto k = continue_path<D>(
+        from.local_acceleration(),
+        [&](double p) {
+          return Stop<D>{tau, Hom<D>((1.0 - p) * on_it + p * ga)};
+        },
+        gb, &reached);
+    if (!k)
+      tried << "; from the " << name << " along the intermediate pose, to " << reached
+            << " of the way";
+    take(k);
+  };
+  if (half) {
+    double reached = 0.0;
+    const auto k = continue_path<D>(
+        half->local_acceleration(),
+        [&](double p) {
+          return Stop<D>{0.5 + p * (tau - 0.5), ga};
+        },
+        gb, &reached);
+    if (!k)
+      tried << "; from the closed form at tau = 1/2 along tau, to tau = "
+            << 0.5 + reached * (tau - 0.5);
+    take(k);
+    along_pose(*half, "closed form at tau = 1/2");
+  } else {
+    tried << "; none from tau = 1/2 (" << half.failure().message << ")";
   }
+  const std::vector<Vertices<D>> ends = {poses[0], poses[2]};
+  for (const auto& [method, name] :
+       {std::pair{Method::kUamRest, "UAM from rest through the first and last poses"},
+        std::pair{Method::kSam, "SAM through the first and last poses"}}) {
+    if (done()) break;
+    const auto start = solve_closed_form<D>(method, ends);
+    if (start)
+      along_pose(*start, name);
+    else
+      tried << "; none from the " << name << " (it does not exist)";
+  }
+  if (!reached_any) {
+    std::ostringstream msg;
+    msg << "no real UAM meets the poses at tau = " << tau
+        << " on the branches continued from known motions (Newton's method finds no solution"
+        << " beyond where each ends, where two real solutions meet)" << tried.str();
+    return Failure{Reason::kNoRealSolution, msg.str()};
+  }
+  std::optional<ClosedFormMotion<D>>& motion = best.motion;
+  const double miss = best.miss;
   if (!motion)
     return Failure{
         Reason::kIllConditioned,
