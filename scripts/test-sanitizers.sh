@@ -10,7 +10,7 @@ cmake --build build-sanitize -j"$(nproc)"
 # The sampled suites run on fewer configurations here (testing/seed.hpp: their default counts
 # are for statistics, which the plain build's run already gives; here every code path counts).
 UAM_SPLINE_SAMPLES=10 UAM_KEY_TIME_SAMPLES=100 UAM_PLAIN_READER_LINES=300 \
-UAM_PROPERTY_CONFIGURATIONS=2 UAM_HIGH_PRECISION_SAMPLES=100 \
+UAM_PROPERTY_CONFIGURATIONS=2 UAM_HIGH_PRECISION_SAMPLES=100 UAM_VIEWER_REQUESTS=3 UAM_VIEWER_TRIALS=1 \
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions="$PWD/tests/lsan-suppressions.txt" \
   ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" --label-exclude long

@@ -68,6 +68,9 @@ class RunningServer {
 viewer::ServerOptions options(const std::string& name) {
   viewer::ServerOptions o;
   o.port = 0;
+  // Far above any request here, however slow the build (the sanitized one solves a 3D
+  // uam-spline in seconds): only the time-limit test sets its own.
+  o.request_seconds = 600.0;
   o.assets = make_assets(name).string();
   return o;
 }
@@ -246,20 +249,21 @@ TEST(ViewerServer, CutsOffARequestPastItsTimeLimitWith503) {
 
 TEST(ViewerServer, ServesConcurrentClientsTheirOwnAnswers) {
   RunningServer server(options("viewer-concurrent"));
-  constexpr int kClients = 8, kRequests = 12;
+  constexpr int kClients = 8;
+  const int requests = testing::sample_count("UAM_VIEWER_REQUESTS", 12);
   std::vector<std::thread> clients;
   std::atomic<int> right{0};
   for (int c = 0; c < kClients; ++c)
     clients.emplace_back([&, c] {
       auto client = server.client();
-      for (int r = 0; r < kRequests; ++r) {
+      for (int r = 0; r < requests; ++r) {
         const std::string body = mixed_lines(20, 1000u * static_cast<unsigned>(c) + r);
         const auto res = client.Post("/api/eval", body, "application/x-ndjson");
         if (res && res->status == 200 && res->body == run_eval_on(body)) ++right;
       }
     });
   for (auto& t : clients) t.join();
-  EXPECT_EQ(right, kClients * kRequests);
+  EXPECT_EQ(right, kClients * requests);
 }
 
 json post_json(httplib::Client& client, const char* path, const json& body, int status = 200) {
@@ -284,7 +288,7 @@ template <int D>
 void expect_states_agree_with_eval(httplib::Client& client, const std::string& method, int n,
                                    unsigned seed, const std::vector<double>& key_times = {}) {
   sampling::ConfigurationSampler<D> s(seed);
-  for (int trial = 0; trial < 5; ++trial) {
+  for (int trial = 0; trial < testing::sample_count("UAM_VIEWER_TRIALS", 5); ++trial) {
     const auto poses = world_poses<D>(s, n);
     const double h = 1e-4;
     const std::vector<double> ts = {0.1, 0.35, 0.6, 0.9};
