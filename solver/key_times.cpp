@@ -255,18 +255,16 @@ Result<ClosedFormMotion<D>> solve_uam_at_tau(const std::vector<Vertices<D>>& pos
         << " beyond where each ends, where two real solutions meet)" << tried.str();
     return Failure{Reason::kNoRealSolution, msg.str()};
   }
-  std::optional<ClosedFormMotion<D>>& motion = best.motion;
-  const double miss = best.miss;
-  if (!motion)
+  if (!best.motion)
     return Failure{
         Reason::kIllConditioned,
         "the UAM found has a singular S(1) = sinh(sqrt K) / sqrt K: its initial velocity "
         "is not determined by its poses"};
   const double bound = newton_pose_bound<D>(std::vector<Hom<D>>(frames.begin(), frames.end()));
-  if (miss <= bound) return *motion;
+  if (best.miss <= bound) return *best.motion;
   std::ostringstream msg;
   msg.precision(3);
-  msg << "the UAM found at tau = " << tau << " misses its poses by " << miss
+  msg << "the UAM found at tau = " << tau << " misses its poses by " << best.miss
       << " of their scale, beyond the " << bound << " their conditioning allows";
   return Failure{Reason::kIllConditioned, msg.str()};
 }

@@ -243,20 +243,22 @@ std::optional<std::vector<Hom<D>>> continue_from(const std::vector<Hom<D>>& star
   return k;
 }
 
-// The accelerations K_i (real time) of the spline through `poses` (frames `frames`) at
-// `key_times`, and the Gauss-Newton steps taken, or nothing when no start converges.
+// The same problem run backwards: the pieces in reverse order, each from its end pose to its
+// start (g and g_inverse exchanged), the same doubles as built from the reversed poses.
+template <int D>
+Problem<D> reversed(const Problem<D>& pb) {
+  return {{pb.h.rbegin(), pb.h.rend()},
+          {pb.g_inverse.rbegin(), pb.g_inverse.rend()},
+          {pb.g.rbegin(), pb.g.rend()}};
+}
+
+// The accelerations K_i (real time) of the spline problem `pb` through `poses` at `key_times`,
+// and the Gauss-Newton steps taken, or nothing when no start converges.
 template <int D>
 std::optional<std::pair<std::vector<Hom<D>>, int>> find_accelerations(
-    const std::vector<Vertices<D>>& poses, const std::vector<Hom<D>>& frames,
+    const std::vector<Vertices<D>>& poses, const Problem<D>& pb,
     const std::vector<double>& key_times) {
   const int n = static_cast<int>(poses.size()) - 1;
-  Problem<D> pb;
-  for (int i = 0; i < n; ++i) {
-    const auto u = static_cast<std::size_t>(i);
-    pb.h.push_back(key_times[u + 1] - key_times[u]);
-    pb.g.push_back(relative_motion<D>(frames[u], frames[u + 1]));
-    pb.g_inverse.push_back(relative_motion<D>(frames[u + 1], frames[u]));
-  }
 
   // Starts: each piece's K from the UAMs at key times through the triples of poses that hold it
   // (their mean where two do; where neither exists, from the piece's SAM, K = L^2); every piece
@@ -355,12 +357,18 @@ Result<UamSpline<D>> solve_uam_spline(const std::vector<Vertices<D>>& poses,
         return std::lexicographical_compare(a.data(), a.data() + a.size(), b.data(),
                                             b.data() + b.size());
       });
-  const auto search = [&](bool reversed) {
-    if (!reversed) return find_accelerations<D>(poses, frames, key_times);
+  Problem<D> pb;
+  for (int i = 0; i < n; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    pb.h.push_back(key_times[u + 1] - key_times[u]);
+    pb.g.push_back(relative_motion<D>(frames[u], frames[u + 1]));
+    pb.g_inverse.push_back(relative_motion<D>(frames[u + 1], frames[u]));
+  }
+  const auto search = [&](bool backwards_in_time) {
+    if (!backwards_in_time) return find_accelerations<D>(poses, pb, key_times);
     std::vector<double> keys;
     for (auto t = key_times.rbegin(); t != key_times.rend(); ++t) keys.push_back(-*t);
-    auto found = find_accelerations<D>({poses.rbegin(), poses.rend()},
-                                       {frames.rbegin(), frames.rend()}, keys);
+    auto found = find_accelerations<D>({poses.rbegin(), poses.rend()}, reversed<D>(pb), keys);
     if (found) std::reverse(found->first.begin(), found->first.end());
     return found;
   };
@@ -374,12 +382,6 @@ Result<UamSpline<D>> solve_uam_spline(const std::vector<Vertices<D>>& poses,
                    "the SAMs' velocity gaps, in either time direction"};
   const std::vector<Hom<D>>& k = found->first;
   const int iterations = found->second;
-  Problem<D> pb;
-  for (int i = 0; i < n; ++i) {
-    const auto u = static_cast<std::size_t>(i);
-    pb.h.push_back(key_times[u + 1] - key_times[u]);
-    pb.g.push_back(relative_motion<D>(frames[u], frames[u + 1]));
-  }
 
   // The pieces, with W from the closed form's own C(1) and S(1), checked at their poses.
   std::vector<ClosedFormMotion<D>> pieces;
