@@ -117,11 +117,6 @@ Eigen::MatrixXd read_pose(const json& pose, int d, const std::string& where) {
   return v;
 }
 
-template <int D>
-std::vector<Vertices<D>> fixed_size(const std::vector<Eigen::MatrixXd>& poses) {
-  return std::vector<Vertices<D>>(poses.begin(), poses.end());
-}
-
 // The answer line of an existing motion: its vertices (a D x (D+1) matrix per time, from
 // `vertices_at`) to 17 digits; a pose beyond double range makes the line invalid input.
 template <class VerticesAt>
@@ -339,17 +334,16 @@ std::string answer_case(const EvalCase& c, bool* exists) {
   const std::string& name = c.kind->name;
   if (name == "uam-spline")
     return c.dimension == 2
-               ? spline_answer<2>(c.id, fixed_size<2>(c.poses), c.key_times, c.times, exists)
-               : spline_answer<3>(c.id, fixed_size<3>(c.poses), c.key_times, c.times, exists);
+               ? spline_answer<2>(c.id, fixed_poses<2>(c), c.key_times, c.times, exists)
+               : spline_answer<3>(c.id, fixed_poses<3>(c), c.key_times, c.times, exists);
   if (!c.kind->closed_form)
-    return c.dimension == 2
-               ? comparison_answer<2>(c.id, name, fixed_size<2>(c.poses), c.times, exists)
-               : comparison_answer<3>(c.id, name, fixed_size<3>(c.poses), c.times, exists);
+    return c.dimension == 2 ? comparison_answer<2>(c.id, name, fixed_poses<2>(c), c.times, exists)
+                            : comparison_answer<3>(c.id, name, fixed_poses<3>(c), c.times, exists);
   const Method method = *parse_method(name);  // a closed-form kind is a method name
   if (c.general) return general_answer(c.id, method, c.poses, c.times, exists);
   return c.dimension == 2
-             ? answer<2>(c.id, method, fixed_size<2>(c.poses), c.key_times, c.times, exists)
-             : answer<3>(c.id, method, fixed_size<3>(c.poses), c.key_times, c.times, exists);
+             ? answer<2>(c.id, method, fixed_poses<2>(c), c.key_times, c.times, exists)
+             : answer<3>(c.id, method, fixed_poses<3>(c), c.key_times, c.times, exists);
 }
 
 // The answer to a line: through the plain-line reader when `plain_first` and the line is plain,

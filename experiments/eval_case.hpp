@@ -23,6 +23,12 @@ struct EvalCase {
   std::vector<double> key_times;  // "key_times": one time per pose (uam-mid), or none
 };
 
+/// The case's poses as fixed-size vertices, for its dimension D (2 or 3).
+template <int D>
+std::vector<Vertices<D>> fixed_poses(const EvalCase& c) {
+  return std::vector<Vertices<D>>(c.poses.begin(), c.poses.end());
+}
+
 /// The case of a line that is plainly valid: one JSON object whose id (if any) is an integer of
 /// at most 18 digits or a string of printable ASCII without escapes; method and solver plain
 /// strings naming a known method and solver; poses with the method's pose count, each of

@@ -70,11 +70,6 @@ std::optional<Request> read_request(const std::string& body, ApiAnswer* invalid)
   return Request{std::move(*c), json::parse(body)};
 }
 
-template <int D>
-std::vector<Vertices<D>> fixed_poses(const EvalCase& c) {
-  return std::vector<Vertices<D>>(c.poses.begin(), c.poses.end());
-}
-
 // The line's motion: make_motion (comparison/catalog.hpp), or at its key times uam-spline, or
 // uam-mid through its middle pose at tau (key times 0, tau, 1: solver/key_times.hpp).
 template <int D>
