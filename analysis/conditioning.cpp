@@ -1,9 +1,9 @@
 #include "analysis/conditioning.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/iterative_eigenvalues.hpp"
 #include "solver/thresholds.hpp"
 
 namespace uam {
@@ -31,10 +31,10 @@ double cut_condition(Method m, const std::vector<Vertices<D>>& poses) {
           ? Hom<D>(0.5 * (relative_motion<D>(f[1], f[0]) + relative_motion<D>(f[1], f[2])))
           : relative_motion<D>(f[0], f[1]);
   const double cut_end = m == Method::kSam ? 0.0 : -1.0;
-  const Eigen::EigenSolver<Lin<D>> es(Lin<D>(x.template topLeftCorner<D, D>()), false);
+  const auto eigenvalues = iterative_eigenvalues<D>(Lin<D>(x.template topLeftCorner<D, D>()));
   double kappa = 1.0;
   for (int k = 0; k < D; ++k) {
-    const cplx z = es.eigenvalues()(k);
+    const cplx z = eigenvalues(k);
     const double to_cut = z.real() > cut_end ? std::abs(z - cut_end) : std::abs(z.imag());
     kappa = std::max(kappa, (1.0 + std::abs(z - cut_end)) / to_cut);
   }

@@ -1,6 +1,5 @@
 #include "experiments/crosscheck.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "analysis/conditioning.hpp"
+#include "analysis/iterative_eigenvalues.hpp"
 #include "io/output.hpp"
 #include "reference/high_precision.hpp"
 #include "reference/least_squares.hpp"
@@ -129,7 +129,7 @@ Conditioning conditioning(Method m, const std::vector<Vertices<D>>& poses) {
   }
   const double cut = m == Method::kSam ? 0.0 : -1.0;
   const Eigen::Matrix<double, D, D> lin = x.template topLeftCorner<D, D>();
-  const auto eig = Eigen::EigenSolver<Eigen::Matrix<double, D, D>>(lin, false).eigenvalues();
+  const auto eig = iterative_eigenvalues<D>(lin);
   double dist = HUGE_VAL;
   Conditioning c;
   for (int i = 0; i < D; ++i) {
@@ -161,7 +161,7 @@ template <int D>
 bool principal_branch(Method m, const Hom<D>& k) {
   const double limit = (m == Method::kUamMid ? 2.0 : 1.0) * std::numbers::pi * (1.0 + 1e-8);
   const Lin<D> lin = k.template topLeftCorner<D, D>();
-  const auto eig = Eigen::EigenSolver<Lin<D>>(lin, false).eigenvalues();
+  const auto eig = iterative_eigenvalues<D>(lin);
   for (int i = 0; i < D; ++i)
     if (std::abs(std::sqrt(std::complex<double>(eig(i))).imag()) > limit) return false;
   return true;

@@ -6,7 +6,8 @@
 #include <sstream>
 #include <string>
 #include <unsupported/Eigen/MPRealSupport>
-#include <unsupported/Eigen/MatrixFunctions>
+
+#include "reference/matrix_functions.hpp"
 
 namespace uam::reference {
 
@@ -183,11 +184,11 @@ Eigen::VectorXd double_misfit(const Unknowns& u, const Eigen::VectorXd& x, const
     DynamicMatrix b = DynamicMatrix::Zero(2 * n, 2 * n);
     b.topRightCorner(n, n) = t * k;
     b.bottomLeftCorner(n, n) = t * DynamicMatrix::Identity(n, n);
-    const DynamicMatrix e = b.exp();
+    const DynamicMatrix e = matrix_exp(b);
     return DynamicMatrix(e.topLeftCorner(n, n) + v * e.bottomLeftCorner(n, n));
   };
   std::vector<DynamicMatrix> diffs;
-  if (u.method == Method::kSam) diffs.push_back(DynamicMatrix(k.exp()) - g1);
+  if (u.method == Method::kSam) diffs.push_back(matrix_exp(k) - g1);
   if (u.method == Method::kUamRest) diffs.push_back(pose(1.0) - g1);
   if (u.method == Method::kUamMid) {
     diffs.push_back(pose(0.5) - gm);

@@ -6,7 +6,8 @@
 #include <limits>
 #include <sstream>
 #include <string>
-#include <unsupported/Eigen/MatrixFunctions>
+
+#include "reference/matrix_functions.hpp"
 
 namespace uam::reference {
 
@@ -50,11 +51,11 @@ Complex arccosh(const DynamicMatrix& x) {
   const int n = static_cast<int>(x.rows());
   const Complex xc = x.cast<std::complex<double>>();
   const Complex id = Complex::Identity(n, n);
-  const Complex root = Complex((xc - id).sqrt()) * Complex((xc + id).sqrt());
-  return (xc + root).log();
+  const Complex root = matrix_sqrt(xc - id) * matrix_sqrt(xc + id);
+  return matrix_log(xc + root);
 }
 
-Complex cosh_of(const Complex& x) { return 0.5 * (Complex(x.exp()) + Complex((-x).exp())); }
+Complex cosh_of(const Complex& x) { return 0.5 * (matrix_exp(x) + matrix_exp(Complex(-x))); }
 
 }  // namespace
 
@@ -64,13 +65,13 @@ static void c_and_s(const DynamicMatrix& k, double t, DynamicMatrix* c, DynamicM
   DynamicMatrix b = DynamicMatrix::Zero(2 * n, 2 * n);
   b.topRightCorner(n, n) = k;
   b.bottomLeftCorner(n, n).setIdentity();
-  const DynamicMatrix e = (t * b).exp();
+  const DynamicMatrix e = matrix_exp(DynamicMatrix(t * b));
   *c = e.topLeftCorner(n, n);
   *s = e.bottomLeftCorner(n, n);
 }
 
 DynamicMatrix MatfunMotion::relative_pose(double t) const {
-  if (method == Method::kSam) return Complex((t * theta).exp()).real();
+  if (method == Method::kSam) return matrix_exp(Complex(t * theta)).real();
   if (method == Method::kUamRest) return cosh_of(t * theta).real();
   DynamicMatrix c, s;
   c_and_s(acceleration, t, &c, &s);
@@ -201,7 +202,7 @@ Result<MatfunMotion> matfun_start(Method method, const std::vector<DynamicMatrix
   if (method != Method::kUamMid) {
     const DynamicMatrix g1 = f0_inv * frames[1];
     if (on_cut(g1, method == Method::kSam ? 0.0 : -1.0)) return on_the_cut;
-    m.theta = method == Method::kSam ? Complex(g1.cast<std::complex<double>>().log()) : arccosh(g1);
+    m.theta = method == Method::kSam ? matrix_log(g1.cast<std::complex<double>>()) : arccosh(g1);
     return m;
   }
   const DynamicMatrix c = 0.5 * frames[1].inverse() * (frames[0] + frames[2]);

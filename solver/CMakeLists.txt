@@ -1,10 +1,15 @@
 # The closed-form solver: poses -> motions (SAM, UAM from rest, UAM through a midpoint).
 # Its public API is include/uam/uam.hpp; the headers here are internal (not installed).
 add_library(uam_solver
+  cosh_sinh_series.cpp
   divided_differences.cpp
+  eigen_basis.cpp
   existence.cpp
   kernels.cpp
   key_times.cpp
+  matrix_function.cpp
+  motion.cpp
+  pencil_motion.cpp
   pose.cpp
   public_api.cpp
   solve.cpp

@@ -21,6 +21,8 @@
 // one eigenvector in closed form.
 #pragma once
 
+// The member functions are compiled once, in matrix_function.cpp, for D = 2 and 3.
+
 #include <array>
 
 #include "solver/divided_differences.hpp"
@@ -32,79 +34,16 @@ class HomogeneousFunction {
  public:
   /// Prepares the Newton basis of the linear block M of X; `s` must hold the D eigenvalues of M
   /// followed by the corner c (homogeneous_spectrum in spectrum.hpp).
-  HomogeneousFunction(const Hom<D>& x, const Spectrum& s)
-      : x_(x), s_(merged_clusters(Lin<D>(x.template topLeftCorner<D, D>()), s)) {
-    if constexpr (D == 3) {
-      if (s_.deflated) {
-        const Eigen::Matrix3d t =
-            s_.deflation.transpose() * x.template topLeftCorner<3, 3>() * s_.deflation;
-        w_ = t.block<1, 2>(0, 1);
-        b_ = t.block<2, 2>(1, 1);
-        b_basis_ = b_ - s_.node[0].real() * Eigen::Matrix2d::Identity();
-        shifted_translation_ = s_.deflation.transpose() * x.template topRightCorner<3, 1>();
-        return;
-      }
-    }
-    const Lin<D> m = x.template topLeftCorner<D, D>();
-    const Lin<D> id = Lin<D>::Identity();
-    basis_[0] = id;
-    basis_[1] = m - s_.node[0].real() * id;
-    if constexpr (D == 3) {
-      if (s_.has_pair) {
-        const double im = s_.node[0].imag();
-        basis_[2] = basis_[1] * basis_[1] + (im * im) * id;
-      } else {
-        basis_[2] = basis_[1] * (m - s_.node[1].real() * id);
-      }
-    }
-  }
+  HomogeneousFunction(const Hom<D>& x, const Spectrum& s);
 
   /// f(X). Cost: 2D + 1 divided differences of f at the nodes and a few D x D operations.
-  Hom<D> operator()(const Kernel& f) const {
-    DividedDifferences dd(f, s_);
-    if constexpr (D == 3) {
-      if (s_.deflated) return deflated(dd);
-    }
-    const unsigned corner = 1u << D;
-    Lin<D> fm = dd.of(1u).real() * basis_[0];
-    Lin<D> gm = dd.of(1u | corner).real() * basis_[0];
-    for (int k = 1; k < D; ++k) {
-      const unsigned leading = (1u << (k + 1)) - 1u;  // nodes 0..k
-      fm += dd.of(leading).real() * basis_[k];
-      gm += dd.of(leading | corner).real() * basis_[k];
-    }
-    Hom<D> r = Hom<D>::Zero();
-    r.template topLeftCorner<D, D>() = fm;
-    r.template topRightCorner<D, 1>() = gm * x_.template topRightCorner<D, 1>();
-    r(D, D) = dd.of(corner).real();
-    return r;
-  }
+  Hom<D> operator()(const Kernel& f) const;
 
   const Spectrum& spectrum() const { return s_; }
 
  private:
   // Nodes: 0, 1 (the block B), 2 (mu), 3 (the corner c); bit k of a subset: node k.
-  Hom<D> deflated(DividedDifferences& dd) const {
-    constexpr unsigned kB0 = 1, kB = 3, kMu = 4, kC = 8;
-    // h(B) for a function h on B's nodes given by its divided differences over the extra nodes.
-    auto on_b = [&](unsigned extra) -> Eigen::Matrix2d {
-      return dd.of(kB0 | extra).real() * Eigen::Matrix2d::Identity() +
-             dd.of(kB | extra).real() * b_basis_;
-    };
-    Eigen::Matrix3d ft = Eigen::Matrix3d::Zero();
-    ft(0, 0) = dd.of(kMu).real();
-    ft.block<1, 2>(0, 1) = w_ * on_b(kMu);
-    ft.block<2, 2>(1, 1) = on_b(0);
-    Eigen::Vector3d r;
-    const Eigen::Vector2d s2 = shifted_translation_.tail<2>();
-    r(0) = dd.of(kMu | kC).real() * shifted_translation_(0) + (w_ * on_b(kMu | kC) * s2)(0);
-    r.tail<2>() = on_b(kC) * s2;
-    Hom<D> out = Hom<D>::Zero();
-    out.template topLeftCorner<3, 3>() = s_.deflation * ft * s_.deflation.transpose();
-    out.template topRightCorner<3, 1>() = s_.deflation * r;
-    out(3, 3) = dd.of(kC).real();
-    return out;
-  }
+  Hom<D> deflated(DividedDifferences& dd) const;
 
   Hom<D> x_;
   Spectrum s_;
@@ -114,5 +53,8 @@ class HomogeneousFunction {
   Eigen::Matrix2d b_, b_basis_;
   Eigen::Vector3d shifted_translation_;
 };
+
+extern template class HomogeneousFunction<2>;
+extern template class HomogeneousFunction<3>;
 
 }  // namespace uam

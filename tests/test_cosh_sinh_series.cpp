@@ -9,8 +9,8 @@
 #include <algorithm>
 #include <iostream>
 #include <random>
-#include <unsupported/Eigen/MatrixFunctions>
 
+#include "reference/matrix_functions.hpp"
 #include "solver/cosh_sinh_series.hpp"
 #include "testing/seed.hpp"
 
@@ -44,7 +44,7 @@ void series_against_matrix_exponential(unsigned seed) {
         Eigen::MatrixXd m = Eigen::MatrixXd::Zero(2 * n, 2 * n);
         m.topRightCorner(n, n).setIdentity();
         m.bottomLeftCorner(n, n) = k;
-        const Eigen::MatrixXd e = (t * m).exp();
+        const Eigen::MatrixXd e = reference::matrix_exp(Eigen::MatrixXd(t * m));
         for (const CoshSinhc<D>* r : {&values, &with}) {
           worst = std::max({worst, relative_gap(r->c, e.topLeftCorner(n, n)),
                             relative_gap(r->s, e.topRightCorner(n, n))});
@@ -58,7 +58,8 @@ void series_against_matrix_exponential(unsigned seed) {
           block.topLeftCorner(2 * n, 2 * n) = t * m;
           block.bottomRightCorner(2 * n, 2 * n) = t * m;
           block.block(n, 2 * n, n, n) = t * unit_direction<D>(j, 2.5);
-          const Eigen::MatrixXd frechet = block.exp().topRightCorner(2 * n, 2 * n);
+          const Eigen::MatrixXd frechet =
+              reference::matrix_exp(block).topRightCorner(2 * n, 2 * n);
           const auto u = static_cast<std::size_t>(j);
           const double gap_c = relative_gap(with.dc[u], frechet.topLeftCorner(n, n)),
                        gap_s = relative_gap(with.ds[u], frechet.topRightCorner(n, n));

@@ -3,11 +3,11 @@
 // eigenvalue test (Eigen's EigenSolver) on random configurations.
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
+#include "analysis/iterative_eigenvalues.hpp"
 #include "solver/solve.hpp"
 #include "testing/sampling.hpp"
 #include "testing/seed.hpp"
@@ -145,10 +145,10 @@ void check_existence_against_eigen_solver(unsigned seed) {
     const Lin<D> c = 0.5 * lm.inverse() * (Lin<D>::Identity() + l1);
     // Distance of the spectrum to the cut (-inf, cut] and whether an eigenvalue lies on it.
     auto on_cut = [](const Lin<D>& x, double cut, bool* near) {
-      Eigen::EigenSolver<Lin<D>> es(x, false);
+      const auto eigenvalues = iterative_eigenvalues<D>(x);
       bool hit = false;
       for (int k = 0; k < D; ++k) {
-        const cplx z = es.eigenvalues()(k);
+        const cplx z = eigenvalues(k);
         // Within 1e-6 of the cut's boundary either answer is right (golden/README.md's
         // near_boundary): a complex pair close to the cut, a real eigenvalue close to its end.
         const double distance = z.imag() == 0.0  ? std::abs(z.real() - cut)

@@ -1,10 +1,10 @@
 // Closed-form eigenvalues against Eigen's iterative EigenSolver (an independent method).
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <numbers>
 
+#include "analysis/iterative_eigenvalues.hpp"
 #include "solver/spectrum.hpp"
 #include "testing/sampling.hpp"
 #include "testing/seed.hpp"
@@ -17,8 +17,8 @@ constexpr double kSeparatedTolerance = 1e-12;
 
 template <int N>
 std::vector<cplx> reference_eigenvalues(const Eigen::Matrix<double, N, N>& x) {
-  Eigen::EigenSolver<Eigen::Matrix<double, N, N>> es(x, false);
-  std::vector<cplx> v(es.eigenvalues().data(), es.eigenvalues().data() + N);
+  const Eigen::Matrix<cplx, N, 1> e = iterative_eigenvalues<N>(x);
+  std::vector<cplx> v(e.data(), e.data() + N);
   return v;
 }
 
