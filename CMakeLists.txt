@@ -8,6 +8,15 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# ccache when it is installed, never required (docs/building.md: what it saves on a rebuild).
+option(UAM_CCACHE "Compile through ccache when it is installed" ON)
+if(UAM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(UAM_CCACHE_PROGRAM ccache)
+  if(UAM_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${UAM_CCACHE_PROGRAM})
+  endif()
+endif()
+
 option(UAM_WERROR "Treat warnings as errors" OFF)
 option(UAM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(UAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)

@@ -5,7 +5,8 @@
 namespace uam {
 
 template <int D>
-Eigen::Matrix<std::complex<double>, D, 1> iterative_eigenvalues(const Eigen::Matrix<double, D, D>& m) {
+Eigen::Matrix<std::complex<double>, D, 1> iterative_eigenvalues(
+    const Eigen::Matrix<double, D, D>& m) {
   return Eigen::EigenSolver<Eigen::Matrix<double, D, D>>(m, false).eigenvalues();
 }
 

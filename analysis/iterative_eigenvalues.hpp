@@ -13,7 +13,8 @@ namespace uam {
 /// The D eigenvalues of m, in EigenSolver's order (a conjugate pair adjacent, positive imaginary
 /// part first); real eigenvalues have imaginary part exactly 0.
 template <int D>
-Eigen::Matrix<std::complex<double>, D, 1> iterative_eigenvalues(const Eigen::Matrix<double, D, D>& m);
+Eigen::Matrix<std::complex<double>, D, 1> iterative_eigenvalues(
+    const Eigen::Matrix<double, D, D>& m);
 
 extern template Eigen::Matrix<std::complex<double>, 2, 1> iterative_eigenvalues<2>(
     const Eigen::Matrix<double, 2, 2>&);

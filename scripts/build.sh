@@ -1,7 +1,18 @@
 #!/usr/bin/env bash
-# Configures and builds uam (Release, warnings as errors) into build/.
-# Usage: scripts/build.sh [extra cmake -D options]
+# Configures and builds uam (Release, warnings as errors) into build/: every target, or only the
+# named ones (and what they need).
+# Usage: scripts/build.sh [TARGET ...] [-DOPTION=VALUE ...]
+#   scripts/build.sh uam     the command alone, as scripts/run-default.sh needs it
+# ccache is used when it is installed (CMakeLists.txt, UAM_CCACHE), never required.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DUAM_WERROR=ON "$@" >/dev/null
-cmake --build build -j"$(nproc)"
+targets=()
+options=()
+for arg in "$@"; do
+  case "$arg" in
+    -D*) options+=("$arg") ;;
+    *) targets+=(--target "$arg") ;;
+  esac
+done
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DUAM_WERROR=ON "${options[@]}" >/dev/null
+cmake --build build -j"$(nproc)" "${targets[@]}"

@@ -18,7 +18,7 @@ double basis_condition(const EigenBasis<D>& b) {
 // v), a real pair two real ones; Q^-1 = [[q11, -q01], [-q10, q00]] / det Q. A singular or
 // nearly singular Q (a repeated eigenvector) has det Q = 0 or a kappa beyond the bar.
 std::optional<EigenBasis<2>> eigen_basis_2x2(const Lin<2>& m, const Spectrum& s,
-                                                    double residual_bar) {
+                                             double residual_bar) {
   EigenBasis<2> b;
   b.pair = s.has_pair;
   // The larger of the candidates (m01, lambda - m00) and (lambda - m11, m10), both orthogonal
@@ -67,7 +67,7 @@ std::optional<EigenBasis<2>> eigen_basis_2x2(const Lin<2>& m, const Spectrum& s,
 // M - lambda I, which are all small when B has two nearly equal eigenvalues (a turn near a half
 // turn: M - lambda I nearly of rank one), this keeps a backward-stable pair of eigenvectors.
 std::optional<EigenBasis<3>> deflated_eigen_basis(const Lin<3>& m, const Spectrum& s,
-                                                         double residual_bar) {
+                                                  double residual_bar) {
   using CVec = EigenBasis<3>::CVec;
   const Eigen::Matrix<double, 3, 2> u = s.deflation.rightCols<2>();
   const Eigen::Matrix2d block = u.transpose() * m * u;
@@ -107,7 +107,7 @@ std::optional<EigenBasis<3>> deflated_eigen_basis(const Lin<3>& m, const Spectru
 
 // The 3x3 case: each eigenvector the largest cross product of two rows of M - lambda I.
 std::optional<EigenBasis<3>> eigen_basis_3x3(const Lin<3>& m, const Spectrum& s,
-                                                    double residual_bar) {
+                                             double residual_bar) {
   using CLin = EigenBasis<3>::CLin;
   using CVec = EigenBasis<3>::CVec;
   if (s.deflated)

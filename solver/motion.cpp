@@ -50,9 +50,11 @@ ClosedFormMotion<D> ClosedFormMotion<D>::from_rest_on(const Hom<D>& world_from_l
 }
 
 template <int D>
-ClosedFormMotion<D> ClosedFormMotion<D>::through_midpoint_on(
-    const Hom<D>& world_from_local0, const EigenBasis<D>& basis, const CVec& y,
-    const std::array<cplx, D>& root, const Hom<D>& gm, const Hom<D>& g1) {
+ClosedFormMotion<D> ClosedFormMotion<D>::through_midpoint_on(const Hom<D>& world_from_local0,
+                                                             const EigenBasis<D>& basis,
+                                                             const CVec& y,
+                                                             const std::array<cplx, D>& root,
+                                                             const Hom<D>& gm, const Hom<D>& g1) {
   ClosedFormMotion m = from_rest_on(world_from_local0, basis, y, root);
   m.set_midpoint(gm, g1);
   m.gm_sum_.emplace(basis, y, gm);

@@ -45,9 +45,8 @@ class ClosedFormMotion {
   /// The steady motion A(t) = exp(t L) from the frame F0 (L: homogeneous, corner 0).
   /// `path`: whether the eigenvector path may be used (not when the poses are poorly
   /// conditioned, thresholds::kMaxFastFrameCondition).
-  static ClosedFormMotion steady(
-      const Hom<D>& world_from_local0, const Hom<D>& log_motion,
-      EvaluationPath path = EvaluationPath::kEigenbasisWhereConditioned);
+  static ClosedFormMotion steady(const Hom<D>& world_from_local0, const Hom<D>& log_motion,
+                                 EvaluationPath path = EvaluationPath::kEigenbasisWhereConditioned);
   /// The uniformly accelerated motion with A(0) = I, A'(0) = V, A'' = A K from the frame F0.
   static ClosedFormMotion accelerated(
       const Hom<D>& world_from_local0, const Hom<D>& k, const Hom<D>& v,

@@ -58,8 +58,7 @@ void series_against_matrix_exponential(unsigned seed) {
           block.topLeftCorner(2 * n, 2 * n) = t * m;
           block.bottomRightCorner(2 * n, 2 * n) = t * m;
           block.block(n, 2 * n, n, n) = t * unit_direction<D>(j, 2.5);
-          const Eigen::MatrixXd frechet =
-              reference::matrix_exp(block).topRightCorner(2 * n, 2 * n);
+          const Eigen::MatrixXd frechet = reference::matrix_exp(block).topRightCorner(2 * n, 2 * n);
           const auto u = static_cast<std::size_t>(j);
           const double gap_c = relative_gap(with.dc[u], frechet.topLeftCorner(n, n)),
                        gap_s = relative_gap(with.ds[u], frechet.topRightCorner(n, n));
