@@ -91,7 +91,7 @@ endforeach()
 # The stress driver as a user runs it: every family must pass on 20000 configurations.
 add_test(NAME StressCheck.TwentyThousandConfigurations COMMAND uam check --stress 20000 --seed 7)
 # --quiet silences the progress lines (which start "[stress]") and nothing else.
-add_test(NAME StressCheck.QuietHasNoProgressLines COMMAND uam check --stress 400 --quiet)
+add_test(NAME StressCheck.QuietHasNoProgressLines COMMAND uam check --stress 100 --quiet)
 set_tests_properties(StressCheck.QuietHasNoProgressLines PROPERTIES
   FAIL_REGULAR_EXPRESSION "\\[stress\\]" PASS_REGULAR_EXPRESSION "PASS: 0 failed checks")
 

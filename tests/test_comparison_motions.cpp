@@ -2,6 +2,7 @@
 // the SAM where the construction says it must, and fails with a reason where it cannot exist.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "comparison/catalog.hpp"
@@ -38,11 +39,13 @@ class ComparisonMotions : public ::testing::Test {};
 using Dimensions = ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
 TYPED_TEST_SUITE(ComparisonMotions, Dimensions);
 
+// UAM_COMPARISON_TRIALS sets the number of random trials of every motion (default 50).
 TYPED_TEST(ComparisonMotions, EveryMotionReachesItsPosesAtItsTimes) {
   constexpr int D = TypeParam::value;
   sampling::ConfigurationSampler<D> s(testing::test_seed() + 31 * D);
   int splines_not_found = 0;
-  for (int trial = 0; trial < 50; ++trial) {
+  const int trials = testing::sample_count("UAM_COMPARISON_TRIALS", 50);
+  for (int trial = 0; trial < trials; ++trial) {
     for (const MotionKind& kind : motion_kinds()) {
       const int n = kind.max_poses < 0 ? kind.min_poses + 2 : kind.min_poses;
       const auto poses = random_poses<D>(s, n);
@@ -65,7 +68,7 @@ TYPED_TEST(ComparisonMotions, EveryMotionReachesItsPosesAtItsTimes) {
         EXPECT_TRUE((*m)->pose(t).allFinite()) << kind.name << " t = " << t;
     }
   }
-  EXPECT_LE(splines_not_found, 5);
+  EXPECT_LE(splines_not_found, std::max(1, trials / 10));
 }
 
 // Poses on one SAM, P_i = SAM(i / (n - 1)): bisam's construction and the four-point

@@ -103,15 +103,17 @@ TEST(ReferenceHighPrecision, ClosedFormMatchesOnGenericConfigurations3D) {
 // Near-confluent and structured spectra, where the closed form switches to Taylor series of its
 // divided differences: clustered eigenvalues near the identity, Jordan blocks (shears),
 // repeated eigenvalues (uniform scalings), pure translations, rotations, similarities, and
-// poses of size 1e-6 or 1e6.
+// poses of size 1e-6 or 1e6. UAM_HIGH_PRECISION_REGIME_SAMPLES sets the configurations per
+// regime and dimension (default 25).
 TEST(ReferenceHighPrecision, ClosedFormMatchesOnConfluentAndStructuredSpectra) {
   using sampling::Regime;
   unsigned seed = testing::test_seed() + 53;
+  const int n = testing::sample_count("UAM_HIGH_PRECISION_REGIME_SAMPLES", 25);
   for (Regime r :
        {Regime::kNearIdentity, Regime::kShear, Regime::kUniformScaling, Regime::kTranslation,
         Regime::kRotation, Regime::kRotationScaling, Regime::kScaleExtremes}) {
-    compare_regime<2>(r, 25, ++seed, kGroundTruthAgreement);
-    compare_regime<3>(r, 25, ++seed, kGroundTruthAgreement);
+    compare_regime<2>(r, n, ++seed, kGroundTruthAgreement);
+    compare_regime<3>(r, n, ++seed, kGroundTruthAgreement);
   }
 }
 

@@ -102,7 +102,11 @@ TEST(ReferenceLeastSquares, MultistartFindsSeveralUamsThroughTheSamePoses) {
   EXPECT_LT((branches[0].fit.k - closed->local_acceleration()).cwiseAbs().maxCoeff(), 1e-8);
 }
 
-int key_time_samples() { return testing::sample_count("UAM_KEY_TIME_SAMPLES", 60); }
+// UAM_KEY_TIME_FIT_SAMPLES sets their number (else UAM_KEY_TIME_SAMPLES, else 60).
+int key_time_samples() {
+  return testing::sample_count("UAM_KEY_TIME_FIT_SAMPLES",
+                               testing::sample_count("UAM_KEY_TIME_SAMPLES", 60));
+}
 
 // uam-mid at key times (0, tau, 1) on poses of true UAMs (testing/true_uam.hpp): the Ceres fit
 // from its own parabola start and the Newton solve agree on K and V within 1e-8 where the fit

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "experiments/shard.hpp"
+#include "testing/seed.hpp"
 #include "tests/process.hpp"
 
 namespace uam {
@@ -104,9 +105,12 @@ TEST(Shards, ExistenceMapMergedEqualsUnsharded) {
                             "--out");
 }
 
+// UAM_SHARD_STRESS_CONFIGURATIONS sets the stress run's size (default 200), dealt to 4 shards.
 TEST(Shards, StressMergedEqualsUnsharded) {
   const fs::path dir = scratch("stress");
-  const std::string args = "check --stress 200 --seed 11 --quiet";
+  const int configurations = testing::sample_count("UAM_SHARD_STRESS_CONFIGURATIONS", 200);
+  const std::string args =
+      "check --stress " + std::to_string(configurations) + " --seed 11 --quiet";
   ASSERT_EQ(run(args + " --json " + (dir / "full.json").string()), 0);
   std::string shards;
   for (int i = 0; i < 4; ++i) {
@@ -121,7 +125,7 @@ TEST(Shards, StressMergedEqualsUnsharded) {
   whole.erase("seconds");  // time taken: the one field that differs
   merged.erase("seconds");
   EXPECT_EQ(whole, merged);
-  EXPECT_EQ(merged["configurations"], 200);
+  EXPECT_EQ(merged["configurations"], configurations);
 }
 
 TEST(Shards, MergeRefusesAnIncompleteSplit) {
