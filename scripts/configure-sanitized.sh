@@ -14,6 +14,10 @@ else
 fi
 # -O1: the build dominates the sanitizer and fuzz phases, and -O1 keeps the instrumented code
 # fast enough to run (line tables, -g1, are all a report needs: CMakeLists.txt).
+# Ninja where installed, as scripts/build.sh (a build-sanitize/ made with make keeps make).
+if command -v ninja >/dev/null && ! grep -qs "^CMAKE_GENERATOR:INTERNAL=Unix Makefiles" build-sanitize/CMakeCache.txt; then
+  options+=(-G Ninja)
+fi
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" -DUAM_WERROR=ON -DUAM_SANITIZE=ON \
   -DUAM_BUILD_BENCHMARKS=OFF "${options[@]}" >/dev/null

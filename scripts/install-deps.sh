@@ -4,6 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
+  ninja-build        # the build tool (scripts/build.sh): compiles past library boundaries
   libeigen3-dev      # fixed-size linear algebra (solver), MatrixFunctions (reference)
   libboost-dev       # Boost.Odeint (reference ODE integration, header-only)
   libceres-dev       # least-squares reference fit
