@@ -1,6 +1,6 @@
 # Analysis of motions and configurations: measures along a motion, the analytic existence
 # criteria, the conditioning of a configuration, and named configurations.
-add_library(uam_analysis conditioning.cpp existence_criteria.cpp iterative_eigenvalues.cpp measures.cpp
-                         named_configurations.cpp)
+add_library(uam_analysis conditioning.cpp existence_criteria.cpp iterative_eigenvalues.cpp
+                         measures.cpp named_configurations.cpp)
 target_include_directories(uam_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uam_analysis PUBLIC uam::solver uam::comparison PRIVATE uam_warnings)

@@ -2,7 +2,7 @@
 // and shifted QR), independent of the solver's closed-form spectrum (solver/spectrum.hpp): what
 // the tests, the conditioning of a configuration and the crosscheck compare it with. Compiled
 // once, in iterative_eigenvalues.cpp, for 2x2 and 3x3: each instantiation of EigenSolver costs
-// about 15 s at -O3, once per file that names it (docs/building.md).
+// about 17 s at -O3, once per file that names it (docs/building.md).
 #pragma once
 
 #include <Eigen/Core>
