@@ -1,7 +1,7 @@
 # Google Benchmark suites: the closed form against the numeric references (docs/performance.md).
 find_package(benchmark QUIET)
 uam_require(benchmark_FOUND libbenchmark-dev)
-add_executable(uam_bench bench_batch.cpp bench_closed_form.cpp bench_eval.cpp bench_key_times.cpp
+add_executable(uam_bench bench_batch.cpp bench_branches.cpp bench_closed_form.cpp bench_eval.cpp bench_key_times.cpp
                          bench_references.cpp bench_viewer.cpp
                          inputs.cpp)
 target_link_libraries(uam_bench PRIVATE uam_testing uam_parallel uam::reference uam_experiments

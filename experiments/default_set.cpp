@@ -4,6 +4,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "experiments/branch_census.hpp"
 #include "experiments/compare.hpp"
 #include "experiments/demo.hpp"
 #include "experiments/existence_map.hpp"
@@ -98,6 +99,21 @@ int run_experiment_set(const ExperimentSetOptions& o, std::ostream& out, std::os
     step("comparison of the motions (compare/)", s);
     index << "## Comparison motions: `compare/`\n\n`compare.txt` (table), `compare.csv`, "
              "`compare.json`, and `compare-<configuration>.png` with every motion's trails.\n\n";
+  }
+  // Every real UAM through the same poses.
+  {
+    std::ostringstream log;
+    BranchCensusOptions b;
+    b.out_dir = o.out_dir + "/branches";
+    step("every real UAM through the same poses (branches/)", run_branch_census(b, log, err));
+    index << "## Every real UAM: `branches/`\n\n"
+          << "```\n"
+          << log.str() << "```\n\n"
+          << "`census.csv` (a row per configuration and method: how many real UAMs within the "
+             "default bound, whether the principal one exists), `census.json` (histograms and "
+             "the fraction where the principal motion fails but another real UAM exists, with "
+             "95% Wilson intervals), `several-uams.png` / `.svg` (several UAMs through the same "
+             "three poses). docs/math.md, \"Every real UAM\".\n\n";
   }
   // Existence at key times off the midpoint.
   {

@@ -17,6 +17,7 @@
 #include "io/number_text.hpp"
 #include "parallel/parallel_for.hpp"
 #include "reference/matfun.hpp"
+#include "solver/branches.hpp"
 #include "solver/key_times.hpp"
 #include "solver/solve.hpp"
 #include "solver/uam_spline.hpp"
@@ -117,12 +118,12 @@ Eigen::MatrixXd read_pose(const json& pose, int d, const std::string& where) {
   return v;
 }
 
-// The answer line of an existing motion: its vertices (a D x (D+1) matrix per time, from
+// `out` followed by a motion's frames: its vertices (a D x (D+1) matrix per time, from
 // `vertices_at`) to 17 digits; a pose beyond double range makes the line invalid input.
 template <class VerticesAt>
-std::string motion_line(const std::string& id, const std::vector<double>& times,
-                        VerticesAt vertices_at) {
-  std::string out = "{\"id\":" + id + ",\"exists\":true,\"frames\":[";
+std::string append_frames(std::string out, const std::vector<double>& times,
+                          VerticesAt vertices_at) {
+  out += '[';
   for (std::size_t i = 0; i < times.size(); ++i) {
     const auto v = vertices_at(times[i]);
     // A number takes at most 24 characters and its separator; a frame adds 2 per point.
@@ -146,7 +147,14 @@ std::string motion_line(const std::string& id, const std::vector<double>& times,
     }
     out += ']';
   }
-  return out + "]}";
+  return out + "]";
+}
+
+// The answer line of an existing motion (append_frames).
+template <class VerticesAt>
+std::string motion_line(const std::string& id, const std::vector<double>& times,
+                        VerticesAt vertices_at) {
+  return append_frames("{\"id\":" + id + ",\"exists\":true,\"frames\":", times, vertices_at) + "}";
 }
 
 // The answer of a closed-form method. With key times (t0, t1, t2), uam-mid only, the motion is
@@ -170,6 +178,68 @@ std::string answer(const std::string& id, Method method, const std::vector<Verti
   std::string out = motion_line(
       id, times, [&](double t) { return motion->vertices(keyed ? (t - t0) / span : t); });
   *exists = true;  // only once every frame is in range
+  return out;
+}
+
+// The answer with every real UAM (solver/branches.hpp, key_times.hpp): {"id", "exists": true,
+// "motions": [{"frames", "branch", "measure", "default", ("family")}, ...], "complete",
+// "searched"}, the motions in increasing measure; "branch" gives the arccosh index and value
+// at each eigenvalue of G1 or c (none at key times off 1/2).
+template <int D>
+std::string all_branches_answer(const EvalCase& c, Method method, bool* exists) {
+  const std::vector<Vertices<D>> vs = fixed_poses<D>(c);
+  const bool keyed = !c.key_times.empty();
+  const double tau =
+      keyed ? key_time_fraction({c.key_times[0], c.key_times[1], c.key_times[2]}) : 0.5;
+  const Result<BranchSet<D>> all = keyed && tau != 0.5 ? solve_all_uam_at_tau<D>(vs, tau)
+                                   : keyed             ? solve_all_closed_form<D>(method, vs)
+                                           : solve_all_closed_form<D>(method, vs, c.bound);
+  if (!all && all.failure().reason == Reason::kInvalidInput)
+    throw InputError{all.failure().message};
+  if (!all) return failure_line(c.id, reason_name(all.failure().reason), all.failure().message);
+  const double t0 = keyed ? c.key_times.front() : 0.0;
+  const double span = keyed ? c.key_times.back() - t0 : 1.0;
+  std::string out = "{\"id\":" + c.id + ",\"exists\":true,\"motions\":[";
+  for (std::size_t i = 0; i < all->motions.size(); ++i) {
+    const BranchMotion<D>& b = all->motions[i];
+    out += i ? ",{\"frames\":" : "{\"frames\":";
+    out = append_frames(std::move(out), c.times,
+                        [&](double t) { return b.motion.vertices(keyed ? (t - t0) / span : t); });
+    if (!b.index.empty()) {
+      out += ",\"branch\":{\"index\":[";
+      for (std::size_t j = 0; j < b.index.size(); ++j) {
+        if (j) out += ',';
+        out += std::to_string(b.index[j]);
+      }
+      out += "],\"eigenvalue\":[";
+      for (std::size_t j = 0; j < b.eigenvalue.size(); ++j) {
+        out += j ? ",[" : "[";
+        append_number(out, b.eigenvalue[j].real());
+        out += ',';
+        append_number(out, b.eigenvalue[j].imag());
+        out += ']';
+      }
+      out += "],\"arccosh\":[";
+      for (std::size_t j = 0; j < b.root.size(); ++j) {
+        out += j ? ",[" : "[";
+        append_number(out, b.root[j].real());
+        out += ',';
+        append_number(out, b.root[j].imag());
+        out += ']';
+      }
+      out += "]}";
+    }
+    out += ",\"measure\":";
+    append_number(out, b.measure);
+    out += b.is_default ? ",\"default\":true" : ",\"default\":false";
+    if (b.family_parameters > 0)
+      out += ",\"family\":{\"parameters\":" + std::to_string(b.family_parameters) +
+             ",\"description\":" + json(b.family).dump() + "}";
+    out += '}';
+  }
+  out += std::string("],\"complete\":") + (all->complete ? "true" : "false") + ",\"searched\":" +
+         json(all->searched).dump(-1, ' ', false, json::error_handler_t::replace) + "}";
+  *exists = true;
   return out;
 }
 
@@ -325,6 +395,27 @@ EvalCase read_json_case(const std::string& line, std::string* id) {
         throw InputError{"field \"key_times\": its middle time rounds onto an end"};
     }
   }
+  c.bound = thresholds::kBranchBound;
+  if (in.contains("branches")) {  // "all" (solver/branches.hpp) or "default"
+    if (!in["branches"].is_string() || (in["branches"] != "all" && in["branches"] != "default"))
+      throw InputError{"field \"branches\" must be \"all\" or \"default\""};
+    c.all_branches = in["branches"] == "all";
+    if (c.all_branches && c.kind->name != "uam-rest" && c.kind->name != "uam-mid")
+      throw InputError{"\"branches\": \"all\" is taken by uam-rest and uam-mid only"};
+    if (c.all_branches && c.general) throw InputError{"the matfun solver takes no \"branches\""};
+  }
+  if (in.contains("bound")) {  // |Im arccosh| <= pi + bound (with "branches": "all")
+    if (!c.all_branches)
+      throw InputError{"field \"bound\" is taken with \"branches\": \"all\" only"};
+    if (!c.key_times.empty())
+      throw InputError{
+          "field \"bound\" is not taken with \"key_times\" (the default bound is used)"};
+    c.bound = finite_number(in["bound"], "bound");
+    if (!(c.bound >= 0.0 && c.bound <= thresholds::kMaxBranchBound))
+      throw InputError{
+          "field \"bound\" must lie in [0, 64 pi] (radians beyond the principal "
+          "strip |Im arccosh| <= pi)"};
+  }
   return c;
 }
 
@@ -341,6 +432,9 @@ std::string answer_case(const EvalCase& c, bool* exists) {
                             : comparison_answer<3>(c.id, name, fixed_poses<3>(c), c.times, exists);
   const Method method = *parse_method(name);  // a closed-form kind is a method name
   if (c.general) return general_answer(c.id, method, c.poses, c.times, exists);
+  if (c.all_branches)
+    return c.dimension == 2 ? all_branches_answer<2>(c, method, exists)
+                            : all_branches_answer<3>(c, method, exists);
   return c.dimension == 2
              ? answer<2>(c.id, method, fixed_poses<2>(c), c.key_times, c.times, exists)
              : answer<3>(c.id, method, fixed_poses<3>(c), c.key_times, c.times, exists);

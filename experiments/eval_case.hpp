@@ -21,6 +21,8 @@ struct EvalCase {
   std::vector<Eigen::MatrixXd> poses;  // dimension x (dimension + 1): a column per point
   std::vector<double> times;
   std::vector<double> key_times;  // "key_times": one time per pose (uam-mid), or none
+  bool all_branches = false;      // "branches": "all" (uam-rest, uam-mid; solver/branches.hpp)
+  double bound = 0.0;             // "bound" (with "branches"), else thresholds::kBranchBound
 };
 
 /// The case's poses as fixed-size vertices, for its dimension D (2 or 3).
@@ -34,7 +36,8 @@ std::vector<Vertices<D>> fixed_poses(const EvalCase& c) {
 /// strings naming a known method and solver; poses with the method's pose count, each of
 /// D + 1 points of D numbers (D = 2 or 3, or 1 to kMaxGeneralDimension for matfun); times
 /// a list of numbers; other fields ASCII JSON within a few levels of nesting; no key twice;
-/// every number normal or zero in double (no overflow, no subnormal); no "key_times". Its numbers
+/// every number normal or zero in double (no overflow, no subnormal); no "key_times", "branches"
+/// or "bound". Its numbers
 /// are the doubles the JSON reader would give. Any other line gives nothing: the JSON reader then
 /// answers it, with its messages.
 std::optional<EvalCase> read_plain_case(std::string_view line);

@@ -280,7 +280,8 @@ std::optional<EvalCase> read_plain_case(std::string_view line) {
         have_times = true;
         c.times.reserve(8);
         if (!s.numbers(&c.times, kMaxTimes)) return std::nullopt;
-      } else if (*key == "key_times") {  // checked and worded by the JSON reader
+      } else if (*key == "key_times" || *key == "branches" || *key == "bound") {
+        // checked and worded by the JSON reader
         return std::nullopt;
       } else if (!s.skip_value(0)) {  // other fields are ignored, as by the JSON reader
         return std::nullopt;

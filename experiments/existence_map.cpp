@@ -24,6 +24,15 @@
 #include "testing/sampling.hpp"
 
 namespace uam {
+
+// The Wilson score interval for k successes in n trials at 95% (z = 1.96).
+std::pair<double, double> wilson_interval(std::int64_t k, std::int64_t n) {
+  const double nn = static_cast<double>(n);
+  const double z = 1.959963984540054, p = static_cast<double>(k) / nn, z2n = z * z / nn;
+  const double centre = (p + z2n / 2) / (1 + z2n);
+  const double half = z * std::sqrt(p * (1 - p) / nn + z2n / (4.0 * nn)) / (1 + z2n);
+  return {centre - half, centre + half};
+}
 namespace {
 
 using json = nlohmann::json;
@@ -562,15 +571,6 @@ std::vector<std::pair<std::string, std::string>> monte_carlo_distributions() {
 
 namespace {
 
-// The Wilson score interval for k successes in n trials at 95% (z = 1.96).
-std::pair<double, double> wilson(std::int64_t k, std::int64_t n) {
-  const double nn = static_cast<double>(n);
-  const double z = 1.959963984540054, p = static_cast<double>(k) / nn, z2n = z * z / nn;
-  const double centre = (p + z2n / 2) / (1 + z2n);
-  const double half = z * std::sqrt(p * (1 - p) / nn + z2n / (4.0 * nn)) / (1 + z2n);
-  return {centre - half, centre + half};
-}
-
 template <int D>
 std::vector<Vertices<D>> draw_configuration(const std::string& dist, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -667,7 +667,7 @@ int write_monte_carlo(const std::string& distribution, unsigned seed, const Shar
          "ci95_low,ci95_high\n";
   for (const MonteCarloCount& c : counts) {
     const std::int64_t valid = c.exists + c.none;
-    const auto [lo, hi] = wilson(c.none, std::max<std::int64_t>(1, valid));
+    const auto [lo, hi] = wilson_interval(c.none, std::max<std::int64_t>(1, valid));
     const double frac = valid ? static_cast<double>(c.none) / static_cast<double>(valid) : 0.0;
     results.push_back({{"dimension", c.dimension},
                        {"method", c.method},

@@ -14,11 +14,15 @@
 #include <cstdint>
 #include <iosfwd>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "experiments/shard.hpp"
 
 namespace uam {
+
+/// The Wilson score interval for k successes in n trials at 95% (z = 1.96).
+std::pair<double, double> wilson_interval(std::int64_t k, std::int64_t n);
 
 struct MapOptions {
   std::string out_dir = "results/map";

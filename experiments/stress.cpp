@@ -32,6 +32,7 @@
 #include "comparison/catalog.hpp"
 #include "io/output.hpp"
 #include "parallel/parallel_for.hpp"
+#include "solver/branches.hpp"
 #include "solver/solve.hpp"
 #include "solver/thresholds.hpp"
 #include "testing/sampling.hpp"
@@ -79,6 +80,7 @@ struct Tally {
   std::int64_t cases = 0, motions = 0, failures = 0, declined = 0;
   std::int64_t out_of_range = 0;  // invalid-input where the poses' sizes differ beyond range
   std::int64_t comparison_motions = 0, comparison_declined = 0;  // scale-ratio family
+  std::int64_t branch_sets = 0, branch_motions = 0;  // every-branch checks (check_branches)
   double worst = 0.0, worst_ratio = 0.0;
   std::string first_failure;
 
@@ -86,11 +88,17 @@ struct Tally {
     cases += o.cases, motions += o.motions, failures += o.failures, declined += o.declined;
     out_of_range += o.out_of_range;
     comparison_motions += o.comparison_motions, comparison_declined += o.comparison_declined;
+    branch_sets += o.branch_sets, branch_motions += o.branch_motions;
     worst = std::max(worst, o.worst);
     worst_ratio = std::max(worst_ratio, o.worst_ratio);
     if (first_failure.empty()) first_failure = o.first_failure;
   }
 };
+
+// Every this many configurations the stress run also lists every branch of uam-rest and uam-mid
+// (check_branches): each listing costs about 25 closed-form solves, so 1 in 8 keeps the run
+// within ~4x of its cost without it.
+constexpr std::int64_t kBranchCheckEvery = 8;
 
 std::uint64_t mix(std::uint64_t x) {  // splitmix64
   x += 0x9e3779b97f4a7c15ull;
@@ -318,6 +326,38 @@ void check_comparison_motions(const Drawn<D>& d, Tally* t, const auto& fail) {
   }
 }
 
+// Every real UAM (solver/branches.hpp) of one configuration of uam-rest or uam-mid, against the
+// answer `motion` of solve_closed_form: where that exists, exactly one listed motion is the
+// default and it is that motion (the same vertices); where it is no-real-solution, the
+// enumeration proves it too (the same reason); every listed motion meets its poses within the
+// bound the set states, and no reason is not-found (closed forms never search).
+template <int D>
+void check_branches(Method m, const std::vector<Vertices<D>>& poses,
+                    const std::vector<double>& times, const Result<ClosedFormMotion<D>>& motion,
+                    Tally* t, const auto& fail) {
+  const auto all = solve_all_closed_form<D>(m, poses);
+  ++t->branch_sets;
+  const std::string name = std::string(method_name(m)) + " (every branch)";
+  if (!all) {
+    if (all.failure().reason == Reason::kNotFound) fail(name + ": not-found for a closed form");
+    if (motion) fail(name + ": " + reason_name(all.failure().reason) + " where solve answers");
+    return;
+  }
+  if (!motion && motion.failure().reason == Reason::kNoRealSolution && !all->motions.empty())
+    fail(name + ": motions listed where solve says no-real-solution");
+  int defaults = 0;
+  for (const BranchMotion<D>& b : all->motions) {
+    ++t->branch_motions;
+    if (!(pose_miss<D>(b.motion, poses, times) <= all->miss_bound))
+      fail(name + ": a listed motion misses its poses");
+    if (!b.is_default) continue;
+    ++defaults;
+    if (motion && !(b.motion.vertices(0.3) == motion->vertices(0.3)))
+      fail(name + ": the default is not solve's motion");
+  }
+  if (!all->motions.empty() && defaults != 1) fail(name + ": not exactly one default");
+}
+
 template <int D>
 void check_one(std::uint64_t seed, std::int64_t index, Tally* tallies) {
   const Drawn<D> d = draw<D>(seed, index);
@@ -339,6 +379,9 @@ void check_one(std::uint64_t seed, std::int64_t index, Tally* tallies) {
     std::vector<double> times = {0.0, 1.0};
     if (m == Method::kUamMid) poses = d.poses, times = {0.0, 0.5, 1.0};
     const Result<ClosedFormMotion<D>> motion = solve_closed_form<D>(m, poses);
+    // Every kBranchCheckEvery-th configuration also lists every branch (about 25 solves).
+    if (m != Method::kSam && index % kBranchCheckEvery == 0)
+      check_branches<D>(m, poses, times, motion, &t, fail);
     const bool uses_degenerate =
         d.degenerate_pose >= 0 && (d.degenerate_pose != 1 || m == Method::kUamMid);
     if (!motion) {
@@ -465,6 +508,9 @@ int report(std::array<Tally, kFamilies> total, std::int64_t n, std::uint64_t see
                   static_cast<long long>(t.out_of_range), static_cast<long long>(t.failures),
                   t.worst, t.worst_ratio);
     out << line;
+    if (t.branch_sets > 0)
+      out << "    every branch: " << t.branch_sets << " configurations of uam-rest and uam-mid, "
+          << t.branch_motions << " real UAMs listed and checked\n";
     if (t.comparison_motions + t.comparison_declined > 0)
       out << "    comparison motions: " << t.comparison_motions << " met their poses within "
           << thresholds::kMaxPoseResidual << ", " << t.comparison_declined
@@ -476,8 +522,9 @@ int report(std::array<Tally, kFamilies> total, std::int64_t n, std::uint64_t see
          << "\",\"cases\":" << t.cases << ",\"motions\":" << t.motions
          << ",\"declined\":" << t.declined << ",\"out_of_range\":" << t.out_of_range
          << ",\"comparison_motions\":" << t.comparison_motions
-         << ",\"comparison_declined\":" << t.comparison_declined << ",\"failures\":" << t.failures
-         << ",\"worst_boundary_error\":" << t.worst
+         << ",\"comparison_declined\":" << t.comparison_declined
+         << ",\"branch_sets\":" << t.branch_sets << ",\"branch_motions\":" << t.branch_motions
+         << ",\"failures\":" << t.failures << ",\"worst_boundary_error\":" << t.worst
          << ",\"worst_error_over_tolerance\":" << t.worst_ratio;
     if (shard.sharded())
       json << ",\"check_failures\":" << check_failures
@@ -577,6 +624,8 @@ int merge_stress(const std::vector<std::string>& shard_jsons, const std::string&
           t.out_of_range = j["out_of_range"].get<std::int64_t>();
           t.comparison_motions = j["comparison_motions"].get<std::int64_t>();
           t.comparison_declined = j["comparison_declined"].get<std::int64_t>();
+          t.branch_sets = j.value("branch_sets", std::int64_t{0});
+          t.branch_motions = j.value("branch_motions", std::int64_t{0});
           t.failures = j["check_failures"].get<std::int64_t>();
           t.worst = j["worst_boundary_error"].get<double>();
           t.worst_ratio = j["worst_error_over_tolerance"].get<double>();

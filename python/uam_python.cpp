@@ -2,6 +2,7 @@
 // same numbers and the same failure messages, plus batch calls that run on all cores without
 // the GIL. Poses are arrays of shape (N_poses, D+1, D): a pose is its D+1 points, as in
 // `uam eval` lines.
+#include <pybind11/complex.h>
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -47,6 +48,9 @@ struct InvalidInput : ReasonError {
 struct IllConditioned : ReasonError {
   explicit IllConditioned(const std::string& m) : ReasonError(Reason::kIllConditioned, m) {}
 };
+struct NotFound : ReasonError {
+  explicit NotFound(const std::string& m) : ReasonError(Reason::kNotFound, m) {}
+};
 
 [[noreturn]] void raise(const Failure& f) {
   switch (f.reason) {
@@ -56,6 +60,8 @@ struct IllConditioned : ReasonError {
       throw DegeneratePose(f.message);
     case Reason::kIllConditioned:
       throw IllConditioned(f.message);
+    case Reason::kNotFound:
+      throw NotFound(f.message);
     case Reason::kInvalidInput:
       break;
   }
@@ -65,7 +71,7 @@ struct IllConditioned : ReasonError {
 // Status codes of the batch calls: 0 for a motion, else 1 + the Reason, so that
 // STATUS_NAMES[status] is "exists" or reason_name of it.
 constexpr std::int8_t kExists = 0;
-constexpr int kReasons = 4;  // Reason's values, kNoRealSolution .. kIllConditioned
+constexpr int kReasons = 5;  // Reason's values, kNoRealSolution .. kNotFound
 std::int8_t status_of(Reason r) { return static_cast<std::int8_t>(1 + static_cast<int>(r)); }
 const std::int8_t kInvalid = status_of(Reason::kInvalidInput);
 
@@ -104,6 +110,22 @@ DynamicMatrix checked_frame(const AnyMotion<D>& m, const std::string& name, doub
   return f;
 }
 
+// The Python side of a closed-form motion of the public API.
+template <int D>
+MotionImpl impl_of(const std::string& name, const Motion<D>& solved) {
+  MotionImpl m;
+  m.method = name;
+  m.dimension = D;
+  const auto motion = std::make_shared<const Motion<D>>(solved);
+  m.frame = [motion](double t) { return DynamicMatrix(motion->frame(t)); };
+  m.vertices = [motion](double t) { return DynamicMatrix(motion->vertices(t)); };
+  m.velocities = [motion](double t) { return DynamicMatrix(motion->vertex_velocities(t)); };
+  m.accelerations = [motion](double t) { return DynamicMatrix(motion->vertex_accelerations(t)); };
+  m.k = motion->local_acceleration();
+  m.v = motion->initial_velocity();
+  return m;
+}
+
 // The motion `name` (a known method, with as many poses as it takes) through `poses` by the
 // closed form (sam, uam-rest, uam-mid: the public API) or as a comparison motion; or the
 // failure, as `uam eval` words it.
@@ -116,14 +138,7 @@ Result<MotionImpl> solve_in(const std::string& name, const std::vector<Vertices<
   if (closed) {
     const Result<Motion<D>> solved = solve<D>(*closed, poses);
     if (!solved) return solved.failure();
-    const auto motion = std::make_shared<const Motion<D>>(*solved);
-    m.frame = [motion](double t) { return DynamicMatrix(motion->frame(t)); };
-    m.vertices = [motion](double t) { return DynamicMatrix(motion->vertices(t)); };
-    m.velocities = [motion](double t) { return DynamicMatrix(motion->vertex_velocities(t)); };
-    m.accelerations = [motion](double t) { return DynamicMatrix(motion->vertex_accelerations(t)); };
-    m.k = motion->local_acceleration();
-    m.v = motion->initial_velocity();
-    return m;
+    return impl_of<D>(name, *solved);
   }
   const auto made = make_motion<D>(name, poses);
   if (!made) return made.failure();
@@ -316,6 +331,47 @@ PyMotion solve_one(const std::string& method, const py::object& poses, const std
   return PyMotion(std::move(m.value()));
 }
 
+// Every real UAM through the poses (uam::solve_all): {"motions": [{"motion", "index",
+// "eigenvalue", "arccosh", "measure", "default", "family_parameters", "family"}, ...],
+// "complete", "searched"}.
+template <int D>
+py::dict solve_all_in(Method method, const std::string& name, const std::vector<DynamicMatrix>& vs,
+                      double bound) {
+  const auto all = solve_all<D>(method, fixed<D>(vs), bound);
+  if (!all) raise(all.failure());
+  py::list motions;
+  for (const auto& b : all->motions) {
+    py::dict entry;
+    entry["motion"] = py::cast(PyMotion(impl_of<D>(name, b.motion)));
+    entry["index"] = py::cast(b.index);
+    entry["eigenvalue"] = py::cast(b.eigenvalue);
+    entry["arccosh"] = py::cast(b.arccosh);
+    entry["measure"] = b.measure;
+    entry["default"] = b.is_default;
+    entry["family_parameters"] = b.family_parameters;
+    entry["family"] = b.family;
+    motions.append(entry);
+  }
+  py::dict out;
+  out["motions"] = motions;
+  out["complete"] = all->complete;
+  out["searched"] = all->searched;
+  return out;
+}
+
+py::dict solve_all_of(const std::string& method, const py::object& poses, double bound) {
+  const std::optional<Method> m = parse_method(method);
+  if (!m || *m == Method::kSam)
+    throw InvalidInput("solve_all takes uam-rest or uam-mid, not \"" + method + "\"");
+  const auto array = as_double_array(poses, "poses");
+  const int d = pose_dimension(array, 0, false);
+  const auto vs = read_poses(array.data(), array.shape(0), d);
+  if (vs.size() != static_cast<std::size_t>(pose_count(*m)))
+    throw InvalidInput(method + " takes " + std::to_string(pose_count(*m)) + " poses, not " +
+                       std::to_string(vs.size()));
+  return d == 2 ? solve_all_in<2>(*m, method, vs, bound) : solve_all_in<3>(*m, method, vs, bound);
+}
+
 // The configurations of a (M, N, d+1, d) array, solved on `threads` workers without the GIL.
 struct Batch {
   std::vector<std::int8_t> status;
@@ -471,6 +527,7 @@ PYBIND11_MODULE(uam, module) {
   py::register_exception<DegeneratePose>(module, "DegeneratePose", error.ptr());
   py::register_exception<InvalidInput>(module, "InvalidInput", error.ptr());
   py::register_exception<IllConditioned>(module, "IllConditioned", error.ptr());
+  py::register_exception<NotFound>(module, "NotFound", error.ptr());
 
   py::tuple names(1 + kReasons);
   names[0] = "exists";
@@ -513,9 +570,19 @@ PYBIND11_MODULE(uam, module) {
              py::arg("solver") = "closed-form",
              "The motion `method` (uam.METHODS) through `poses` (N_poses, D+1, D): P0, P1 for "
              "sam and uam-rest, P0, Pm, P1 for uam-mid (Pm at t = 1/2), or more for the spline "
-             "motions. Raises uam.NoRealSolution (an eigenvalue on the branch cut: (-inf, 0] "
-             "for the log of a SAM, (-inf, -1] for arccosh), uam.DegeneratePose, "
-             "uam.InvalidInput or uam.IllConditioned, with the message of `uam eval`.");
+             "motions. Raises uam.NoRealSolution (no real motion: an eigenvalue on the branch "
+             "cut, (-inf, 0] for the log of a SAM, (-inf, -1] for arccosh, that no other branch "
+             "avoids), uam.DegeneratePose, uam.InvalidInput, uam.IllConditioned or "
+             "uam.NotFound (a search found none, with no proof that none exists), with the "
+             "message of `uam eval`.");
+  module.def("solve_all", &solve_all_of, py::arg("method"), py::arg("poses"),
+             py::arg("bound") = 4.0 * 3.14159265358979323846,
+             "Every real UAM of uam-rest or uam-mid through `poses` whose arccosh values theta "
+             "have |Im theta| <= pi + bound (docs/math.md, \"Every real UAM\"): a dict with "
+             "\"motions\" (a list of dicts: \"motion\", \"index\", \"eigenvalue\", "
+             "\"arccosh\", \"measure\", \"default\", \"family_parameters\", \"family\"; in "
+             "increasing measure, the one uam.solve returns marked default), \"complete\" and "
+             "\"searched\". Raises uam.NoRealSolution only where no real UAM exists.");
   module.def("solve_many", &solve_many, py::arg("method"), py::arg("poses"),
              py::arg("solver") = "closed-form", py::arg("threads") = 0,
              "Solves each configuration of poses (M, N_poses, D+1, D) on `threads` workers "

@@ -1,6 +1,7 @@
 # The closed-form solver: poses -> motions (SAM, UAM from rest, UAM through a midpoint).
 # Its public API is include/uam/uam.hpp; the headers here are internal (not installed).
 add_library(uam_solver
+  branches.cpp
   cosh_sinh_series.cpp
   divided_differences.cpp
   eigen_basis.cpp

@@ -6,19 +6,18 @@
 
 namespace uam {
 
-namespace {
-
-// kappa(Q) in the infinity norm of the entries' |re| + |im| (at most twice the true one).
 template <int D>
 double basis_condition(const EigenBasis<D>& b) {
   return l1_abs(b.q).rowwise().sum().maxCoeff() * l1_abs(b.q_inv).rowwise().sum().maxCoeff();
 }
 
+namespace {
+
 // The 2x2 case in real arithmetic: a complex pair needs one eigenvector v (the other is conj
 // v), a real pair two real ones; Q^-1 = [[q11, -q01], [-q10, q00]] / det Q. A singular or
 // nearly singular Q (a repeated eigenvector) has det Q = 0 or a kappa beyond the bar.
 std::optional<EigenBasis<2>> eigen_basis_2x2(const Lin<2>& m, const Spectrum& s,
-                                             double residual_bar) {
+                                             double residual_bar, double max_condition) {
   EigenBasis<2> b;
   b.pair = s.has_pair;
   // The larger of the candidates (m01, lambda - m00) and (lambda - m11, m10), both orthogonal
@@ -57,7 +56,7 @@ std::optional<EigenBasis<2>> eigen_basis_2x2(const Lin<2>& m, const Spectrum& s,
   b.q_inv << b.q(1, 1), -b.q(0, 1), -b.q(1, 0), b.q(0, 0);
   b.q_inv *= inv_det;
   if (!b.q_inv.allFinite()) return std::nullopt;
-  if (!(basis_condition<2>(b) <= thresholds::kMaxBasisCondition)) return std::nullopt;
+  if (!(basis_condition<2>(b) <= max_condition)) return std::nullopt;
   return b;
 }
 
@@ -67,7 +66,7 @@ std::optional<EigenBasis<2>> eigen_basis_2x2(const Lin<2>& m, const Spectrum& s,
 // M - lambda I, which are all small when B has two nearly equal eigenvalues (a turn near a half
 // turn: M - lambda I nearly of rank one), this keeps a backward-stable pair of eigenvectors.
 std::optional<EigenBasis<3>> deflated_eigen_basis(const Lin<3>& m, const Spectrum& s,
-                                                  double residual_bar) {
+                                                  double residual_bar, double max_condition) {
   using CVec = EigenBasis<3>::CVec;
   const Eigen::Matrix<double, 3, 2> u = s.deflation.rightCols<2>();
   const Eigen::Matrix2d block = u.transpose() * m * u;
@@ -78,7 +77,7 @@ std::optional<EigenBasis<3>> deflated_eigen_basis(const Lin<3>& m, const Spectru
   inner.node[1] = s.node[1];
   inner.size = 2;
   inner.has_pair = s.has_pair;
-  const auto b2 = eigen_basis_2x2(block, inner, residual_bar);
+  const auto b2 = eigen_basis_2x2(block, inner, residual_bar, max_condition);
   if (!b2) return std::nullopt;
   EigenBasis<3> b;
   b.pair = s.has_pair;
@@ -101,17 +100,17 @@ std::optional<EigenBasis<3>> deflated_eigen_basis(const Lin<3>& m, const Spectru
       return std::nullopt;
   b.q_inv = b.q.inverse();
   if (!b.q_inv.allFinite()) return std::nullopt;
-  if (!(basis_condition<3>(b) <= thresholds::kMaxBasisCondition)) return std::nullopt;
+  if (!(basis_condition<3>(b) <= max_condition)) return std::nullopt;
   return b;
 }
 
 // The 3x3 case: each eigenvector the largest cross product of two rows of M - lambda I.
 std::optional<EigenBasis<3>> eigen_basis_3x3(const Lin<3>& m, const Spectrum& s,
-                                             double residual_bar) {
+                                             double residual_bar, double max_condition) {
   using CLin = EigenBasis<3>::CLin;
   using CVec = EigenBasis<3>::CVec;
   if (s.deflated)
-    if (auto b = deflated_eigen_basis(m, s, residual_bar)) return b;
+    if (auto b = deflated_eigen_basis(m, s, residual_bar, max_condition)) return b;
   EigenBasis<3> b;
   b.pair = s.has_pair;
   const CLin mc = m.cast<cplx>();
@@ -139,14 +138,14 @@ std::optional<EigenBasis<3>> eigen_basis_3x3(const Lin<3>& m, const Spectrum& s,
   // inverse non-finite (whose NaNs a max would skip) or huge. Once kappa(Q) <= 64 the cofactor
   // inverse is an inverse to ~kappa eps (|Q Q^-1 - I| ~ 1e-14), so kappa is the only test left.
   if (!b.q_inv.allFinite()) return std::nullopt;
-  if (!(basis_condition<3>(b) <= thresholds::kMaxBasisCondition)) return std::nullopt;
+  if (!(basis_condition<3>(b) <= max_condition)) return std::nullopt;
   return b;
 }
 
 }  // namespace
 
 template <int D>
-std::optional<EigenBasis<D>> eigen_basis(const Lin<D>& m, const Spectrum& s) {
+std::optional<EigenBasis<D>> eigen_basis(const Lin<D>& m, const Spectrum& s, double max_condition) {
   using CLin = typename EigenBasis<D>::CLin;
   const double m_norm = m.cwiseAbs().rowwise().sum().maxCoeff();
   if (!(m_norm > 0.0) || !std::isfinite(m_norm)) return std::nullopt;
@@ -161,13 +160,15 @@ std::optional<EigenBasis<D>> eigen_basis(const Lin<D>& m, const Spectrum& s) {
     return b;
   }
   if constexpr (D == 2) {
-    return eigen_basis_2x2(m, s, residual_bar);
+    return eigen_basis_2x2(m, s, residual_bar, max_condition);
   } else {
-    return eigen_basis_3x3(m, s, residual_bar);
+    return eigen_basis_3x3(m, s, residual_bar, max_condition);
   }
 }
 
-template std::optional<EigenBasis<2>> eigen_basis<2>(const Lin<2>&, const Spectrum&);
-template std::optional<EigenBasis<3>> eigen_basis<3>(const Lin<3>&, const Spectrum&);
+template std::optional<EigenBasis<2>> eigen_basis<2>(const Lin<2>&, const Spectrum&, double);
+template std::optional<EigenBasis<3>> eigen_basis<3>(const Lin<3>&, const Spectrum&, double);
+template double basis_condition<2>(const EigenBasis<2>&);
+template double basis_condition<3>(const EigenBasis<3>&);
 
 }  // namespace uam

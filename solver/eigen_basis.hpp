@@ -39,13 +39,21 @@ struct EigenBasis {
 };
 
 /// The eigenbasis of the DxD block M, given its eigenvalues (the first D nodes of s), or nothing
-/// where the residuals or kappa(Q) are beyond the bars above (eigen_basis.cpp, compiled for
-/// D = 2 and 3).
+/// where the residuals are beyond the bar above or kappa(Q) beyond max_condition (eigen_basis.cpp,
+/// compiled for D = 2 and 3).
 template <int D>
-std::optional<EigenBasis<D>> eigen_basis(const Lin<D>& m, const Spectrum& s);
+std::optional<EigenBasis<D>> eigen_basis(const Lin<D>& m, const Spectrum& s,
+                                         double max_condition = thresholds::kMaxBasisCondition);
 
-extern template std::optional<EigenBasis<2>> eigen_basis<2>(const Lin<2>&, const Spectrum&);
-extern template std::optional<EigenBasis<3>> eigen_basis<3>(const Lin<3>&, const Spectrum&);
+/// kappa(Q) = |Q| |Q^-1| in the infinity norm of the entries' |re| + |im| (at most twice the true
+/// one).
+template <int D>
+double basis_condition(const EigenBasis<D>& b);
+
+extern template std::optional<EigenBasis<2>> eigen_basis<2>(const Lin<2>&, const Spectrum&, double);
+extern template std::optional<EigenBasis<3>> eigen_basis<3>(const Lin<3>&, const Spectrum&, double);
+extern template double basis_condition<2>(const EigenBasis<2>&);
+extern template double basis_condition<3>(const EigenBasis<3>&);
 
 /// f of a homogeneous matrix X = [[M, x], [0, corner]] on the basis, as its spectral sum
 ///   f(X) = [[sum_i f(k_i) E_i, sum_i f[k_i, corner] t_i], [0, f(corner)]],

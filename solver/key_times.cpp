@@ -1,9 +1,13 @@
 #include "solver/key_times.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
+#include <ostream>
+#include <random>
 #include <sstream>
 
+#include "solver/branches.hpp"
 #include "solver/cosh_sinh_series.hpp"
 #include "solver/pose.hpp"
 #include "solver/solve.hpp"
@@ -115,32 +119,129 @@ std::optional<Hom<D>> continue_path(const Hom<D>& start, Path stop, const Hom<D>
   return k;
 }
 
-// The largest vertex miss at s = 0, tau, 1, relative to the configuration's scale.
+// The search at one tau (docs/math.md, "Key times"): Newton continuation of K from a seed motion
+// to the poses at s = 0, tau, 1, along tau (from a motion through the poses at tau = 1/2) or
+// along the intermediate pose at tau (from any motion through the first and last poses: its own
+// pose there moved to Ga), then polished on the closed form's own C and S.
 template <int D>
-double pose_miss(const ClosedFormMotion<D>& m, const std::vector<Vertices<D>>& poses, double tau) {
-  const double scale = configuration_scale<D>(poses);
-  const double s[] = {0.0, tau, 1.0};
-  double worst = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    const Vertices<D> v = m.vertices(s[i]);
-    if (!v.allFinite()) return HUGE_VAL;
-    worst = std::max(worst, (v - poses[static_cast<std::size_t>(i)]).cwiseAbs().maxCoeff() / scale);
+class KeyTimeSearch {
+ public:
+  struct Found {
+    std::optional<ClosedFormMotion<D>> motion;
+    double miss = HUGE_VAL;
+  };
+
+  KeyTimeSearch(const std::vector<Vertices<D>>& poses, const std::array<Hom<D>, 3>& frames,
+                double tau)
+      : poses_(poses), frames_(frames), tau_(tau) {
+    const FrameInverse<D> inv0 = inverse_of<D>(frames[0]);
+    ga_ = relative_motion<D>(inv0, frames[1]);
+    gb_ = relative_motion<D>(inv0, frames[2]);
   }
-  return worst;
-}
 
-}  // namespace
+  /// From the motion through the poses at tau = 1/2 with local acceleration `k`, along tau.
+  std::optional<Found> along_tau(const Hom<D>& k, std::ostream& tried, const char* name) const {
+    double reached = 0.0;
+    const auto end = continue_path<D>(
+        k,
+        [&](double p) {
+          return Stop<D>{0.5 + p * (tau_ - 0.5), ga_};
+        },
+        gb_, &reached);
+    if (!end) {
+      tried << "; from the " << name << " along tau, to tau = " << 0.5 + reached * (tau_ - 0.5);
+      return std::nullopt;
+    }
+    return polish(*end);
+  }
 
+  /// From `from` (through the first and last poses), along the intermediate pose at tau.
+  std::optional<Found> along_pose(const ClosedFormMotion<D>& from, std::ostream& tried,
+                                  const char* name) const {
+    const Hom<D> on_it = from.relative_pose(tau_);
+    double reached = 0.0;
+    const auto end = continue_path<D>(
+        from.local_acceleration(),
+        [&](double p) {
+          return Stop<D>{tau_, Hom<D>((1.0 - p) * on_it + p * ga_)};
+        },
+        gb_, &reached);
+    if (!end) {
+      tried << "; from the " << name << " along the intermediate pose, to " << reached
+            << " of the way";
+      return std::nullopt;
+    }
+    return polish(*end);
+  }
+
+  /// From the UAM with local acceleration k through the first and last poses (V = (Gb - C(1))
+  /// S(1)^-1), along the intermediate pose; nothing where S(1) is singular.
+  std::optional<Found> along_pose_from(const Hom<D>& k, std::ostream& tried,
+                                       const char* name) const {
+    const ClosedFormMotion<D> unit =
+        ClosedFormMotion<D>::accelerated(Hom<D>::Identity(), k, Hom<D>::Zero());
+    const Eigen::FullPivLU<Hom<D>> s1(unit.sinhc_part(1.0));
+    if (!s1.isInvertible()) return std::nullopt;
+    const Hom<D> v = with_last_row<D>((gb_ - unit.cosh_part(1.0)) * s1.inverse(), 0.0);
+    if (!v.allFinite()) return std::nullopt;
+    return along_pose(ClosedFormMotion<D>::accelerated(Hom<D>::Identity(), k, v), tried, name);
+  }
+
+  double tau() const { return tau_; }
+
+ private:
+  // The motion of K, with V and F taken from the closed form's own C and S.
+  std::optional<ClosedFormMotion<D>> motion_of(const Hom<D>& kk, Hom<D>* f) const {
+    const ClosedFormMotion<D> unit =
+        ClosedFormMotion<D>::accelerated(Hom<D>::Identity(), kk, Hom<D>::Zero());
+    const Eigen::FullPivLU<Hom<D>> s1(unit.sinhc_part(1.0));
+    if (!s1.isInvertible()) return std::nullopt;
+    const Hom<D> v = with_last_row<D>((gb_ - unit.cosh_part(1.0)) * s1.inverse(), 0.0);
+    *f = with_last_row<D>(unit.cosh_part(tau_) + v * unit.sinhc_part(tau_) - ga_, 0.0);
+    if (!v.allFinite() || !f->allFinite()) return std::nullopt;
+    return ClosedFormMotion<D>::accelerated(frames_[0], kk, v);
+  }
+
+  // Newton steps on the closed form's F (the series and the closed form round differently, by
+  // up to hundreds of eps), keeping the K whose motion misses its poses least.
+  Found polish(const Hom<D>& k) const {
+    Hom<D> f, best_k = k;
+    Found p{motion_of(k, &f)};
+    const std::vector<double> times = {0.0, tau_, 1.0};
+    if (p.motion) p.miss = pose_miss<D>(*p.motion, poses_, times);
+    for (int step = 0; step < thresholds::kKeyTimePolishSteps && p.motion &&
+                       p.miss > thresholds::kPoseResidual * thresholds::kEps;
+         ++step) {
+      const Residual<D> r = residual<D>(best_k, tau_, ga_, gb_);
+      if (!r.ok) break;
+      const auto lu = jacobian<D>(best_k, tau_, r.v).fullPivLu();
+      if (!lu.isInvertible()) break;
+      const Hom<D> polished = best_k - matrix_of<D>(lu.solve(unknowns_of<D>(f)));
+      Hom<D> polished_f;
+      auto candidate = motion_of(polished, &polished_f);
+      if (!candidate) break;
+      const double candidate_miss = pose_miss<D>(*candidate, poses_, times);
+      if (!(candidate_miss < p.miss)) break;
+      p.motion = std::move(candidate), p.miss = candidate_miss, best_k = polished, f = polished_f;
+    }
+    return p;
+  }
+
+  const std::vector<Vertices<D>>& poses_;
+  std::array<Hom<D>, 3> frames_;
+  double tau_;
+  Hom<D> ga_, gb_;
+};
+
+// The checks both entry points share, and the frames; or the failure.
 template <int D>
-Result<ClosedFormMotion<D>> solve_uam_at_tau(const std::vector<Vertices<D>>& poses, double tau) {
+Result<std::array<Hom<D>, 3>> key_time_frames(const std::vector<Vertices<D>>& poses, double tau) {
   if (poses.size() != 3)
     return Failure{Reason::kInvalidInput,
                    "uam-mid takes 3 poses, not " + std::to_string(poses.size())};
   if (!(tau > 0.0 && tau < 1.0))
     return Failure{Reason::kInvalidInput,
                    "the intermediate key time must lie strictly between the others"};
-  Result<ClosedFormMotion<D>> half = solve_closed_form<D>(Method::kUamMid, poses);
-  if (tau == 0.5) return half;
   std::array<Hom<D>, 3> frames;
   for (std::size_t i = 0; i < 3; ++i) {
     auto f = world_from_local<D>(
@@ -148,112 +249,21 @@ Result<ClosedFormMotion<D>> solve_uam_at_tau(const std::vector<Vertices<D>>& pos
     if (!f) return f.failure();
     frames[i] = *f;
   }
-  const FrameInverse<D> inv0 = inverse_of<D>(frames[0]);
-  const Hom<D> ga = relative_motion<D>(inv0, frames[1]), gb = relative_motion<D>(inv0, frames[2]);
+  return frames;
+}
 
-  // The motion of K, with V and F taken from the closed form's own C and S; then Newton steps
-  // on that F (the series and the closed form round differently, by up to hundreds of eps),
-  // keeping the K whose motion misses its poses least.
-  auto motion_of = [&](const Hom<D>& kk, Hom<D>* f) -> std::optional<ClosedFormMotion<D>> {
-    const ClosedFormMotion<D> unit =
-        ClosedFormMotion<D>::accelerated(Hom<D>::Identity(), kk, Hom<D>::Zero());
-    const Eigen::FullPivLU<Hom<D>> s1(unit.sinhc_part(1.0));
-    if (!s1.isInvertible()) return std::nullopt;
-    const Hom<D> v = with_last_row<D>((gb - unit.cosh_part(1.0)) * s1.inverse(), 0.0);
-    *f = with_last_row<D>(unit.cosh_part(tau) + v * unit.sinhc_part(tau) - ga, 0.0);
-    if (!v.allFinite() || !f->allFinite()) return std::nullopt;
-    return ClosedFormMotion<D>::accelerated(frames[0], kk, v);
-  };
-  struct Polished {
-    std::optional<ClosedFormMotion<D>> motion;
-    double miss = HUGE_VAL;
-  };
-  auto polish = [&](const Hom<D>& k) {
-    Hom<D> f, best_k = k;
-    Polished p{motion_of(k, &f)};
-    if (p.motion) p.miss = pose_miss<D>(*p.motion, poses, tau);
-    for (int step = 0; step < thresholds::kKeyTimePolishSteps && p.motion &&
-                       p.miss > thresholds::kPoseResidual * thresholds::kEps;
-         ++step) {
-      const Residual<D> r = residual<D>(best_k, tau, ga, gb);
-      if (!r.ok) break;
-      const auto lu = jacobian<D>(best_k, tau, r.v).fullPivLu();
-      if (!lu.isInvertible()) break;
-      const Hom<D> polished = best_k - matrix_of<D>(lu.solve(unknowns_of<D>(f)));
-      Hom<D> polished_f;
-      auto candidate = motion_of(polished, &polished_f);
-      if (!candidate) break;
-      const double candidate_miss = pose_miss<D>(*candidate, poses, tau);
-      if (!(candidate_miss < p.miss)) break;
-      p.motion = std::move(candidate), p.miss = candidate_miss, best_k = polished, f = polished_f;
-    }
-    return p;
-  };
-
-  // The branches tried, in order (docs/math.md, "Key times"): from the closed form at
-  // tau = 1/2 along tau, then along the intermediate pose at tau from that motion's own pose
-  // there to Ga; then, along the intermediate pose likewise, from the UAM from rest and from the
-  // SAM through the first and last poses (which need no tau = 1/2 motion to exist). The first
-  // branch whose motion meets the poses within kPoseResidual eps is returned; where none does
-  // (a branch of large K, whose evaluation rounds above it), the one that meets them best.
-  std::ostringstream tried;
-  Polished best;
-  bool reached_any = false;
-  const auto take = [&](const std::optional<Hom<D>>& k) {
-    if (!k) return;
-    reached_any = true;
-    Polished p = polish(*k);
-    if (p.motion && p.miss < best.miss) best = std::move(p);
-  };
-  const auto done = [&] { return best.miss <= thresholds::kPoseResidual * thresholds::kEps; };
-  auto along_pose = [&](const ClosedFormMotion<D>& from, const char* name) {
-    if (done()) return;
-    const Hom<D> on_it = from.relative_pose(tau);
-    double reached = 0.0;
-    const auto k = continue_path<D>(
-        from.local_acceleration(),
-        [&](double p) {
-          return Stop<D>{tau, Hom<D>((1.0 - p) * on_it + p * ga)};
-        },
-        gb, &reached);
-    if (!k)
-      tried << "; from the " << name << " along the intermediate pose, to " << reached
-            << " of the way";
-    take(k);
-  };
-  if (half) {
-    double reached = 0.0;
-    const auto k = continue_path<D>(
-        half->local_acceleration(),
-        [&](double p) {
-          return Stop<D>{0.5 + p * (tau - 0.5), ga};
-        },
-        gb, &reached);
-    if (!k)
-      tried << "; from the closed form at tau = 1/2 along tau, to tau = "
-            << 0.5 + reached * (tau - 0.5);
-    take(k);
-    along_pose(*half, "closed form at tau = 1/2");
-  } else {
-    tried << "; none from tau = 1/2 (" << half.failure().message << ")";
-  }
-  const std::vector<Vertices<D>> ends = {poses[0], poses[2]};
-  for (const auto& [method, name] :
-       {std::pair{Method::kUamRest, "UAM from rest through the first and last poses"},
-        std::pair{Method::kSam, "SAM through the first and last poses"}}) {
-    if (done()) break;
-    const auto start = solve_closed_form<D>(method, ends);
-    if (start)
-      along_pose(*start, name);
-    else
-      tried << "; none from the " << name << " (it does not exist)";
-  }
+// The answer for the best motion found (or the failure naming what was searched).
+template <int D>
+Result<ClosedFormMotion<D>> checked(const typename KeyTimeSearch<D>::Found& best, bool reached_any,
+                                    double tau, const std::array<Hom<D>, 3>& frames,
+                                    const std::string& searched) {
   if (!reached_any) {
     std::ostringstream msg;
-    msg << "no real UAM meets the poses at tau = " << tau
-        << " on the branches continued from known motions (Newton's method finds no solution"
-        << " beyond where each ends, where two real solutions meet)" << tried.str();
-    return Failure{Reason::kNoRealSolution, msg.str()};
+    msg << "no real UAM was found through the poses at tau = " << tau
+        << " (Newton continuation ends where two real solutions meet and leave the reals, and "
+           "no proof rules out a real UAM off the branches searched)"
+        << searched;
+    return Failure{Reason::kNotFound, msg.str()};
   }
   if (!best.motion)
     return Failure{
@@ -269,7 +279,203 @@ Result<ClosedFormMotion<D>> solve_uam_at_tau(const std::vector<Vertices<D>>& pos
   return Failure{Reason::kIllConditioned, msg.str()};
 }
 
+// The seeds off the principal branch: every other real UAM through the poses at tau = 1/2
+// (continued along tau, then along the pose) and every other UAM from rest through the first
+// and last poses (along the pose), within the default branch bound (branches.hpp).
+template <int D, class Take>
+void other_branches(const KeyTimeSearch<D>& search, const std::vector<Vertices<D>>& poses,
+                    std::ostream& tried, Take take, bool with_principal) {
+  const auto half = solve_all_closed_form<D>(Method::kUamMid, poses);
+  if (half) {
+    for (const BranchMotion<D>& b : half->motions) {
+      const bool principal =
+          std::all_of(b.index.begin(), b.index.end(), [](int k) { return k == 0; });
+      if (principal && !with_principal) continue;
+      if (!take(search.along_tau(b.motion.local_acceleration(), tried,
+                                 "real UAM of another branch at tau = 1/2")))
+        take(search.along_pose(b.motion, tried, "real UAM of another branch at tau = 1/2"));
+    }
+    tried << "; " << half->motions.size() << " real UAM(s) at tau = 1/2 (" << half->searched << ")";
+  }
+  const std::vector<Vertices<D>> ends = {poses[0], poses[2]};
+  const auto rest = solve_all_closed_form<D>(Method::kUamRest, ends);
+  if (rest)
+    for (const BranchMotion<D>& b : rest->motions) {
+      const bool principal =
+          std::all_of(b.index.begin(), b.index.end(), [](int k) { return k == 0; });
+      if (principal && !with_principal) continue;
+      take(search.along_pose(b.motion, tried, "UAM from rest (any branch) through the ends"));
+    }
+  // The UAMs from rest through the first pose at 0 and the intermediate one at tau, every branch
+  // (K = arccosh(Ga)^2 / tau^2: as many turns by tau as the poses ask), with V refitted to the
+  // last pose, along the intermediate pose.
+  const auto rest_to_tau = solve_all_closed_form<D>(Method::kUamRest, {poses[0], poses[1]});
+  if (rest_to_tau)
+    for (const BranchMotion<D>& b : rest_to_tau->motions)
+      take(search.along_pose_from(b.motion.local_acceleration() / (search.tau() * search.tau()),
+                                  tried, "UAM from rest through the first two poses (any branch)"));
+  // Seeds that need no closed form: the UAMs through the ends with K = 0 (A = I + t (Gb - I))
+  // and with thresholds::kKeyTimeRandomSeeds fixed pseudo-random K (entries N(0, s^2), s
+  // cycling through 0.5, 1, 2: local accelerations of the sizes a configuration of unit size
+  // has), each continued along the intermediate pose.
+  take(search.along_pose_from(Hom<D>::Zero(), tried, "UAM through the ends with K = 0"));
+  std::mt19937_64 rng(thresholds::kKeyTimeSeedOfSeeds);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int seed = 0; seed < thresholds::kKeyTimeRandomSeeds; ++seed) {
+    const double size = 0.5 * double(1 << (seed % 3));
+    Hom<D> k = Hom<D>::Zero();
+    for (int r = 0; r < D; ++r)
+      for (int c = 0; c <= D; ++c) k(r, c) = size * normal(rng);
+    take(search.along_pose_from(k, tried, "UAM through the ends with a pseudo-random K"));
+  }
+}
+
+}  // namespace
+
+template <int D>
+Result<ClosedFormMotion<D>> solve_uam_at_tau(const std::vector<Vertices<D>>& poses, double tau) {
+  const auto frames = key_time_frames<D>(poses, tau);
+  if (!frames) return frames.failure();
+  Result<ClosedFormMotion<D>> half = solve_closed_form<D>(Method::kUamMid, poses);
+  if (tau == 0.5) return half;
+  const KeyTimeSearch<D> search(poses, *frames, tau);
+
+  // The branches tried, in order (docs/math.md, "Key times"): from the closed form at
+  // tau = 1/2 along tau, then along the intermediate pose at tau from that motion's own pose
+  // there to Ga; then, along the intermediate pose likewise, from the UAM from rest and from the
+  // SAM through the first and last poses (which need no tau = 1/2 motion to exist); then from
+  // every other branch at tau = 1/2 and from rest. The first branch whose motion meets the
+  // poses within kPoseResidual eps is returned; where none does (a branch of large K, whose
+  // evaluation rounds above it), the one that meets them best.
+  std::ostringstream tried;
+  typename KeyTimeSearch<D>::Found best;
+  bool reached_any = false;
+  const auto done = [&] { return best.miss <= thresholds::kPoseResidual * thresholds::kEps; };
+  const auto take = [&](const std::optional<typename KeyTimeSearch<D>::Found>& f) {
+    if (!f) return false;
+    reached_any = true;
+    if (f->motion && f->miss < best.miss) best = *f;
+    return true;
+  };
+  if (half) {
+    take(search.along_tau(half->local_acceleration(), tried, "closed form at tau = 1/2"));
+    if (!done()) take(search.along_pose(*half, tried, "closed form at tau = 1/2"));
+  } else {
+    tried << "; none from tau = 1/2 (" << half.failure().message << ")";
+  }
+  const std::vector<Vertices<D>> ends = {poses[0], poses[2]};
+  for (const auto& [method, name] :
+       {std::pair{Method::kUamRest, "UAM from rest through the first and last poses"},
+        std::pair{Method::kSam, "SAM through the first and last poses"}}) {
+    if (done()) break;
+    const auto start = solve_closed_form<D>(method, ends);
+    if (start)
+      take(search.along_pose(*start, tried, name));
+    else
+      tried << "; none from the " << name << " (it does not exist)";
+  }
+  if (!reached_any) {
+    // Least measure among the other branches' continuations (docs/math.md, "Key times").
+    std::vector<typename KeyTimeSearch<D>::Found> found;
+    other_branches<D>(
+        search, poses, tried,
+        [&](const std::optional<typename KeyTimeSearch<D>::Found>& f) {
+          if (!f) return false;
+          reached_any = true;
+          if (f->motion) found.push_back(*f);
+          return true;
+        },
+        false);
+    const double bound = newton_pose_bound<D>(std::vector<Hom<D>>(frames->begin(), frames->end()));
+    double least = HUGE_VAL;
+    for (const auto& f : found) {
+      if (!(f.miss <= bound)) continue;
+      const double measure = acceleration_energy<D>(*f.motion);
+      if (measure < least) least = measure, best = f;
+    }
+    if (!best.motion)
+      for (const auto& f : found)
+        if (f.miss < best.miss) best = f;
+  }
+  return checked<D>(best, reached_any, tau, *frames, tried.str());
+}
+
+template <int D>
+Result<BranchSet<D>> solve_all_uam_at_tau(const std::vector<Vertices<D>>& poses, double tau) {
+  const auto frames = key_time_frames<D>(poses, tau);
+  if (!frames) return frames.failure();
+  if (tau == 0.5) return solve_all_closed_form<D>(Method::kUamMid, poses);
+  const Result<ClosedFormMotion<D>> chosen = solve_uam_at_tau<D>(poses, tau);
+  if (!chosen && chosen.failure().reason != Reason::kNotFound &&
+      chosen.failure().reason != Reason::kIllConditioned)
+    return chosen.failure();
+  const KeyTimeSearch<D> search(poses, *frames, tau);
+  const double bound = newton_pose_bound<D>(std::vector<Hom<D>>(frames->begin(), frames->end()));
+  BranchSet<D> out;
+  out.miss_bound = bound;
+  std::ostringstream tried;
+  int rejected = 0;
+  // A motion found is new unless its K is within kBranchSameK of one listed.
+  const auto add = [&](const ClosedFormMotion<D>& m, bool is_default) {
+    const Hom<D>& k = m.local_acceleration();
+    for (BranchMotion<D>& b : out.motions) {
+      const Hom<D>& other = b.motion.local_acceleration();
+      if ((k - other).cwiseAbs().maxCoeff() <=
+          thresholds::kBranchSameK *
+              (1.0 + std::max(k.cwiseAbs().maxCoeff(), other.cwiseAbs().maxCoeff()))) {
+        if (is_default) b.is_default = true, b.motion = m;
+        return;
+      }
+    }
+    BranchMotion<D> b{m, {}, {}, {}, acceleration_energy<D>(m), is_default, 0, {}};
+    out.motions.push_back(std::move(b));
+  };
+  if (chosen) add(*chosen, true);
+  other_branches<D>(
+      search, poses, tried,
+      [&](const std::optional<typename KeyTimeSearch<D>::Found>& f) {
+        if (!f) return false;
+        if (f->motion && f->miss <= bound)
+          add(*f->motion, false);
+        else
+          ++rejected;
+        return true;
+      },
+      true);
+  for (const auto& [method, name] :
+       {std::pair{Method::kSam, "SAM through the first and last poses"}}) {
+    const auto start = solve_closed_form<D>(method, std::vector<Vertices<D>>{poses[0], poses[2]});
+    if (!start) continue;
+    const auto f = search.along_pose(*start, tried, name);
+    if (f && f->motion && f->miss <= bound) add(*f->motion, false);
+  }
+  if (out.motions.empty()) {
+    if (!chosen) return chosen.failure();
+    return Failure{Reason::kNotFound, "no real UAM was found through the poses at tau = " +
+                                          std::to_string(tau) + tried.str()};
+  }
+  std::stable_sort(out.motions.begin(), out.motions.end(),
+                   [](const auto& a, const auto& b) { return a.measure < b.measure; });
+  if (std::none_of(out.motions.begin(), out.motions.end(),
+                   [](const auto& b) { return b.is_default; }))
+    out.motions.front().is_default = true;
+  std::ostringstream searched;
+  searched << "Newton continuation to tau = " << tau
+           << " from every real UAM through the poses at tau = 1/2 (along tau, then along the "
+              "intermediate pose), from every UAM from rest and the SAM through the first and "
+              "last poses (along the intermediate pose), within the default branch bound";
+  if (rejected > 0) {
+    out.complete = false;
+    searched << "; " << rejected << " continuation(s) ended on a motion that misses its poses";
+  }
+  searched << "; " << out.motions.size() << " distinct real UAM(s) found" << tried.str();
+  out.searched = searched.str();
+  return out;
+}
+
 template Result<ClosedFormMotion<2>> solve_uam_at_tau<2>(const std::vector<Vertices<2>>&, double);
 template Result<ClosedFormMotion<3>> solve_uam_at_tau<3>(const std::vector<Vertices<3>>&, double);
+template Result<BranchSet<2>> solve_all_uam_at_tau<2>(const std::vector<Vertices<2>>&, double);
+template Result<BranchSet<3>> solve_all_uam_at_tau<3>(const std::vector<Vertices<3>>&, double);
 
 }  // namespace uam

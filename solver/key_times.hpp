@@ -10,6 +10,7 @@
 #include <array>
 #include <vector>
 
+#include "solver/branches.hpp"
 #include "solver/motion.hpp"
 
 namespace uam {
@@ -18,11 +19,21 @@ namespace uam {
 /// evaluate it at s = (t - t0) / (t2 - t0). At tau = 1/2 it is solve_closed_form(kUamMid), the
 /// same motion. Elsewhere it is the solution on the branch continued from that closed form
 /// (where several real UAMs meet the poses, the one connected to the principal tau = 1/2
-/// motion); it fails with the reason of the closed form where that fails, kNoRealSolution where
-/// the branch folds (two real solutions meet and leave the reals) before reaching tau, and
-/// kIllConditioned where the motion found misses its poses.
+/// motion), else from the UAM from rest or the SAM through the ends, else the least measure
+/// (acceleration_energy) of those continued from every other branch (branches.hpp). It fails
+/// with degenerate-pose or invalid-input as the closed form does, kNotFound where no
+/// continuation reaches tau (no proof covers non-existence off tau = 1/2), and kIllConditioned
+/// where the motion found misses its poses.
 template <int D>
 Result<ClosedFormMotion<D>> solve_uam_at_tau(const std::vector<Vertices<D>>& poses, double tau);
+
+/// Every distinct real UAM the continuations reach at tau, from every real UAM at tau = 1/2,
+/// every UAM from rest and the SAM through the ends, each meeting its poses within their
+/// conditioning, in increasing measure; the default is solve_uam_at_tau's motion (else the
+/// least measure). At tau = 1/2 it is solve_all_closed_form(kUamMid). Fails as solve_uam_at_tau
+/// does, with kNotFound where nothing is reached.
+template <int D>
+Result<BranchSet<D>> solve_all_uam_at_tau(const std::vector<Vertices<D>>& poses, double tau);
 
 /// tau = (t1 - t0) / (t2 - t0) of three increasing key times.
 inline double key_time_fraction(const std::array<double, 3>& t) {

@@ -3,6 +3,7 @@
 #include <uam/uam.hpp>
 #include <utility>
 
+#include "solver/branches.hpp"
 #include "solver/solve.hpp"
 
 namespace uam {
@@ -98,12 +99,28 @@ Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
   return solve<D>(Method::kUamMid, {p0, pm, p1});
 }
 
-#define UAM_INSTANTIATE(D)                                                              \
-  template class Motion<D>;                                                             \
-  template Result<Motion<D>> solve<D>(Method, const std::vector<Vertices<D>>&);         \
-  template Result<Motion<D>> solve_sam<D>(const Vertices<D>&, const Vertices<D>&);      \
-  template Result<Motion<D>> solve_uam_rest<D>(const Vertices<D>&, const Vertices<D>&); \
-  template Result<Motion<D>> solve_uam_mid<D>(const Vertices<D>&, const Vertices<D>&,   \
+template <int D>
+Result<AllMotions<D>> solve_all(Method m, const std::vector<Vertices<D>>& poses, double bound) {
+  Result<BranchSet<D>> r = solve_all_closed_form<D>(m, poses, bound);
+  if (!r) return r.failure();
+  AllMotions<D> out;
+  out.complete = r->complete;
+  out.searched = r->searched;
+  for (BranchMotion<D>& b : r.value().motions)
+    out.motions.push_back(BranchMotionInfo<D>{
+        Motion<D>(m, std::make_shared<const ClosedFormMotion<D>>(std::move(b.motion))),
+        std::move(b.eigenvalue), std::move(b.root), std::move(b.index), b.measure, b.is_default,
+        b.family_parameters, std::move(b.family)});
+  return out;
+}
+
+#define UAM_INSTANTIATE(D)                                                                      \
+  template class Motion<D>;                                                                     \
+  template Result<AllMotions<D>> solve_all<D>(Method, const std::vector<Vertices<D>>&, double); \
+  template Result<Motion<D>> solve<D>(Method, const std::vector<Vertices<D>>&);                 \
+  template Result<Motion<D>> solve_sam<D>(const Vertices<D>&, const Vertices<D>&);              \
+  template Result<Motion<D>> solve_uam_rest<D>(const Vertices<D>&, const Vertices<D>&);         \
+  template Result<Motion<D>> solve_uam_mid<D>(const Vertices<D>&, const Vertices<D>&,           \
                                               const Vertices<D>&);
 UAM_INSTANTIATE(2)
 UAM_INSTANTIATE(3)

@@ -413,7 +413,7 @@ std::optional<Failure> wrong_pose_count(Method m, std::size_t count) {
 }
 
 template <int D>
-std::optional<Failure> classify(Method m, const std::vector<Vertices<D>>& poses) {
+std::optional<Failure> classify_principal(Method m, const std::vector<Vertices<D>>& poses) {
   if (auto fail = wrong_pose_count(m, poses.size())) return fail;
   Hom<D> x;
   if (m == Method::kUamMid) {
@@ -432,21 +432,33 @@ std::optional<Failure> classify(Method m, const std::vector<Vertices<D>>& poses)
 }
 
 template <int D>
-Result<ClosedFormMotion<D>> solve_closed_form(Method m, const std::vector<Vertices<D>>& poses) {
+Result<ClosedFormMotion<D>> solve_principal(Method m, const std::vector<Vertices<D>>& poses) {
   if (auto fail = wrong_pose_count(m, poses.size())) return *fail;
   if (m == Method::kUamMid) return checked_solve<D, 3>(m, poses);
   return checked_solve<D, 2>(m, poses);
 }
 
-#define UAM_INSTANTIATE(D)                                                                       \
-  template Result<ClosedFormMotion<D>> unchecked_sam<D>(const Vertices<D>&, const Vertices<D>&); \
-  template Result<ClosedFormMotion<D>> unchecked_uam_rest<D>(const Vertices<D>&,                 \
-                                                             const Vertices<D>&);                \
-  template Result<ClosedFormMotion<D>> unchecked_uam_mid<D>(                                     \
-      const Vertices<D>&, const Vertices<D>&, const Vertices<D>&);                               \
-  template Result<ClosedFormMotion<D>> solve_closed_form<D>(Method,                              \
-                                                            const std::vector<Vertices<D>>&);    \
-  template std::optional<Failure> classify<D>(Method, const std::vector<Vertices<D>>&);
+template <int D>
+double closed_form_residual_bound(Method m, const std::vector<Vertices<D>>& poses) {
+  if (wrong_pose_count(m, poses.size())) return thresholds::kMaxPoseResidual;
+  if (m == Method::kUamMid) {
+    const auto f = frames_of<D, 3>({&poses[0], &poses[1], &poses[2]});
+    return f ? residual_bound<D, 3>(m, *f) : thresholds::kMaxPoseResidual;
+  }
+  const auto f = frames_of<D, 2>({&poses[0], &poses[1]});
+  return f ? residual_bound<D, 2>(m, *f) : thresholds::kMaxPoseResidual;
+}
+
+#define UAM_INSTANTIATE(D)                                                                        \
+  template Result<ClosedFormMotion<D>> unchecked_sam<D>(const Vertices<D>&, const Vertices<D>&);  \
+  template Result<ClosedFormMotion<D>> unchecked_uam_rest<D>(const Vertices<D>&,                  \
+                                                             const Vertices<D>&);                 \
+  template Result<ClosedFormMotion<D>> unchecked_uam_mid<D>(                                      \
+      const Vertices<D>&, const Vertices<D>&, const Vertices<D>&);                                \
+  template Result<ClosedFormMotion<D>> solve_principal<D>(Method,                                 \
+                                                          const std::vector<Vertices<D>>&);       \
+  template std::optional<Failure> classify_principal<D>(Method, const std::vector<Vertices<D>>&); \
+  template double closed_form_residual_bound<D>(Method, const std::vector<Vertices<D>>&);
 UAM_INSTANTIATE(2)
 UAM_INSTANTIATE(3)
 #undef UAM_INSTANTIATE

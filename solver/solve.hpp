@@ -29,7 +29,8 @@ template <int D>
 Result<ClosedFormMotion<D>> unchecked_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
                                               const Vertices<D>& p1);
 
-/// Dispatch on the method: `poses` holds pose_count(m) poses. A motion is returned only if it
+/// The principal motion (every function on its principal branch), dispatched on the method:
+/// `poses` holds pose_count(m) poses. A motion is returned only if it
 /// reproduces its own poses (t = 0, 1, and 1/2 for uam-mid): within thresholds::kPoseResidual
 /// eps of their scale, or else, solved again in the rigid frame of the first pose, the closer
 /// of the two within the bound their conditioning allows (thresholds::kConditionedResidual).
@@ -37,6 +38,24 @@ Result<ClosedFormMotion<D>> unchecked_uam_mid(const Vertices<D>& p0, const Verti
 /// where the evaluation overflows double range). unchecked_sam, unchecked_uam_rest and
 /// unchecked_uam_mid are the unchecked first attempts.
 template <int D>
+Result<ClosedFormMotion<D>> solve_principal(Method m, const std::vector<Vertices<D>>& poses);
+
+/// The motion solve() returns: solve_principal's where it exists; where that fails with
+/// no-real-solution but another real UAM exists (a derogatory G1 or c, an eigenvalue at -1:
+/// solve_all_closed_form, branches.hpp), the default of those; else solve_principal's failure.
+/// Defined in branches.cpp.
+template <int D>
 Result<ClosedFormMotion<D>> solve_closed_form(Method m, const std::vector<Vertices<D>>& poses);
+
+/// classify() of the principal motion alone: its failure for a degenerate pose or an eigenvalue
+/// on the method's branch cut.
+template <int D>
+std::optional<Failure> classify_principal(Method m, const std::vector<Vertices<D>>& poses);
+
+/// The largest pose residual that solve_closed_form accepts after its rigid-frame retry:
+/// kConditionedResidual eps kappa_F kappa_cut (at most kMaxPoseResidual), for poses whose frames
+/// exist (else kMaxPoseResidual).
+template <int D>
+double closed_form_residual_bound(Method m, const std::vector<Vertices<D>>& poses);
 
 }  // namespace uam

@@ -181,6 +181,15 @@ inline constexpr double kKeyTimeMinStep = 1e-6;
 // included, on 8000 configurations sampled from true UAMs): it bounds the time one line of
 // `uam eval` may take.
 inline constexpr int kKeyTimeMaxSteps = 400;
+// Two key-time solutions are the same motion when their K agree within this fraction of
+// 1 + |K|: Newton stops at kKeyTimeNewtonTolerance eps of F, which leaves K within
+// cond(dF/dK) times that (up to ~1e-9 near a fold); distinct real solutions lie O(1) apart.
+inline constexpr double kBranchSameK = 1e-6;
+// Key-time searches that list every branch (or find none on the principal one) also start from
+// this many pseudo-random K through the ends (key_times.cpp), from a fixed seed so that every
+// run lists the same motions. Each costs one continuation (~1 ms in 2D, ~3 ms in 3D).
+inline constexpr int kKeyTimeRandomSeeds = 12;
+inline constexpr unsigned kKeyTimeSeedOfSeeds = 20261221;
 
 // uam-spline (uam_spline.hpp). Its SQP with the joins' curvature converges quadratically near a
 // minimiser: 2 to 10 steps on poses of one UAM and on generic ones; more than kSplineIterations
@@ -208,5 +217,43 @@ inline constexpr double kSplineStagnation = 1e-10;
 // The forward-difference step of the joins' curvature (uam_spline.cpp), relative to 1 + |K|:
 // about sqrt(eps), which balances truncation (step) against rounding (eps / step).
 inline constexpr double kSplineCurvatureStep = 1.5e-8;
+
+// --- Every real UAM through the poses (branches.hpp; docs/math.md, "Every real UAM") ---
+// The branches listed by default: arccosh values theta (cosh theta = lambda at each eigenvalue
+// of G1 or c) with |Im theta| up to this beyond the principal strip |Im theta| <= pi, i.e. local
+// frames that turn up to two more whole turns (uam-rest: sqrt K = theta; uam-mid: sqrt K =
+// 2 theta). Each eigenvalue then has at most five choices, a 3D configuration at most 25
+// branches: enough to show that the principal motion is not the only one, cheap to list.
+inline constexpr double kBranchBound = 4.0 * 3.14159265358979323846;
+// The largest bound a caller may ask for: 64 pi beyond the principal strip, at most 65 choices
+// an eigenvalue (4225 branches in 3D), whose frames still turn slowly enough for double
+// precision (|sqrt K| <= 130 pi, cosh and sinh at ~400 rad lose ~3 digits).
+inline constexpr double kMaxBranchBound = 64.0 * 3.14159265358979323846;
+// The linear block M of G1 or c is taken as derogatory (an eigenvalue lambda whose eigenspace
+// has dimension m >= 2, so that non-primary real K form continuous families) when M - lambda I
+// has rank D - m within this fraction of max |M|: M carries the rounding of the frames (a few
+// eps times their condition, as for kCutRounding), which a uniform scale 2 I given in any frame
+// reaches and a distinct pair d apart (|M - lambda I| ~ d) does not.
+inline constexpr double kDerogatoryRounding = 1e3 * kEps;
+// Branches off the principal one are built on the eigenbasis of X's linear block, also where
+// its condition kappa(Q) exceeds kMaxBasisCondition (the principal motion then takes the divided
+// differences; a non-principal K with different branches on two nearly equal eigenvalues is
+// itself that ill-conditioned), up to this: such a motion rounds like eps kappa(Q)^2 (as
+// above), so each is checked against its poses within kConditionedResidual eps kappa(Q)^2 or
+// the bound of solve_closed_form, whichever is larger, and never beyond kMaxPoseResidual. At
+// kappa(Q) = 1e5 the rounding itself, eps kappa^2 = 2e-6, reaches that cap: beyond it no such
+// motion could be verified.
+inline constexpr double kMaxBranchBasisCondition = 1e5;
+// A uam-mid branch is built only where |sinh theta| >= this at every arccosh value theta
+// (theta = i pi n, an eigenvalue +-1 of c off the principal branch, makes S(K / 4) singular: V is
+// then not determined by the poses). Its midpoint forms divide by sinh theta and meet the poses
+// exactly whatever they do between them, so the pose check cannot see the loss; at 1e-6 V
+// carries at most 1e6 times the rounding of Gm - c, 2e-10 of it.
+inline constexpr double kBranchMinSinh = 1e-6;
+// The integral of |A''(t)|_F^2 over [0, 1] that orders the motions (the measure) is a
+// Gauss-Legendre rule of this many nodes: exact for polynomials of degree 2n - 1 = 47, and for
+// |A''|^2 ~ cos^2(w t) with |w| <= 10 pi (the default bound's fastest uam-mid turn) within
+// ~1e-12 relative (the rule's error falls like (w / 2)^(2n) / (2n)!).
+inline constexpr int kMeasureNodes = 24;
 
 }  // namespace uam::thresholds

@@ -38,6 +38,8 @@ const char* reason_name(Reason r) {
       return "invalid-input";
     case Reason::kIllConditioned:
       return "ill-conditioned";
+    case Reason::kNotFound:
+      return "not-found";
   }
   return "invalid-input";
 }

@@ -24,6 +24,7 @@ target_link_libraries(uam_solver_tests PRIVATE uam::solver uam_testing uam_analy
                                                GTest::gtest_main quadmath uam_warnings)
 
 add_executable(uam_reference_tests
+  test_branches.cpp
   test_cosh_sinh_series.cpp
   test_flat_first_pose.cpp
   test_reference_high_precision.cpp

@@ -1,8 +1,12 @@
 // The `uam eval` contract (experiments/eval.hpp), through the real command.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
+#include <vector>
 
 #include "tests/process.hpp"
 
@@ -61,18 +65,99 @@ TEST(Eval, PrintsSeventeenSignificantDigits) {
 }
 
 TEST(Eval, ReportsNonExistenceWithItsReason) {
-  const std::string in =
-      case_line("half-turn", "uam-rest", R"([[[0,0],[1,0],[0,1]],[[1,1],[0,1],[1,0]]])") +
-      case_line("flat", "sam", R"([[[0,0],[1,0],[0,1]],[[0,0],[1,1],[2,2]]])");
+  // A half turn composed with the stretch diag(2, 1/2): eigenvalues -2 and -0.5 of G1, each
+  // with one eigenvector, so no real K on any branch (docs/math.md, "Every real UAM").
+  const std::string in = case_line("stretched-half-turn", "uam-rest",
+                                   R"([[[0,0],[1,0],[0,1]],[[0,0],[-2,0],[0,-0.5]]])") +
+                         case_line("flat", "sam", R"([[[0,0],[1,0],[0,1]],[[0,0],[1,1],[2,2]]])");
   const auto r = testing::run_process(testing::uam_binary() + " eval", in);
   EXPECT_EQ(r.exit_status, 0);  // valid lines, motions that do not exist
   const auto a = answers(r.out);
   ASSERT_EQ(a.size(), 2u);
   EXPECT_FALSE(a[0]["exists"].get<bool>());
   EXPECT_EQ(a[0]["reason"], "no-real-solution");
-  EXPECT_NE(a[0]["message"].get<std::string>().find("branch point"), std::string::npos);
+  EXPECT_NE(a[0]["message"].get<std::string>().find("eigenvalue -2"), std::string::npos);
   EXPECT_EQ(a[1]["reason"], "degenerate-pose");
   EXPECT_NE(a[1]["message"].get<std::string>().find("collinear"), std::string::npos);
+}
+
+// A half turn about (1/2, 1/2) has G1 = -I: no principal arccosh (-1 is the branch point), but
+// every eigenvalue -1 takes theta = i pi: K = -pi^2 I, A(t) = cos(pi t) I about the centre
+// (through it at t = 1/2), the least-measure real UAM, which the answer now is. With
+// "branches": "all" the other turns follow as families (two eigenvectors for -1).
+TEST(Eval, AHalfTurnFromRestPassesThroughItsCentre) {
+  const std::string poses = R"([[[0,0],[1,0],[0,1]],[[1,1],[0,1],[1,0]]])";
+  const std::string in = R"({"id": 1, "method": "uam-rest", "poses": )" + poses +
+                         R"(, "times": [0.5, 0.25]})"
+                         "\n" +
+                         R"({"id": 2, "method": "uam-rest", "poses": )" + poses +
+                         R"(, "times": [0.5], "branches": "all"})"
+                         "\n";
+  const auto r = testing::run_process(testing::uam_binary() + " eval", in);
+  EXPECT_EQ(r.exit_status, 0);
+  const auto a = answers(r.out);
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_TRUE(a[0]["exists"].get<bool>()) << r.out;
+  const double c = std::cos(std::numbers::pi / 4);
+  for (int p = 0; p < 3; ++p) {
+    const double x0 = p == 1 ? 1.0 : 0.0, y0 = p == 2 ? 1.0 : 0.0;
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_NEAR(a[0]["frames"][0][p][k].get<double>(), 0.5, 1e-12);  // every vertex at the centre
+      EXPECT_NEAR(a[0]["frames"][1][p][k].get<double>(), 0.5 + c * ((k ? y0 : x0) - 0.5), 1e-12);
+    }
+  }
+  const auto& motions = a[1]["motions"];
+  ASSERT_GE(motions.size(), 2u);
+  EXPECT_TRUE(motions[0]["default"].get<bool>());
+  EXPECT_FALSE(motions[0].contains("family"));
+  EXPECT_EQ(motions[0]["frames"][0], a[0]["frames"][0]);
+  for (std::size_t i = 1; i < motions.size(); ++i) {
+    EXPECT_FALSE(motions[i]["default"].get<bool>());
+    EXPECT_GE(motions[i]["measure"].get<double>(), motions[i - 1]["measure"].get<double>());
+  }
+  EXPECT_TRUE(std::any_of(motions.begin(), motions.end(), [](const json& m) {
+    return m.contains("family") && m["family"]["parameters"] == 2;
+  }));
+}
+
+// "branches": "all" lists the turns of a rotation by 100 degrees from rest: the principal one
+// (default, the same bytes as without "branches") and arccosh + 2 pi i k for k = +-1, +-2.
+TEST(Eval, AllBranchesListEveryTurnWithThePrincipalAsDefault) {
+  const double a = 100.0 * std::numbers::pi / 180.0, ca = std::cos(a), sa = std::sin(a);
+  std::ostringstream poses;
+  poses.precision(17);
+  poses << "[[[0,0],[1,0],[0,1]],[[0,0],[" << ca << "," << sa << "],[" << -sa << "," << ca << "]]]";
+  const std::string in = R"({"id": 1, "method": "uam-rest", "poses": )" + poses.str() +
+                         R"(, "times": [0.3, 1.7]})"
+                         "\n" +
+                         R"({"id": 2, "method": "uam-rest", "poses": )" + poses.str() +
+                         R"(, "times": [0.3, 1.7], "branches": "all"})"
+                         "\n" +
+                         R"({"id": 3, "method": "uam-rest", "poses": )" + poses.str() +
+                         R"(, "times": [0.3], "branches": "all", "bound": 0})"
+                         "\n" +
+                         R"({"id": 4, "method": "sam", "poses": )" + poses.str() +
+                         R"(, "times": [0.3], "branches": "all"})"
+                         "\n" +
+                         R"({"id": 5, "method": "uam-rest", "poses": )" + poses.str() +
+                         R"(, "times": [0.3], "branches": "all", "bound": -1})"
+                         "\n";
+  const auto r = testing::run_process(testing::uam_binary() + " eval", in);
+  EXPECT_EQ(r.exit_status, 2);  // lines 4 and 5 are invalid
+  const auto ans = answers(r.out);
+  ASSERT_EQ(ans.size(), 5u);
+  const auto& motions = ans[1]["motions"];
+  ASSERT_EQ(motions.size(), 5u) << r.out;
+  std::vector<int> ks;
+  for (const auto& m : motions) ks.push_back(m["branch"]["index"][0].get<int>());
+  std::sort(ks.begin(), ks.end());
+  EXPECT_EQ(ks, (std::vector<int>{-2, -1, 0, 1, 2}));
+  EXPECT_TRUE(motions[0]["default"].get<bool>());
+  EXPECT_EQ(motions[0]["branch"]["index"][0], 0);
+  EXPECT_EQ(motions[0]["frames"], ans[0]["frames"]);  // byte for byte, as numbers
+  EXPECT_EQ(ans[2]["motions"].size(), 1u);
+  EXPECT_EQ(ans[3]["reason"], "invalid-input");
+  EXPECT_EQ(ans[4]["reason"], "invalid-input");
 }
 
 // Every malformed line is answered with invalid-input and a message naming the problem; the

@@ -45,7 +45,7 @@ void check_key_times(double tau, unsigned seed) {
     const auto poses = truth.poses(tau);
     const auto motion = solve_uam_at_tau<D>(poses, tau);
     if (!motion) {
-      EXPECT_EQ(motion.failure().reason, Reason::kNoRealSolution) << motion.failure().message;
+      EXPECT_EQ(motion.failure().reason, Reason::kNotFound) << motion.failure().message;
       continue;
     }
     ++solved;

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <string>
 
 #include "analysis/conditioning.hpp"
@@ -88,12 +89,26 @@ void check_family(unsigned seed) {
                               << motion.failure().message;
               continue;
             }
-            // Reflections have no SAM (an eigenvalue -1, perturbed or not) and, unperturbed, no
-            // UAM from rest.
-            if (map == StructuredMap::kReflection &&
-                (m == Method::kSam || (m == Method::kUamRest && !perturb)))
+            // Reflections have no SAM (an eigenvalue -1, perturbed or not). Unperturbed, their
+            // only UAMs from rest fold the mirrored direction through zero: its eigenvalue -1
+            // (a single eigenvector) takes kappa = -(pi (2k + 1))^2, the least -pi^2 (A = cos(pi t)
+            // there), and the others keep 0 (docs/math.md, "Every real UAM"). Where rounding puts
+            // it below -1 none exists.
+            if (map == StructuredMap::kReflection && m == Method::kSam)
               ADD_FAILURE() << D << "D " << method_name(m) << " " << where
                             << ": a motion for a reflection";
+            // At the branch point the angle acos(-1 + d) = pi - sqrt(2 d) moves like the square
+            // root of the rounding d of G1 (up to kCutRounding = 1e3 eps): kappa within
+            // 2 pi sqrt(2 d) <= 4.2e-6 of -pi^2.
+            if (map == StructuredMap::kReflection && m == Method::kUamRest && !perturb) {
+              const Lin<D> k_lin = motion->local_acceleration().template topLeftCorner<D, D>();
+              const double pi2 = std::numbers::pi * std::numbers::pi;
+              const double spread =
+                  2.0 * std::numbers::pi * std::sqrt(2.0 * thresholds::kCutRounding);
+              EXPECT_NEAR(k_lin.trace(), -pi2, spread) << D << "D " << where;
+              EXPECT_NEAR((k_lin * k_lin).trace(), pi2 * pi2, 2.0 * pi2 * spread)
+                  << D << "D " << where;
+            }
             // The poses are met within the stated bound.
             const double scale = configuration_scale<D>(poses);
             const double bound = stated_pose_bound<D>(m, poses);

@@ -256,7 +256,7 @@ TEST(UamSpline, ReversedPosesGiveTheReversedMotionIn3D) {
 // two poses: the SAM.
 TEST(UamSpline, IsTheUamAtKeyTimesThroughThreePosesAndTheSamThroughTwo) {
   sampling::ConfigurationSampler<3> sampler(testing::test_seed() + 409);
-  int compared = 0;
+  int compared = 0, another = 0;
   for (int c = 0; c < samples(); ++c) {
     const Generic<3> g = generic_poses<3>(sampler, 3);
     const double span = g.keys[2] - g.keys[0];
@@ -264,8 +264,21 @@ TEST(UamSpline, IsTheUamAtKeyTimesThroughThreePosesAndTheSamThroughTwo) {
     const auto spline = solve_uam_spline<3>(g.poses, g.keys);
     if (!uam) continue;
     ASSERT_TRUE(spline.ok()) << spline.failure().message;
-    ++compared;
     const double scale = configuration_scale<3>(g.poses);
+    // Several real UAMs can meet three poses (docs/math.md, "Every real UAM"): where the spline's
+    // start from the key-time UAM converged to another, it must be one of them too (one K for
+    // both pieces), and is not compared frame by frame.
+    const Hom<3> k_uam = uam->local_acceleration() / (span * span);
+    const double k_size = 1.0 + k_uam.cwiseAbs().maxCoeff();
+    if ((spline->local_acceleration(0) - k_uam).cwiseAbs().maxCoeff() > 1e-6 * k_size) {
+      ++another;
+      EXPECT_LT(
+          (spline->local_acceleration(1) - spline->local_acceleration(0)).cwiseAbs().maxCoeff(),
+          1e-8 * (1.0 + spline->local_acceleration(0).cwiseAbs().maxCoeff()))
+          << "case " << c;
+      continue;
+    }
+    ++compared;
     for (double f : {-0.2, 0.1, 0.4, 0.6, 0.9, 1.3})
       EXPECT_LT(frame_gap<3>(spline->pose(g.keys[0] + f * span), uam->pose(f), scale), 1e-10)
           << "case " << c << " at " << f;
@@ -277,6 +290,8 @@ TEST(UamSpline, IsTheUamAtKeyTimesThroughThreePosesAndTheSamThroughTwo) {
       for (double t : {-0.5, 0.3, 0.8, 1.5}) EXPECT_EQ(two->vertices(t), sam->vertices(t));
     }
   }
+  std::cout << "[uam-spline three poses] " << compared << " of " << samples()
+            << " the key-time UAM, " << another << " another real UAM through the poses\n";
   EXPECT_GE(compared, 0.9 * samples());
 }
 

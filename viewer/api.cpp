@@ -173,8 +173,8 @@ Eigen::Matrix<double, D, 1> vector_field(const json& j, const std::string& where
 }
 
 // The reasons an existence cell can have, in the order of the answer's "legend".
-constexpr const char* kLegend[] = {"exists", "no-real-solution", "degenerate-pose", "invalid-input",
-                                   "ill-conditioned"};
+constexpr const char* kLegend[] = {"exists",        "no-real-solution", "degenerate-pose",
+                                   "invalid-input", "ill-conditioned",  "not-found"};
 
 int legend_index(const Failure& f) {
   switch (f.reason) {
@@ -186,6 +186,8 @@ int legend_index(const Failure& f) {
       return 3;
     case Reason::kIllConditioned:
       return 4;
+    case Reason::kNotFound:
+      return 5;
   }
   return 3;
 }

@@ -13,17 +13,20 @@
 //   Method::kUamMid   UAM through Pm at t = 1/2: K = 4 arccosh(c)^2, c = Fm^-1 (F0 + F1) / 2
 //                     (thesis sec. 3.5, case 2; docs/math.md, "UAM through a midpoint").
 //
-// Every branch is the principal one (log, arccosh and square roots with their cut on the
-// negative real axis). A motion exists iff the linear part of G1 (SAM) has no real eigenvalue in
+// solve() takes the principal branch (log, arccosh and square roots with their cut on the
+// negative real axis). It exists iff the linear part of G1 (SAM) has no real eigenvalue in
 // (-inf, 0], or that of G1 (uam-rest) or c (uam-mid) none in (-inf, -1] (docs/math.md,
-// "Existence"). solve() returns a motion only after it has met its own poses; otherwise it says
-// why not (Failure).
+// "Existence"). Other real UAMs through the same poses (frames that turn further, and families
+// where G1 or c is derogatory) are listed by solve_all(); where the principal motion does not
+// exist but another does, solve() returns the least-measure one. solve() returns a motion only
+// after it has met its own poses; otherwise it says why not (Failure).
 //
 // This header is the whole public API; it needs Eigen and the standard library only. Link
 // against the CMake target uam::uam (find_package(uam CONFIG REQUIRED)).
 #pragma once
 
 #include <Eigen/Core>
+#include <complex>
 #include <memory>
 #include <optional>
 #include <string>
@@ -55,13 +58,16 @@ int pose_count(Method m);
 
 /// Why a motion does not exist (the `reason` field of `uam eval`).
 enum class Reason {
-  kNoRealSolution,  // an eigenvalue lies on the branch cut (or at the branch point)
+  kNoRealSolution,  // no real motion exists: an eigenvalue on the branch cut that no other
+                    // branch avoids (docs/math.md, "Existence", "Every real UAM")
   kDegeneratePose,  // collinear (2D) or coplanar (3D) vertices, or a non-invertible frame
   kInvalidInput,    // malformed or non-finite input, or a motion beyond double range
   kIllConditioned,  // no evaluation path reproduces the poses within their conditioning
+  kNotFound,        // a search (key times) found no real UAM, and no proof says none exists;
+                    // the message says what was searched (docs/math.md, "Every real UAM")
 };
 
-/// "no-real-solution", "degenerate-pose", "invalid-input", "ill-conditioned".
+/// "no-real-solution", "degenerate-pose", "invalid-input", "ill-conditioned", "not-found".
 const char* reason_name(Reason r);
 
 struct Failure {
@@ -169,6 +175,45 @@ Result<Motion<D>> solve_uam_rest(const Vertices<D>& p0, const Vertices<D>& p1);
 template <int D>
 Result<Motion<D>> solve_uam_mid(const Vertices<D>& p0, const Vertices<D>& pm,
                                 const Vertices<D>& p1);
+
+/// One of the real UAMs through the poses (solve_all).
+template <int D>
+struct BranchMotionInfo {
+  Motion<D> motion;
+  /// At each eigenvalue lambda of the linear block of G1 (uam-rest) or c (uam-mid), one per
+  /// slot (a conjugate pair twice): the value theta of arccosh lambda taken (sqrt K = theta, or
+  /// 2 theta for uam-mid) and its index: n for a real lambda in [-1, 1] (theta = i phi_n,
+  /// phi_n = pi (n + n mod 2) + (-1)^n acos lambda), k for a pair (principal + 2 pi i k). All 0:
+  /// the principal branch. Empty at key times off 1/2.
+  std::vector<std::complex<double>> eigenvalue, arccosh;
+  std::vector<int> index;
+  /// The integral of |A''(t)|_F^2 over [0, 1] in the first pose's frame: the order of the list.
+  double measure = 0.0;
+  /// The motion solve() returns (the principal one where it exists, else the least measure).
+  bool is_default = false;
+  /// 0 for an isolated motion; else the dimension of the family this motion represents (a
+  /// derogatory G1 or c: docs/math.md, "Every real UAM"), described by `family`.
+  int family_parameters = 0;
+  std::string family;
+};
+
+template <int D>
+struct AllMotions {
+  std::vector<BranchMotionInfo<D>> motions;  // in increasing measure
+  /// False where a branch could not be built or verified: the list may lack real UAMs.
+  bool complete = true;
+  std::string searched;  // the branches, the bound, and what was not enumerated
+};
+
+/// Every real UAM of uam-rest or uam-mid through `poses` whose arccosh values lie within
+/// |Im theta| <= pi + bound (radians; default 4 pi, at most 64 pi), each checked against its
+/// poses as solve() checks its motion (docs/math.md, "Every real UAM"). Fails as solve() does
+/// for a degenerate pose or invalid input (sam, a bound out of range), and with
+/// no-real-solution only where a proof says no real UAM exists (a simple eigenvalue of G1 or
+/// c below -1). Cost: about 1 + (number of branches) principal solves.
+template <int D>
+Result<AllMotions<D>> solve_all(Method m, const std::vector<Vertices<D>>& poses,
+                                double bound = 4.0 * 3.14159265358979323846);
 
 /// Existence alone, without building the motion: the failure solve() reports for a degenerate
 /// pose or an eigenvalue on the method's branch cut, or nothing. (Failures that only building

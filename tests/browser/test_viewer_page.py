@@ -399,3 +399,28 @@ def test_the_view_exports_as_svg_and_png(browser, server):
     data = base64.b64decode(png.split(",", 1)[1])
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 5000
     assert severe_logs(browser) == []
+
+
+def test_every_real_uam_is_drawn_as_thin_trails_with_a_count(browser, server):
+    # P1 is P0 turned by 100 degrees about the origin: uam-rest's frames may turn 100 degrees or
+    # that plus whole turns, five real UAMs within the default bound (docs/math.md, "Every real
+    # UAM"). The toggle draws the four non-default ones thinly and counts all five.
+    state = {"poses": {"2": [[[0, 0], [1, 0], [0, 1]],
+                             [[0, 0], [-0.17364817766693033, 0.984807753012208],
+                              [-0.984807753012208, -0.17364817766693033]]]},
+             "methods": ["uam-rest"], "branches": True}
+    open_page(browser, server + "#" + json.dumps(state).replace(" ", ""))
+    count = browser.find_element(By.CSS_SELECTOR, '.branch-count[data-method="uam-rest"]')
+    assert count.get_attribute("data-count") == "5"
+    trails = browser.find_elements(By.CSS_SELECTOR, 'polyline.branch-trail[data-method="uam-rest"]')
+    assert len(trails) == 4 * 3  # four motions, three vertices each
+    # The page's motions are those of `uam eval` with "branches": "all".
+    line = json.loads(browser.execute_script("return window.uam.evalLines()").splitlines()[0])
+    line["branches"] = "all"
+    motions = uam_eval(json.dumps(line) + "\n")[0]["motions"]
+    assert len(motions) == 5 and sum(m["default"] for m in motions) == 1
+    # B turns them off.
+    browser.find_element(By.TAG_NAME, "body").send_keys("b")
+    settle(browser)
+    assert browser.find_elements(By.CSS_SELECTOR, "polyline.branch-trail") == []
+    assert severe_logs(browser) == []

@@ -73,6 +73,7 @@ EXCEPTION_OF = {
     "degenerate-pose": uam.DegeneratePose,
     "invalid-input": uam.InvalidInput,
     "ill-conditioned": uam.IllConditioned,
+    "not-found": uam.NotFound,
 }
 
 
@@ -129,6 +130,46 @@ def test_failures_raise_the_reason_of_uam_eval():
     for case, answer in zip(cases, answers):
         check_against_eval(case, answer)
     assert issubclass(uam.NoRealSolution, uam.Error)
+
+
+def test_solve_all_lists_the_motions_of_uam_eval_with_every_branch():
+    """uam.solve_all is "branches": "all" of `uam eval`: the same motions, measures and default,
+    bit for bit; the default is uam.solve's motion; no-real-solution only where proved."""
+    rng = np.random.default_rng(29)
+    cases = []
+    for method in ("uam-rest", "uam-mid"):
+        for i in range(6):
+            d = 2 + i % 2
+            poses = random_poses(rng, d, 3 if method == "uam-mid" else 2)
+            cases.append({"method": method, "poses": poses.tolist(), "times": TIMES,
+                          "branches": "all"})
+    answers = run_eval(cases)
+    listed = 0
+    for case, answer in zip(cases, answers):
+        poses = np.array(case["poses"])
+        if not answer["exists"]:
+            with pytest.raises(EXCEPTION_OF[answer["reason"]]):
+                uam.solve_all(case["method"], poses)
+            continue
+        ours = uam.solve_all(case["method"], poses)
+        assert ours["complete"] == answer["complete"]
+        assert len(ours["motions"]) == len(answer["motions"])
+        for mine, theirs in zip(ours["motions"], answer["motions"]):
+            assert np.array_equal(mine["motion"].vertices(np.array(TIMES)), np.array(theirs["frames"]))
+            assert mine["measure"] == theirs["measure"]
+            assert mine["default"] == theirs["default"]
+            if mine["default"]:
+                assert np.array_equal(mine["motion"].vertices(np.array(TIMES)),
+                                      uam.solve(case["method"], poses).vertices(np.array(TIMES)))
+        listed += len(ours["motions"])
+    assert listed >= len(cases)
+    # The stretched half turn diag(-2, -0.5) has no real UAM on any branch.
+    p0 = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
+    with pytest.raises(uam.NoRealSolution):
+        uam.solve_all("uam-rest", np.array([p0, p0 * np.array([-2.0, -0.5])]))
+    with pytest.raises(uam.InvalidInput):
+        uam.solve_all("sam", np.array([p0, p0]))
+    assert issubclass(uam.NotFound, uam.Error)
 
 
 def test_motion_derivatives_meet_central_differences():

@@ -87,6 +87,11 @@ async function fetchAnswers(what) {
         if (a.exists) r.trail = { times, frames: a.frames };
         else r.failure = a;
       }));
+      // Every real UAM through the poses (docs/math.md, "Every real UAM"), when asked for.
+      if (app.config.branches && (kind.name === "uam-rest" || kind.name === "uam-mid"))
+        jobs.push(api.evalLines([{ ...line, times, branches: "all" }]).then(([a]) => {
+          r.branches = a.exists ? { motions: a.motions, complete: a.complete } : null;
+        }));
       // The measures of `uam compare`, once the drag is over (they take longer than a frame).
       if (!app.drag) {
         jobs.push(api.measures({ ...line, times: [] }).then((m) => {
@@ -298,6 +303,12 @@ function panelSvg(svg, kinds, index) {
     if (app.config.trails && r.trail)
       for (let v = 0; v <= dim; ++v)
         out += `<polyline class="trail" data-method="${k.name}" data-vertex="${v}" points="${pointsAttr(view, r.trail.frames.map((f) => f[v]))}" fill="none" stroke="${colour}" stroke-width="1" stroke-opacity="0.7"/>`;
+    if (app.config.branches && r.branches)
+      r.branches.motions.forEach((m, i) => {
+        if (m.default) return; // drawn as the motion's own trail
+        for (let v = 0; v <= dim; ++v)
+          out += `<polyline class="branch-trail" data-method="${k.name}" data-branch="${i}" data-vertex="${v}" points="${pointsAttr(view, m.frames.map((f) => f[v]))}" fill="none" stroke="${colour}" stroke-width="0.5" stroke-opacity="0.5"/>`;
+      });
     if (r.frame) out += simplexSvg(view, r.frame.vertices, colour, `class="frame" data-method="${k.name}"`);
     if (r.state && r.frame) {
       r.state.vertices.forEach((x, v) => {
@@ -335,6 +346,10 @@ function readoutHtml() {
   for (const k of shown()) {
     const r = app.results[k.name] || {};
     out += `<h3 style="color:${METHOD_COLOURS[k.name]}">${k.name}</h3>`;
+    if (app.config.branches && r.branches) {
+      const families = r.branches.motions.filter((m) => m.family).length;
+      out += `<div class="branch-count" data-method="${k.name}" data-count="${r.branches.motions.length}">${r.branches.motions.length} real UAM${r.branches.motions.length === 1 ? "" : "s"} through the poses${families ? ` (${families} representing families)` : ""}${r.branches.complete ? "" : " (list incomplete)"}</div>`;
+    }
     if (!r.state) {
       out += `<div>${escapeXml(whyMissing(r) || "no motion")}</div>`;
       continue;
@@ -416,6 +431,7 @@ function syncControls() {
   $("show-velocities").checked = c.velocities;
   $("show-accelerations").checked = c.accelerations;
   $("show-existence").checked = c.existence;
+  $("show-branches").checked = c.branches;
   $("overlay-method").value = c.overlayMethod;
   for (const box of document.querySelectorAll("#methods input"))
     box.checked = c.methods.includes(box.value);
@@ -552,6 +568,7 @@ const KEYS = [
   ["t", "T", "trails", () => { app.config.trails = !app.config.trails; render(); }],
   ["v", "V", "velocity arrows", () => { app.config.velocities = !app.config.velocities; render(); }],
   ["c", "C", "acceleration arrows", () => { app.config.accelerations = !app.config.accelerations; render(); }],
+  ["b", "B", "every real UAM (thin trails)", () => { app.config.branches = !app.config.branches; refresh(); }],
   ["e", "E", "existence overlay", () => { app.config.existence = !app.config.existence; refresh(); }],
   ["m", "M", "next motion for the existence overlay", () => {
     const names = app.kinds.map((k) => k.name);
@@ -714,6 +731,7 @@ function buildControls() {
   $("export-png").onclick = press("g");
   $("help-button").onclick = press(" ");
   $("show-trails").onchange = press("t");
+  $("show-branches").onchange = press("b");
   $("show-velocities").onchange = press("v");
   $("show-accelerations").onchange = press("c");
   $("show-existence").onchange = press("e");

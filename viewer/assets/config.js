@@ -41,6 +41,7 @@ export function defaultConfig() {
     velocities: true,
     accelerations: true,
     existence: true,
+    branches: false, // every real UAM (uam-rest, uam-mid) as thin trails: `"branches": "all"`
     overlayMethod: "uam-mid",
     camera: { yaw: -0.6, pitch: 0.45 },
   };

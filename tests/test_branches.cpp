@@ -1,0 +1,202 @@
+// Every real UAM through the poses (solver/branches.hpp) on poses sampled from true UAMs whose
+// frames turn past the principal strip (testing/true_uam.hpp: random eigen-directions, a
+// random first pose anywhere, frames from Eigen's exponential). Checks that need no oracle:
+// the generating motion is among those listed, every listed motion meets its poses and
+// follows A'' = A K as the ODE reference integrates it (never calling the closed form), and
+// the default is solve_closed_form's motion wherever that exists. UAM_BRANCH_SAMPLES sets the
+// configurations per (method, dimension) (default 300), UAM_BRANCH_KEY_TIME_SAMPLES those per
+// (tau, kind, dimension) at key times (default 3: each takes about a second in 3D).
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <numbers>
+
+#include "reference/ode.hpp"
+#include "solver/branches.hpp"
+#include "solver/key_times.hpp"
+#include "solver/pose.hpp"
+#include "solver/solve.hpp"
+#include "testing/sampling.hpp"
+#include "testing/seed.hpp"
+#include "testing/true_uam.hpp"
+
+namespace uam {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+int samples() { return testing::sample_count("UAM_BRANCH_SAMPLES", 300); }
+
+// How far a listed motion is from the generating one, over times off the poses (-0.25, 0.2,
+// 0.6, 1.3), relative to the largest |vertex coordinate| of the generating motion there.
+template <int D>
+double distance(const ClosedFormMotion<D>& m, const testing::TrueUam<D>& truth) {
+  double worst = 0.0;
+  for (double t : {-0.25, 0.2, 0.6, 1.3}) {
+    const Vertices<D> want = vertices_of<D>(truth.frame(t));
+    const double size = std::max(1.0, want.cwiseAbs().maxCoeff());
+    worst = std::max(worst, (m.vertices(t) - want).cwiseAbs().maxCoeff() / size);
+  }
+  return worst;
+}
+
+// max |A(t) - A_ode(t)| / M at t = 0.5, 1 and 1.3, with A_ode integrated from the motion's own K
+// and V, and M = max(1, |A|, |A'|, |C|, |V| |S|): the integrator's tolerance is relative to its
+// state (A, A'), and the closed form rounds relative to the largest intermediate of A = C + V S
+// (a motion that grows like e^{|sqrt K| t}, or whose K is large, meets its poses by
+// cancellation).
+template <int D>
+double ode_gap(const ClosedFormMotion<D>& m) {
+  const std::vector<double> times = {0.5, 1.0, 1.3};
+  const auto ode = reference::integrate_motion<D>(m.local_acceleration(), m.initial_velocity(),
+                                                  times, reference::OdeOptions{});
+  double worst = 0.0;
+  for (std::size_t i = 0; i < times.size(); ++i)
+    worst = std::max(worst, (m.relative_pose(times[i]) - ode[i]).cwiseAbs().maxCoeff() /
+                                std::max({1.0, ode[i].cwiseAbs().maxCoeff(),
+                                          m.relative_state(times[i]).velocity.cwiseAbs().maxCoeff(),
+                                          m.cosh_part(times[i]).cwiseAbs().maxCoeff(),
+                                          m.initial_velocity().cwiseAbs().maxCoeff() *
+                                              m.sinhc_part(times[i]).cwiseAbs().maxCoeff()}));
+  return worst;
+}
+
+template <int D>
+void check_turning_uams(Method method, unsigned seed) {
+  const bool mid = method == Method::kUamMid;
+  sampling::ConfigurationSampler<D> sampler(seed);
+  const int n = samples();
+  // The turns reach past the principal strip (pi from rest, 2 pi through a midpoint) by up to
+  // two more half turns, within the default bound (branches.hpp).
+  const double max_turn = mid ? 6.0 * kPi : 3.0 * kPi;
+  int listed = 0, failed = 0, motions = 0, beyond_principal = 0;
+  double worst_miss = 0.0, worst_ode = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const testing::TrueUam<D> truth = testing::sample_turning_uam<D>(sampler, max_turn, !mid);
+    const auto poses =
+        truth.poses_at(mid ? std::vector<double>{0.0, 0.5, 1.0} : std::vector<double>{0.0, 1.0});
+    const auto all = solve_all_closed_form<D>(method, poses);
+    if (!all) {
+      // A real UAM exists (the generating one): no failure may say otherwise.
+      EXPECT_NE(all.failure().reason, Reason::kNoRealSolution) << all.failure().message;
+      ++failed;
+      continue;
+    }
+    const double bound = all->miss_bound;
+    const std::vector<double> times =
+        mid ? std::vector<double>{0.0, 0.5, 1.0} : std::vector<double>{0.0, 1.0};
+    double nearest = HUGE_VAL;
+    int defaults = 0;
+    for (const BranchMotion<D>& b : all->motions) {
+      ++motions;
+      const double miss = pose_miss<D>(b.motion, poses, times);
+      worst_miss = std::max(worst_miss, miss);
+      EXPECT_LE(miss, bound) << "case " << i;
+      const double gap = ode_gap<D>(b.motion);
+      worst_ode = std::max(worst_ode, gap);
+      EXPECT_LT(gap, 1e-10) << "case " << i << " measure " << b.measure;
+      nearest = std::min(nearest, distance<D>(b.motion, truth));
+      defaults += b.is_default;
+    }
+    EXPECT_EQ(defaults, 1) << "case " << i;
+    for (std::size_t j = 1; j < all->motions.size(); ++j)
+      EXPECT_LE(all->motions[j - 1].measure, all->motions[j].measure);
+    // The principal motion, where it exists, is the default: solve_closed_form's, bit for bit.
+    const auto principal = solve_closed_form<D>(method, poses);
+    if (principal) {
+      for (const BranchMotion<D>& b : all->motions)
+        if (b.is_default) {
+          EXPECT_EQ(b.motion.vertices(0.3), principal->vertices(0.3));
+        }
+    } else {
+      ++beyond_principal;
+    }
+    const double cond = bound / (thresholds::kConditionedResidual * thresholds::kEps);
+    listed += nearest <= 1e-9 * cond;
+    if (!(nearest <= 1e-9 * cond))
+      std::cout << "[branches] case " << i << ": nearest " << nearest << ", cond " << cond << ", "
+                << all->motions.size() << " listed, " << all->searched << "\n";
+  }
+  std::cout << "[branches] " << method_name(method) << " D=" << D
+            << ": the generating UAM listed in " << listed << " of " << n << " (" << failed
+            << " failures, " << beyond_principal << " with no principal motion), " << motions
+            << " motions, worst pose miss " << worst_miss << ", worst ODE gap " << worst_ode
+            << "\n";
+  EXPECT_GE(listed, 0.99 * n) << method_name(method) << " D " << D;
+}
+
+TEST(Branches, ListTheGeneratingUamFromRestIn2D) {
+  check_turning_uams<2>(Method::kUamRest, testing::test_seed() + 701);
+}
+TEST(Branches, ListTheGeneratingUamFromRestIn3D) {
+  check_turning_uams<3>(Method::kUamRest, testing::test_seed() + 702);
+}
+TEST(Branches, ListTheGeneratingUamThroughAMidpointIn2D) {
+  check_turning_uams<2>(Method::kUamMid, testing::test_seed() + 703);
+}
+TEST(Branches, ListTheGeneratingUamThroughAMidpointIn3D) {
+  check_turning_uams<3>(Method::kUamMid, testing::test_seed() + 704);
+}
+
+// Key times: the poses of a true UAM at s = 0, tau, 1 (K and V N(0, 0.8^2) as in
+// test_key_times.cpp, or turning past the principal strip), every motion the continuations reach
+// (solver/key_times.hpp). No answer may be no-real-solution: a real UAM exists.
+template <int D>
+void check_key_time_branches(double tau, bool turning, unsigned seed) {
+  sampling::ConfigurationSampler<D> sampler(seed);
+  const int n = testing::sample_count("UAM_BRANCH_KEY_TIME_SAMPLES", 3);
+  int listed = 0, not_found = 0, motions = 0, defaults_changed = 0;
+  double worst_miss = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const testing::TrueUam<D> truth =
+        turning ? testing::sample_turning_uam<D>(sampler, 4.0 * kPi, false)
+                : testing::sample_uam<D>(sampler);
+    const auto poses = truth.poses(tau);
+    const auto all = solve_all_uam_at_tau<D>(poses, tau);
+    if (!all) {
+      EXPECT_NE(all.failure().reason, Reason::kNoRealSolution) << all.failure().message;
+      not_found += all.failure().reason == Reason::kNotFound;
+      continue;
+    }
+    double nearest = HUGE_VAL;
+    for (const BranchMotion<D>& b : all->motions) {
+      ++motions;
+      const double miss = pose_miss<D>(b.motion, poses, {0.0, tau, 1.0});
+      worst_miss = std::max(worst_miss, miss);
+      EXPECT_LE(miss, all->miss_bound) << "case " << i;
+      EXPECT_LT(ode_gap<D>(b.motion), 1e-10) << "case " << i;
+      nearest = std::min(nearest, distance<D>(b.motion, truth));
+    }
+    // The default is solve_uam_at_tau's answer.
+    const auto chosen = solve_uam_at_tau<D>(poses, tau);
+    for (const BranchMotion<D>& b : all->motions)
+      if (b.is_default && chosen)
+        defaults_changed += !(b.motion.vertices(0.3) == chosen->vertices(0.3));
+    const double cond = all->miss_bound / (thresholds::kConditionedResidual * thresholds::kEps);
+    listed += nearest <= 1e-9 * cond;
+  }
+  std::cout << "[branches] key times D=" << D << " tau=" << tau << (turning ? " turning" : "")
+            << ": the generating UAM listed in " << listed << " of " << n << " (" << not_found
+            << " not-found), " << motions << " motions, worst pose miss " << worst_miss << "\n";
+  EXPECT_EQ(defaults_changed, 0);
+  // K and V N(0, 0.8^2): measured 320 of 320 per dimension at 40 per tau (docs/math.md, "Key
+  // times"). Turning UAMs are reported, not held to a rate: the continuations reach 53% to 60%
+  // of them in 3D and 85% to 92% in 2D.
+  if (!turning) {
+    EXPECT_GE(listed, 0.99 * n) << "D " << D << " tau " << tau;
+  }
+}
+
+TEST(Branches, ListTheGeneratingUamAtKeyTimesIn2D) {
+  for (double tau : {0.05, 0.3, 0.7, 0.95})
+    for (bool turning : {false, true})
+      check_key_time_branches<2>(tau, turning, testing::test_seed() + 705);
+}
+TEST(Branches, ListTheGeneratingUamAtKeyTimesIn3D) {
+  for (double tau : {0.05, 0.3, 0.7, 0.95})
+    for (bool turning : {false, true})
+      check_key_time_branches<3>(tau, turning, testing::test_seed() + 706);
+}
+
+}  // namespace
+}  // namespace uam
