@@ -181,6 +181,19 @@ std::string answer(const std::string& id, Method method, const std::vector<Verti
   return out;
 }
 
+// [[re, im], ...] of complex numbers, to 17 digits.
+void append_complex_list(std::string& out, const std::vector<cplx>& values) {
+  out += '[';
+  for (std::size_t j = 0; j < values.size(); ++j) {
+    out += j ? ",[" : "[";
+    append_number(out, values[j].real());
+    out += ',';
+    append_number(out, values[j].imag());
+    out += ']';
+  }
+  out += ']';
+}
+
 // The answer with every real UAM (solver/branches.hpp, key_times.hpp): {"id", "exists": true,
 // "motions": [{"frames", "branch", "measure", "default", ("family")}, ...], "complete",
 // "searched"}, the motions in increasing measure; "branch" gives the arccosh index and value
@@ -211,23 +224,11 @@ std::string all_branches_answer(const EvalCase& c, Method method, bool* exists) 
         if (j) out += ',';
         out += std::to_string(b.index[j]);
       }
-      out += "],\"eigenvalue\":[";
-      for (std::size_t j = 0; j < b.eigenvalue.size(); ++j) {
-        out += j ? ",[" : "[";
-        append_number(out, b.eigenvalue[j].real());
-        out += ',';
-        append_number(out, b.eigenvalue[j].imag());
-        out += ']';
-      }
-      out += "],\"arccosh\":[";
-      for (std::size_t j = 0; j < b.root.size(); ++j) {
-        out += j ? ",[" : "[";
-        append_number(out, b.root[j].real());
-        out += ',';
-        append_number(out, b.root[j].imag());
-        out += ']';
-      }
-      out += "]}";
+      out += "],\"eigenvalue\":";
+      append_complex_list(out, b.eigenvalue);
+      out += ",\"arccosh\":";
+      append_complex_list(out, b.root);
+      out += '}';
     }
     out += ",\"measure\":";
     append_number(out, b.measure);
