@@ -8,9 +8,13 @@
 // (tau, kind, dimension) at key times (default 3: each takes about a second in 3D).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <complex>
 #include <iostream>
 #include <numbers>
 
+#include "analysis/iterative_eigenvalues.hpp"
+#include "reference/least_squares.hpp"
 #include "reference/ode.hpp"
 #include "solver/branches.hpp"
 #include "solver/key_times.hpp"
@@ -136,6 +140,60 @@ TEST(Branches, ListTheGeneratingUamThroughAMidpointIn2D) {
 }
 TEST(Branches, ListTheGeneratingUamThroughAMidpointIn3D) {
   check_turning_uams<3>(Method::kUamMid, testing::test_seed() + 704);
+}
+
+// The Ceres multistart (reference/least_squares.hpp: random starts, K of size up to (4 pi)^2,
+// never the closed form) finds no real UAM within the default bound that the enumeration lacks:
+// every distinct fit whose ODE check meets the poses and whose arccosh values theta = sqrt(kappa)
+// / s (s = 1 from rest, 2 through a midpoint) have |Im theta| < pi + bound - kCeresMargin is
+// listed, with K within 1e-6 of 1 + |K| (the fits stop at ~1e-10 of the poses; a K beyond the
+// bound by less than the margin may round either way). UAM_BRANCH_CERES_CONFIGURATIONS sets the
+// configurations (default 24; the acceptance run in docs/math.md uses 500).
+template <int D>
+void check_against_multistart(Method method, unsigned seed, int* compared, int* fits) {
+  constexpr double kCeresMargin = 0.1;
+  sampling::ConfigurationSampler<D> sampler(seed);
+  const int n = testing::sample_count("UAM_BRANCH_CERES_CONFIGURATIONS", 24) / 4;
+  const double s = method == Method::kUamMid ? 2.0 : 1.0;
+  for (int i = 0; i < n; ++i) {
+    const testing::TrueUam<D> truth =
+        testing::sample_turning_uam<D>(sampler, s * 2.0 * kPi, method == Method::kUamRest);
+    const auto poses = truth.poses_at(method == Method::kUamMid ? std::vector<double>{0.0, 0.5, 1.0}
+                                                                : std::vector<double>{0.0, 1.0});
+    const auto all = solve_all_closed_form<D>(method, poses);
+    const auto found = reference::multistart<D>(method, poses, 30, seed + static_cast<unsigned>(i));
+    ++*compared;
+    for (const auto& b : found) {
+      if (!(b.ode_misfit < 1e-8)) continue;
+      const auto kappa = iterative_eigenvalues<D>(Lin<D>(b.fit.k.template topLeftCorner<D, D>()));
+      bool inside = true;
+      for (int j = 0; j < D; ++j)
+        inside = inside && std::abs((std::sqrt(kappa(j)) / s).imag()) <
+                               kPi + thresholds::kBranchBound - kCeresMargin;
+      if (!inside) continue;
+      ++*fits;
+      ASSERT_TRUE(all.ok()) << "case " << i << ": " << all.failure().message;
+      const double size = 1.0 + b.fit.k.cwiseAbs().maxCoeff();
+      const bool listed = std::any_of(all->motions.begin(), all->motions.end(), [&](const auto& m) {
+        return (m.motion.local_acceleration() - b.fit.k).cwiseAbs().maxCoeff() <= 1e-6 * size;
+      });
+      EXPECT_TRUE(listed) << method_name(method) << " " << D << "D case " << i
+                          << ": the multistart's K (|K| = " << b.fit.k.norm() << ") is not listed; "
+                          << all->searched;
+    }
+  }
+}
+
+TEST(Branches, TheCeresMultistartFindsNoRealUamTheEnumerationLacks) {
+  int compared = 0, fits = 0;
+  check_against_multistart<2>(Method::kUamRest, testing::test_seed() + 707, &compared, &fits);
+  check_against_multistart<2>(Method::kUamMid, testing::test_seed() + 708, &compared, &fits);
+  check_against_multistart<3>(Method::kUamRest, testing::test_seed() + 709, &compared, &fits);
+  check_against_multistart<3>(Method::kUamMid, testing::test_seed() + 710, &compared, &fits);
+  std::cout << "[branches] Ceres multistart (30 starts) on " << compared
+            << " configurations: " << fits
+            << " distinct real UAMs within the bound, each listed unless reported above\n";
+  EXPECT_GT(fits, compared);  // the multistart does find branches beyond the principal one
 }
 
 // Key times: the poses of a true UAM at s = 0, tau, 1 (K and V N(0, 0.8^2) as in
