@@ -1,5 +1,5 @@
 // Every real UAM through the poses (solver/branches.hpp) against one principal solve on the same
-// generic inputs: solve_all lists up to 25 branches in 3D, each built on the eigenbasis and
+// generic inputs: solve_all lists up to 125 branches in 3D, each built on the eigenbasis and
 // checked at its poses, and integrates each one's measure (24 evaluations of A'').
 #include <benchmark/benchmark.h>
 

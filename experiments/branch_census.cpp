@@ -119,8 +119,8 @@ bool several_uams_figure(const std::string& stem, std::string* error, int* drawn
     }
     trails.push_back(std::move(v));
   }
-  Canvas canvas(760, 600);
-  canvas.fill_rect(0, 0, 760, 600, {1, 1, 1});
+  Canvas canvas(900, 600);
+  canvas.fill_rect(0, 0, 900, 600, {1, 1, 1});
   canvas.text({20, 24},
               "uam-mid: the " + std::to_string(shown) +
                   " least-measure real UAMs through P0, Pm, P1 "
@@ -169,7 +169,8 @@ int run_branch_census(const BranchCensusOptions& o, std::ostream& out, std::ostr
           census<2>(o, distribution, m, &t, csv);
         else
           census<3>(o, distribution, m, &t, csv);
-        const auto [lo, hi] = wilson_interval(t.other_exists, std::max<std::int64_t>(1, t.valid));
+        auto [lo, hi] = wilson_interval(t.other_exists, std::max<std::int64_t>(1, t.valid));
+        lo = std::max(0.0, lo) < 1e-12 ? 0.0 : lo;  // the interval's rounding at k = 0
         json histogram = json::object();
         double mean = 0.0;
         for (const auto& [n, c] : t.histogram) {

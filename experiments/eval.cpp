@@ -414,7 +414,7 @@ EvalCase read_json_case(const std::string& line, std::string* id) {
     c.bound = finite_number(in["bound"], "bound");
     if (!(c.bound >= 0.0 && c.bound <= thresholds::kMaxBranchBound))
       throw InputError{
-          "field \"bound\" must lie in [0, 64 pi] (radians beyond the principal "
+          "field \"bound\" must lie in [0, 16 pi] (radians beyond the principal "
           "strip |Im arccosh| <= pi)"};
   }
   return c;

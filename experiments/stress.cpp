@@ -96,7 +96,7 @@ struct Tally {
 };
 
 // Every this many configurations the stress run also lists every branch of uam-rest and uam-mid
-// (check_branches): each listing costs about 25 closed-form solves, so 1 in 8 keeps the run
+// (check_branches): each listing costs 5 to 125 closed-form solves, so 1 in 8 keeps the run
 // within ~4x of its cost without it.
 constexpr std::int64_t kBranchCheckEvery = 8;
 
@@ -379,7 +379,7 @@ void check_one(std::uint64_t seed, std::int64_t index, Tally* tallies) {
     std::vector<double> times = {0.0, 1.0};
     if (m == Method::kUamMid) poses = d.poses, times = {0.0, 0.5, 1.0};
     const Result<ClosedFormMotion<D>> motion = solve_closed_form<D>(m, poses);
-    // Every kBranchCheckEvery-th configuration also lists every branch (about 25 solves).
+    // Every kBranchCheckEvery-th configuration also lists every branch (up to 125 branches).
     if (m != Method::kSam && index % kBranchCheckEvery == 0)
       check_branches<D>(m, poses, times, motion, &t, fail);
     const bool uses_degenerate =

@@ -301,7 +301,7 @@ Result<BranchSet<D>> solve_all_closed_form(Method method, const std::vector<Vert
     return Failure{Reason::kInvalidInput,
                    "every branch is listed for uam-rest and uam-mid only, not for sam"};
   if (!(bound >= 0.0 && bound <= thresholds::kMaxBranchBound))
-    return Failure{Reason::kInvalidInput, "the branch bound must lie in [0, 64 pi]"};
+    return Failure{Reason::kInvalidInput, "the branch bound must lie in [0, 16 pi]"};
   Result<ClosedFormMotion<D>> principal = solve_principal<D>(method, poses);
   if (!principal && (principal.failure().reason == Reason::kInvalidInput ||
                      principal.failure().reason == Reason::kDegeneratePose))

@@ -222,13 +222,15 @@ inline constexpr double kSplineCurvatureStep = 1.5e-8;
 // The branches listed by default: arccosh values theta (cosh theta = lambda at each eigenvalue
 // of G1 or c) with |Im theta| up to this beyond the principal strip |Im theta| <= pi, i.e. local
 // frames that turn up to two more whole turns (uam-rest: sqrt K = theta; uam-mid: sqrt K =
-// 2 theta). Each eigenvalue then has at most five choices, a 3D configuration at most 25
-// branches: enough to show that the principal motion is not the only one, cheap to list.
+// 2 theta). Each eigenvalue then has at most five choices (a 2D configuration at most 25
+// branches, a 3D one 125): enough to show that the principal motion is not the only one, cheap
+// to list.
 inline constexpr double kBranchBound = 4.0 * 3.14159265358979323846;
-// The largest bound a caller may ask for: 64 pi beyond the principal strip, at most 65 choices
-// an eigenvalue (4225 branches in 3D), whose frames still turn slowly enough for double
-// precision (|sqrt K| <= 130 pi, cosh and sinh at ~400 rad lose ~3 digits).
-inline constexpr double kMaxBranchBound = 64.0 * 3.14159265358979323846;
+// The largest bound a caller may ask for: 16 pi beyond the principal strip, at most 17 choices
+// an eigenvalue (4913 branches in 3D, about 0.15 s to list at ~30 us each), whose frames still
+// turn slowly enough for double precision (|sqrt K| <= 34 pi: cosh and sinh at ~110 rad lose
+// about two digits).
+inline constexpr double kMaxBranchBound = 16.0 * 3.14159265358979323846;
 // The linear block M of G1 or c is taken as derogatory (an eigenvalue lambda whose eigenspace
 // has dimension m >= 2, so that non-primary real K form continuous families) when M - lambda I
 // has rank D - m within this fraction of max |M|: M carries the rounding of the frames (a few

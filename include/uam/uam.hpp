@@ -206,7 +206,7 @@ struct AllMotions {
 };
 
 /// Every real UAM of uam-rest or uam-mid through `poses` whose arccosh values lie within
-/// |Im theta| <= pi + bound (radians; default 4 pi, at most 64 pi), each checked against its
+/// |Im theta| <= pi + bound (radians; default 4 pi, at most 16 pi), each checked against its
 /// poses as solve() checks its motion (docs/math.md, "Every real UAM"). Fails as solve() does
 /// for a degenerate pose or invalid input (sam, a bound out of range), and with
 /// no-real-solution only where a proof says no real UAM exists (a simple eigenvalue of G1 or
