@@ -30,8 +30,8 @@ void BM_Branches(benchmark::State& state) {
     if (++i == set.size()) i = 0;
   }
   if (kAll)
-    state.counters["motions_per_solve"] = benchmark::Counter(
-        static_cast<double>(listed) / static_cast<double>(state.iterations()));
+    state.counters["motions_per_solve"] =
+        benchmark::Counter(static_cast<double>(listed) / static_cast<double>(state.iterations()));
   state.SetLabel(std::string(method_name(method)) + " generic");
 }
 
