@@ -65,11 +65,8 @@ void census(const BranchCensusOptions& o, int distribution, Method method, Tally
     const auto all = solve_all_closed_form<D>(method, poses);
     if (!all && all.failure().reason == Reason::kDegeneratePose) continue;
     ++t->valid;
-    const bool principal =
-        all && std::any_of(all->motions.begin(), all->motions.end(), [](const auto& b) {
-          return b.family_parameters == 0 && !b.index.empty() &&
-                 std::all_of(b.index.begin(), b.index.end(), [](int k) { return k == 0; });
-        });
+    const bool principal = all && std::any_of(all->motions.begin(), all->motions.end(),
+                                              [](const auto& b) { return on_principal_branch(b); });
     const int n = all ? static_cast<int>(all->motions.size()) : 0;
     int families = 0;
     if (all)

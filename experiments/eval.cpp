@@ -204,9 +204,9 @@ std::string all_branches_answer(const EvalCase& c, Method method, bool* exists) 
   const bool keyed = !c.key_times.empty();
   const double tau =
       keyed ? key_time_fraction({c.key_times[0], c.key_times[1], c.key_times[2]}) : 0.5;
-  const Result<BranchSet<D>> all = keyed && tau != 0.5 ? solve_all_uam_at_tau<D>(vs, tau)
-                                   : keyed             ? solve_all_closed_form<D>(method, vs)
-                                           : solve_all_closed_form<D>(method, vs, c.bound);
+  // (A "bound" is refused with key times, so c.bound is the default there.)
+  const Result<BranchSet<D>> all =
+      keyed ? solve_all_uam_at_tau<D>(vs, tau) : solve_all_closed_form<D>(method, vs, c.bound);
   if (!all && all.failure().reason == Reason::kInvalidInput)
     throw InputError{all.failure().message};
   if (!all) return failure_line(c.id, reason_name(all.failure().reason), all.failure().message);

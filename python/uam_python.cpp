@@ -366,9 +366,6 @@ py::dict solve_all_of(const std::string& method, const py::object& poses, double
   const auto array = as_double_array(poses, "poses");
   const int d = pose_dimension(array, 0, false);
   const auto vs = read_poses(array.data(), array.shape(0), d);
-  if (vs.size() != static_cast<std::size_t>(pose_count(*m)))
-    throw InvalidInput(method + " takes " + std::to_string(pose_count(*m)) + " poses, not " +
-                       std::to_string(vs.size()));
   return d == 2 ? solve_all_in<2>(*m, method, vs, bound) : solve_all_in<3>(*m, method, vs, bound);
 }
 

@@ -170,7 +170,6 @@ struct Setup {
   Method method;
   Hom<D> f0, x, gm, g1;
   double root_scale = 1.0;
-  double derivative_at_one = 2.0;  // d(s^2 arccosh^2)/dlambda at lambda = 1: 2 s^2
 };
 
 // The UAM whose K has, on the columns of q (eigenvectors of X's linear block, eigenvalues
@@ -178,7 +177,7 @@ struct Setup {
 // conjugate pair. Its translation column makes C(K / s^2) = X (branches.hpp): Q y with
 // y_i = kappa_i / (lambda_i - 1) (Q^-1 u)_i. Nothing where kappa_i != 0 at lambda_i = 1 (the
 // eigenvalue meets the corner's: no K of that branch moves the translation u there), nor for
-// uam-mid where sinh theta_i nearly vanishes (thresholds::kBranchMinSinh).
+// uam-mid where S(K / 4) = sinh(theta_i) / theta_i nearly vanishes (thresholds::kBranchMinSinh).
 template <int D>
 std::optional<ClosedFormMotion<D>> motion_on(const Setup<D>& s, const EigenBasis<D>& q,
                                              const std::array<cplx, D>& lambda,
@@ -192,11 +191,13 @@ std::optional<ClosedFormMotion<D>> motion_on(const Setup<D>& s, const EigenBasis
     root[u] = s.root_scale * theta[u];
     const cplx kappa = root[u] * root[u];
     b.value[u] = kappa;
-    if (s.method == Method::kUamMid && std::abs(std::sinh(theta[u])) < thresholds::kBranchMinSinh)
+    if (s.method == Method::kUamMid &&
+        std::abs(hyperbolic::sinhc(theta[u])) < thresholds::kBranchMinSinh)
       return std::nullopt;
     if (lambda[u] == cplx(1.0)) {
       if (kappa != cplx(0.0)) return std::nullopt;
-      y(i) *= s.derivative_at_one;
+      // d(s^2 arccosh^2)/dlambda at lambda = 1: 2 s^2 (as solve.cpp's principal branch).
+      y(i) *= 2.0 * s.root_scale * s.root_scale;
     } else {
       y(i) *= kappa * hyperbolic::reciprocal(lambda[u] - 1.0);
     }
@@ -294,34 +295,32 @@ double pose_miss(const ClosedFormMotion<D>& m, const std::vector<Vertices<D>>& p
   return worst;
 }
 
+// solve_all_closed_form with the principal solve's result already in hand (solve_closed_form
+// and classify have it).
 template <int D>
-Result<BranchSet<D>> solve_all_closed_form(Method method, const std::vector<Vertices<D>>& poses,
-                                           double bound) {
+Result<BranchSet<D>> enumerate_branches(Method method, const std::vector<Vertices<D>>& poses,
+                                        double bound,
+                                        const Result<ClosedFormMotion<D>>& principal) {
   if (method == Method::kSam)
     return Failure{Reason::kInvalidInput,
                    "every branch is listed for uam-rest and uam-mid only, not for sam"};
   if (!(bound >= 0.0 && bound <= thresholds::kMaxBranchBound))
     return Failure{Reason::kInvalidInput, "the branch bound must lie in [0, 16 pi]"};
-  Result<ClosedFormMotion<D>> principal = solve_principal<D>(method, poses);
+  const auto argument = closed_form_argument<D>(method, poses);
+  if (!argument) return argument.failure();
   if (!principal && (principal.failure().reason == Reason::kInvalidInput ||
                      principal.failure().reason == Reason::kDegeneratePose))
     return principal.failure();
 
   // X and what the branches share, in the first pose's frame.
   const bool mid = method == Method::kUamMid;
-  std::vector<Hom<D>> f;
-  for (std::size_t i = 0; i < poses.size(); ++i) f.push_back(*world_from_local<D>(poses[i], ""));
-  Setup<D> s{method, f[0], Hom<D>::Identity(), Hom<D>::Zero(), Hom<D>::Zero()};
-  const FrameInverse<D> inv0 = inverse_of<D>(f[0]);
+  const Hom<D> f0 = *world_from_local<D>(poses[0], "pose 0");
+  Setup<D> s{method, f0, *argument, Hom<D>::Zero(), Hom<D>::Zero()};
   if (mid) {
-    const FrameInverse<D> invm = inverse_of<D>(f[1]);
-    s.x = 0.5 * (relative_motion<D>(invm, f[0]) + relative_motion<D>(invm, f[2]));
-    s.gm = relative_motion<D>(inv0, f[1]);
-    s.g1 = relative_motion<D>(inv0, f[2]);
+    const FrameInverse<D> inv0 = inverse_of<D>(f0);
+    s.gm = relative_motion<D>(inv0, *world_from_local<D>(poses[1], "pose 1"));
+    s.g1 = relative_motion<D>(inv0, *world_from_local<D>(poses[2], "pose 2"));
     s.root_scale = 2.0;
-    s.derivative_at_one = 8.0;
-  } else {
-    s.x = relative_motion<D>(inv0, f[1]);
   }
   const std::vector<double> times =
       mid ? std::vector<double>{0.0, 0.5, 1.0} : std::vector<double>{0.0, 1.0};
@@ -426,8 +425,8 @@ Result<BranchSet<D>> solve_all_closed_form(Method method, const std::vector<Vert
       }
     }
     if (motion) {
-      BranchMotion<D> bm{*motion, {},     {},         index, acceleration_energy<D>(*motion),
-                         false,   family, family_text};
+      BranchMotion<D> bm{*motion,      {},     {},         index, acceleration_energy<D>(*motion),
+                         is_principal, family, family_text};
       bm.eigenvalue.assign(lambda.begin(), lambda.end());
       bm.root.assign(theta.begin(), theta.end());
       out.motions.push_back(std::move(bm));
@@ -443,19 +442,13 @@ Result<BranchSet<D>> solve_all_closed_form(Method method, const std::vector<Vert
   }
   std::stable_sort(out.motions.begin(), out.motions.end(),
                    [](const auto& a, const auto& b) { return a.measure < b.measure; });
-  // The default: the principal motion where it exists, else the least measure (an isolated
-  // motion before a family's representative).
-  auto chosen = out.motions.end();
-  if (principal)
-    chosen = std::find_if(out.motions.begin(), out.motions.end(), [](const auto& bm) {
-      return bm.family_parameters == 0 &&
-             std::all_of(bm.index.begin(), bm.index.end(), [](int k) { return k == 0; });
-    });
-  if (chosen == out.motions.end())
-    chosen = std::find_if(out.motions.begin(), out.motions.end(),
-                          [](const auto& bm) { return bm.family_parameters == 0; });
-  if (chosen == out.motions.end()) chosen = out.motions.begin();
-  if (chosen != out.motions.end()) chosen->is_default = true;
+  // The default: the principal motion (marked above) where it exists, else the least measure
+  // (an isolated motion before a family's representative).
+  if (!principal && !out.motions.empty()) {
+    auto chosen = std::find_if(out.motions.begin(), out.motions.end(),
+                               [](const auto& bm) { return bm.family_parameters == 0; });
+    (chosen == out.motions.end() ? out.motions.front() : *chosen).is_default = true;
+  }
   if (rejected + unbuilt > 0) {
     out.complete = false;
     searched << "; " << rejected << " branch(es) missed their poses beyond the bound their "
@@ -470,10 +463,16 @@ Result<BranchSet<D>> solve_all_closed_form(Method method, const std::vector<Vert
 }
 
 template <int D>
+Result<BranchSet<D>> solve_all_closed_form(Method method, const std::vector<Vertices<D>>& poses,
+                                           double bound) {
+  return enumerate_branches<D>(method, poses, bound, solve_principal<D>(method, poses));
+}
+
+template <int D>
 Result<ClosedFormMotion<D>> solve_closed_form(Method m, const std::vector<Vertices<D>>& poses) {
   Result<ClosedFormMotion<D>> principal = solve_principal<D>(m, poses);
   if (principal || principal.failure().reason != Reason::kNoRealSolution) return principal;
-  const auto all = solve_all_closed_form<D>(m, poses);
+  const auto all = enumerate_branches<D>(m, poses, thresholds::kBranchBound, principal);
   if (all)
     for (const BranchMotion<D>& b : all->motions)
       if (b.is_default) return b.motion;

@@ -49,6 +49,16 @@ struct BranchMotion {
   std::string family;  // what the family's parameters are
 };
 
+/// Whether b, of solve_all_closed_form's list, is the principal branch: an isolated motion with
+/// every arccosh index 0 (none where the list holds the principal motion alone).
+template <int D>
+bool on_principal_branch(const BranchMotion<D>& b) {
+  if (b.family_parameters > 0) return false;
+  for (int k : b.index)
+    if (k != 0) return false;
+  return true;
+}
+
 template <int D>
 struct BranchSet {
   std::vector<BranchMotion<D>> motions;  // in increasing measure

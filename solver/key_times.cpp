@@ -284,13 +284,11 @@ Result<ClosedFormMotion<D>> checked(const typename KeyTimeSearch<D>::Found& best
 // and last poses (along the pose), within the default branch bound (branches.hpp).
 template <int D, class Take>
 void other_branches(const KeyTimeSearch<D>& search, const std::vector<Vertices<D>>& poses,
-                    std::ostream& tried, Take take, bool with_principal) {
+                    std::ostream& tried, Take take) {
   const auto half = solve_all_closed_form<D>(Method::kUamMid, poses);
   if (half) {
     for (const BranchMotion<D>& b : half->motions) {
-      const bool principal =
-          std::all_of(b.index.begin(), b.index.end(), [](int k) { return k == 0; });
-      if (principal && !with_principal) continue;
+      if (on_principal_branch(b)) continue;
       if (!take(search.along_tau(b.motion.local_acceleration(), tried,
                                  "real UAM of another branch at tau = 1/2")))
         take(search.along_pose(b.motion, tried, "real UAM of another branch at tau = 1/2"));
@@ -301,9 +299,7 @@ void other_branches(const KeyTimeSearch<D>& search, const std::vector<Vertices<D
   const auto rest = solve_all_closed_form<D>(Method::kUamRest, ends);
   if (rest)
     for (const BranchMotion<D>& b : rest->motions) {
-      const bool principal =
-          std::all_of(b.index.begin(), b.index.end(), [](int k) { return k == 0; });
-      if (principal && !with_principal) continue;
+      if (on_principal_branch(b)) continue;
       take(search.along_pose(b.motion, tried, "UAM from rest (any branch) through the ends"));
     }
   // The UAMs from rest through the first pose at 0 and the intermediate one at tau, every branch
@@ -330,32 +326,31 @@ void other_branches(const KeyTimeSearch<D>& search, const std::vector<Vertices<D
   }
 }
 
-}  // namespace
+// What the paths from known motions reached, in the order tried (docs/math.md, "Key times"):
+// from the closed form at tau = 1/2 along tau, then along the intermediate pose at tau from that
+// motion's own pose there to Ga; then, along the intermediate pose likewise, from the UAM from
+// rest and from the SAM through the first and last poses (which need no tau = 1/2 motion to
+// exist). Unless `every_path`, the paths stop at the first motion that meets the poses within
+// kPoseResidual eps.
+template <int D>
+struct Reached {
+  std::vector<typename KeyTimeSearch<D>::Found> found;  // the motions, in the order reached
+  bool any = false;                                     // some path reached tau
+};
 
 template <int D>
-Result<ClosedFormMotion<D>> solve_uam_at_tau(const std::vector<Vertices<D>>& poses, double tau) {
-  const auto frames = key_time_frames<D>(poses, tau);
-  if (!frames) return frames.failure();
-  Result<ClosedFormMotion<D>> half = solve_closed_form<D>(Method::kUamMid, poses);
-  if (tau == 0.5) return half;
-  const KeyTimeSearch<D> search(poses, *frames, tau);
-
-  // The branches tried, in order (docs/math.md, "Key times"): from the closed form at
-  // tau = 1/2 along tau, then along the intermediate pose at tau from that motion's own pose
-  // there to Ga; then, along the intermediate pose likewise, from the UAM from rest and from the
-  // SAM through the first and last poses (which need no tau = 1/2 motion to exist); then from
-  // every other branch at tau = 1/2 and from rest. The first branch whose motion meets the
-  // poses within kPoseResidual eps is returned; where none does (a branch of large K, whose
-  // evaluation rounds above it), the one that meets them best.
-  std::ostringstream tried;
-  typename KeyTimeSearch<D>::Found best;
-  bool reached_any = false;
-  const auto done = [&] { return best.miss <= thresholds::kPoseResidual * thresholds::kEps; };
+Reached<D> principal_paths(const KeyTimeSearch<D>& search, const std::vector<Vertices<D>>& poses,
+                           const Result<ClosedFormMotion<D>>& half, bool every_path,
+                           std::ostream& tried) {
+  Reached<D> r;
+  const auto met = [](const typename KeyTimeSearch<D>::Found& f) {
+    return f.miss <= thresholds::kPoseResidual * thresholds::kEps;
+  };
+  const auto done = [&] { return !every_path && !r.found.empty() && met(r.found.back()); };
   const auto take = [&](const std::optional<typename KeyTimeSearch<D>::Found>& f) {
-    if (!f) return false;
-    reached_any = true;
-    if (f->motion && f->miss < best.miss) best = *f;
-    return true;
+    if (!f) return;
+    r.any = true;
+    if (f->motion) r.found.push_back(*f);
   };
   if (half) {
     take(search.along_tau(half->local_acceleration(), tried, "closed form at tau = 1/2"));
@@ -374,30 +369,71 @@ Result<ClosedFormMotion<D>> solve_uam_at_tau(const std::vector<Vertices<D>>& pos
     else
       tried << "; none from the " << name << " (it does not exist)";
   }
-  if (!reached_any) {
-    // Least measure among the other branches' continuations (docs/math.md, "Key times").
-    std::vector<typename KeyTimeSearch<D>::Found> found;
-    other_branches<D>(
-        search, poses, tried,
-        [&](const std::optional<typename KeyTimeSearch<D>::Found>& f) {
-          if (!f) return false;
-          reached_any = true;
-          if (f->motion) found.push_back(*f);
-          return true;
-        },
-        false);
-    const double bound = newton_pose_bound<D>(std::vector<Hom<D>>(frames->begin(), frames->end()));
-    double least = HUGE_VAL;
-    for (const auto& f : found) {
-      if (!(f.miss <= bound)) continue;
-      const double measure = acceleration_energy<D>(*f.motion);
-      if (measure < least) least = measure, best = f;
-    }
-    if (!best.motion)
-      for (const auto& f : found)
-        if (f.miss < best.miss) best = f;
+  return r;
+}
+
+// The answer of the paths above: the first motion that meets the poses within kPoseResidual eps,
+// else (a branch of large K, whose evaluation rounds above it) the one that meets them best.
+template <int D>
+typename KeyTimeSearch<D>::Found first_meeting(const Reached<D>& r) {
+  typename KeyTimeSearch<D>::Found best;
+  for (const auto& f : r.found) {
+    if (f.miss < best.miss) best = f;
+    if (best.miss <= thresholds::kPoseResidual * thresholds::kEps) break;
   }
-  return checked<D>(best, reached_any, tau, *frames, tried.str());
+  return best;
+}
+
+// Of motions from the other branches: the least measure among those within `bound`, else the one
+// that meets the poses best.
+template <int D>
+typename KeyTimeSearch<D>::Found least_measure(
+    const std::vector<typename KeyTimeSearch<D>::Found>& found, double bound) {
+  typename KeyTimeSearch<D>::Found best;
+  double least = HUGE_VAL;
+  for (const auto& f : found) {
+    if (!(f.miss <= bound)) continue;
+    const double measure = acceleration_energy<D>(*f.motion);
+    if (measure < least) least = measure, best = f;
+  }
+  if (!best.motion)
+    for (const auto& f : found)
+      if (f.miss < best.miss) best = f;
+  return best;
+}
+
+// The motions continued from every other branch (other_branches), and whether any reached tau.
+template <int D>
+Reached<D> other_paths(const KeyTimeSearch<D>& search, const std::vector<Vertices<D>>& poses,
+                       std::ostream& tried) {
+  Reached<D> r;
+  other_branches<D>(search, poses, tried,
+                    [&](const std::optional<typename KeyTimeSearch<D>::Found>& f) {
+                      if (!f) return false;
+                      r.any = true;
+                      if (f->motion) r.found.push_back(*f);
+                      return true;
+                    });
+  return r;
+}
+
+}  // namespace
+
+template <int D>
+Result<ClosedFormMotion<D>> solve_uam_at_tau(const std::vector<Vertices<D>>& poses, double tau) {
+  const auto frames = key_time_frames<D>(poses, tau);
+  if (!frames) return frames.failure();
+  Result<ClosedFormMotion<D>> half = solve_closed_form<D>(Method::kUamMid, poses);
+  if (tau == 0.5) return half;
+  const KeyTimeSearch<D> search(poses, *frames, tau);
+  std::ostringstream tried;
+  const Reached<D> known = principal_paths<D>(search, poses, half, false, tried);
+  if (known.any) return checked<D>(first_meeting<D>(known), true, tau, *frames, tried.str());
+  // Where no path from a known motion reaches tau: the least measure of those from every other
+  // branch (docs/math.md, "Key times").
+  const Reached<D> others = other_paths<D>(search, poses, tried);
+  const double bound = newton_pose_bound<D>(std::vector<Hom<D>>(frames->begin(), frames->end()));
+  return checked<D>(least_measure<D>(others.found, bound), others.any, tau, *frames, tried.str());
 }
 
 template <int D>
@@ -405,15 +441,23 @@ Result<BranchSet<D>> solve_all_uam_at_tau(const std::vector<Vertices<D>>& poses,
   const auto frames = key_time_frames<D>(poses, tau);
   if (!frames) return frames.failure();
   if (tau == 0.5) return solve_all_closed_form<D>(Method::kUamMid, poses);
-  const Result<ClosedFormMotion<D>> chosen = solve_uam_at_tau<D>(poses, tau);
+  const Result<ClosedFormMotion<D>> half = solve_closed_form<D>(Method::kUamMid, poses);
+  const KeyTimeSearch<D> search(poses, *frames, tau);
+  const double bound = newton_pose_bound<D>(std::vector<Hom<D>>(frames->begin(), frames->end()));
+  std::ostringstream tried;
+  // Every path once: those from known motions to the end (their first meeting motion is
+  // solve_uam_at_tau's answer, as if they had stopped there), then those from every other branch.
+  const Reached<D> known = principal_paths<D>(search, poses, half, true, tried);
+  const Reached<D> others = other_paths<D>(search, poses, tried);
+  const Result<ClosedFormMotion<D>> chosen =
+      known.any ? checked<D>(first_meeting<D>(known), true, tau, *frames, tried.str())
+                : checked<D>(least_measure<D>(others.found, bound), others.any, tau, *frames,
+                             tried.str());
   if (!chosen && chosen.failure().reason != Reason::kNotFound &&
       chosen.failure().reason != Reason::kIllConditioned)
     return chosen.failure();
-  const KeyTimeSearch<D> search(poses, *frames, tau);
-  const double bound = newton_pose_bound<D>(std::vector<Hom<D>>(frames->begin(), frames->end()));
   BranchSet<D> out;
   out.miss_bound = bound;
-  std::ostringstream tried;
   int rejected = 0;
   // A motion found is new unless its K is within kBranchSameK of one listed.
   const auto add = [&](const ClosedFormMotion<D>& m, bool is_default) {
@@ -431,24 +475,13 @@ Result<BranchSet<D>> solve_all_uam_at_tau(const std::vector<Vertices<D>>& poses,
     out.motions.push_back(std::move(b));
   };
   if (chosen) add(*chosen, true);
-  other_branches<D>(
-      search, poses, tried,
-      [&](const std::optional<typename KeyTimeSearch<D>::Found>& f) {
-        if (!f) return false;
-        if (f->motion && f->miss <= bound)
-          add(*f->motion, false);
-        else
-          ++rejected;
-        return true;
-      },
-      true);
-  for (const auto& [method, name] :
-       {std::pair{Method::kSam, "SAM through the first and last poses"}}) {
-    const auto start = solve_closed_form<D>(method, std::vector<Vertices<D>>{poses[0], poses[2]});
-    if (!start) continue;
-    const auto f = search.along_pose(*start, tried, name);
-    if (f && f->motion && f->miss <= bound) add(*f->motion, false);
-  }
+  for (const Reached<D>* r : {&known, &others})
+    for (const auto& f : r->found) {
+      if (f.miss <= bound)
+        add(*f.motion, false);
+      else
+        ++rejected;
+    }
   if (out.motions.empty()) {
     if (!chosen) return chosen.failure();
     return Failure{Reason::kNotFound, "no real UAM was found through the poses at tau = " +

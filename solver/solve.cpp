@@ -413,18 +413,23 @@ std::optional<Failure> wrong_pose_count(Method m, std::size_t count) {
 }
 
 template <int D>
-std::optional<Failure> classify_principal(Method m, const std::vector<Vertices<D>>& poses) {
-  if (auto fail = wrong_pose_count(m, poses.size())) return fail;
-  Hom<D> x;
+Result<Hom<D>> closed_form_argument(Method m, const std::vector<Vertices<D>>& poses) {
+  if (auto fail = wrong_pose_count(m, poses.size())) return *fail;
   if (m == Method::kUamMid) {
     const auto f = frames_of<D, 3>({&poses.at(0), &poses.at(1), &poses.at(2)});
     if (!f) return f.failure();
-    x = argument_of<D, 3>(*f);
-  } else {
-    const auto f = frames_of<D, 2>({&poses.at(0), &poses.at(1)});
-    if (!f) return f.failure();
-    x = argument_of<D, 2>(*f);
+    return argument_of<D, 3>(*f);
   }
+  const auto f = frames_of<D, 2>({&poses.at(0), &poses.at(1)});
+  if (!f) return f.failure();
+  return argument_of<D, 2>(*f);
+}
+
+template <int D>
+std::optional<Failure> classify_principal(Method m, const std::vector<Vertices<D>>& poses) {
+  const auto argument = closed_form_argument<D>(m, poses);
+  if (!argument) return argument.failure();
+  const Hom<D>& x = *argument;
   const std::string_view matrix = m == Method::kUamMid ? kCName : kG1Name;
   if (auto fail = out_of_range<D>(x, matrix)) return fail;
   return cut_failure<D>(x, homogeneous_spectrum<D>(x), m == Method::kSam ? 0.0 : -1.0, matrix,
@@ -458,7 +463,8 @@ double closed_form_residual_bound(Method m, const std::vector<Vertices<D>>& pose
   template Result<ClosedFormMotion<D>> solve_principal<D>(Method,                                 \
                                                           const std::vector<Vertices<D>>&);       \
   template std::optional<Failure> classify_principal<D>(Method, const std::vector<Vertices<D>>&); \
-  template double closed_form_residual_bound<D>(Method, const std::vector<Vertices<D>>&);
+  template double closed_form_residual_bound<D>(Method, const std::vector<Vertices<D>>&);         \
+  template Result<Hom<D>> closed_form_argument<D>(Method, const std::vector<Vertices<D>>&);
 UAM_INSTANTIATE(2)
 UAM_INSTANTIATE(3)
 #undef UAM_INSTANTIATE

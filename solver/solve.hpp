@@ -52,6 +52,12 @@ Result<ClosedFormMotion<D>> solve_closed_form(Method m, const std::vector<Vertic
 template <int D>
 std::optional<Failure> classify_principal(Method m, const std::vector<Vertices<D>>& poses);
 
+/// The matrix whose function the method takes, in the first pose's frame: G1 = F0^-1 F1 (sam,
+/// uam-rest) or c = Fm^-1 (F0 + F1) / 2 (uam-mid); or the failure of a wrong pose count or a
+/// degenerate pose.
+template <int D>
+Result<Hom<D>> closed_form_argument(Method m, const std::vector<Vertices<D>>& poses);
+
 /// The largest pose residual that solve_closed_form accepts after its rigid-frame retry:
 /// kConditionedResidual eps kappa_F kappa_cut (at most kMaxPoseResidual), for poses whose frames
 /// exist (else kMaxPoseResidual).

@@ -246,11 +246,12 @@ inline constexpr double kDerogatoryRounding = 1e3 * kEps;
 // kappa(Q) = 1e5 the rounding itself, eps kappa^2 = 2e-6, reaches that cap: beyond it no such
 // motion could be verified.
 inline constexpr double kMaxBranchBasisCondition = 1e5;
-// A uam-mid branch is built only where |sinh theta| >= this at every arccosh value theta
-// (theta = i pi n, an eigenvalue +-1 of c off the principal branch, makes S(K / 4) singular: V is
-// then not determined by the poses). Its midpoint forms divide by sinh theta and meet the poses
-// exactly whatever they do between them, so the pose check cannot see the loss; at 1e-6 V
-// carries at most 1e6 times the rounding of Gm - c, 2e-10 of it.
+// A uam-mid branch is built only where |S(K / 4)| = |sinh(theta) / theta| >= this at every
+// arccosh value theta (theta = i pi n, n != 0, an eigenvalue +-1 of c off the principal branch,
+// makes it singular: V is then not determined by the poses; theta = 0, the principal value at 1,
+// does not). Its midpoint forms divide by sinh theta and meet the poses exactly whatever they do
+// between them, so the pose check cannot see the loss; at 1e-6 V carries at most 1e6 times the
+// rounding of Gm - c, 2e-10 of it.
 inline constexpr double kBranchMinSinh = 1e-6;
 // The integral of |A''(t)|_F^2 over [0, 1] that orders the motions (the measure) is a
 // Gauss-Legendre rule of this many nodes: exact for polynomials of degree 2n - 1 = 47, and for
