@@ -142,6 +142,31 @@ TEST(Branches, ListTheGeneratingUamThroughAMidpointIn3D) {
   check_turning_uams<3>(Method::kUamMid, testing::test_seed() + 704);
 }
 
+// A 3D turn about an axis, sampled at 0, 50 and 100 degrees: c = cos(50 deg) on the turned plane
+// (derogatory: families of turns there) and 1 on the axis (principal arccosh 0, S(K / 4) = 1).
+// The axis' value must not stop the plane's branches from being built (the singular-V guard is
+// on S(K / 4), not on sinh theta; with the latter only the principal motion was listed). The
+// axis' own non-principal values meet the corner's eigenvalue 1 and are not built, which the list
+// says (complete: false).
+TEST(Branches, ATurnAboutAnAxisListsItsExtraTurnsThroughAMidpoint) {
+  Vertices<3> p0;
+  p0 << 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1;
+  const auto turned = [&](double degrees) {
+    const double a = degrees * kPi / 180.0;
+    Lin<3> r;
+    r << std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1;
+    return Vertices<3>(r * p0);
+  };
+  const std::vector<Vertices<3>> poses = {p0, turned(50.0), turned(100.0)};
+  const auto all = solve_all_closed_form<3>(Method::kUamMid, poses);
+  ASSERT_TRUE(all.ok()) << all.failure().message;
+  EXPECT_FALSE(all->complete);
+  EXPECT_NE(all->searched.find("could not be built"), std::string::npos) << all->searched;
+  EXPECT_GE(all->motions.size(), 10u) << all->searched;  // measured: 15
+  for (const BranchMotion<3>& b : all->motions)
+    EXPECT_LE(pose_miss<3>(b.motion, poses, {0.0, 0.5, 1.0}), all->miss_bound);
+}
+
 // The Ceres multistart (reference/least_squares.hpp: random starts, K of size up to (4 pi)^2,
 // never the closed form) finds no real UAM within the default bound that the enumeration lacks:
 // every distinct fit whose ODE check meets the poses and whose arccosh values theta = sqrt(kappa)
