@@ -7,6 +7,7 @@ add_library(uam_solver
   eigen_basis.cpp
   existence.cpp
   kernels.cpp
+  key_time_spectrum.cpp
   key_times.cpp
   matrix_function.cpp
   motion.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <ostream>
 #include <random>
@@ -9,6 +10,7 @@
 
 #include "solver/branches.hpp"
 #include "solver/cosh_sinh_series.hpp"
+#include "solver/key_time_spectrum.hpp"
 #include "solver/pose.hpp"
 #include "solver/solve.hpp"
 #include "solver/thresholds.hpp"
@@ -129,6 +131,9 @@ class KeyTimeSearch {
   struct Found {
     std::optional<ClosedFormMotion<D>> motion;
     double miss = HUGE_VAL;
+    /// The pose residual it is held to beyond the poses' own bound (0: none): that of an
+    /// eigenbasis of condition kappa, kConditionedResidual eps kappa^2 (branches.hpp).
+    double bound = 0.0;
   };
 
   KeyTimeSearch(const std::vector<Vertices<D>>& poses, const std::array<Hom<D>, 3>& frames,
@@ -187,6 +192,22 @@ class KeyTimeSearch {
     return along_pose(ClosedFormMotion<D>::accelerated(Hom<D>::Identity(), k, v), tried, name);
   }
 
+  /// From K with its linear block from the spectrum (key_time_spectrum.hpp): Newton's method on
+  /// the closed form's F at tau itself (F is affine in K's translation column, so one step finds
+  /// it, and the linear block is a root already).
+  std::optional<Found> at_tau(const Hom<D>& k, double condition) const {
+    Found f = polish(k, thresholds::kKeyTimeSpectrumPolishSteps);
+    f.bound = std::min(thresholds::kConditionedResidual * thresholds::kEps * condition * condition,
+                       thresholds::kMaxPoseResidual);
+    return f;
+  }
+
+  /// The roots of det T for these poses (key_time_spectrum.hpp) within `max_turn`.
+  KeyTimeSpectrum<D> spectrum(double max_turn) const {
+    return key_time_spectrum<D>(ga_.template topLeftCorner<D, D>(),
+                                gb_.template topLeftCorner<D, D>(), tau_, max_turn);
+  }
+
   double tau() const { return tau_; }
 
  private:
@@ -204,13 +225,13 @@ class KeyTimeSearch {
 
   // Newton steps on the closed form's F (the series and the closed form round differently, by
   // up to hundreds of eps), keeping the K whose motion misses its poses least.
-  Found polish(const Hom<D>& k) const {
+  Found polish(const Hom<D>& k, int steps = thresholds::kKeyTimePolishSteps) const {
     Hom<D> f, best_k = k;
     Found p{motion_of(k, &f)};
     const std::vector<double> times = {0.0, tau_, 1.0};
     if (p.motion) p.miss = pose_miss<D>(*p.motion, poses_, times);
-    for (int step = 0; step < thresholds::kKeyTimePolishSteps && p.motion &&
-                       p.miss > thresholds::kPoseResidual * thresholds::kEps;
+    for (int step = 0;
+         step < steps && p.motion && p.miss > thresholds::kPoseResidual * thresholds::kEps;
          ++step) {
       const Residual<D> r = residual<D>(best_k, tau_, ga_, gb_);
       if (!r.ok) break;
@@ -270,7 +291,8 @@ Result<ClosedFormMotion<D>> checked(const typename KeyTimeSearch<D>::Found& best
         Reason::kIllConditioned,
         "the UAM found has a singular S(1) = sinh(sqrt K) / sqrt K: its initial velocity "
         "is not determined by its poses"};
-  const double bound = newton_pose_bound<D>(std::vector<Hom<D>>(frames.begin(), frames.end()));
+  const double bound =
+      std::max(best.bound, newton_pose_bound<D>(std::vector<Hom<D>>(frames.begin(), frames.end())));
   if (best.miss <= bound) return *best.motion;
   std::ostringstream msg;
   msg.precision(3);
@@ -279,12 +301,44 @@ Result<ClosedFormMotion<D>> checked(const typename KeyTimeSearch<D>::Found& best
   return Failure{Reason::kIllConditioned, msg.str()};
 }
 
-// The seeds off the principal branch: every other real UAM through the poses at tau = 1/2
-// (continued along tau, then along the pose) and every other UAM from rest through the first
-// and last poses (along the pose), within the default branch bound (branches.hpp).
+// Every UAM whose K has its eigenvalues within the default branch bound (|Im sqrt K| <=
+// 2 (pi + kBranchBound), the turns the tau = 1/2 listing reaches) and an eigenbasis of condition
+// at most kKeyTimeMaxBasisCondition, from the spectrum (key_time_spectrum.hpp). Whether that list
+// is complete: every root the argument principle counts was found (the K on worse bases are
+// outside it, as those beyond the bound are, and are counted in `tried`).
+template <int D, class Take>
+bool spectrum_branches(const KeyTimeSearch<D>& search, std::ostream& tried, Take take) {
+  const KeyTimeSpectrum<D> spectrum =
+      search.spectrum(2.0 * (std::numbers::pi + thresholds::kBranchBound));
+  int skipped = 0, reached = 0;
+  const std::vector<KeyTimeBlock<D>> blocks =
+      key_time_linear_blocks<D>(spectrum, thresholds::kKeyTimeMaxBasisCondition, &skipped);
+  for (const KeyTimeBlock<D>& block : blocks) {
+    Hom<D> k = Hom<D>::Zero();
+    k.template topLeftCorner<D, D>() = block.k;
+    reached += take(search.at_tau(k, block.condition));
+  }
+  tried << "; the spectrum: " << spectrum.found << " of the " << spectrum.count
+        << " roots of det T (argument principle) with 0 <= Re sqrt K <= " << spectrum.max_stretch
+        << ", |Im sqrt K| <= " << spectrum.max_turn << " found";
+  if (spectrum.undetermined > 0)
+    tried << " (" << spectrum.undetermined << " at sinh(sqrt K) = 0, whose velocity is free)";
+  tried << ", " << blocks.size() << " real K built on them, " << reached << " met the poses";
+  if (skipped > 0)
+    tried << ", " << skipped << " more on eigenbases of condition above "
+          << thresholds::kKeyTimeMaxBasisCondition << " not listed";
+  return spectrum.count >= 0 && spectrum.found >= spectrum.count;
+}
+
+// The seeds off the principal branch: every UAM from the spectrum; where that is not complete,
+// also every other real UAM through the poses at tau = 1/2 (continued along tau, then along the
+// pose) and every other UAM from rest through the first and last poses (along the pose), within
+// the default branch bound (branches.hpp), and the seeds below.
 template <int D, class Take>
 void other_branches(const KeyTimeSearch<D>& search, const std::vector<Vertices<D>>& poses,
-                    std::ostream& tried, Take take) {
+                    std::ostream& tried, Take take, bool* complete) {
+  *complete = spectrum_branches<D>(search, tried, take);
+  if (*complete) return;
   const auto half = solve_all_closed_form<D>(Method::kUamMid, poses);
   if (half) {
     for (const BranchMotion<D>& b : half->motions) {
@@ -336,6 +390,7 @@ template <int D>
 struct Reached {
   std::vector<typename KeyTimeSearch<D>::Found> found;  // the motions, in the order reached
   bool any = false;                                     // some path reached tau
+  bool complete = false;  // the spectrum's list is complete (other_paths)
 };
 
 template <int D>
@@ -392,7 +447,7 @@ typename KeyTimeSearch<D>::Found least_measure(
   typename KeyTimeSearch<D>::Found best;
   double least = HUGE_VAL;
   for (const auto& f : found) {
-    if (!(f.miss <= bound)) continue;
+    if (!(f.miss <= std::max(bound, f.bound))) continue;
     const double measure = acceleration_energy<D>(*f.motion);
     if (measure < least) least = measure, best = f;
   }
@@ -407,13 +462,15 @@ template <int D>
 Reached<D> other_paths(const KeyTimeSearch<D>& search, const std::vector<Vertices<D>>& poses,
                        std::ostream& tried) {
   Reached<D> r;
-  other_branches<D>(search, poses, tried,
-                    [&](const std::optional<typename KeyTimeSearch<D>::Found>& f) {
-                      if (!f) return false;
-                      r.any = true;
-                      if (f->motion) r.found.push_back(*f);
-                      return true;
-                    });
+  other_branches<D>(
+      search, poses, tried,
+      [&](const std::optional<typename KeyTimeSearch<D>::Found>& f) {
+        if (!f) return false;
+        r.any = true;
+        if (f->motion) r.found.push_back(*f);
+        return true;
+      },
+      &r.complete);
   return r;
 }
 
@@ -477,10 +534,12 @@ Result<BranchSet<D>> solve_all_uam_at_tau(const std::vector<Vertices<D>>& poses,
   if (chosen) add(*chosen, true);
   for (const Reached<D>* r : {&known, &others})
     for (const auto& f : r->found) {
-      if (f.miss <= bound)
+      if (f.miss <= std::max(bound, f.bound)) {
         add(*f.motion, false);
-      else
+        out.miss_bound = std::max(out.miss_bound, f.bound);
+      } else {
         ++rejected;
+      }
     }
   if (out.motions.empty()) {
     if (!chosen) return chosen.failure();
@@ -493,10 +552,17 @@ Result<BranchSet<D>> solve_all_uam_at_tau(const std::vector<Vertices<D>>& poses,
                    [](const auto& b) { return b.is_default; }))
     out.motions.front().is_default = true;
   std::ostringstream searched;
-  searched << "Newton continuation to tau = " << tau
-           << " from every real UAM through the poses at tau = 1/2 (along tau, then along the "
-              "intermediate pose), from every UAM from rest and the SAM through the first and "
-              "last poses (along the intermediate pose), within the default branch bound";
+  searched << "every real K at tau = " << tau
+           << " from the roots of det T (the spectrum), and Newton continuation from the "
+              "principal motion at tau = 1/2 (along tau, then along the intermediate pose) and "
+              "from the UAM from rest and the SAM through the first and last poses (along the "
+              "intermediate pose)";
+  if (!others.complete) {
+    out.complete = false;
+    searched << "; the spectrum's list is not complete, so also from every other real UAM at "
+                "tau = 1/2, every UAM from rest through the ends or through the first two poses, "
+                "and pseudo-random K";
+  }
   if (rejected > 0) {
     out.complete = false;
     searched << "; " << rejected << " continuation(s) ended on a motion that misses its poses";

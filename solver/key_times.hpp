@@ -20,18 +20,22 @@ namespace uam {
 /// same motion. Elsewhere it is the solution on the branch continued from that closed form
 /// (where several real UAMs meet the poses, the one connected to the principal tau = 1/2
 /// motion), else from the UAM from rest or the SAM through the ends, else the least measure
-/// (acceleration_energy) of those continued from every other branch (branches.hpp). It fails
+/// (acceleration_energy) of every real UAM solve_all_uam_at_tau lists. It fails
 /// with degenerate-pose or invalid-input as the closed form does, kNotFound where no
 /// continuation reaches tau (no proof covers non-existence off tau = 1/2), and kIllConditioned
 /// where the motion found misses its poses.
 template <int D>
 Result<ClosedFormMotion<D>> solve_uam_at_tau(const std::vector<Vertices<D>>& poses, double tau);
 
-/// Every distinct real UAM the continuations reach at tau, from every real UAM at tau = 1/2,
-/// every UAM from rest and the SAM through the ends, each meeting its poses within their
-/// conditioning, in increasing measure; the default is solve_uam_at_tau's motion (else the
-/// least measure). At tau = 1/2 it is solve_all_closed_form(kUamMid). Fails as solve_uam_at_tau
-/// does, with kNotFound where nothing is reached.
+/// Every real UAM through the poses at tau whose K has its eigenvalues within the default branch
+/// bound (|Im sqrt K| <= 2 (pi + thresholds::kBranchBound), the turns of the tau = 1/2 listing)
+/// and an eigenbasis of condition at most kMaxBranchBasisCondition, from the roots of det T
+/// (key_time_spectrum.hpp), with those the continuations from the principal motion reach, each
+/// meeting its poses within their conditioning, in increasing measure; the default is
+/// solve_uam_at_tau's motion (else the least measure). `complete` says whether the argument
+/// principle confirmed every root; where not, the continuations from every other branch are
+/// added. At tau = 1/2 it is solve_all_closed_form(kUamMid). Fails as solve_uam_at_tau does,
+/// with kNotFound where nothing is reached.
 template <int D>
 Result<BranchSet<D>> solve_all_uam_at_tau(const std::vector<Vertices<D>>& poses, double tau);
 

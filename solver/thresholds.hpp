@@ -1,6 +1,7 @@
 // Every numerical threshold of the solver, with the reason for its value.
 #pragma once
 
+#include <array>
 #include <limits>
 
 namespace uam::thresholds {
@@ -170,6 +171,9 @@ inline constexpr double kKeyTimeUpdateTolerance = 64.0;
 // the motion misses its poses by more than kPoseResidual eps: one or two correct the
 // difference in rounding between the two evaluations.
 inline constexpr int kKeyTimePolishSteps = 2;
+// From a K built on the spectrum (its translation column 0, found by the first step) up to this
+// many.
+inline constexpr int kKeyTimeSpectrumPolishSteps = 8;
 // Newton steps per continuation step: from a secant predictor it converges quadratically in
 // 3 to 5; more than this means the step left the basin, and it is halved.
 inline constexpr int kKeyTimeNewtonSteps = 12;
@@ -190,6 +194,59 @@ inline constexpr double kBranchSameK = 1e-6;
 // run lists the same motions. Each costs one continuation (~1 ms in 2D, ~3 ms in 3D).
 inline constexpr int kKeyTimeRandomSeeds = 12;
 inline constexpr unsigned kKeyTimeSeedOfSeeds = 20261221;
+
+// Key times by their spectrum (key_time_spectrum.hpp; docs/math.md, "Key times: the
+// spectrum"). sigma_t(lambda) by its series where |t^2 lambda| <= 1: 18 terms leave below
+// 1 / 37! ~ 7e-44 of it. Newton's method on det T starts from a grid in mu = sqrt(lambda) of
+// this spacing (finer than the distance between roots: det T is a sum of products of D
+// sinh's of frequency at most 1, so its roots along a line are at least ~pi / D apart where
+// they do not cluster), each step moving at most kSpectrumMaxMove in mu, for at most
+// kSpectrumNewtonSteps steps; it has converged when a step is within kSpectrumRootTolerance eps
+// of 1 + |lambda| (quadratic convergence reaches the rounding of det T in a step or two).
+inline constexpr int kSpectrumSeriesTerms = 18;
+inline constexpr double kSpectrumGrid = 0.8;
+inline constexpr double kSpectrumMaxMove = 0.5;
+inline constexpr int kSpectrumNewtonSteps = 40;
+inline constexpr double kSpectrumRootTolerance = 16.0;
+// Or when a step below kSpectrumStagnation of 1 + |lambda| no longer halves the one before (the
+// rounding of det T relative to its slope: where T's terms cancel, at tau near 0 or 1, det T is
+// far below their size and a root is found only to ~1e-13). Either way the root must leave T
+// singular relative to itself, |det T| <= kSpectrumSingular |T|_F^D (~ sigma_min / sigma_max).
+inline constexpr double kSpectrumSingular = 1e-8;
+inline constexpr double kSpectrumStagnation = 1e-9;
+// Two roots are one when within this fraction of 1 + |lambda| (a simple root is found to
+// ~1e-14 of it, a double root to ~1e-8: its roundings split it by sqrt(eps)); a root whose
+// imaginary part is within kSpectrumRealRoot of it is real (det T is real on the real axis).
+inline constexpr double kSpectrumSameRoot = 1e-7;
+inline constexpr double kSpectrumRealRoot = 1e-9;
+// The stretch searched (Re mu) never exceeds this, whatever the bound from M1 and M2 says:
+// sinh(60) ~ 6e25, the stretch of a pose 1e26 times its size.
+inline constexpr double kSpectrumMaxStretch = 60.0;
+// Key-time K built on D roots are listed where their eigenbasis (unit columns) has condition
+// |P|_F |P^-1|_F at most this, each held to its poses within kConditionedResidual eps kappa^2
+// (branches.hpp). On the 24,844 motions listed for 8 3D configurations per tau and kind
+// (Branches.*KeyTimes*), the pose misses were at most 1.8e-10 for kappa < 10, 1.4e-9 below 30
+// and 1.7e-8 below 100 (the solution itself is that poorly conditioned: Newton's method no
+// longer lowers it); beyond 100 they reach 1e-5 and more. Below 100 the generating UAM of every
+// one of 800 sampled configurations is listed; below 30 only 392 of 400 in 3D.
+inline constexpr double kKeyTimeMaxBasisCondition = 100.0;
+// The column and row of starts just off the axes (in mu): a nearly real pair (a nearly double
+// real root split by the poses) is reached from there, not from the axes.
+inline constexpr double kSpectrumNearAxis = 1e-2;
+// The grid is refined (its spacing halved) at most this many times while fewer roots are found
+// than the argument principle counts (down to a spacing of 0.1, 16 times the starts: a double
+// root, which no refinement separates, costs no more than that).
+inline constexpr int kSpectrumRefinements = 2;
+// The region's turn reaches this far past the bound asked (the first that puts no root on the
+// path). At mu = i pi k, T vanishes where |sin(pi k tau)| is within kSpectrumNullRank (a tau
+// given to ~1e-8 of p / q), and M2 - (-1)^k I is taken as singular within it (relative rank).
+inline constexpr std::array<double, 3> kSpectrumPastBound = {0.2, 0.31, 0.43};
+inline constexpr double kSpectrumNullRank = 1e-8;
+// The winding number's path steps turn the argument of det T by at most this (a quarter turn
+// is far from the half turn at which the count would be ambiguous), halving down to
+// kSpectrumMinPathStep in mu: a root on the path, which no count can place.
+inline constexpr double kSpectrumArgumentStep = 0.785;
+inline constexpr double kSpectrumMinPathStep = 1e-9;
 
 // uam-spline (uam_spline.hpp). Its SQP with the joins' curvature converges quadratically near a
 // minimiser: 2 to 10 steps on poses of one UAM and on generic ones; more than kSplineIterations

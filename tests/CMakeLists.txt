@@ -14,6 +14,7 @@ add_executable(uam_solver_tests
   test_existence.cpp
   test_frames.cpp
   test_hyperbolic.cpp
+  test_key_time_spectrum.cpp
   test_key_times.cpp
   test_motion_properties.cpp
   test_pose.cpp

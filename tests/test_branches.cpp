@@ -5,9 +5,11 @@
 // follows A'' = A K as the ODE reference integrates it (never calling the closed form), and
 // the default is solve_closed_form's motion wherever that exists. UAM_BRANCH_SAMPLES sets the
 // configurations per (method, dimension) (default 300), UAM_BRANCH_KEY_TIME_SAMPLES those per
-// (tau, kind, dimension) at key times (default 3: each takes about a second in 3D).
+// (tau, kind, dimension) at key times (default 10: a 3D case lists hundreds of motions, each
+// checked against the ODE reference, in about 0.3 s).
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <complex>
 #include <iostream>
@@ -17,6 +19,7 @@
 #include "reference/least_squares.hpp"
 #include "reference/ode.hpp"
 #include "solver/branches.hpp"
+#include "solver/cosh_sinh_series.hpp"
 #include "solver/key_times.hpp"
 #include "solver/pose.hpp"
 #include "solver/solve.hpp"
@@ -221,13 +224,28 @@ TEST(Branches, TheCeresMultistartFindsNoRealUamTheEnumerationLacks) {
   EXPECT_GT(fits, compared);  // the multistart does find branches beyond the principal one
 }
 
+// The ODE gap allowed a key-time motion: 1e-10, and beyond it (kappa / 30)^2 times that for a K
+// whose eigenbasis (unit columns, from Eigen's eigensolver) has condition kappa above 30: such a
+// motion is as poorly conditioned as its basis (thresholds::kKeyTimeMaxBasisCondition;
+// docs/math.md, "Key times: the spectrum": 3 of 120,000 listed motions, at kappa 60 and 95,
+// reached 2.1e-10).
+template <int D>
+double ode_tolerance(const ClosedFormMotion<D>& m) {
+  const Eigen::Matrix<double, D, D> k = m.local_acceleration().template topLeftCorner<D, D>();
+  Eigen::Matrix<std::complex<double>, D, D> p =
+      Eigen::EigenSolver<Eigen::Matrix<double, D, D>>(k).eigenvectors();
+  for (int c = 0; c < D; ++c) p.col(c).normalize();
+  const double kappa = p.norm() * p.inverse().norm();
+  return 1e-10 * std::max(1.0, std::pow(kappa / 30.0, 2));
+}
+
 // Key times: the poses of a true UAM at s = 0, tau, 1 (K and V N(0, 0.8^2) as in
 // test_key_times.cpp, or turning past the principal strip), every motion the continuations reach
 // (solver/key_times.hpp). No answer may be no-real-solution: a real UAM exists.
 template <int D>
 void check_key_time_branches(double tau, bool turning, unsigned seed) {
   sampling::ConfigurationSampler<D> sampler(seed);
-  const int n = testing::sample_count("UAM_BRANCH_KEY_TIME_SAMPLES", 3);
+  const int n = testing::sample_count("UAM_BRANCH_KEY_TIME_SAMPLES", 10);
   int listed = 0, not_found = 0, motions = 0, defaults_changed = 0;
   double worst_miss = 0.0;
   for (int i = 0; i < n; ++i) {
@@ -247,7 +265,7 @@ void check_key_time_branches(double tau, bool turning, unsigned seed) {
       const double miss = pose_miss<D>(b.motion, poses, {0.0, tau, 1.0});
       worst_miss = std::max(worst_miss, miss);
       EXPECT_LE(miss, all->miss_bound) << "case " << i;
-      EXPECT_LT(ode_gap<D>(b.motion), 1e-10) << "case " << i;
+      EXPECT_LT(ode_gap<D>(b.motion), ode_tolerance<D>(b.motion)) << "case " << i;
       nearest = std::min(nearest, distance<D>(b.motion, truth));
     }
     // The default is solve_uam_at_tau's answer.
@@ -255,19 +273,20 @@ void check_key_time_branches(double tau, bool turning, unsigned seed) {
     for (const BranchMotion<D>& b : all->motions)
       if (b.is_default && chosen)
         defaults_changed += !(b.motion.vertices(0.3) == chosen->vertices(0.3));
-    const double cond = all->miss_bound / (thresholds::kConditionedResidual * thresholds::kEps);
+    // Conditioning of the poses themselves (not all->miss_bound, which an ill-conditioned motion
+    // among those listed raises).
+    const double cond =
+        newton_pose_bound<D>({truth.frame(0.0), truth.frame(tau), truth.frame(1.0)}) /
+        (thresholds::kConditionedResidual * thresholds::kEps);
     listed += nearest <= 1e-9 * cond;
   }
   std::cout << "[branches] key times D=" << D << " tau=" << tau << (turning ? " turning" : "")
             << ": the generating UAM listed in " << listed << " of " << n << " (" << not_found
             << " not-found), " << motions << " motions, worst pose miss " << worst_miss << "\n";
   EXPECT_EQ(defaults_changed, 0);
-  // K and V N(0, 0.8^2): measured 320 of 320 per dimension at 40 per tau (docs/math.md, "Key
-  // times"). Turning UAMs are reported, not held to a rate: the continuations reach 53% to 60%
-  // of them in 3D and 85% to 92% in 2D.
-  if (!turning) {
-    EXPECT_GE(listed, 0.99 * n) << "D " << D << " tau " << tau;
-  }
+  // Measured 400 of 400 per dimension at 50 per tau and kind (docs/math.md, "Key times: the
+  // spectrum").
+  EXPECT_GE(listed, 0.99 * n) << "D " << D << " tau " << tau;
 }
 
 TEST(Branches, ListTheGeneratingUamAtKeyTimesIn2D) {

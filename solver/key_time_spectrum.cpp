@@ -1,0 +1,330 @@
+#include "solver/key_time_spectrum.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "solver/thresholds.hpp"
+
+namespace uam {
+
+namespace {
+
+using thresholds::kEps;
+
+// sigma_t(lambda) = sinh(t mu) / mu and its derivative in lambda: by their series in
+// z = t^2 lambda where |z| <= 1 (sigma = t sum z^n / (2n + 1)!, whose closed form cancels as
+// mu -> 0), else in closed form, d sigma / d lambda = (t mu cosh(t mu) - sinh(t mu)) / (2 mu^3).
+struct Sigma {
+  cplx value, slope;
+};
+
+Sigma sigma(double t, cplx lambda) {
+  const cplx z = t * t * lambda;
+  if (std::abs(z) <= 1.0) {
+    cplx value = 0.0, slope = 0.0, power = 1.0;  // power = z^n
+    double factorial = 1.0;                      // (2n + 1)!
+    for (int n = 0; n < thresholds::kSpectrumSeriesTerms; ++n) {
+      value += power / factorial;
+      if (n + 1 < thresholds::kSpectrumSeriesTerms)
+        slope += double(n + 1) * power / (factorial * double(2 * n + 2) * double(2 * n + 3));
+      power *= z;
+      factorial *= double(2 * n + 2) * double(2 * n + 3);
+    }
+    return {t * value, t * t * t * slope};
+  }
+  const cplx mu = std::sqrt(lambda), s = std::sinh(t * mu), c = std::cosh(t * mu);
+  return {s / mu, (t * mu * c - s) / (2.0 * mu * mu * mu)};
+}
+
+template <int D>
+using CLinear = Eigen::Matrix<cplx, D, D>;
+
+template <int D>
+struct Pencil {
+  CLinear<D> t, slope;  // T(lambda) and dT / d lambda
+};
+
+template <int D>
+Pencil<D> pencil(const Linear<D>& m1, const Linear<D>& m2, double tau, cplx lambda) {
+  const Sigma s1 = sigma(1.0, lambda), st = sigma(tau, lambda), sr = sigma(1.0 - tau, lambda);
+  const CLinear<D> a = m1.template cast<cplx>(), b = m2.template cast<cplx>();
+  const CLinear<D> id = CLinear<D>::Identity();
+  return {s1.value * a - st.value * b - sr.value * id, s1.slope * a - st.slope * b - sr.slope * id};
+}
+
+// A null vector of a rank-deficient T: in 2D a row turned a quarter, in 3D the largest cross
+// product of two rows (bilinear, no conjugation: T p = 0 needs each row's plain product with p).
+template <int D>
+Eigen::Matrix<cplx, D, 1> null_vector(const CLinear<D>& t) {
+  Eigen::Matrix<cplx, D, 1> best = Eigen::Matrix<cplx, D, 1>::Zero();
+  if constexpr (D == 2) {
+    for (int r = 0; r < 2; ++r) {
+      Eigen::Matrix<cplx, 2, 1> p(-t(r, 1), t(r, 0));
+      if (p.norm() > best.norm()) best = p;
+    }
+  } else {
+    for (int r = 0; r < 3; ++r) {
+      const Eigen::Matrix<cplx, 3, 1> u = t.row(r).transpose(), v = t.row((r + 1) % 3).transpose();
+      Eigen::Matrix<cplx, 3, 1> p(u(1) * v(2) - u(2) * v(1), u(2) * v(0) - u(0) * v(2),
+                                  u(0) * v(1) - u(1) * v(0));
+      if (p.norm() > best.norm()) best = p;
+    }
+  }
+  const double n = best.norm();
+  return n > 0.0 ? Eigen::Matrix<cplx, D, 1>(best / n) : best;
+}
+
+// The adjugate of a 2 x 2 or 3 x 3 matrix (T^-1 det T, defined where T is singular too).
+template <int D>
+CLinear<D> adjugate(const CLinear<D>& t) {
+  CLinear<D> a;
+  if constexpr (D == 2) {
+    a << t(1, 1), -t(0, 1), -t(1, 0), t(0, 0);
+  } else {
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) {
+        const int r1 = (c + 1) % 3, r2 = (c + 2) % 3, c1 = (r + 1) % 3, c2 = (r + 2) % 3;
+        a(r, c) = t(r1, c1) * t(r2, c2) - t(r1, c2) * t(r2, c1);
+      }
+  }
+  return a;
+}
+
+// Newton's method on det T from lambda: the step -det T / tr(adj(T) T') (Jacobi's formula),
+// each at most kSpectrumMaxMove in mu (a move in lambda of 2 |mu| h + h^2), so that a start
+// converges to a root near it rather than jumping across the region. With `deflated` roots r
+// (with multiplicity), on det T / prod (lambda - r) instead, which has only the other roots.
+// The root, or nothing.
+template <int D>
+bool newton(const Linear<D>& m1, const Linear<D>& m2, double tau, cplx* lambda,
+            const std::vector<cplx>& deflated = {}) {
+  cplx l = *lambda;
+  double previous = HUGE_VAL;  // the last step's length
+  for (int step = 0;; ++step) {
+    if (step == thresholds::kSpectrumNewtonSteps) return false;
+    const Pencil<D> p = pencil<D>(m1, m2, tau, l);
+    const CLinear<D> adj = adjugate<D>(p.t);
+    const cplx det = (p.t.row(0) * adj.col(0))(0), slope = (adj * p.slope).trace();
+    if (det == 0.0) break;
+    cplx ratio = slope / det;  // (det T)' / det T
+    for (cplx r : deflated) ratio -= 1.0 / (l - r);
+    if (ratio == 0.0) return false;
+    cplx update = -1.0 / ratio;
+    if (!std::isfinite(std::abs(update))) return false;
+    const double h = thresholds::kSpectrumMaxMove;
+    const double most = 2.0 * std::abs(std::sqrt(l)) * h + h * h;
+    if (std::abs(update) > most) update *= most / std::abs(update);
+    l += update;
+    if (std::abs(update) <= thresholds::kSpectrumRootTolerance * kEps * (1.0 + std::abs(l))) break;
+    // Steps that no longer shrink, already small: Newton's method at the rounding of det T.
+    if (std::abs(update) > 0.5 * previous &&
+        std::abs(update) <= thresholds::kSpectrumStagnation * (1.0 + std::abs(l)))
+      break;
+    previous = std::abs(update);
+  }
+  // A root makes T singular relative to itself (|det T| / |T|^D ~ sigma_min / sigma_max): not
+  // merely small, as T is where its terms cancel (at tau near 0, T ~ M1 - I ~ tau).
+  const CLinear<D> t = pencil<D>(m1, m2, tau, l).t;
+  if (!(std::abs(t.determinant()) <= thresholds::kSpectrumSingular * std::pow(t.norm(), D)))
+    return false;
+  *lambda = l;
+  return true;
+}
+
+// The number of roots of det T, with multiplicity, in the image in lambda of the half strip
+// 0 <= Re mu <= stretch, |Im mu| <= turn (the negative real axis, Re mu = 0, lies inside it): the
+// winding number of det T along the image of the strip's other three sides (argument principle),
+// stepped so that the argument turns at most kSpectrumArgumentStep a step. -1 where a step had
+// to fall below kSpectrumMinPathStep (a root on the boundary, to rounding).
+template <int D>
+int winding_count(const Linear<D>& m1, const Linear<D>& m2, double tau, double stretch,
+                  double turn) {
+  const auto det_at = [&](cplx mu) {
+    const CLinear<D> t = pencil<D>(m1, m2, tau, mu * mu).t;
+    return t.determinant();
+  };
+  const std::array<cplx, 4> corners = {cplx(0.0, -turn), cplx(stretch, -turn), cplx(stretch, turn),
+                                       cplx(0.0, turn)};
+  double total = 0.0;
+  cplx previous = det_at(corners[0]);
+  if (previous == 0.0) return -1;
+  for (int side = 0; side < 3; ++side) {
+    const cplx from = corners[std::size_t(side)], to = corners[std::size_t(side + 1)];
+    const double length = std::abs(to - from);
+    double at = 0.0, step = thresholds::kSpectrumGrid;
+    while (at < length) {
+      const double next = std::min(length, at + step);
+      const cplx value = det_at(from + (to - from) * (next / length));
+      const double turned = value == 0.0 ? HUGE_VAL : std::arg(value / previous);
+      if (std::abs(turned) > thresholds::kSpectrumArgumentStep) {
+        step *= 0.5;
+        if (step < thresholds::kSpectrumMinPathStep) return -1;
+        continue;
+      }
+      total += turned, previous = value, at = next;
+      step = std::min(2.0 * step, thresholds::kSpectrumGrid);
+    }
+  }
+  // The last point, mu = i turn, and the first, -i turn, have the same lambda.
+  return int(std::lround(total / (2.0 * std::numbers::pi)));
+}
+
+}  // namespace
+
+template <int D>
+KeyTimeSpectrum<D> key_time_spectrum(const Linear<D>& m1, const Linear<D>& m2, double tau,
+                                     double max_turn) {
+  KeyTimeSpectrum<D> out;
+  // No root has Re mu = a beyond the a where |sigma_tau / sigma_1| |M2| + |sigma_{1-tau} /
+  // sigma_1| < sigma_min(M1) (T sigma_1^-1 = M1 - ... is then invertible). |sinh(t mu)| <=
+  // cosh(t a) and |sinh(mu)| >= sinh(a) bound the ratios; 1 / |M1^-1|_F <= sigma_min(M1) and
+  // |M2|_F >= |M2|_2 keep the bound conservative.
+  const double smallest = 1.0 / m1.inverse().norm(), big = m2.norm();
+  double a = 1.0;
+  const auto beyond = [&](double x) {
+    return (std::cosh(tau * x) * big + std::cosh((1.0 - tau) * x)) / std::sinh(x) < smallest;
+  };
+  while (!beyond(a) && a < thresholds::kSpectrumMaxStretch) a *= 1.25;
+  out.max_stretch = std::isfinite(smallest) ? std::min(a, thresholds::kSpectrumMaxStretch) : 0.0;
+
+  const auto known = [&](cplx l) {
+    for (const auto& r : out.roots)
+      if (std::abs(r.lambda - l) <= thresholds::kSpectrumSameRoot * (1.0 + std::abs(l)))
+        return true;
+    return false;
+  };
+  std::vector<cplx> deflated;  // the roots found, conjugates included, with multiplicity
+  const auto try_start = [&](cplx mu0, bool deflate) {
+    cplx l = mu0 * mu0;
+    if (!newton<D>(m1, m2, tau, &l, deflate ? deflated : std::vector<cplx>{})) return;
+    // A real root to rounding is real: polish it in real arithmetic.
+    if (std::abs(l.imag()) <= thresholds::kSpectrumRealRoot * (1.0 + std::abs(l))) {
+      l = l.real();
+      if (!newton<D>(m1, m2, tau, &l)) return;
+      l = l.real();
+    }
+    if (l.imag() < 0.0) l = std::conj(l);  // its conjugate, with the conjugate null vector
+    const cplx mu = std::sqrt(l);
+    if (mu.real() > out.max_stretch || std::abs(mu.imag()) > max_turn || known(l)) return;
+    // Near mu = i pi k (sinh mu = 0) the velocity is not determined: those are added below.
+    if (std::abs(std::sinh(mu)) < thresholds::kBranchMinSinh) return;
+    Eigen::Matrix<cplx, D, 1> p = null_vector<D>(pencil<D>(m1, m2, tau, l).t);
+    if (l.imag() == 0.0) {
+      // A real null vector: the complex one times a phase.
+      int largest = 0;
+      p.cwiseAbs().maxCoeff(&largest);
+      p *= std::abs(p(largest)) / p(largest);
+      p = p.real().template cast<cplx>().normalized();
+    }
+    out.roots.push_back({l, p});
+    deflated.push_back(l);
+    if (l.imag() != 0.0) deflated.push_back(std::conj(l));
+  };
+  const auto found = [&] { return int(deflated.size()); };
+  // The region reaches a little past the bound: a root of every rational tau lies at a multiple
+  // of pi (above), and a bound such as 10 pi would put it on the path.
+  for (double past : thresholds::kSpectrumPastBound) {
+    out.max_turn = max_turn + past;
+    out.count = winding_count<D>(m1, m2, tau, out.max_stretch, out.max_turn);
+    if (out.count >= 0) break;
+  }
+  max_turn = out.max_turn;
+  // The roots where sinh(mu) = 0, mu = i pi k: sigma_{1-tau} = -cosh(mu) sigma_tau there, so
+  // T = -sigma_tau (M2 - (-1)^k I), singular where M2 has the eigenvalue (-1)^k, and zero where
+  // sinh(tau mu) = 0 too (every rational tau = p / q, at k = q m, whatever the poses). Counted
+  // with the dimension of T's null space, never listed: the velocity along it is free.
+  for (int k = 1; std::numbers::pi * k <= max_turn; ++k) {
+    const cplx l = -std::pow(std::numbers::pi * k, 2);
+    const double sign = k % 2 == 0 ? 1.0 : -1.0;
+    Eigen::FullPivLU<Linear<D>> lu(m2 - sign * Linear<D>::Identity());
+    lu.setThreshold(thresholds::kSpectrumNullRank);
+    const int nullity =
+        std::abs(std::sin(tau * std::numbers::pi * k)) <= thresholds::kSpectrumNullRank
+            ? D
+            : D - int(lu.rank());
+    out.undetermined += nullity;
+    for (int i = 0; i < nullity; ++i) deflated.push_back(l);
+  }
+  // Starts on a grid uniform in u = 4 log(1 + Re mu / 4) and Im mu (denser near the axes, where
+  // the turns and the mild stretches are), with a column and a row just off the axes (there
+  // Newton's method in real arithmetic could not leave them for a nearly real pair); each
+  // refinement halves the spacing, starting only from the new points, until every root the
+  // argument principle counts has been found.
+  const double u_end = 4.0 * std::log1p(out.max_stretch / 4.0);
+  for (int level = 0; level <= thresholds::kSpectrumRefinements; ++level) {
+    const double h = thresholds::kSpectrumGrid / double(1 << level);
+    for (int i = 0; i * h <= u_end + 0.5 * h; ++i)
+      for (int j = 0; j * h <= max_turn + 0.5 * h; ++j) {
+        if (level > 0 && i % 2 == 0 && j % 2 == 0) continue;  // started at the level before
+        try_start(cplx(4.0 * std::expm1(i * h / 4.0), j * h), level > 0);
+        if (level == 0 && i == 0) try_start(cplx(thresholds::kSpectrumNearAxis, j * h), false);
+        if (level == 0 && j == 0)
+          try_start(cplx(4.0 * std::expm1(i * h / 4.0), thresholds::kSpectrumNearAxis), false);
+        if (level > 0 && out.count >= 0 && found() >= out.count) break;
+      }
+    out.refinements = level;
+    if (out.count >= 0 && found() >= out.count) break;
+  }
+  out.found = found();
+  return out;
+}
+
+template <int D>
+std::vector<KeyTimeBlock<D>> key_time_linear_blocks(const KeyTimeSpectrum<D>& s,
+                                                    double max_condition, int* skipped) {
+  std::vector<int> real, pair;
+  for (int i = 0; i < int(s.roots.size()); ++i)
+    (s.roots[std::size_t(i)].lambda.imag() == 0.0 ? real : pair).push_back(i);
+  std::vector<KeyTimeBlock<D>> out;
+  *skipped = 0;
+  // K from slots (a root index per column; a complex root fills two, with its conjugate).
+  const auto build = [&](const std::vector<int>& slots) {
+    CLinear<D> p;
+    Eigen::Matrix<cplx, D, 1> lambda;
+    int col = 0;
+    for (int i : slots) {
+      const KeyTimeRoot<D>& r = s.roots[std::size_t(i)];
+      p.col(col) = r.p, lambda(col++) = r.lambda;
+      if (r.lambda.imag() != 0.0) p.col(col) = r.p.conjugate(), lambda(col++) = std::conj(r.lambda);
+    }
+    const Eigen::FullPivLU<CLinear<D>> lu(p);
+    if (!lu.isInvertible()) {
+      ++*skipped;
+      return;
+    }
+    const CLinear<D> inverse = lu.inverse();
+    const double condition = p.norm() * inverse.norm();
+    if (!(condition <= max_condition)) {
+      ++*skipped;
+      return;
+    }
+    out.push_back({(p * lambda.asDiagonal() * inverse).real(), condition});
+  };
+  const int nr = int(real.size()), np = int(pair.size());
+  if constexpr (D == 2) {
+    for (int i = 0; i < nr; ++i)
+      for (int j = i + 1; j < nr; ++j) build({real[i], real[j]});
+    for (int i = 0; i < np; ++i) build({pair[i]});
+  } else {
+    for (int i = 0; i < nr; ++i)
+      for (int j = i + 1; j < nr; ++j)
+        for (int k = j + 1; k < nr; ++k) build({real[i], real[j], real[k]});
+    for (int i = 0; i < nr; ++i)
+      for (int j = 0; j < np; ++j) build({real[i], pair[j]});
+  }
+  return out;
+}
+
+template KeyTimeSpectrum<2> key_time_spectrum<2>(const Linear<2>&, const Linear<2>&, double,
+                                                 double);
+template KeyTimeSpectrum<3> key_time_spectrum<3>(const Linear<3>&, const Linear<3>&, double,
+                                                 double);
+template std::vector<KeyTimeBlock<2>> key_time_linear_blocks<2>(const KeyTimeSpectrum<2>&, double,
+                                                                int*);
+template std::vector<KeyTimeBlock<3>> key_time_linear_blocks<3>(const KeyTimeSpectrum<3>&, double,
+                                                                int*);
+
+}  // namespace uam
