@@ -10,13 +10,12 @@ cmake --build build-sanitize -j"$(nproc)"
 # The sampled suites run on fewer configurations here (testing/seed.hpp: their default counts
 # are for statistics, which the plain build's run already gives; here every code path counts).
 # Sized so that the sanitized tests take about 10 minutes on 2 cores (docs/building.md); each
-# still runs every method, dimension and family it has in the plain run, but for the listing of
-# every branch at key times (Branches.*KeyTimes*, ~1 s a case in the plain build and tens under
-# the sanitizers), which runs here with no case: its continuations are those of KeyTimes.*.
+# still runs every method, dimension and family it has in the plain run.
 UAM_SPLINE_SAMPLES=4 UAM_KEY_TIME_SAMPLES=100 UAM_KEY_TIME_FIT_SAMPLES=30 UAM_PLAIN_READER_LINES=100 \
 UAM_PROPERTY_CONFIGURATIONS=1 UAM_HIGH_PRECISION_SAMPLES=30 UAM_VIEWER_REQUESTS=3 UAM_VIEWER_TRIALS=1 \
 UAM_COMPARISON_TRIALS=10 UAM_SHARD_STRESS_CONFIGURATIONS=60 UAM_HIGH_PRECISION_REGIME_SAMPLES=8 \
-UAM_BRANCH_SAMPLES=20 UAM_BRANCH_KEY_TIME_SAMPLES=0 UAM_BRANCH_CERES_CONFIGURATIONS=8 \
+UAM_BRANCH_SAMPLES=20 UAM_BRANCH_KEY_TIME_SAMPLES=1 UAM_BRANCH_CERES_CONFIGURATIONS=8 \
+UAM_SPECTRUM_SAMPLES=20 \
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions="$PWD/tests/lsan-suppressions.txt" \
   ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" --label-exclude long
