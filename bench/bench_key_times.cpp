@@ -3,6 +3,9 @@
 //   key-times-solve/<d>/<tau percent>  the continued Newton solve, the poses declared at tau
 //   key-times-solve/<d>/50             the same call at tau = 1/2: the closed form
 //   key-times-evaluate/<d>             A(t) of the motion found at tau = 0.3
+//   key-times-spectrum/<d>/<tau percent>  the roots of det T alone (solver/key_time_spectrum.hpp)
+//   key-times-all/<d>/<tau percent>    every real UAM at tau (solve_all_uam_at_tau): the spectrum,
+//                                       a polished motion per linear block, and the continuations
 //   ceres-key-time-fit/<d>/<tau percent>  the Ceres fit at the same key times, from its
 //                                       parabola start (reference/least_squares.hpp)
 //   uam-spline-solve/<d>/<N>   uam-spline (solver/uam_spline.hpp) through N poses of one true
@@ -11,8 +14,11 @@
 // The Ceres fit at t = 1/2 on generic uam-mid poses is ceres-fit/<d>/2 (bench_references.cpp).
 #include <benchmark/benchmark.h>
 
+#include <numbers>
+
 #include "bench/inputs.hpp"
 #include "reference/least_squares.hpp"
+#include "solver/key_time_spectrum.hpp"
 #include "solver/key_times.hpp"
 #include "solver/uam_spline.hpp"
 #include "testing/true_uam.hpp"
@@ -34,6 +40,49 @@ void BM_KeyTimeSolve(benchmark::State& state) {
     if (++i == set.size()) i = 0;
   }
   state.counters["solved"] = calls ? double(solved) / calls : 0.0;
+}
+
+template <int D>
+void BM_KeyTimeSpectrum(benchmark::State& state) {
+  const auto set = pose_set<D>(Method::kUamMid, sampling::Regime::kGeneric);
+  const double tau = static_cast<double>(state.range(0)) / 100.0;
+  std::vector<std::pair<Linear<D>, Linear<D>>> blocks;
+  for (const auto& poses : set) {
+    const auto f0 = world_from_local<D>(poses[0], "pose 0");
+    const auto f1 = world_from_local<D>(poses[1], "pose 1");
+    const auto f2 = world_from_local<D>(poses[2], "pose 2");
+    if (!f0 || !f1 || !f2) continue;
+    const Hom<D> inv = f0->inverse();
+    blocks.emplace_back((inv * *f1).template topLeftCorner<D, D>(),
+                        (inv * *f2).template topLeftCorner<D, D>());
+  }
+  std::int64_t roots = 0, calls = 0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto s =
+        key_time_spectrum<D>(blocks[i].first, blocks[i].second, tau, 10.0 * std::numbers::pi);
+    roots += static_cast<std::int64_t>(s.roots.size());
+    ++calls;
+    benchmark::DoNotOptimize(s);
+    if (++i == blocks.size()) i = 0;
+  }
+  state.counters["roots"] = calls ? double(roots) / double(calls) : 0.0;
+}
+
+template <int D>
+void BM_KeyTimeAll(benchmark::State& state) {
+  const auto set = pose_set<D>(Method::kUamMid, sampling::Regime::kGeneric);
+  const double tau = static_cast<double>(state.range(0)) / 100.0;
+  std::int64_t listed = 0, calls = 0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto all = solve_all_uam_at_tau<D>(set[i], tau);
+    if (all) listed += static_cast<std::int64_t>(all->motions.size());
+    ++calls;
+    benchmark::DoNotOptimize(all);
+    if (++i == set.size()) i = 0;
+  }
+  state.counters["motions"] = calls ? double(listed) / double(calls) : 0.0;
 }
 
 template <int D>
@@ -134,6 +183,16 @@ BENCHMARK(BM_KeyTimeSolve<3>)
     ->Arg(90)
     ->Name("key-times-solve/3d")
     ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_KeyTimeSpectrum<2>)
+    ->Arg(30)
+    ->Name("key-times-spectrum/2d")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KeyTimeSpectrum<3>)
+    ->Arg(30)
+    ->Name("key-times-spectrum/3d")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KeyTimeAll<2>)->Arg(30)->Name("key-times-all/2d")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KeyTimeAll<3>)->Arg(30)->Name("key-times-all/3d")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_KeyTimeEvaluate<2>)->Name("key-times-evaluate/2d");
 BENCHMARK(BM_KeyTimeEvaluate<3>)->Name("key-times-evaluate/3d");
 BENCHMARK(BM_CeresKeyTimeFit<2>)
