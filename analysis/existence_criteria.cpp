@@ -17,6 +17,8 @@ const char* cell_class_name(CellClass c) {
       return "degenerate";
     case CellClass::kNearBranchPoint:
       return "near-branch-point";
+    case CellClass::kOtherBranch:
+      return "another-branch";
   }
   return "exists";
 }
@@ -61,6 +63,18 @@ Criterion off_cut(const Eigen::Matrix2d& m, double cut) {
   return c;
 }
 
+// For the UAMs, where the principal criterion fails: another branch exists iff m = lambda I (the
+// repeated eigenvalue has two eigenvectors), to the rounding of the frames (kDerogatoryRounding,
+// as solve_all tells a derogatory matrix).
+Criterion with_other_branches(const Eigen::Matrix2d& m, Criterion c) {
+  if (c.cls != CellClass::kNoRealSolution) return c;
+  const double half_trace = 0.5 * m.trace();
+  const Eigen::Matrix2d off = m - half_trace * Eigen::Matrix2d::Identity();
+  if (off.cwiseAbs().maxCoeff() <= thresholds::kDerogatoryRounding * m.cwiseAbs().maxCoeff())
+    c.cls = CellClass::kOtherBranch;
+  return c;
+}
+
 }  // namespace
 
 Criterion analytic_existence(const std::string& method, const std::vector<Vertices<2>>& poses) {
@@ -68,9 +82,15 @@ Criterion analytic_existence(const std::string& method, const std::vector<Vertic
     if (degenerate(p)) return Criterion{CellClass::kDegenerate, HUGE_VAL, true};
   const Eigen::Matrix2d e0 = edges(poses.front()), e1 = edges(poses.back());
   if (method == "sam") return off_cut(e0.inverse() * e1, 0.0);
-  if (method == "uam-rest") return off_cut(e0.inverse() * e1, -1.0);
+  if (method == "uam-rest") {
+    const Eigen::Matrix2d g = e0.inverse() * e1;
+    return with_other_branches(g, off_cut(g, -1.0));
+  }
   const Eigen::Matrix2d em = edges(poses[1]);
-  if (method == "uam-mid") return off_cut(em.inverse() * (e0 + e1) / 2, -1.0);
+  if (method == "uam-mid") {
+    const Eigen::Matrix2d c = em.inverse() * (e0 + e1) / 2;
+    return with_other_branches(c, off_cut(c, -1.0));
+  }
   // bisam: both SAMs between consecutive poses must exist.
   Criterion a = off_cut(e0.inverse() * em, 0.0), b = off_cut(em.inverse() * e1, 0.0);
   Criterion c{a.cls == CellClass::kExists ? b.cls : a.cls,

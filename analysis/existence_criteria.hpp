@@ -5,6 +5,10 @@
 //   sam:      no real eigenvalue of E0^-1 E1 in (-inf, 0];
 //   uam-rest: no real eigenvalue of E0^-1 E1 in (-inf, -1];
 //   uam-mid:  Em invertible and no real eigenvalue of c = Em^-1 (E0 + E1) / 2 in (-inf, -1];
+//   and, for the UAMs, where that fails: a real UAM on another branch iff the matrix is a
+//   multiple lambda I of the identity (a 2x2 real matrix with a repeated eigenvalue and two
+//   eigenvectors), whose non-primary arccosh values (a conjugate pair, or two different ones)
+//   give real K (docs/math.md, "Every real UAM"); a simple eigenvalue below -1 allows none;
 //   bisam:    necessary only: the SAMs P0 -> Pm and Pm -> P1 exist (the inner SAMs of the
 //             construction are not predicted).
 #pragma once
@@ -17,8 +21,10 @@
 
 namespace uam {
 
-/// How an existence map cell is classified (by the solver, or by the criterion).
-enum class CellClass { kExists, kNoRealSolution, kDegenerate, kNearBranchPoint };
+/// How an existence map cell is classified (by the solver, or by the criterion). kOtherBranch:
+/// the principal motion does not exist, but a real UAM on another branch does (docs/math.md,
+/// "Every real UAM": a derogatory G1 or c whose repeated eigenvalue is below -1).
+enum class CellClass { kExists, kNoRealSolution, kDegenerate, kNearBranchPoint, kOtherBranch };
 const char* cell_class_name(CellClass c);
 
 /// A cell within this distance of the branch point (0 for sam, -1 for the UAMs), measured from

@@ -26,7 +26,8 @@ Command add_map_command(CLI::App& app) {
   auto* map = app.add_subcommand(
       "map",
       "Existence maps: over 2D slices of configuration space, classify every cell for sam, "
-      "uam-rest, uam-mid and bisam (exists / no-real-solution / degenerate / near-branch-point), "
+      "uam-rest, uam-mid and bisam (exists / another-branch: only off the principal one / "
+      "no-real-solution / degenerate / near-branch-point), "
       "draw the analytic boundary of docs/math.md over the heatmap, check every cell away from the "
       "boundary against it and confirm a sample with the Ceres / ODE references. Writes "
       "map-<slice>.csv, .png, .svg and map.json; exit 1 if a cell disagrees.\n"

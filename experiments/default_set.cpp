@@ -57,13 +57,15 @@ int run_experiment_set(const ExperimentSetOptions& o, std::ostream& out, std::os
       err << "uam experiments: " << error << "\n";
       return exit_code::kIoError;
     }
-    index << "## Existence maps: `map/`\n\n- `map-<slice>.png` / `.svg`: one heatmap per slice and "
-             "method (exists / no-real-solution / degenerate / near-branch-point), the analytic "
-             "boundary of docs/math.md in black, reference-confirmed cells as dots;\n- "
-             "`map-<slice>.csv`: "
-             "every cell; `map.json`: counts, disagreements (must be 0) and reference verdicts;\n"
-             "- `<distribution>/monte-carlo.csv` / `.json`: how often each method has no real "
-             "solution, with 95% intervals;\n- `map.txt`: the printed summary.\n\n";
+    index
+        << "## Existence maps: `map/`\n\n- `map-<slice>.png` / `.svg`: one heatmap per slice and "
+           "method (exists / another-branch / no-real-solution / degenerate / near-branch-point), "
+           "the analytic "
+           "boundary of docs/math.md in black, reference-confirmed cells as dots;\n- "
+           "`map-<slice>.csv`: "
+           "every cell; `map.json`: counts, disagreements (must be 0) and reference verdicts;\n"
+           "- `<distribution>/monte-carlo.csv` / `.json`: how often each method has no real "
+           "solution, with 95% intervals;\n- `map.txt`: the printed summary.\n\n";
   }
   // The property suite.
   {

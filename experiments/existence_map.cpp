@@ -21,6 +21,7 @@
 #include "reference/matfun.hpp"
 #include "reference/ode.hpp"
 #include "solver/pose.hpp"
+#include "solver/solve.hpp"
 #include "testing/sampling.hpp"
 
 namespace uam {
@@ -110,6 +111,24 @@ const std::vector<Slice>& slices() {
              plane_rotation(x) * Eigen::Vector2d(std::exp2(y), 1).asDiagonal();
          return {kUnit, pose(em, {0.75, 0.6}), pose(plane_rotation(kPi / 2), {1.5, 0.5})};
        }},
+      {"uniform-scale",
+       "P1 = P0 scaled by a about (1.5, 0.5): G1 = a I, a multiple of the identity; Pm = P0 "
+       "scaled by 2^y about (0.75, 0.6), so that c = (1 + a) / 2^(y + 1) I. Below the principal "
+       "region (G1 or c below -1) the spirals of another branch exist (docs/math.md, \"Every "
+       "real UAM\")",
+       "scale a of G1",
+       "log2 of the scale of Pm",
+       -4,
+       3,
+       -2,
+       2,
+       {"uam-rest", "uam-mid"},
+       [](double x, double y) -> std::vector<Vertices<2>> {
+         const Eigen::Vector2d c1(1.5, 0.5), cm(0.75, 0.6);
+         const Eigen::Matrix2d a = x * Eigen::Matrix2d::Identity(),
+                               m = std::exp2(y) * Eigen::Matrix2d::Identity();
+         return {kUnit, pose(m, cm - m * cm), pose(a, c1 - a * c1)};
+       }},
       {"midpoint-vertex",
        "P1 = P0 shifted by (3, 0); the intermediate pose has vertices (1.5, 0), (2.5, 0) and "
        "(x, y): its third vertex moves over the plane (degenerate on y = 0)",
@@ -135,9 +154,19 @@ std::vector<Vertices<2>> method_poses(const std::string& method,
   return p;
 }
 
+// The solver's class: where it answers a motion off the principal branch (solve's fallback to
+// the least-measure real UAM, solver/solve.hpp), kOtherBranch.
 CellClass solver_class(const std::string& method, const std::vector<Vertices<2>>& poses) {
   const auto m = make_motion<2>(method, poses);
-  if (m) return CellClass::kExists;
+  if (m) {
+    if (method == "uam-rest" || method == "uam-mid") {
+      const auto principal =
+          solve_principal<2>(method == "uam-rest" ? Method::kUamRest : Method::kUamMid, poses);
+      if (!principal && principal.failure().reason == Reason::kNoRealSolution)
+        return CellClass::kOtherBranch;
+    }
+    return CellClass::kExists;
+  }
   return m.failure().reason == Reason::kDegeneratePose ? CellClass::kDegenerate
                                                        : CellClass::kNoRealSolution;
 }
@@ -238,6 +267,8 @@ Colour class_colour(CellClass c) {
       return {0.62, 0.62, 0.62};
     case CellClass::kNearBranchPoint:
       return {0.99, 0.85, 0.3};
+    case CellClass::kOtherBranch:
+      return {0.55, 0.75, 0.93};
   }
   return colours::kLightGrey;
 }
@@ -287,17 +318,21 @@ void draw_slice(const Slice& s, const std::vector<MethodMap>& maps, int nx, int 
            13, 0.5);
   }
   // Legend.
+  // Legend: the classes on one row, the reference marker on the next.
   double lx = left;
-  const double ly = h - 22;
-  for (CellClass cls : {CellClass::kExists, CellClass::kNoRealSolution, CellClass::kDegenerate,
-                        CellClass::kNearBranchPoint}) {
+  const double ly = h - 36;
+  for (CellClass cls : {CellClass::kExists, CellClass::kOtherBranch, CellClass::kNoRealSolution,
+                        CellClass::kDegenerate, CellClass::kNearBranchPoint}) {
     c.fill_rect(lx, ly - 10, 14, 12, class_colour(cls));
     c.text({lx + 18, ly}, cell_class_name(cls), 11);
-    lx += 140;
+    lx += 130;
   }
-  c.circle({lx + 6, ly - 4}, 3.2, colours::kBlack);
-  c.circle({lx + 6, ly - 4}, 2.3, colours::kBlue);
-  c.text({lx + 14, ly}, "confirmed by a reference (Ceres / log + ODE); grey: inconclusive", 11);
+  c.circle({left + 6, ly + 14}, 3.2, colours::kBlack);
+  c.circle({left + 6, ly + 14}, 2.3, colours::kBlue);
+  c.text({left + 14, ly + 18},
+         "confirmed by a reference (Ceres / log + ODE); grey: inconclusive; another-branch: no "
+         "principal motion, a real UAM on another branch",
+         11);
   *ok = c.save(stem, error);
 }
 
@@ -402,7 +437,10 @@ int run_map(const MapOptions& o, std::ostream& out, std::ostream& err) {
         std::vector<int> yes, no;
         for (int i = 0; i < static_cast<int>(m.cells.size()); ++i)
           if (m.cells[i].judged && m.cells[i].solver != CellClass::kDegenerate)
-            (m.cells[i].solver == CellClass::kExists ? yes : no).push_back(i);
+            (m.cells[i].solver == CellClass::kExists || m.cells[i].solver == CellClass::kOtherBranch
+                 ? yes
+                 : no)
+                .push_back(i);
         for (auto* pool : {&yes, &no}) {
           std::shuffle(pool->begin(), pool->end(), rng);
           const int take = std::min<int>(static_cast<int>(pool->size()),
@@ -410,8 +448,9 @@ int run_map(const MapOptions& o, std::ostream& out, std::ostream& err) {
           for (int k = 0; k < take; ++k) {
             const Cell& c = m.cells[(*pool)[k]];
             std::string note;
-            const Confirmation v = confirm_cell(method, method_poses(method, s->poses(c.x, c.y)),
-                                                c.solver == CellClass::kExists, &note);
+            const Confirmation v = confirm_cell(
+                method, method_poses(method, s->poses(c.x, c.y)),
+                c.solver == CellClass::kExists || c.solver == CellClass::kOtherBranch, &note);
             m.confirmed.emplace_back((*pool)[k], v);
             m.notes.push_back(note);
           }
@@ -467,11 +506,12 @@ int run_map(const MapOptions& o, std::ostream& out, std::ostream& err) {
                                          {"cells", refs}}}});
       char line[256];
       std::snprintf(line, sizeof line,
-                    "%-22s %-9s exists %6ld  none %6ld  degenerate %5ld  near-branch %4ld | "
-                    "judged %6ld, disagree %ld | references %d/%zu confirmed, %d contradicted\n",
-                    s->name.c_str(), method.c_str(), counts["exists"], counts["no-real-solution"],
-                    counts["degenerate"], counts["near-branch-point"], judged, disagree, confirmed,
-                    m.confirmed.size(), contradicted);
+                    "%-22s %-9s exists %6ld  another branch %5ld  none %6ld  degenerate %5ld  "
+                    "near-branch %4ld | judged %6ld, disagree %ld | references %d/%zu "
+                    "confirmed, %d contradicted\n",
+                    s->name.c_str(), method.c_str(), counts["exists"], counts["another-branch"],
+                    counts["no-real-solution"], counts["degenerate"], counts["near-branch-point"],
+                    judged, disagree, confirmed, m.confirmed.size(), contradicted);
       out << line << std::flush;
       maps.push_back(std::move(m));
     }

@@ -38,9 +38,20 @@ TEST(ExistenceCriteria, MatchMathMdOnKnownSpectra) {
   Eigen::Matrix2d r;
   r << std::cos(3.0), -std::sin(3.0), std::sin(3.0), std::cos(3.0);
   EXPECT_EQ(analytic_existence("sam", {kUnit, moved(r)}).cls, CellClass::kExists);
-  // uam-mid: c = Em^-1 (E0 + E1) / 2 = -2 I when Pm = -P0 / 2 ... about the origin and P1 = P0.
+  // uam-mid: c = Em^-1 (E0 + E1) / 2 = -2 I when Pm = -P0 / 2 ... about the origin and P1 = P0:
+  // no principal motion, but -2 I is a multiple of the identity, so another branch (a spiral
+  // family) is real; c = diag(-2, -3) (two simple eigenvalues below -1) has none.
   const Vertices<2> pm = moved(-0.5 * Eigen::Matrix2d::Identity());
-  EXPECT_EQ(analytic_existence("uam-mid", {kUnit, pm, kUnit}).cls, CellClass::kNoRealSolution);
+  EXPECT_EQ(analytic_existence("uam-mid", {kUnit, pm, kUnit}).cls, CellClass::kOtherBranch);
+  const Vertices<2> pm2 = moved(Eigen::Vector2d(-0.5, -1.0 / 3.0).asDiagonal());
+  EXPECT_EQ(analytic_existence("uam-mid", {kUnit, pm2, kUnit}).cls, CellClass::kNoRealSolution);
+  // uam-rest: G1 = -2 I (another branch) against a Jordan block at -2 (none: a single block
+  // below -1 has no equal partner, docs/math.md "Every real UAM").
+  EXPECT_EQ(analytic_existence("uam-rest", {kUnit, moved(-2.0 * Eigen::Matrix2d::Identity())}).cls,
+            CellClass::kOtherBranch);
+  Eigen::Matrix2d jordan;
+  jordan << -2, 1, 0, -2;
+  EXPECT_EQ(analytic_existence("uam-rest", {kUnit, moved(jordan)}).cls, CellClass::kNoRealSolution);
   // The branch point itself: G1 = -I for uam-rest.
   const Criterion at = analytic_existence("uam-rest", {kUnit, moved(-Eigen::Matrix2d::Identity())});
   EXPECT_EQ(at.branch_distance, 0.0);
@@ -90,6 +101,14 @@ TEST(ExistenceMap, CoarseMapOfEverySliceAgreesWithTheCriterion) {
       if (m["criterion_exact"].get<bool>()) {
         EXPECT_GT(m["judged_cells"].get<int>(), 300);
       }
+    }
+  }
+  // The uniform-scale slice: below the principal region, the solver answers a motion off the
+  // principal branch, and the criterion says so, cell for cell (no disagreement above).
+  for (const auto& slice : j["slices"]) {
+    if (slice["slice"] != "uniform-scale") continue;
+    for (const auto& m : slice["methods"]) {
+      EXPECT_GT(m["classes"]["another-branch"].get<int>(), 0) << m["method"];
     }
   }
   const auto& sam = j["slices"][0]["methods"][0];
