@@ -8,6 +8,8 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -44,9 +46,16 @@ int main(int argc, char** argv) {
     std::cerr << "uam_bench_report: cannot open '" << argv[1] << "'\n";
     return 2;
   }
+  // Google Benchmark writes a counter whose aggregate is not a number (a coefficient of
+  // variation over repetitions that are all 0) as a bare NaN, which is not JSON; the report
+  // reads only times, so such values become null.
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string cleaned = std::regex_replace(
+      text.str(), std::regex(R"(:\s*-?(nan|NaN|inf|Inf|INF|infinity|Infinity)\b)"), ": null");
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    j = nlohmann::json::parse(cleaned);
   } catch (const std::exception& e) {
     std::cerr << "uam_bench_report: '" << argv[1] << "' is not benchmark JSON: " << e.what()
               << "\n";
