@@ -1,7 +1,8 @@
 // uam_bench_report BENCH.json: the ratio table of docs/performance.md from one run of
-// `uam_bench --benchmark_out=BENCH.json`: each of the issue's targets as measured/target/met,
-// and the per-regime extremes, as Markdown; of repeated benchmarks (--benchmark_repetitions)
-// the fastest repetition. Exit 1 when the JSON lacks a benchmark it needs.
+// `uam_bench --benchmark_out=BENCH.json`: each of the project's targets as measured/target/met,
+// the reference ratios for information, and the per-regime extremes, as Markdown; of repeated
+// benchmarks (--benchmark_repetitions) the fastest repetition. Exit 1 when the JSON lacks a
+// benchmark it needs.
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -81,40 +82,71 @@ int main(int argc, char** argv) {
               ctx.value("mhz_per_cpu", 0.0), ctx.value("library_build_type", "?").c_str(),
               ctx.value("date", "?").c_str());
   const char* methods[] = {"sam", "uam-rest", "uam-mid"};
-  std::printf("| ratio (generic inputs) | measured | target | met |\n|---|---|---|---|\n");
-  row("2D uam-mid solve: MatrixFunctions / closed form",
-      ns("matfun-solve/2d/2") / ns("solve/2d/2/0"), "x", 50, true);
-  row("2D uam-mid solve: Ceres fit / closed form", ns("ceres-fit/2d/2") / ns("solve/2d/2/0"), "x",
-      1000, true);
-  for (int m = 0; m < 3; ++m)
-    row(std::string("2D ") + methods[m] + " A(1): odeint (rtol 1e-12) / closed form",
-        ns("odeint-to-1/2d/" + std::to_string(m)) / ns("evaluate-at-1/2d/" + std::to_string(m)),
-        "x", 300, true);
-  for (int m = 0; m < 3; ++m)
-    row(std::string("2D ") + methods[m] + " evaluate / floor (4 of cosh, sinh, cos, sin)",
-        ns("evaluate/2d/" + std::to_string(m) + "/0") / ns("floor/evaluate"), "x", 3, false);
+  // The targets the project holds itself to (issue 32; docs/performance.md): limits set by the
+  // cost of the transcendental functions a closed form needs (the floor: one arccosh and four
+  // cosh / sinh for a solve, four for an evaluation), by the slowest regime against the generic
+  // one, and by the numeric references a closed form must beat.
+  std::printf("| what | measured | target | met |\n|---|---|---|---|\n");
   for (int d = 2; d <= 3; ++d)
-    for (int m = 0; m < 3; ++m)
-      row(std::to_string(d) + "D " + methods[m] + " sampling 10^6 frames, per frame",
-          ns("frames/" + std::to_string(d) + "d/" + std::to_string(m) + "/1000000") / 1e6, " ns",
-          10, false);
-  // uam eval on 2D uam-mid lines with 3 times (bench_eval.cpp): a line against the solve and
-  // evaluations it prints, and the whole command (4096 lines, all cores) against the JSON
-  // reader on one core, which is how it ran before the plain-line reader.
-  row("2D uam-mid eval line / solve + 3 evaluations", ns("eval-line/plain") / ns("solve-evaluate"),
-      "x", 3, false);
+    for (int m = 0; m < 3; ++m) {
+      const std::string dm = std::to_string(d) + "d/" + std::to_string(m);
+      row(std::to_string(d) + "D " + methods[m] + " solve / floor (arccosh + 4 cosh, sinh)",
+          ns("solve/" + dm + "/0") / ns("floor/solve"), "x", 10, false);
+      row(std::to_string(d) + "D " + methods[m] + " evaluate / floor (4 of cosh, sinh, cos, sin)",
+          ns("evaluate/" + dm + "/0") / ns("floor/evaluate"), "x", 2, false);
+      for (const char* what : {"solve", "evaluate"}) {
+        const std::string base = std::string(what) + "/" + dm + "/";
+        double worst = 0.0;
+        for (int r = 0; r < 9; ++r) worst = std::max(worst, ns(base + std::to_string(r)));
+        row(std::to_string(d) + "D " + methods[m] + " " + what + ": slowest regime / generic",
+            worst / ns(base + "0"), "x", 3, false);
+      }
+      row(std::to_string(d) + "D " + methods[m] +
+              " sampling 10^6 frames: per frame / floor evaluate",
+          ns("frames/" + dm + "/1000000") / 1e6 / ns("floor/evaluate"), "x", d == 2 ? 0.1 : 0.2,
+          false);
+    }
+  // uam eval on 2D uam-mid lines with 3 times (bench_eval.cpp): the whole command (4096 lines,
+  // all cores) against the JSON reader on one core, which is how it ran before the plain-line
+  // reader.
   row("uam eval cases/s, all cores / JSON reader on one core",
       ns("eval-line/json") / (ns("run-eval") / 4096.0), "x", 4, true);
-  // uam view (bench_viewer.cpp): the page's trail request over HTTP against answering it in
-  // process, and a drag frame (trails and a 64 x 48 existence grid) against a 60 Hz frame.
-  row("uam view trails (3 motions x 121 frames): HTTP / in process",
-      ns("viewer-trails/http") / ns("viewer-trails/direct"), "x", 3, false);
-  row("uam view drag frame: trails + 64 x 48 existence over HTTP",
-      (ns("viewer-trails/http") + ns("viewer-existence/http")) / 1e6, " ms", 16.7, false);
+  // Key times: the Ceres fit of the same poses against the solve (which solves them all: the
+  // `solved` counter of key-times-solve).
+  for (const char* k : {"2d/30", "2d/90", "3d/30", "3d/90"})
+    row(std::string("key times ") + k + ": Ceres fit / solve",
+        ns(std::string("ceres-key-time-fit/") + k) / ns(std::string("key-times-solve/") + k), "x",
+        10, true);
+  for (const char* d : {"2d", "3d"})
+    for (const char* set : {"0", "1"})
+      row(std::string("uam-spline through 8 poses (") + d + ", input set " + set +
+              ") / one uam-mid solve",
+          ns(std::string("uam-spline-solve/") + d + "/8/" + set) /
+              ns(std::string("solve/") + d + "/2/0"),
+          "x", 100, false);
+
+  // For information: the numeric references against the closed form, and the other front ends.
+  std::printf("\n| ratio (generic inputs) | measured |\n|---|---|\n");
+  const auto info = [](const std::string& what, double value, const char* suffix) {
+    std::printf("| %s | %.3g%s |\n", what.c_str(), value, suffix);
+  };
+  info("2D uam-mid solve: MatrixFunctions / closed form",
+       ns("matfun-solve/2d/2") / ns("solve/2d/2/0"), "x");
+  info("2D uam-mid solve: Ceres fit / closed form", ns("ceres-fit/2d/2") / ns("solve/2d/2/0"), "x");
   for (int m = 0; m < 3; ++m)
-    row(std::string("3D / 2D solve, ") + methods[m],
-        ns("solve/3d/" + std::to_string(m) + "/0") / ns("solve/2d/" + std::to_string(m) + "/0"),
-        "x", 5, false);
+    info(std::string("2D ") + methods[m] + " A(1): odeint (rtol 1e-12) / closed form",
+         ns("odeint-to-1/2d/" + std::to_string(m)) / ns("evaluate-at-1/2d/" + std::to_string(m)),
+         "x");
+  info("2D uam-mid eval line / solve + 3 evaluations", ns("eval-line/plain") / ns("solve-evaluate"),
+       "x");
+  info("uam view trails (3 motions x 121 frames): HTTP / in process",
+       ns("viewer-trails/http") / ns("viewer-trails/direct"), "x");
+  info("uam view drag frame: trails + 64 x 48 existence over HTTP, ms",
+       (ns("viewer-trails/http") + ns("viewer-existence/http")) / 1e6, "");
+  for (int m = 0; m < 3; ++m)
+    info(std::string("3D / 2D solve, ") + methods[m],
+         ns("solve/3d/" + std::to_string(m) + "/0") / ns("solve/2d/" + std::to_string(m) + "/0"),
+         "x");
 
   // The slowest regime of each method: the averages above cannot hide it.
   std::printf(
