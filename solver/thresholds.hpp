@@ -198,9 +198,11 @@ inline constexpr unsigned kKeyTimeSeedOfSeeds = 20261221;
 // Key times by their spectrum (key_time_spectrum.hpp; docs/math.md, "Key times: the
 // spectrum"). sigma_t(lambda) by its series where |t^2 lambda| <= 1: 18 terms leave below
 // 1 / 37! ~ 7e-44 of it. Newton's method on det T starts from a grid in mu = sqrt(lambda) of
-// this spacing (finer than the distance between roots: det T is a sum of products of D
-// sinh's of frequency at most 1, so its roots along a line are at least ~pi / D apart where
-// they do not cluster), each step moving at most kSpectrumMaxMove in mu, for at most
+// this spacing (det T is a sum of products of D sinh's of frequency at most 1, so its roots
+// along a line are ~pi / D apart where they do not cluster; a coarser start that misses one is
+// caught by the count below: at 0.8 the generating eigenvalues of 1600 of 1600 sampled
+// configurations were found, and 0.4 took about four times as long), each step moving at most
+// kSpectrumMaxMove in mu, for at most
 // kSpectrumNewtonSteps steps; it has converged when a step is within kSpectrumRootTolerance eps
 // of 1 + |lambda| (quadratic convergence reaches the rounding of det T in a step or two).
 inline constexpr int kSpectrumSeriesTerms = 18;
@@ -234,8 +236,9 @@ inline constexpr double kKeyTimeMaxBasisCondition = 100.0;
 // real root split by the poses) is reached from there, not from the axes.
 inline constexpr double kSpectrumNearAxis = 1e-2;
 // The grid is refined (its spacing halved) at most this many times while fewer roots are found
-// than the argument principle counts (down to a spacing of 0.1, 16 times the starts: a double
-// root, which no refinement separates, costs no more than that).
+// than the argument principle counts (down to a spacing of 0.2, 16 times the starts, each on
+// det T deflated by the roots found: a double root, which no refinement separates, costs no
+// more than that).
 inline constexpr int kSpectrumRefinements = 2;
 // The region's turn reaches this far past the bound asked (the first that puts no root on the
 // path). At mu = i pi k, T vanishes where |sin(pi k tau)| is within kSpectrumNullRank (a tau
