@@ -79,6 +79,7 @@ Option conjugate_pair(cplx root, int k) {
 
 // The real-K values of arccosh at a simple real eigenvalue lambda (branches.hpp), |Im| <= reach.
 std::vector<Option> simple_real_options(double lambda, double reach) {
+  if (!std::isfinite(lambda)) return {};  // an eigenvalue lost to overflow: no branch to build
   if (lambda > 1.0) return {single(hyperbolic::principal_acosh(lambda), 0)};
   if (lambda < -1.0) return {};
   const double phi = std::acos(lambda);
@@ -86,7 +87,7 @@ std::vector<Option> simple_real_options(double lambda, double reach) {
   double previous = -1.0;
   for (int n = 0;; ++n) {
     const double phi_n = kPi * (n + n % 2) + (n % 2 == 1 ? -phi : phi);
-    if (phi_n > reach) break;
+    if (!(phi_n <= reach)) break;
     if (phi_n != previous) out.push_back(single(cplx(0.0, phi_n), n));
     previous = phi_n;
   }
@@ -97,6 +98,7 @@ std::vector<Option> simple_real_options(double lambda, double reach) {
 // |Im| <= reach; k in the order 0, 1, -1, 2, -2, ...
 std::vector<Option> pair_options(cplx lambda, double reach) {
   const cplx theta = hyperbolic::principal_acosh(lambda);
+  if (!std::isfinite(theta.real()) || !std::isfinite(theta.imag())) return {};
   const int turns = static_cast<int>(std::ceil((reach + std::abs(theta.imag())) / (2.0 * kPi)));
   std::vector<Option> out;
   for (int j = 0; j <= 2 * turns; ++j) {
@@ -118,7 +120,7 @@ std::vector<Option> eigenspace_options(double lambda, int m, double reach) {
     const cplx theta = hyperbolic::principal_acosh(cplx(lambda, 0.0));
     for (int k = lambda > 1.0 ? 1 : 0;; ++k) {
       const cplx r = theta + cplx(0.0, 2.0 * kPi * k);
-      if (std::abs(r.imag()) > reach) break;
+      if (!(std::abs(r.imag()) <= reach)) break;
       pairs.push_back(conjugate_pair(r, k));
     }
   }
