@@ -79,7 +79,6 @@ Option conjugate_pair(cplx root, int k) {
 
 // The real-K values of arccosh at a simple real eigenvalue lambda (branches.hpp), |Im| <= reach.
 std::vector<Option> simple_real_options(double lambda, double reach) {
-  if (!std::isfinite(lambda)) return {};  // an eigenvalue lost to overflow: no branch to build
   if (lambda > 1.0) return {single(hyperbolic::principal_acosh(lambda), 0)};
   if (lambda < -1.0) return {};
   const double phi = std::acos(lambda);
@@ -98,7 +97,6 @@ std::vector<Option> simple_real_options(double lambda, double reach) {
 // |Im| <= reach; k in the order 0, 1, -1, 2, -2, ...
 std::vector<Option> pair_options(cplx lambda, double reach) {
   const cplx theta = hyperbolic::principal_acosh(lambda);
-  if (!std::isfinite(theta.real()) || !std::isfinite(theta.imag())) return {};
   const int turns = static_cast<int>(std::ceil((reach + std::abs(theta.imag())) / (2.0 * kPi)));
   std::vector<Option> out;
   for (int j = 0; j <= 2 * turns; ++j) {
@@ -344,7 +342,14 @@ Result<BranchSet<D>> enumerate_branches(Method method, const std::vector<Vertice
   std::vector<std::vector<Option>> groups;
   EigenBasis<D> basis;
   std::array<cplx, D> lambda{};
-  const std::optional<Derogatory<D>> dero = derogatory<D>(m_lin, spectrum);
+  // Eigenvalues lost to overflow (extreme poses) admit no arccosh: the principal answer only.
+  bool finite = true;
+  for (int i = 0; i < D; ++i) {
+    const cplx node = spectrum.node[static_cast<std::size_t>(i)];
+    finite = finite && std::isfinite(node.real()) && std::isfinite(node.imag());
+  }
+  const std::optional<Derogatory<D>> dero = finite ? derogatory<D>(m_lin, spectrum) : std::nullopt;
+  std::optional<EigenBasis<D>> built;  // the eigenbasis, where no eigenvalue is repeated
   if (dero) {
     groups.push_back(eigenspace_options(dero->lambda, dero->m, reach));
     for (int i = 0; i < dero->m; ++i) lambda[static_cast<std::size_t>(i)] = dero->lambda;
@@ -354,12 +359,12 @@ Result<BranchSet<D>> enumerate_branches(Method method, const std::vector<Vertice
     }
     searched << "; the eigenvalue " << dero->lambda << " has " << dero->m
              << " independent eigenvectors: non-primary branches form families";
-  } else if (auto b = eigen_basis<D>(m_lin, spectrum, thresholds::kMaxBranchBasisCondition)) {
+  } else if (finite &&
+             (built = eigen_basis<D>(m_lin, spectrum, thresholds::kMaxBranchBasisCondition))) {
+    const EigenBasis<D>* b = &*built;
     basis = *b;
     const double kappa = basis_condition<D>(basis);
-    miss_bound = std::min(
-        std::max(miss_bound, thresholds::kConditionedResidual * thresholds::kEps * kappa * kappa),
-        thresholds::kMaxPoseResidual);
+    miss_bound = std::max(miss_bound, basis_pose_bound(kappa));
     for (int i = 0; i < D; ++i) {
       const auto u = static_cast<std::size_t>(i);
       lambda[u] = b->value[u];
@@ -371,8 +376,10 @@ Result<BranchSet<D>> enumerate_branches(Method method, const std::vector<Vertice
     // A nearly repeated eigenvalue with an ill-conditioned eigenbasis: only the principal
     // branch (solve_closed_form's divided differences) is available.
     out.complete = false;
-    searched << "; the eigenbasis is ill-conditioned (a nearly repeated eigenvalue), so only "
-                "the principal branch was tried";
+    searched << (finite ? "; the eigenbasis is ill-conditioned (a nearly repeated eigenvalue), so "
+                          "only the principal branch was tried"
+                        : "; the eigenvalues are not finite, so only the principal branch was "
+                          "tried");
     if (!principal) return principal.failure();
     BranchMotion<D> p{*principal, {}, {}, {}, acceleration_energy<D>(*principal), true, 0, {}};
     out.motions.push_back(std::move(p));

@@ -23,6 +23,7 @@
 // dimension.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,13 @@
 #include "solver/thresholds.hpp"
 
 namespace uam {
+
+/// The pose residual a motion built on an eigenbasis of condition kappa is held to: it rounds
+/// like eps kappa^2, so kConditionedResidual eps kappa^2, never beyond kMaxPoseResidual.
+inline double basis_pose_bound(double kappa) {
+  return std::min(thresholds::kConditionedResidual * thresholds::kEps * kappa * kappa,
+                  thresholds::kMaxPoseResidual);
+}
 
 /// One real UAM through the poses and the branch it takes.
 template <int D>

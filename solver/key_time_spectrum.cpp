@@ -1,5 +1,6 @@
 #include "solver/key_time_spectrum.hpp"
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <algorithm>
 #include <array>
@@ -68,8 +69,9 @@ Eigen::Matrix<cplx, D, 1> null_vector(const CLinear<D>& t) {
   } else {
     for (int r = 0; r < 3; ++r) {
       const Eigen::Matrix<cplx, 3, 1> u = t.row(r).transpose(), v = t.row((r + 1) % 3).transpose();
-      Eigen::Matrix<cplx, 3, 1> p(u(1) * v(2) - u(2) * v(1), u(2) * v(0) - u(0) * v(2),
-                                  u(0) * v(1) - u(1) * v(0));
+      // Eigen's cross product of complex vectors is conjugated (orthogonal in the Hermitian
+      // product); T p = 0 needs the plain one.
+      const Eigen::Matrix<cplx, 3, 1> p = u.cross(v).conjugate();
       if (p.norm() > best.norm()) best = p;
     }
   }

@@ -195,10 +195,9 @@ class KeyTimeSearch {
   /// From K with its linear block from the spectrum (key_time_spectrum.hpp): Newton's method on
   /// the closed form's F at tau itself (F is affine in K's translation column, so one step finds
   /// it, and the linear block is a root already).
-  std::optional<Found> at_tau(const Hom<D>& k, double condition) const {
+  Found at_tau(const Hom<D>& k, double condition) const {
     Found f = polish(k, thresholds::kKeyTimeSpectrumPolishSteps);
-    f.bound = std::min(thresholds::kConditionedResidual * thresholds::kEps * condition * condition,
-                       thresholds::kMaxPoseResidual);
+    f.bound = basis_pose_bound(condition);
     return f;
   }
 
@@ -310,20 +309,20 @@ template <int D, class Take>
 bool spectrum_branches(const KeyTimeSearch<D>& search, std::ostream& tried, Take take) {
   const KeyTimeSpectrum<D> spectrum =
       search.spectrum(2.0 * (std::numbers::pi + thresholds::kBranchBound));
-  int skipped = 0, reached = 0;
+  int skipped = 0;
   const std::vector<KeyTimeBlock<D>> blocks =
       key_time_linear_blocks<D>(spectrum, thresholds::kKeyTimeMaxBasisCondition, &skipped);
   for (const KeyTimeBlock<D>& block : blocks) {
     Hom<D> k = Hom<D>::Zero();
     k.template topLeftCorner<D, D>() = block.k;
-    reached += take(search.at_tau(k, block.condition));
+    take(search.at_tau(k, block.condition));
   }
   tried << "; the spectrum: " << spectrum.found << " of the " << spectrum.count
         << " roots of det T (argument principle) with 0 <= Re sqrt K <= " << spectrum.max_stretch
         << ", |Im sqrt K| <= " << spectrum.max_turn << " found";
   if (spectrum.undetermined > 0)
     tried << " (" << spectrum.undetermined << " at sinh(sqrt K) = 0, whose velocity is free)";
-  tried << ", " << blocks.size() << " real K built on them, " << reached << " met the poses";
+  tried << ", " << blocks.size() << " real K built on them";
   if (skipped > 0)
     tried << ", " << skipped << " more on eigenbases of condition above "
           << thresholds::kKeyTimeMaxBasisCondition << " not listed";
