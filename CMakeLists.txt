@@ -58,6 +58,9 @@ if(UAM_SANITIZE OR UAM_BUILD_FUZZERS)
 endif()
 
 include(GNUInstallDirs)
+# Position-independent throughout: the installed static libraries and the Python module (a
+# shared object) are made of the same objects (Debian's GCC builds PIE executables anyway).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_subdirectory(solver)
 add_subdirectory(comparison)
 add_subdirectory(reference)
@@ -65,6 +68,8 @@ add_subdirectory(io)
 add_subdirectory(parallel)
 add_subdirectory(testing)
 add_subdirectory(analysis)
+add_subdirectory(engine)
+add_subdirectory(eval)
 add_subdirectory(plotting)
 add_subdirectory(experiments)
 add_subdirectory(viewer)
@@ -78,11 +83,14 @@ if(UAM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-# `cmake --install`: the public header, libuam, the `uam` command and the CMake package
-# (find_package(uam CONFIG) -> target uam::uam, which carries its Eigen dependency).
+# `cmake --install`: the public headers, the engine's libraries, the `uam` command and the CMake
+# package (find_package(uam CONFIG) -> target uam::uam, the engine, which carries the libraries
+# it is made of and its Eigen dependency; uam::eval adds the `uam eval` contract).
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/uam TYPE INCLUDE)
-install(TARGETS uam_solver EXPORT uamTargets ARCHIVE LIBRARY)
+install(TARGETS uam_engine uam_eval uam_solver uam_comparison uam_matfun uam_analysis
+                uam_parallel uam_io
+        EXPORT uamTargets ARCHIVE LIBRARY)
 install(TARGETS uam RUNTIME)
 install(EXPORT uamTargets NAMESPACE uam:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uam)
 configure_package_config_file(cmake/uamConfig.cmake.in ${PROJECT_BINARY_DIR}/uamConfig.cmake

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "bench/inputs.hpp"
-#include "experiments/eval.hpp"
+#include <uam/eval.hpp>
 
 namespace uam::bench {
 namespace {

@@ -1,6 +1,6 @@
 // `uam`: the one command of the project. Each subcommand's options live in its own
 // cli/*_command.cpp; this registers them, parses and dispatches. Subcommands:
-//   eval  JSON Lines in, one answer per line out (experiments/eval.hpp)
+//   eval  JSON Lines in, one answer per line out (include/uam/eval.hpp)
 //   crosscheck  the closed form against every independent reference (experiments/crosscheck.hpp)
 //   map   existence maps over slices of configuration space, and Monte-Carlo existence
 //         frequencies (experiments/existence_map.hpp)

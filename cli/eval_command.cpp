@@ -1,4 +1,4 @@
-// uam eval: JSON Lines cases in, one answer per line out (experiments/eval.hpp).
+// uam eval: JSON Lines cases in, one answer per line out (include/uam/eval.hpp).
 #include <sys/stat.h>
 
 #include <fstream>
@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
-#include "experiments/eval.hpp"
+#include <uam/eval.hpp>
 #include "io/output.hpp"
 
 namespace uam::cli {

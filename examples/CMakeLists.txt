@@ -7,3 +7,6 @@ find_package(uam CONFIG REQUIRED)
 
 add_executable(uam_mid_vertices uam_mid_vertices.cpp)
 target_link_libraries(uam_mid_vertices PRIVATE uam::uam)
+
+add_executable(engine_tour engine_tour.cpp)
+target_link_libraries(engine_tour PRIVATE uam::uam)

@@ -11,7 +11,7 @@
 #include "analysis/measures.hpp"
 #include "analysis/named_configurations.hpp"
 #include "comparison/catalog.hpp"
-#include "experiments/measures_json.hpp"
+#include "engine/measures_json.hpp"
 #include "io/output.hpp"
 #include "plotting/canvas.hpp"
 #include "plotting/motion_drawing.hpp"

@@ -16,11 +16,8 @@ pybind11_add_module(uam_python MODULE uam_python.cpp)
 set_target_properties(uam_python PROPERTIES OUTPUT_NAME uam
                                             LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_compile_definitions(uam_python PRIVATE UAM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(uam_python PRIVATE uam::solver uam::comparison uam::reference uam_parallel
-                                         uam_warnings)
-# The static libraries it links go into a shared object.
-set_target_properties(uam_comparison uam_reference uam_parallel PROPERTIES
-                      POSITION_INDEPENDENT_CODE ON)
+# The public API alone (tests/CMakeLists.txt checks its includes).
+target_link_libraries(uam_python PRIVATE uam::uam uam_warnings)
 
 set(UAM_PYTHON_INSTALL_DIR "lib/python3/dist-packages"
     CACHE PATH "Where `cmake --install` puts the Python module, relative to the prefix (Debian: /usr)")

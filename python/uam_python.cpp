@@ -10,19 +10,13 @@
 
 #include <cmath>
 #include <cstdint>
-#include <functional>
-#include <memory>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <uam/uam.hpp>
+#include <uam/engine.hpp>
+#include <uam/measures.hpp>
 #include <vector>
-
-#include "comparison/catalog.hpp"
-#include "parallel/parallel_for.hpp"
-#include "reference/matfun.hpp"
-#include "solver/pose.hpp"
 
 namespace py = pybind11;
 
@@ -68,116 +62,7 @@ struct NotFound : ReasonError {
   throw InvalidInput(f.message);
 }
 
-// Status codes of the batch calls: 0 for a motion, else 1 + the Reason, so that
-// STATUS_NAMES[status] is "exists" or reason_name of it.
-constexpr std::int8_t kExists = 0;
 constexpr int kReasons = 5;  // Reason's values, kNoRealSolution .. kNotFound
-std::int8_t status_of(Reason r) { return static_cast<std::int8_t>(1 + static_cast<int>(r)); }
-const std::int8_t kInvalid = status_of(Reason::kInvalidInput);
-
-// One solved motion of any method, behind functions of t. Vertices are D x (D+1) (one column a
-// point); Python sees their transpose, (D+1, D).
-struct MotionImpl {
-  std::string method;
-  int dimension = 2;
-  bool unit_interval = false;  // comparison motions are defined on [0, 1] only
-  std::function<DynamicMatrix(double)> frame;
-  std::function<DynamicMatrix(double)> vertices;
-  std::function<DynamicMatrix(double)> velocities;     // empty: not in closed form
-  std::function<DynamicMatrix(double)> accelerations;  // empty: not in closed form
-  std::optional<DynamicMatrix> k, v;                   // K and V (closed forms and matfun)
-};
-
-// The message `uam eval` gives for a time outside a comparison motion's interval.
-void check_time(const MotionImpl& m, double t, std::size_t index) {
-  if (!std::isfinite(t)) throw InvalidInput("times[" + std::to_string(index) + "] is not finite");
-  if (m.unit_interval && !(t >= 0.0 && t <= 1.0))
-    throw InvalidInput("times[" + std::to_string(index) + "]: the comparison motion " + m.method +
-                       " is defined on [0, 1] only");
-}
-
-template <int D>
-DynamicMatrix checked_frame(const AnyMotion<D>& m, const std::string& name, double t) {
-  const Hom<D> f = m.pose(t);
-  if (!f.allFinite()) {
-    // bisam's inner SAM is checked at sample times only (comparison/sam_splines.hpp).
-    std::ostringstream msg;
-    msg.precision(17);
-    msg << name << " has no real pose at t = " << t
-        << " (an inner SAM of its construction does not exist there)";
-    throw NoRealSolution(msg.str());
-  }
-  return f;
-}
-
-// The Python side of a closed-form motion of the public API.
-template <int D>
-MotionImpl impl_of(const std::string& name, const Motion<D>& solved) {
-  MotionImpl m;
-  m.method = name;
-  m.dimension = D;
-  const auto motion = std::make_shared<const Motion<D>>(solved);
-  m.frame = [motion](double t) { return DynamicMatrix(motion->frame(t)); };
-  m.vertices = [motion](double t) { return DynamicMatrix(motion->vertices(t)); };
-  m.velocities = [motion](double t) { return DynamicMatrix(motion->vertex_velocities(t)); };
-  m.accelerations = [motion](double t) { return DynamicMatrix(motion->vertex_accelerations(t)); };
-  m.k = motion->local_acceleration();
-  m.v = motion->initial_velocity();
-  return m;
-}
-
-// The motion `name` (a known method, with as many poses as it takes) through `poses` by the
-// closed form (sam, uam-rest, uam-mid: the public API) or as a comparison motion; or the
-// failure, as `uam eval` words it.
-template <int D>
-Result<MotionImpl> solve_in(const std::string& name, const std::vector<Vertices<D>>& poses) {
-  const std::optional<Method> closed = parse_method(name);
-  MotionImpl m;
-  m.method = name;
-  m.dimension = D;
-  if (closed) {
-    const Result<Motion<D>> solved = solve<D>(*closed, poses);
-    if (!solved) return solved.failure();
-    return impl_of<D>(name, *solved);
-  }
-  const auto made = make_motion<D>(name, poses);
-  if (!made) return made.failure();
-  const std::shared_ptr<const AnyMotion<D>> motion = *made;
-  m.unit_interval = true;
-  m.frame = [motion, name](double t) { return checked_frame<D>(*motion, name, t); };
-  m.vertices = [motion, name](double t) {
-    return DynamicMatrix(vertices_of<D>(Hom<D>(checked_frame<D>(*motion, name, t))));
-  };
-  if (motion->analytic_state(0.0)) {
-    // F' and F'' are linear in the frame, so their vertices are the vertex derivatives.
-    m.velocities = [motion](double t) {
-      return DynamicMatrix(vertices_of<D>(Hom<D>(motion->analytic_state(t)->velocity)));
-    };
-    m.accelerations = [motion](double t) {
-      return DynamicMatrix(vertices_of<D>(Hom<D>(motion->analytic_state(t)->acceleration)));
-    };
-  }
-  return m;
-}
-
-// The same through the general matrix-function reference (any dimension); `name` is sam,
-// uam-rest or uam-mid.
-Result<MotionImpl> solve_matfun(const std::string& name, const std::vector<DynamicMatrix>& poses) {
-  const std::optional<Method> method = parse_method(name);
-  const auto solved = reference::matfun_solve(*method, poses);
-  if (!solved) return solved.failure();
-  const auto motion = std::make_shared<const reference::MatfunMotion>(*solved);
-  MotionImpl m;
-  m.method = name;
-  m.dimension = static_cast<int>(poses[0].rows());
-  m.frame = [motion](double t) { return DynamicMatrix(motion->f0 * motion->relative_pose(t)); };
-  m.vertices = [motion](double t) { return motion->vertices(t); };
-  m.k = motion->local_acceleration();
-  m.v = *method == Method::kSam      ? DynamicMatrix(motion->theta.real())
-        : *method == Method::kUamMid ? motion->velocity
-                                     : DynamicMatrix::Zero(m.k->rows(), m.k->cols());
-  return m;
-}
 
 // A C-ordered float64 copy of `object`, or InvalidInput saying what is wrong with it.
 py::array_t<double, py::array::c_style> as_double_array(const py::object& object,
@@ -197,47 +82,6 @@ std::string shape_text(const py::array& a) {
   return s + (a.ndim() == 1 ? ",)" : ")");
 }
 
-// Poses of one configuration from data laid out as (N, d+1, d), checked finite; the messages
-// name the pose, point and coordinate as `uam eval` does.
-std::vector<DynamicMatrix> read_poses(const double* data, py::ssize_t count, int d) {
-  std::vector<DynamicMatrix> poses;
-  for (py::ssize_t p = 0; p < count; ++p) {
-    DynamicMatrix v(d, d + 1);
-    for (int i = 0; i <= d; ++i)
-      for (int k = 0; k < d; ++k) {
-        const double x = data[(p * (d + 1) + i) * d + k];
-        if (!std::isfinite(x))
-          throw InvalidInput("pose " + std::to_string(p) + " point " + std::to_string(i) +
-                             " coordinate " + std::to_string(k) + " is not finite");
-        v(k, i) = x;
-      }
-    poses.push_back(v);
-  }
-  return poses;
-}
-
-template <int D>
-std::vector<Vertices<D>> fixed(const std::vector<DynamicMatrix>& poses) {
-  return std::vector<Vertices<D>>(poses.begin(), poses.end());
-}
-
-// The checks of `uam eval`, in its order: the method's name, its pose count, the solver.
-Result<MotionImpl> solve_any(const std::string& method, const std::vector<DynamicMatrix>& poses,
-                             bool matfun) {
-  const Result<const MotionKind*> kind = kind_named(method);
-  if (!kind) return kind.failure();
-  if (matfun && !(*kind)->closed_form)
-    return Failure{Reason::kInvalidInput, "the matfun solver takes sam, uam-rest and uam-mid only"};
-  if (auto fail = wrong_pose_count(**kind, poses.size())) return *fail;
-  if (matfun) return solve_matfun(method, poses);
-  const Eigen::Index d = poses[0].rows();
-  if (d == 2) return solve_in<2>(method, fixed<2>(poses));
-  if (d == 3) return solve_in<3>(method, fixed<3>(poses));
-  return Failure{Reason::kInvalidInput,
-                 "the closed-form solver takes 2D or 3D poses; solver=\"matfun\" takes any "
-                 "dimension"};
-}
-
 // Checks the shape (leading..., N, d+1, d) of a poses array and returns d.
 int pose_dimension(const py::array& a, py::ssize_t leading, bool general) {
   const py::ssize_t nd = a.ndim();
@@ -253,26 +97,66 @@ int pose_dimension(const py::array& a, py::ssize_t leading, bool general) {
   return static_cast<int>(d);
 }
 
-bool use_matfun(const std::string& solver) {
-  if (solver != "closed-form" && solver != "matfun")
-    throw InvalidInput("solver must be \"closed-form\" or \"matfun\", not \"" + solver + "\"");
-  return solver == "matfun";
+Solver solver_named(const std::string& name) {
+  const std::optional<Solver> s = parse_solver(name);
+  if (!s) throw InvalidInput("solver must be \"closed-form\" or \"matfun\", not \"" + name + "\"");
+  return *s;
 }
 
-// The Python-facing motion.
+std::vector<double> key_times_of(const std::optional<std::vector<double>>& key_times) {
+  return key_times ? *key_times : std::vector<double>{};
+}
+
+// The problem of one configuration: `method` through the poses of a (N, d+1, d) array.
+Problem problem_of(const std::string& method, const py::object& poses, const std::string& solver,
+                   const std::optional<std::vector<double>>& key_times) {
+  Problem p{method, {}, key_times_of(key_times), solver_named(solver)};
+  const auto array = as_double_array(poses, "poses");
+  const int d = pose_dimension(array, 0, p.solver == Solver::kMatfun);
+  const py::ssize_t per = static_cast<py::ssize_t>(d + 1) * d;
+  for (py::ssize_t k = 0; k < array.shape(0); ++k)
+    p.poses.push_back(Eigen::Map<const DynamicMatrix>(array.data() + k * per, d, d + 1));
+  return p;
+}
+
+// The Python-facing motion: a uam::SolvedMotion.
 class PyMotion {
  public:
-  explicit PyMotion(MotionImpl impl) : m_(std::move(impl)) {}
+  explicit PyMotion(SolvedMotion m) : m_(std::move(m)) {}
 
-  const std::string& method() const { return m_.method; }
-  int dimension() const { return m_.dimension; }
-
-  py::array vertices(const py::object& t) const { return sample(t, m_.vertices, "vertices"); }
-  py::array velocities(const py::object& t) const { return sample(t, m_.velocities, "velocities"); }
-  py::array accelerations(const py::object& t) const {
-    return sample(t, m_.accelerations, "accelerations");
+  const std::string& method() const { return m_.method(); }
+  int dimension() const { return m_.dimension(); }
+  py::array poses() const {
+    const Problem& p = m_.problem();
+    const int d = dimension();
+    py::array_t<double> out({static_cast<py::ssize_t>(p.poses.size()),
+                             static_cast<py::ssize_t>(d + 1), static_cast<py::ssize_t>(d)});
+    double* o = out.mutable_data();
+    for (const DynamicMatrix& pose : p.poses)
+      for (int i = 0; i <= d; ++i)
+        for (int k = 0; k < d; ++k) *o++ = pose(k, i);
+    return out;
   }
-  py::array frame(const py::object& t) const { return sample(t, m_.frame, "frames", false); }
+  std::vector<double> key_times() const { return m_.problem().key_times; }
+  std::vector<double> knots() const { return m_.knots(); }
+  py::tuple domain() const { return py::make_tuple(m_.t_min(), m_.t_max()); }
+  std::string solver() const { return solver_name(m_.problem().solver); }
+
+  py::array vertices(const py::object& t) const {
+    return sample(t, [&](double s) { return m_.vertices(s); });
+  }
+  py::array velocities(const py::object& t) const {
+    derivatives("velocities");
+    return sample(t, [&](double s) { return frame_vertices(m_.state(s)->velocity); });
+  }
+  py::array accelerations(const py::object& t) const {
+    derivatives("accelerations");
+    return sample(t, [&](double s) { return frame_vertices(m_.state(s)->acceleration); });
+  }
+  py::array frame(const py::object& t) const {
+    return sample(
+        t, [&](double s) { return m_.frame(s); }, false);
+  }
   py::array frames(int n) const {
     if (n < 2) throw InvalidInput("frames(n) needs n >= 2");
     py::array_t<double> times(n);
@@ -282,26 +166,60 @@ class PyMotion {
     return frame(times);
   }
   DynamicMatrix k() const {
-    if (!m_.k) throw InvalidInput(m_.method + " is not a motion of constant local acceleration");
-    return *m_.k;
+    if (!m_.local_acceleration())
+      throw InvalidInput(method() + " is not a motion of constant local acceleration");
+    return *m_.local_acceleration();
   }
   DynamicMatrix v() const {
-    if (!m_.v) throw InvalidInput(m_.method + " has no initial velocity V of the UAM form");
-    return *m_.v;
+    if (!m_.initial_velocity())
+      throw InvalidInput(method() + " has no initial velocity V of the UAM form");
+    return *m_.initial_velocity();
   }
-  const MotionImpl& impl() const { return m_; }
+  py::object measures(int samples) const {
+    Result<MotionMeasures> m = measure(m_, samples);
+    if (!m) raise(m.failure());
+    return py::module_::import("json").attr("loads")(measures_to_json(*m));
+  }
+  std::string repr() const {
+    const Problem& p = m_.problem();
+    std::ostringstream out;
+    out.precision(17);
+    out << "uam.Motion(method='" << method() << "', D=" << dimension();
+    if (p.solver != Solver::kClosedForm) out << ", solver='" << solver() << "'";
+    out << ", poses=[";
+    for (std::size_t i = 0; i < p.poses.size(); ++i) {
+      out << (i ? ", " : "") << "[";
+      for (Eigen::Index c = 0; c < p.poses[i].cols(); ++c) {
+        out << (c ? ", " : "") << "(";
+        for (Eigen::Index k = 0; k < p.poses[i].rows(); ++k)
+          out << (k ? ", " : "") << p.poses[i](k, c);
+        out << ")";
+      }
+      out << "]";
+    }
+    out << "]";
+    if (!p.key_times.empty()) {
+      out << ", key_times=[";
+      for (std::size_t i = 0; i < p.key_times.size(); ++i) out << (i ? ", " : "") << p.key_times[i];
+      out << "]";
+    }
+    return out.str() + ")";
+  }
 
  private:
-  // f at every time of t (a scalar or any array): shape t.shape + (points, coordinates), the
-  // vertices transposed to points-by-row; frames are (D+1, D+1).
-  py::array sample(const py::object& t, const std::function<DynamicMatrix(double)>& f,
-                   const std::string& what, bool points = true) const {
-    if (!f)
-      throw InvalidInput(m_.method + " has no closed-form " + what +
+  void derivatives(const std::string& what) const {
+    if (!m_.has_analytic_derivatives())
+      throw InvalidInput(method() + " has no closed-form " + what +
                          " (they are those of sam, uam-rest, uam-mid and the motions with "
                          "analytic derivatives)");
+  }
+
+  // f at every time of t (a scalar or any array): shape t.shape + (points, coordinates), the
+  // vertices transposed to points-by-row; frames are (D+1, D+1).
+  template <class F>
+  py::array sample(const py::object& t, F f, bool points = true) const {
     const auto times = as_double_array(t, "t");
-    const int d = m_.dimension;
+    const int d = dimension();
     const py::ssize_t rows = d + 1, cols = points ? d : d + 1;
     std::vector<py::ssize_t> shape(times.shape(), times.shape() + times.ndim());
     shape.push_back(rows);
@@ -310,23 +228,25 @@ class PyMotion {
     double* o = out.mutable_data();
     const double* in = times.data();
     for (py::ssize_t i = 0; i < times.size(); ++i) {
-      check_time(m_, in[i], static_cast<std::size_t>(i));
-      const DynamicMatrix x = f(in[i]);
+      const double s = in[i];
+      if (!std::isfinite(s)) throw InvalidInput("times[" + std::to_string(i) + "] is not finite");
+      if (!(s >= m_.t_min() && s <= m_.t_max()))
+        throw InvalidInput("times[" + std::to_string(i) + "]: the comparison motion " + method() +
+                           " is defined on [0, 1] only");
+      const DynamicMatrix x = f(s);
+      if (!x.allFinite()) raise(m_.undefined_at(s));
       for (py::ssize_t r = 0; r < rows; ++r)
         for (py::ssize_t c = 0; c < cols; ++c) *o++ = points ? x(c, r) : x(r, c);
     }
     return out;
   }
 
-  MotionImpl m_;
+  SolvedMotion m_;
 };
 
-PyMotion solve_one(const std::string& method, const py::object& poses, const std::string& solver) {
-  const bool matfun = use_matfun(solver);
-  const auto array = as_double_array(poses, "poses");
-  const int d = pose_dimension(array, 0, matfun);
-  const auto vs = read_poses(array.data(), array.shape(0), d);
-  Result<MotionImpl> m = solve_any(method, vs, matfun);
+PyMotion solve_one(const std::string& method, const py::object& poses, const std::string& solver,
+                   const std::optional<std::vector<double>>& key_times) {
+  Result<SolvedMotion> m = solve(problem_of(method, poses, solver, key_times));
   if (!m) raise(m.failure());
   return PyMotion(std::move(m.value()));
 }
@@ -334,15 +254,19 @@ PyMotion solve_one(const std::string& method, const py::object& poses, const std
 // Every real UAM through the poses (uam::solve_all): {"motions": [{"motion", "index",
 // "eigenvalue", "arccosh", "measure", "default", "family_parameters", "family"}, ...],
 // "complete", "searched"}.
-template <int D>
-py::dict solve_all_in(Method method, const std::string& name, const std::vector<DynamicMatrix>& vs,
-                      double bound) {
-  const auto all = solve_all<D>(method, fixed<D>(vs), bound);
+py::dict solve_all_of(const std::string& method, const py::object& poses, double bound,
+                      const std::optional<std::vector<double>>& key_times) {
+  const MethodInfo* info = find_method(method);
+  if (!info || !info->takes_branches)
+    throw InvalidInput("solve_all takes uam-rest or uam-mid, not \"" + method + "\"");
+  Problem p = problem_of(method, poses, "closed-form", key_times);
+  p.bound = bound;
+  const Result<SolvedBranches> all = solve_all(p);
   if (!all) raise(all.failure());
   py::list motions;
-  for (const auto& b : all->motions) {
+  for (const SolvedBranch& b : all->motions) {
     py::dict entry;
-    entry["motion"] = py::cast(PyMotion(impl_of<D>(name, b.motion)));
+    entry["motion"] = py::cast(PyMotion(b.motion));
     entry["index"] = py::cast(b.index);
     entry["eigenvalue"] = py::cast(b.eigenvalue);
     entry["arccosh"] = py::cast(b.arccosh);
@@ -359,151 +283,66 @@ py::dict solve_all_in(Method method, const std::string& name, const std::vector<
   return out;
 }
 
-py::dict solve_all_of(const std::string& method, const py::object& poses, double bound) {
-  const std::optional<Method> m = parse_method(method);
-  if (!m || *m == Method::kSam)
-    throw InvalidInput("solve_all takes uam-rest or uam-mid, not \"" + method + "\"");
-  const auto array = as_double_array(poses, "poses");
-  const int d = pose_dimension(array, 0, false);
-  const auto vs = read_poses(array.data(), array.shape(0), d);
-  return d == 2 ? solve_all_in<2>(*m, method, vs, bound) : solve_all_in<3>(*m, method, vs, bound);
+// The batch of a (M, N, d+1, d) array, which `array` keeps alive.
+PoseBatch batch_of(const std::string& method, const py::array_t<double, py::array::c_style>& array,
+                   const std::string& solver, const std::optional<std::vector<double>>& key_times) {
+  const Solver s = solver_named(solver);
+  const int d = pose_dimension(array, 1, s == Solver::kMatfun);
+  return PoseBatch{method,
+                   s,
+                   key_times_of(key_times),
+                   d,
+                   static_cast<int>(array.shape(1)),
+                   array.data(),
+                   static_cast<std::int64_t>(array.shape(0))};
 }
 
-// The configurations of a (M, N, d+1, d) array, solved on `threads` workers without the GIL.
-struct Batch {
-  std::vector<std::int8_t> status;
-  std::vector<std::optional<MotionImpl>> motions;
-};
-
-Batch solve_batch(const std::string& method, const py::array_t<double, py::array::c_style>& a,
-                  int d, bool matfun, int threads) {
-  const py::ssize_t count = a.shape(0), poses = a.shape(1);
-  const double* data = a.data();
-  const py::ssize_t stride = poses * (d + 1) * d;
-  Batch b;
-  b.status.assign(static_cast<std::size_t>(count), kInvalid);
-  b.motions.resize(static_cast<std::size_t>(count));
-  py::gil_scoped_release release;
-  parallel_for(count, threads, [&](std::int64_t i, int) {
-    try {
-      const auto vs = read_poses(data + i * stride, poses, d);
-      Result<MotionImpl> m = solve_any(method, vs, matfun);
-      const auto at = static_cast<std::size_t>(i);
-      if (m) {
-        b.motions[at] = std::move(m.value());
-        b.status[at] = kExists;
-      } else {
-        b.status[at] = status_of(m.failure().reason);
-      }
-    } catch (const ReasonError& e) {
-      b.status[static_cast<std::size_t>(i)] = status_of(e.reason);
-    }
-  });
-  return b;
-}
-
-py::array_t<std::int8_t> status_array(const std::vector<std::int8_t>& s) {
+py::array_t<std::int8_t> status_array(const std::vector<BatchStatus>& s) {
   py::array_t<std::int8_t> out(static_cast<py::ssize_t>(s.size()));
   std::copy(s.begin(), s.end(), out.mutable_data());
   return out;
 }
 
 py::tuple solve_many(const std::string& method, const py::object& poses, const std::string& solver,
-                     int threads) {
-  const bool matfun = use_matfun(solver);
+                     int threads, const std::optional<std::vector<double>>& key_times) {
   const auto array = as_double_array(poses, "poses");
-  const int d = pose_dimension(array, 1, matfun);
-  Batch b = solve_batch(method, array, d, matfun, threads);
+  const PoseBatch batch = batch_of(method, array, solver, key_times);
+  std::vector<Result<SolvedMotion>> solved;
+  {
+    py::gil_scoped_release release;
+    solved = solve_each(batch, threads);
+  }
+  std::vector<BatchStatus> status;
   py::list motions;
-  for (auto& m : b.motions) {
+  for (Result<SolvedMotion>& m : solved) {
+    status.push_back(m ? kBatchExists : batch_status(m.failure().reason));
     if (m)
-      motions.append(py::cast(PyMotion(std::move(*m))));
+      motions.append(py::cast(PyMotion(std::move(m.value()))));
     else
       motions.append(py::none());
   }
-  return py::make_tuple(status_array(b.status), motions);
-}
-
-// The closed-form motion of one configuration sampled at the times into `out` (nt x (D+1) x D),
-// on fixed-size matrices; its status (only the batch status is kept, so no message is needed).
-template <int D>
-std::int8_t sample_closed_form(Method method, const double* data, py::ssize_t poses,
-                               const double* t, py::ssize_t nt, double* out) {
-  std::vector<Vertices<D>> vs(static_cast<std::size_t>(poses));
-  for (py::ssize_t p = 0; p < poses; ++p)
-    for (int i = 0; i <= D; ++i)
-      for (int k = 0; k < D; ++k) {
-        const double x = data[(p * (D + 1) + i) * D + k];
-        if (!std::isfinite(x)) return kInvalid;
-        vs[static_cast<std::size_t>(p)](k, i) = x;
-      }
-  const Result<Motion<D>> m = solve<D>(method, vs);
-  if (!m) return status_of(m.failure().reason);
-  for (py::ssize_t j = 0; j < nt; ++j) {
-    const Vertices<D> v = m->vertices(t[j]);
-    for (int i = 0; i <= D; ++i)
-      for (int k = 0; k < D; ++k) *out++ = v(k, i);
-  }
-  return kExists;
+  return py::make_tuple(status_array(status), motions);
 }
 
 py::tuple vertices_many(const std::string& method, const py::object& poses, const py::object& t,
-                        const std::string& solver, int threads) {
-  const bool matfun = use_matfun(solver);
+                        const std::string& solver, int threads,
+                        const std::optional<std::vector<double>>& key_times) {
   const auto array = as_double_array(poses, "poses");
-  const int d = pose_dimension(array, 1, matfun);
+  const PoseBatch batch = batch_of(method, array, solver, key_times);
   const auto times = as_double_array(t, "t");
   if (times.ndim() != 1) throw InvalidInput("t must be a 1-D array of times");
-  const py::ssize_t count = array.shape(0), nt = times.shape(0);
+  const py::ssize_t nt = times.shape(0);
   for (py::ssize_t j = 0; j < nt; ++j)
     if (!std::isfinite(times.data()[j]))
       throw InvalidInput("times[" + std::to_string(j) + "] is not finite");
-  std::vector<std::int8_t> status(static_cast<std::size_t>(count), kInvalid);
-  py::array_t<double> out(
-      {count, nt, static_cast<py::ssize_t>(d + 1), static_cast<py::ssize_t>(d)});
-  double* o = out.mutable_data();
-  const double* data = array.data();
-  const double* tt = times.data();
-  const py::ssize_t block = nt * (d + 1) * d, stride = array.shape(1) * (d + 1) * d;
-  const py::ssize_t count_of_poses = array.shape(1);
-  // sam, uam-rest and uam-mid (with their pose count, in 2D or 3D) go straight to the
-  // fixed-size solver; any other case, and any failure, through the general path, which words it.
-  std::optional<Method> closed = matfun ? std::nullopt : parse_method(method);
-  if (closed && count_of_poses != pose_count(*closed)) closed.reset();
+  const int d = batch.dimension;
+  py::array_t<double> out({static_cast<py::ssize_t>(batch.count), nt,
+                           static_cast<py::ssize_t>(d + 1), static_cast<py::ssize_t>(d)});
+  std::vector<BatchStatus> status;
   {
-    // Each configuration is solved and sampled in one go, its motion not kept: the memory is
-    // the output's alone.
     py::gil_scoped_release release;
-    parallel_for(count, threads, [&](std::int64_t i, int) {
-      double* w = o + i * block;
-      const auto at = static_cast<std::size_t>(i);
-      if (closed) {
-        const double* poses_i = data + i * stride;
-        status[at] = d == 2 ? sample_closed_form<2>(*closed, poses_i, count_of_poses, tt, nt, w)
-                            : sample_closed_form<3>(*closed, poses_i, count_of_poses, tt, nt, w);
-        if (status[at] != kExists) std::fill(w, w + block, std::nan(""));
-        return;
-      }
-      try {
-        const Result<MotionImpl> m =
-            solve_any(method, read_poses(data + i * stride, count_of_poses, d), matfun);
-        if (!m) {
-          status[at] = status_of(m.failure().reason);
-        } else {
-          for (py::ssize_t j = 0; j < nt; ++j) {
-            check_time(*m, tt[j], static_cast<std::size_t>(j));
-            const DynamicMatrix x = m->vertices(tt[j]);
-            for (int r = 0; r <= d; ++r)
-              for (int c = 0; c < d; ++c) w[(j * (d + 1) + r) * d + c] = x(c, r);
-          }
-          status[at] = kExists;
-          return;
-        }
-      } catch (const ReasonError& e) {
-        status[at] = status_of(e.reason);
-      }
-      std::fill(w, w + block, std::nan(""));
-    });
+    status = sample_vertices_each(batch, std::span<const double>(times.data(), nt),
+                                  out.mutable_data(), threads);
   }
   return py::make_tuple(status_array(status), out);
 }
@@ -516,7 +355,13 @@ PYBIND11_MODULE(uam, module) {
   module.doc() =
       "Steady (SAM) and uniformly accelerated (UAM) affine motions in closed form.\n\n"
       "Poses are arrays of shape (N_poses, D+1, D): each pose is its D+1 points (D = 2 or 3;\n"
-      "any D with solver='matfun'). The numbers and failure messages are those of `uam eval`.";
+      "any D with solver='matfun'). Every call goes through the engine of the C++ library\n"
+      "(<uam/engine.hpp>), so the numbers and failure messages are those of `uam eval`.\n\n"
+      "  solve(method, poses, solver, key_times)      -> Motion\n"
+      "  solve_all(method, poses, bound, key_times)   -> every real UAM (a dict)\n"
+      "  solve_many(method, poses, solver, threads, key_times)    -> (status, motions)\n"
+      "  vertices_many(method, poses, t, solver, threads, key_times) -> (status, vertices)\n"
+      "METHODS gives each method's pose counts; STATUS_NAMES the batch statuses.";
   module.attr("__version__") = UAM_VERSION;
 
   static py::exception<ReasonError> error(module, "Error");
@@ -533,7 +378,7 @@ PYBIND11_MODULE(uam, module) {
   module.attr("STATUS_NAMES") = names;
   // Each method with the pose counts it takes: (min, max), max None for any number.
   py::dict methods;
-  for (const auto& k : uam::motion_kinds())
+  for (const auto& k : uam::methods())
     methods[py::str(k.name)] = py::make_tuple(
         k.min_poses, k.max_poses < 0 ? py::object(py::none()) : py::int_(k.max_poses));
   module.attr("METHODS") = methods;
@@ -541,53 +386,73 @@ PYBIND11_MODULE(uam, module) {
   py::class_<PyMotion>(module, "Motion",
                        "A solved motion. Times may be scalars or arrays of any shape; the result "
                        "has that shape followed by the pose's (points, coordinates).")
-      .def_property_readonly("method", &PyMotion::method)
-      .def_property_readonly("dimension", &PyMotion::dimension)
+      .def_property_readonly("method", &PyMotion::method, "The method's name (uam.METHODS).")
+      .def_property_readonly("dimension", &PyMotion::dimension, "D: 2, 3 (or any with matfun).")
+      .def_property_readonly("solver", &PyMotion::solver, "'closed-form' or 'matfun'.")
+      .def_property_readonly("poses", &PyMotion::poses,
+                             "The poses it was solved through, (N_poses, D+1, D).")
+      .def_property_readonly("key_times", &PyMotion::key_times,
+                             "The key times it was solved at ([] for the method's own).")
+      .def_property_readonly("knots", &PyMotion::knots,
+                             "The times between which it is smooth (its key times, or [0, 1]).")
+      .def_property_readonly("domain", &PyMotion::domain,
+                             "(t_min, t_max): [0, 1] for the comparison motions, else "
+                             "(-inf, inf).")
       .def("vertices", &PyMotion::vertices, py::arg("t"),
            "The points at time t: for a SAM F0 exp(t L), for a UAM F0 (C(t) + V S(t)) with "
            "C = cosh(t sqrt K), S = sinh(t sqrt K) / sqrt K (principal branch), applied to the "
            "first pose's frame. Comparison motions are defined on [0, 1] only.")
       .def("velocity", &PyMotion::velocities, py::arg("t"),
-           "d/dt of vertices(t), in closed form (sam, uam-rest, uam-mid and motions with "
-           "analytic derivatives; else uam.InvalidInput).")
+           "d/dt of vertices(t), in closed form (sam, uam-rest, uam-mid, uam-spline; else "
+           "uam.InvalidInput).")
       .def("acceleration", &PyMotion::accelerations, py::arg("t"),
            "d^2/dt^2 of vertices(t): A'' = A K for the UAMs.")
       .def("frame", &PyMotion::frame, py::arg("t"),
            "The homogeneous world frame F(t), (D+1) x (D+1), of each time.")
       .def("frames", &PyMotion::frames, py::arg("n"),
            "F(t) at n >= 2 uniform times t_i = i / (n - 1) in [0, 1].")
+      .def("measures", &PyMotion::measures, py::arg("samples") = uam::kDefaultSamplesPerPiece,
+           "The measures of `uam compare` over [0, 1] (a dict: local acceleration, "
+           "unsteadiness, per-vertex arc length, speed, curvature and cusps, volumes, rigidity "
+           "and similarity), from `samples` midpoints per smooth piece.")
       .def_property_readonly("K", &PyMotion::k,
                              "K = A^-1 A'', the constant local acceleration (L^2 for a SAM); "
-                             "K = arccosh(G1)^2 (uam-rest), 4 arccosh(c)^2 (uam-mid).")
+                             "K = arccosh(G1)^2 (uam-rest), 4 arccosh(c)^2 (uam-mid); in the "
+                             "key times' clock where they are given.")
       .def_property_readonly("V", &PyMotion::v,
                              "V = A'(0): L = log G1 for a SAM, 0 for a UAM from rest, "
-                             "(Gm - C(1/2)) S(1/2)^-1 for uam-mid.");
+                             "(Gm - C(1/2)) S(1/2)^-1 for uam-mid.")
+      .def("__repr__", &PyMotion::repr);
 
   module.def("solve", &solve_one, py::arg("method"), py::arg("poses"),
-             py::arg("solver") = "closed-form",
+             py::arg("solver") = "closed-form", py::arg("key_times") = py::none(),
              "The motion `method` (uam.METHODS) through `poses` (N_poses, D+1, D): P0, P1 for "
              "sam and uam-rest, P0, Pm, P1 for uam-mid (Pm at t = 1/2), or more for the spline "
-             "motions. Raises uam.NoRealSolution (no real motion: an eigenvalue on the branch "
-             "cut, (-inf, 0] for the log of a SAM, (-inf, -1] for arccosh, that no other branch "
-             "avoids), uam.DegeneratePose, uam.InvalidInput, uam.IllConditioned or "
-             "uam.NotFound (a search found none, with no proof that none exists), with the "
-             "message of `uam eval`.");
+             "motions. key_times (uam-mid, uam-spline): one increasing time per pose, at which "
+             "the motion meets it and in whose clock it is read. Raises uam.NoRealSolution (no "
+             "real motion: an eigenvalue on the branch cut, (-inf, 0] for the log of a SAM, "
+             "(-inf, -1] for arccosh, that no other branch avoids), uam.DegeneratePose, "
+             "uam.InvalidInput, uam.IllConditioned or uam.NotFound (a search found none, with "
+             "no proof that none exists), with the message of `uam eval`.");
   module.def("solve_all", &solve_all_of, py::arg("method"), py::arg("poses"),
-             py::arg("bound") = 4.0 * 3.14159265358979323846,
+             py::arg("bound") = uam::kDefaultBranchBound, py::arg("key_times") = py::none(),
              "Every real UAM of uam-rest or uam-mid through `poses` whose arccosh values theta "
-             "have |Im theta| <= pi + bound (docs/math.md, \"Every real UAM\"): a dict with "
-             "\"motions\" (a list of dicts: \"motion\", \"index\", \"eigenvalue\", "
+             "have |Im theta| <= pi + bound (docs/math.md, \"Every real UAM\"), or of uam-mid at "
+             "its key_times (docs/math.md, \"Key times: the spectrum\"; the default bound): a "
+             "dict with \"motions\" (a list of dicts: \"motion\", \"index\", \"eigenvalue\", "
              "\"arccosh\", \"measure\", \"default\", \"family_parameters\", \"family\"; in "
              "increasing measure, the one uam.solve returns marked default), \"complete\" and "
              "\"searched\". Raises uam.NoRealSolution only where no real UAM exists.");
   module.def("solve_many", &solve_many, py::arg("method"), py::arg("poses"),
              py::arg("solver") = "closed-form", py::arg("threads") = 0,
+             py::arg("key_times") = py::none(),
              "Solves each configuration of poses (M, N_poses, D+1, D) on `threads` workers "
              "(0: all cores) without the GIL. Returns (status, motions): status[i] indexes "
              "uam.STATUS_NAMES (0 exists), motions[i] a Motion or None.");
   module.def("vertices_many", &vertices_many, py::arg("method"), py::arg("poses"), py::arg("t"),
              py::arg("solver") = "closed-form", py::arg("threads") = 0,
+             py::arg("key_times") = py::none(),
              "The vertices of each configuration's motion at the times t (1-D): returns "
              "(status, vertices) with vertices of shape (M, len(t), D+1, D), NaN where "
-             "status != 0.");
+             "status != 0 (a failed solve, or a time outside the motion's domain).");
 }

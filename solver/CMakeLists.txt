@@ -1,5 +1,6 @@
 # The closed-form solver: poses -> motions (SAM, UAM from rest, UAM through a midpoint).
-# Its public API is include/uam/uam.hpp; the headers here are internal (not installed).
+# Its public API is include/uam/uam.hpp (and engine.hpp over it); the headers here are internal
+# (not installed).
 add_library(uam_solver
   branches.cpp
   cosh_sinh_series.cpp
@@ -18,12 +19,10 @@ add_library(uam_solver
   spectrum.cpp
   uam_spline.cpp
   vocabulary.cpp)
-add_library(uam::uam ALIAS uam_solver)
 add_library(uam::solver ALIAS uam_solver)
 target_include_directories(uam_solver PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                              $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(uam_solver PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:uam_warnings>)
 target_compile_features(uam_solver PUBLIC cxx_std_20)
-set_target_properties(uam_solver PROPERTIES OUTPUT_NAME uam EXPORT_NAME uam
-                                            POSITION_INDEPENDENT_CODE ON)
+set_target_properties(uam_solver PROPERTIES EXPORT_NAME solver)

@@ -120,8 +120,12 @@ if(NOT UAM_SANITIZE AND NOT UAM_BUILD_FUZZERS)
     PASS_REGULAR_EXPRESSION "largest miss of Pm at t = 1/2")
 endif()
 
-# The public API alone: one translation unit with <uam/uam.hpp>, linked against uam::uam only.
-add_executable(uam_public_api_tests test_public_api.cpp)
+# The doors (`uam eval`, the viewer, Python) reach the engine through the public API only.
+add_test(NAME Package.DoorsIncludeOnlyThePublicApi
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_door_includes.sh ${PROJECT_SOURCE_DIR})
+
+# The public API alone: <uam/...> headers only, linked against uam::uam only.
+add_executable(uam_public_api_tests test_engine.cpp test_public_api.cpp)
 target_link_libraries(uam_public_api_tests PRIVATE uam::uam GTest::gtest_main uam_warnings)
 gtest_discover_tests(uam_public_api_tests DISCOVERY_TIMEOUT 60)
 

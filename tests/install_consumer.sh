@@ -10,9 +10,11 @@ cmake --install "$build" --prefix "$work/prefix" >/dev/null
 test -f "$work/prefix/include/uam/uam.hpp"
 test -x "$work/prefix/bin/uam"
 "$work/prefix/bin/uam" --help >/dev/null
-# Only the public header is installed: no solver internals.
-if find "$work/prefix/include" -name '*.hpp' ! -path '*/uam/uam.hpp' | grep -q .; then
-  echo "install_consumer: internal headers were installed" >&2
+# Only the public headers are installed: no solver internals.
+public='uam/(uam|engine|measures|eval|version)\.hpp$'
+if find "$work/prefix/include" -name '*.hpp' | grep -Ev "$public" | grep -q .; then
+  echo "install_consumer: internal headers were installed:" >&2
+  find "$work/prefix/include" -name '*.hpp' | grep -Ev "$public" >&2
   exit 1
 fi
 # The Python module, where it was built, imports from the prefix's dist-packages alone.
@@ -28,3 +30,4 @@ cmake -S "$work/examples" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
       -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$work/build" >/dev/null
 "$work/build/uam_mid_vertices"
+"$work/build/engine_tour"

@@ -1,4 +1,4 @@
-// The `uam eval` contract (experiments/eval.hpp), through the real command.
+// The `uam eval` contract (include/uam/eval.hpp), through the real command.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The plain-line reader of `uam eval` (experiments/eval_case.hpp) changes no answer: on the
+// The plain-line reader of `uam eval` (eval/eval_case.hpp) changes no answer: on the
 // golden cases, on random lines of every method written in many JSON spellings, and on those
 // lines damaged at random, eval_line equals the JSON reader's answer byte for byte, and the
 // plain reader does take the documented form.
@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "comparison/catalog.hpp"
-#include "experiments/eval.hpp"
-#include "experiments/eval_case.hpp"
+#include <uam/eval.hpp>
+#include "eval/eval_case.hpp"
 #include "testing/seed.hpp"
 
 namespace uam {
@@ -177,7 +177,7 @@ TEST(EvalPlainReader, RandomLinesOfEveryMethodAreAnsweredAsByTheJsonReader) {
   EXPECT_GT(plain, lines / 2);
 }
 
-// A line with "key_times" is the JSON reader's to check and word (experiments/eval.cpp).
+// A line with "key_times" is the JSON reader's to check and word (eval/eval.cpp).
 TEST(EvalPlainReader, DeclinesKeyTimes) {
   LineWriter w(testing::test_seed() + 83);
   for (int i = 0; i < 20; ++i) {

@@ -12,9 +12,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
+#include <uam/eval.hpp>
 
 #include "comparison/catalog.hpp"
-#include "experiments/eval.hpp"
 #include "testing/sampling.hpp"
 #include "testing/seed.hpp"
 #include "viewer/api.hpp"
@@ -359,16 +359,19 @@ TEST(ViewerServer, ExistenceCellsAgreeWithEvalAtTheirCentres) {
   auto client = server.client();
   sampling::ConfigurationSampler<2> s(testing::test_seed() + 303);
   int both = 0;
-  for (int trial = 0; trial < 4; ++trial) {
+  for (int trial = 0; trial < 6; ++trial) {
     auto poses = world_poses<2>(s, 3);
-    const int nx = 23, ny = 17;
+    // The last two grids are of uam-mid at key times, a search each cell: smaller.
+    const bool keyed = trial >= 4;
+    const int nx = keyed ? 9 : 23, ny = keyed ? 7 : 17;
     const double x0 = -3, x1 = 3.5, y0 = -2.5, y1 = 3;
     json request = {{"id", trial},
-                    {"method", trial % 2 ? "uam-mid" : "bisam"},
+                    {"method", trial % 2 || keyed ? "uam-mid" : "bisam"},
                     {"poses", poses_json<2>(poses)},
                     {"times", json::array()},
                     {"drag", {{"pose", 1}, {"vertex", trial % 3}}},
                     {"grid", {{"x", {x0, x1}}, {"y", {y0, y1}}, {"nx", nx}, {"ny", ny}}}};
+    if (keyed) request["key_times"] = {0.0, 0.3, 1.0};
     const json grid = post_json(client, "/api/existence", request);
     ASSERT_EQ(grid["cells"].size(), static_cast<std::size_t>(nx * ny));
     std::string lines;
@@ -376,10 +379,10 @@ TEST(ViewerServer, ExistenceCellsAgreeWithEvalAtTheirCentres) {
       for (int col = 0; col < nx; ++col) {
         poses[1].col(trial % 3) << x0 + (col + 0.5) * (x1 - x0) / nx,
             y0 + (row + 0.5) * (y1 - y0) / ny;
-        lines +=
-            json{{"method", request["method"]}, {"poses", poses_json<2>(poses)}, {"times", {0.5}}}
-                .dump() +
-            "\n";
+        json line = {
+            {"method", request["method"]}, {"poses", poses_json<2>(poses)}, {"times", {0.5}}};
+        if (keyed) line["key_times"] = request["key_times"];
+        lines += line.dump() + "\n";
       }
     const auto eval = client.Post("/api/eval", lines, "application/x-ndjson");
     ASSERT_TRUE(eval);

@@ -1,22 +1,15 @@
 #include "viewer/api.hpp"
 
-#include <atomic>
+#include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
-#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
+#include <uam/engine.hpp>
+#include <uam/eval.hpp>
+#include <uam/measures.hpp>
 #include <vector>
-
-#include "analysis/measures.hpp"
-#include "comparison/catalog.hpp"
-#include "experiments/eval.hpp"
-#include "experiments/eval_case.hpp"
-#include "experiments/measures_json.hpp"
-#include "parallel/parallel_for.hpp"
-#include "solver/key_times.hpp"
-#include "solver/pose.hpp"
-#include "solver/uam_spline.hpp"
 
 namespace uam::viewer {
 namespace {
@@ -44,107 +37,76 @@ ApiAnswer timeout_answer(const std::string& what) {
 
 // The request's line and its parsed JSON (for the endpoint's own fields), or why it is invalid.
 struct Request {
-  EvalCase c;
+  EvalRequest line;
   json fields;
 };
 
 std::optional<Request> read_request(const std::string& body, ApiAnswer* invalid) {
   std::string id, error;
-  auto c = read_eval_case(body, &id, &error);
-  if (!c) {
+  auto r = read_eval_request(body, &id, &error);
+  if (!r) {
     *invalid = failure_answer(id, "invalid-input", error);
     return std::nullopt;
   }
-  if (c->general) {
-    *invalid = failure_answer(c->id, "invalid-input",
+  if (r->problem.solver != Solver::kClosedForm) {
+    *invalid = failure_answer(r->id, "invalid-input",
                               "this endpoint takes the closed-form solver; /api/eval takes matfun");
     return std::nullopt;
   }
-  if (!c->key_times.empty() && c->kind->name == "uam-mid" &&
-      (c->key_times.front() != 0.0 || c->key_times.back() != 1.0)) {
-    *invalid = failure_answer(c->id, "invalid-input",
-                              "this endpoint takes uam-mid's \"key_times\" from 0 to 1 only; "
-                              "/api/eval answers any");
-    return std::nullopt;
-  }
-  return Request{std::move(*c), json::parse(body)};
+  return Request{std::move(*r), json::parse(body)};
 }
 
-// The line's motion: make_motion (comparison/catalog.hpp), or at its key times uam-spline, or
-// uam-mid through its middle pose at tau (key times 0, tau, 1: solver/key_times.hpp).
-template <int D>
-Result<std::shared_ptr<const AnyMotion<D>>> motion_of(const EvalCase& c,
-                                                      const std::vector<Vertices<D>>& poses) {
-  if (c.key_times.empty()) return make_motion<D>(c.kind->name, poses);
-  if (c.kind->name == "uam-mid") {
-    auto uam = solve_uam_at_tau<D>(poses, c.key_times[1]);
-    if (!uam) return uam.failure();
-    return std::shared_ptr<const AnyMotion<D>>(
-        std::make_shared<NamedClosedForm<D>>("uam-mid", std::move(*uam)));
-  }
-  auto spline = solve_uam_spline<D>(poses, c.key_times);
-  if (!spline) return spline.failure();
-  return std::shared_ptr<const AnyMotion<D>>(std::make_shared<NamedUamSpline<D>>(*spline));
-}
-
-// The comparison motions are defined on [0, 1] only (as `uam eval` answers them).
-bool defined_at(const EvalCase& c, double t) {
-  return c.kind->closed_form || c.kind->name == "uam-spline" || (t >= 0.0 && t <= 1.0);
-}
-
-template <int D>
-json points(const Vertices<D>& v) {
+json points(const Eigen::MatrixXd& v) {
   json out = json::array();
-  for (int p = 0; p <= D; ++p) {
+  for (Eigen::Index p = 0; p < v.cols(); ++p) {
     json point = json::array();
-    for (int k = 0; k < D; ++k) point.push_back(v(k, p));
+    for (Eigen::Index k = 0; k < v.rows(); ++k) point.push_back(v(k, p));
     out.push_back(point);
   }
   return out;
 }
 
-template <int D>
-json matrix(const Hom<D>& m) {
+json matrix(const Eigen::MatrixXd& m) {
   json out = json::array();
-  for (int r = 0; r <= D; ++r) {
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
     json row = json::array();
-    for (int k = 0; k <= D; ++k) row.push_back(m(r, k));
+    for (Eigen::Index k = 0; k < m.cols(); ++k) row.push_back(m(r, k));
     out.push_back(row);
   }
   return out;
 }
 
-template <int D>
 ApiAnswer state_of(const Request& r, Clock::time_point deadline) {
-  const auto motion = motion_of<D>(r.c, fixed_poses<D>(r.c));
+  const Result<SolvedMotion> motion = solve(r.line.problem);
   if (!motion)
-    return failure_answer(r.c.id, reason_name(motion.failure().reason), motion.failure().message);
+    return failure_answer(r.line.id, reason_name(motion.failure().reason),
+                          motion.failure().message);
   json states = json::array();
-  for (std::size_t i = 0; i < r.c.times.size(); ++i) {
+  for (std::size_t i = 0; i < r.line.times.size(); ++i) {
     if (Clock::now() > deadline)
       return timeout_answer("after " + std::to_string(i) + " of its times");
-    const double t = r.c.times[i];
-    if (!defined_at(r.c, t))
-      return failure_answer(r.c.id, "invalid-input",
+    const double t = r.line.times[i];
+    if (!(t >= motion->t_min() && t <= motion->t_max()))
+      return failure_answer(r.line.id, "invalid-input",
                             "times[" + std::to_string(i) + "]: the comparison motion " +
-                                r.c.kind->name + " is defined on [0, 1] only");
-    const MotionState<D> s = world_state<D>(**motion, t);
-    const Hom<D> local = s.pose.inverse() * s.acceleration;  // K(t) = F^-1 F''
-    if (!s.pose.allFinite() || !s.velocity.allFinite() || !s.acceleration.allFinite() ||
+                                motion->method() + " is defined on [0, 1] only");
+    const std::optional<FrameState> s = motion->state(t);
+    const Eigen::MatrixXd local = s->frame.inverse() * s->acceleration;  // K(t) = F^-1 F''
+    if (!s->frame.allFinite() || !s->velocity.allFinite() || !s->acceleration.allFinite() ||
         !local.allFinite()) {
       std::ostringstream msg;
       msg.precision(17);
-      msg << r.c.kind->name << " has no finite pose, velocity and acceleration at t = " << t;
-      return failure_answer(r.c.id, "no-real-solution", msg.str());
+      msg << motion->method() << " has no finite pose, velocity and acceleration at t = " << t;
+      return failure_answer(r.line.id, "no-real-solution", msg.str());
     }
     states.push_back({{"t", t},
-                      {"vertices", points<D>(vertices_of<D>(s.pose))},
-                      {"velocities", points<D>(vertices_of<D>(s.velocity))},
-                      {"accelerations", points<D>(vertices_of<D>(s.acceleration))},
-                      {"local_acceleration", matrix<D>(local)}});
+                      {"vertices", points(frame_vertices(s->frame))},
+                      {"velocities", points(frame_vertices(s->velocity))},
+                      {"accelerations", points(frame_vertices(s->acceleration))},
+                      {"local_acceleration", matrix(local)}});
   }
-  json out = {{"exists", true}, {"method", r.c.kind->name}, {"states", states}};
-  out["id"] = json::parse(r.c.id);
+  json out = {{"exists", true}, {"method", motion->method()}, {"states", states}};
+  out["id"] = json::parse(r.line.id);
   return {200, "application/json", out.dump()};
 }
 
@@ -163,49 +125,36 @@ double finite_field(const json& j, std::size_t k, const std::string& where) {
   return j[k].get<double>();
 }
 
-template <int D>
-Eigen::Matrix<double, D, 1> vector_field(const json& j, const std::string& where) {
-  if (!j.is_array() || j.size() != D)
-    throw std::invalid_argument(where + " must be a list of " + std::to_string(D) + " numbers");
-  Eigen::Matrix<double, D, 1> v;
-  for (int k = 0; k < D; ++k) v(k) = finite_field(j, static_cast<std::size_t>(k), where);
+Eigen::VectorXd vector_field(const json& j, int d, const std::string& where) {
+  if (!j.is_array() || j.size() != static_cast<std::size_t>(d))
+    throw std::invalid_argument(where + " must be a list of " + std::to_string(d) + " numbers");
+  Eigen::VectorXd v(d);
+  for (int k = 0; k < d; ++k) v(k) = finite_field(j, static_cast<std::size_t>(k), where);
   return v;
 }
 
-// The reasons an existence cell can have, in the order of the answer's "legend".
+// The reasons an existence cell can have, in the order of the answer's "legend": a cell's value
+// is its batch status (include/uam/engine.hpp).
 constexpr const char* kLegend[] = {"exists",        "no-real-solution", "degenerate-pose",
                                    "invalid-input", "ill-conditioned",  "not-found"};
 
-int legend_index(const Failure& f) {
-  switch (f.reason) {
-    case Reason::kNoRealSolution:
-      return 1;
-    case Reason::kDegeneratePose:
-      return 2;
-    case Reason::kInvalidInput:
-      return 3;
-    case Reason::kIllConditioned:
-      return 4;
-    case Reason::kNotFound:
-      return 5;
-  }
-  return 3;
-}
+// Rows of the existence grid solved between two looks at the deadline.
+constexpr int kExistenceRowsPerDeadlineCheck = 8;
 
-template <int D>
 ApiAnswer existence_of(const Request& r, Clock::time_point deadline) {
   const json& f = r.fields;
-  const std::vector<Vertices<D>> poses = fixed_poses<D>(r.c);
+  const Problem& problem = r.line.problem;
+  const int d = static_cast<int>(problem.poses.front().rows());
   int pose = 0, vertex = 0, nx = 0, ny = 0;
   double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
-  Eigen::Matrix<double, D, 1> origin = Eigen::Matrix<double, D, 1>::Zero();
-  Eigen::Matrix<double, D, 1> u = Eigen::Matrix<double, D, 1>::Unit(0);
-  Eigen::Matrix<double, D, 1> v = Eigen::Matrix<double, D, 1>::Unit(1);
+  Eigen::VectorXd origin = Eigen::VectorXd::Zero(d);
+  Eigen::VectorXd u = Eigen::VectorXd::Unit(d, 0);
+  Eigen::VectorXd v = Eigen::VectorXd::Unit(d, 1);
   try {
     if (!f.contains("drag") || !f["drag"].is_object())
       throw std::invalid_argument("field \"drag\" ({\"pose\": i, \"vertex\": j}) is missing");
-    pose = integer_field(f["drag"], "pose", 0, static_cast<int>(poses.size()) - 1, "drag");
-    vertex = integer_field(f["drag"], "vertex", 0, D, "drag");
+    pose = integer_field(f["drag"], "pose", 0, static_cast<int>(problem.poses.size()) - 1, "drag");
+    vertex = integer_field(f["drag"], "vertex", 0, d, "drag");
     if (!f.contains("grid") || !f["grid"].is_object())
       throw std::invalid_argument(
           "field \"grid\" ({\"x\": [lo, hi], \"y\": [lo, hi], \"nx\": n, \"ny\": m}) is missing");
@@ -219,62 +168,84 @@ ApiAnswer existence_of(const Request& r, Clock::time_point deadline) {
     if (f.contains("plane")) {
       const json& p = f["plane"];
       if (!p.is_object()) throw std::invalid_argument("field \"plane\" is not an object");
-      origin = vector_field<D>(p.value("origin", json()), "plane.origin");
-      u = vector_field<D>(p.value("u", json()), "plane.u");
-      v = vector_field<D>(p.value("v", json()), "plane.v");
-    } else if (D == 3) {
+      origin = vector_field(p.value("origin", json()), d, "plane.origin");
+      u = vector_field(p.value("u", json()), d, "plane.u");
+      v = vector_field(p.value("v", json()), d, "plane.v");
+    } else if (d == 3) {
       throw std::invalid_argument(
           "field \"plane\" ({\"origin\", \"u\", \"v\"}: where the grid lies) is missing; 3D "
           "poses need it");
     }
   } catch (const std::invalid_argument& e) {
-    return failure_answer(r.c.id, "invalid-input", e.what());
+    return failure_answer(r.line.id, "invalid-input", e.what());
   }
-  std::vector<int> cells(static_cast<std::size_t>(nx) * ny, 0);
-  std::atomic<bool> late{false};
-  parallel_for(ny, 0, [&](std::int64_t row, int) {
-    if (late || Clock::now() > deadline) {
-      late = true;
-      return;
+  // The poses of every cell of a block of rows, laid out as a PoseBatch, the dragged vertex at
+  // the cell's centre.
+  const int n = static_cast<int>(problem.poses.size());
+  const std::size_t per_pose = static_cast<std::size_t>(d) * (d + 1);
+  std::vector<double> base(per_pose * n);
+  for (int k = 0; k < n; ++k)
+    std::copy(problem.poses[k].data(), problem.poses[k].data() + per_pose,
+              base.begin() + static_cast<std::ptrdiff_t>(per_pose * k));
+  std::vector<int> cells;
+  cells.reserve(static_cast<std::size_t>(nx) * ny);
+  std::vector<double> points;
+  for (int row0 = 0; row0 < ny; row0 += kExistenceRowsPerDeadlineCheck) {
+    if (Clock::now() > deadline) return timeout_answer("before every row of the grid was solved");
+    const int rows = std::min(kExistenceRowsPerDeadlineCheck, ny - row0);
+    points.clear();
+    for (int row = row0; row < row0 + rows; ++row) {
+      const double b = y0 + (static_cast<double>(row) + 0.5) * (y1 - y0) / ny;
+      for (int col = 0; col < nx; ++col) {
+        const double a = x0 + (col + 0.5) * (x1 - x0) / nx;
+        const std::size_t at = points.size();
+        points.insert(points.end(), base.begin(), base.end());
+        Eigen::Map<Eigen::VectorXd>(points.data() + at + per_pose * pose + d * vertex, d) =
+            origin + a * u + b * v;
+      }
     }
-    std::vector<Vertices<D>> moved = poses;
-    const double b = y0 + (static_cast<double>(row) + 0.5) * (y1 - y0) / ny;
-    for (int col = 0; col < nx; ++col) {
-      const double a = x0 + (col + 0.5) * (x1 - x0) / nx;
-      moved[static_cast<std::size_t>(pose)].col(vertex) = origin + a * u + b * v;
-      const auto m = make_motion<D>(r.c.kind->name, moved);
-      cells[static_cast<std::size_t>(row) * nx + col] = m ? 0 : legend_index(m.failure());
-    }
-  });
-  if (late) return timeout_answer("before every row of the grid was solved");
+    PoseBatch batch{problem.method,
+                    problem.solver,
+                    problem.key_times,
+                    d,
+                    n,
+                    points.data(),
+                    static_cast<std::int64_t>(rows) * nx};
+    for (const Result<SolvedMotion>& m : solve_each(batch))
+      cells.push_back(m ? kBatchExists : batch_status(m.failure().reason));
+  }
   int existing = 0;
-  for (int c : cells) existing += c == 0;
-  json out = {{"method", r.c.kind->name},
+  for (int c : cells) existing += c == kBatchExists;
+  json out = {{"method", problem.method},
               {"drag", {{"pose", pose}, {"vertex", vertex}}},
               {"grid", {{"x", {x0, x1}}, {"y", {y0, y1}}, {"nx", nx}, {"ny", ny}}},
               {"legend", kLegend},
               {"cells", cells},
               {"existing", existing}};
-  out["id"] = json::parse(r.c.id);
+  out["id"] = json::parse(r.line.id);
   return {200, "application/json", out.dump()};
 }
 
-template <int D>
 ApiAnswer measures_of(const Request& r) {
   int samples = kDefaultSamplesPerPiece;
   if (r.fields.contains("samples")) {
     try {
       samples = integer_field(r.fields, "samples", 8, kMaxMeasureSamples, "the request");
     } catch (const std::invalid_argument& e) {
-      return failure_answer(r.c.id, "invalid-input", e.what());
+      return failure_answer(r.line.id, "invalid-input", e.what());
     }
   }
-  const auto motion = motion_of<D>(r.c, fixed_poses<D>(r.c));
+  const Result<SolvedMotion> motion = solve(r.line.problem);
   if (!motion)
-    return failure_answer(r.c.id, reason_name(motion.failure().reason), motion.failure().message);
-  json out = measures_json(measure_motion<D>(**motion, samples));
-  out["id"] = json::parse(r.c.id);
-  out["method"] = r.c.kind->name;
+    return failure_answer(r.line.id, reason_name(motion.failure().reason),
+                          motion.failure().message);
+  const Result<MotionMeasures> measures = measure(*motion, samples);
+  if (!measures)
+    return failure_answer(r.line.id, reason_name(measures.failure().reason),
+                          measures.failure().message);
+  json out = json::parse(measures_to_json(*measures));
+  out["id"] = json::parse(r.line.id);
+  out["method"] = motion->method();
   out["exists"] = true;
   out["samples"] = samples;
   return {200, "application/json", out.dump(-1, ' ', false, json::error_handler_t::replace)};
@@ -308,16 +279,14 @@ ApiAnswer answer_state(const std::string& body, Clock::time_point deadline) {
   ApiAnswer invalid;
   const auto r = read_request(body, &invalid);
   if (!r) return invalid;
-  return r->c.dimension == 2 ? state_of<2>(*r, deadline) : state_of<3>(*r, deadline);
+  return state_of(*r, deadline);
 }
 
 ApiAnswer answer_existence(const std::string& body, Clock::time_point deadline) {
   ApiAnswer invalid;
   const auto r = read_request(body, &invalid);
   if (!r) return invalid;
-  if (!r->c.key_times.empty())
-    return failure_answer(r->c.id, "invalid-input", "/api/existence takes no \"key_times\"");
-  return r->c.dimension == 2 ? existence_of<2>(*r, deadline) : existence_of<3>(*r, deadline);
+  return existence_of(*r, deadline);
 }
 
 ApiAnswer answer_measures(const std::string& body, Clock::time_point deadline) {
@@ -325,16 +294,18 @@ ApiAnswer answer_measures(const std::string& body, Clock::time_point deadline) {
   const auto r = read_request(body, &invalid);
   if (!r) return invalid;
   if (Clock::now() > deadline) return timeout_answer("before the motion was measured");
-  return r->c.dimension == 2 ? measures_of<2>(*r) : measures_of<3>(*r);
+  return measures_of(*r);
 }
 
 ApiAnswer answer_methods() {
   json kinds = json::array();
-  for (const MotionKind& k : motion_kinds())
+  for (const MethodInfo& k : methods())
     kinds.push_back({{"name", k.name},
                      {"min_poses", k.min_poses},
                      {"max_poses", k.max_poses},
                      {"closed_form", k.closed_form},
+                     {"takes_key_times", k.takes_key_times},
+                     {"unit_interval", k.unit_interval},
                      {"summary", k.summary}});
   return {200, "application/json", json{{"methods", kinds}}.dump()};
 }

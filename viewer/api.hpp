@@ -1,6 +1,6 @@
 // The JSON API of `uam view` (docs/viewer.md), apart from HTTP: each function takes a request
 // body and answers it. The body of every endpoint but /api/eval is one `uam eval` line (read as
-// `uam eval` reads it, experiments/eval_case.hpp) with the endpoint's own fields beside it.
+// `uam eval` reads it, include/uam/eval.hpp) with the endpoint's own fields beside it.
 //   /api/eval       lines of `uam eval` -> its answers, the same bytes (application/x-ndjson)
 //   /api/state      F, F', F'' at the line's times -> vertices, their velocities and
 //                   accelerations, and the local acceleration F^-1 F''

@@ -80,13 +80,16 @@ EXCEPTION_OF = {
 def check_against_eval(case, answer):
     """The module's motion (or exception) is `uam eval`'s answer, bit for bit."""
     solver = case.get("solver", "closed-form")
+    keys = case.get("key_times")
     if answer["exists"]:
-        motion = uam.solve(case["method"], np.array(case["poses"]), solver=solver)
+        motion = uam.solve(case["method"], np.array(case["poses"]), solver=solver, key_times=keys)
         ours = motion.vertices(np.array(case["times"]))
         assert np.array_equal(ours, np.array(answer["frames"])), case
     else:
         with pytest.raises(EXCEPTION_OF[answer["reason"]]) as raised:
-            motion = uam.solve(case["method"], np.array(case["poses"]), solver=solver)
+            motion = uam.solve(
+                case["method"], np.array(case["poses"]), solver=solver, key_times=keys
+            )
             motion.vertices(np.array(case["times"]))
         assert str(raised.value) == answer["message"], case
 
@@ -264,3 +267,126 @@ def test_bad_arguments_raise_invalid_input():
         uam.vertices_many("sam", poses[None], [[0.5]])
     with pytest.raises(uam.InvalidInput):
         uam.solve("sam", poses).frames(1)
+
+
+def random_key_times(rng, count):
+    """Increasing key times anywhere on the line, unevenly spaced."""
+    start = rng.uniform(-3, 3)
+    return list(np.cumsum(np.concatenate([[start], rng.uniform(0.2, 2.0, count - 1)])))
+
+
+def test_key_time_cases_agree_with_uam_eval_to_the_last_bit():
+    rng = np.random.default_rng(20261222)
+    cases = []
+    for i in range(16):
+        d = 2 + i % 2
+        keys = random_key_times(rng, 3)
+        times = list(np.linspace(keys[0] - 0.5, keys[-1] + 0.5, 7))
+        poses = random_poses(rng, d, 3).tolist()
+        cases.append({"method": "uam-mid", "poses": poses, "key_times": keys, "times": times})
+        poses5 = random_poses(rng, d, 5).tolist()
+        keys5 = random_key_times(rng, 5)
+        cases.append({"method": "uam-spline", "poses": poses5, "key_times": keys5, "times": times})
+    answers = run_eval(cases)
+    assert sum(a["exists"] for a in answers) >= len(cases) // 2
+    for case, answer in zip(cases, answers):
+        check_against_eval(case, answer)
+
+
+def test_key_times_meet_the_poses_in_their_own_clock():
+    rng = np.random.default_rng(5)
+    for _ in range(10):
+        poses = random_poses(rng, 3, 3)
+        keys = random_key_times(rng, 3)
+        try:
+            motion = uam.solve("uam-mid", poses, key_times=keys)
+        except uam.Error:
+            continue
+        assert motion.key_times == keys and motion.knots == [keys[0], keys[-1]]
+        scale = np.abs(poses).max()
+        for pose, t in zip(poses, keys):
+            assert np.abs(motion.vertices(t) - pose).max() <= 1e-9 * scale
+        # K in the key times' clock: F'' = F K by the closed form's own derivatives.
+        t = 0.5 * (keys[0] + keys[2])
+        f, k = motion.frame(t), motion.K
+        acc = motion.acceleration(t)
+        h = 1e-3 * (keys[2] - keys[0])
+        differenced = (motion.vertices(t + h) - 2 * motion.vertices(t) + motion.vertices(t - h)) / h**2
+        assert np.abs(differenced - acc).max() <= 1e-4 * max(1.0, np.abs(acc).max())
+        local = np.linalg.solve(f, _frame_of_vertices(acc, derivative=True))
+        assert np.abs(local - k).max() <= 1e-8 * max(1.0, np.abs(k).max())
+
+
+def _frame_of_vertices(v, derivative):
+    """The homogeneous (D+1) x (D+1) matrix of vertices (D+1, D): edges and first vertex."""
+    d = v.shape[-1]
+    f = np.zeros((d + 1, d + 1))
+    f[:d, d] = v[0]
+    for i in range(d):
+        f[:d, i] = v[i + 1] - v[0]
+    f[d, d] = 0.0 if derivative else 1.0
+    return f
+
+
+def test_solve_all_at_key_times_lists_what_uam_eval_lists():
+    rng = np.random.default_rng(8)
+    poses = random_poses(rng, 2, 3)
+    keys = [0.0, 0.3, 1.0]
+    times = [0.0, 0.3, 0.65, 1.0]
+    line = {"method": "uam-mid", "poses": poses.tolist(), "key_times": keys, "times": times,
+            "branches": "all"}
+    (answer,) = run_eval([line])
+    assert answer["exists"]
+    ours = uam.solve_all("uam-mid", poses, key_times=keys)
+    assert ours["complete"] == answer["complete"]
+    assert len(ours["motions"]) == len(answer["motions"]) >= 1
+    for mine, theirs in zip(ours["motions"], answer["motions"]):
+        assert np.array_equal(mine["motion"].vertices(np.array(times)), np.array(theirs["frames"]))
+        assert mine["default"] == theirs["default"]
+
+
+def test_batches_take_key_times_and_equal_single_calls():
+    rng = np.random.default_rng(12)
+    batch = np.array([random_poses(rng, 2, 3) for _ in range(20)])
+    keys = [1.0, 1.7, 3.0]
+    times = np.linspace(0.5, 3.5, 5)
+    status, vertices = uam.vertices_many("uam-mid", batch, times, key_times=keys)
+    status_m, motions = uam.solve_many("uam-mid", batch, key_times=keys)
+    assert (status == status_m).all() and (status == 0).sum() >= 10
+    for i in range(20):
+        if status[i] == 0:
+            single = uam.solve("uam-mid", batch[i], key_times=keys).vertices(times)
+            assert np.array_equal(vertices[i], single)
+            assert np.array_equal(motions[i].vertices(times), single)
+        else:
+            assert np.isnan(vertices[i]).all() and motions[i] is None
+
+
+def test_repr_names_the_method_dimension_and_poses():
+    poses = np.array([[[0, 0], [1, 0], [0, 1]], [[1, 1], [2, 1.5], [0.5, 2]]], dtype=float)
+    text = repr(uam.solve("sam", poses))
+    assert text.startswith("uam.Motion(method='sam', D=2, poses=[[(0, 0), (1, 0), (0, 1)]")
+    assert "(0.5, 2)" in text
+    keyed = repr(uam.solve("uam-spline", poses, key_times=[2.0, 5.0]))
+    assert keyed.endswith("key_times=[2, 5])")
+    assert np.array_equal(uam.solve("sam", poses).poses, poses)
+
+
+def test_measures_are_those_of_a_steady_motion_for_a_sam():
+    poses = np.array([[[0, 0], [1, 0], [0, 1]], [[1, 1], [2, 1.5], [0.5, 2]]], dtype=float)
+    m = uam.solve("sam", poses).measures(samples=50)
+    assert m["analytic_derivatives"] is True
+    assert m["unsteadiness_max"] < 1e-12  # W' = 0 exactly for a SAM
+    assert len(m["vertices"]) == 3
+    with pytest.raises(uam.InvalidInput):
+        uam.solve("sam", poses, solver="matfun").measures()
+
+
+def test_help_covers_every_function():
+    public = [n for n in dir(uam) if not n.startswith("_")]
+    for name in ("solve", "solve_all", "solve_many", "vertices_many", "Motion"):
+        assert name in public
+        assert len(getattr(uam, name).__doc__ or "") > 40, name
+    for name in ("vertices", "velocity", "acceleration", "frame", "frames", "measures"):
+        assert len(getattr(uam.Motion, name).__doc__ or "") > 20, name
+    assert "key_times" in uam.solve.__doc__

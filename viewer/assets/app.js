@@ -154,11 +154,6 @@ async function fetchExistence() {
     drag: { pose: index, vertex: drag.vertex },
     grid: view.grid(EXISTENCE_CELLS[0], EXISTENCE_CELLS[1]),
   };
-  if (request.key_times) {
-    app.existence = null; // /api/existence maps the motions at their default times only
-    setStatus("the existence overlay needs uniform key times (U)");
-    return;
-  }
   if (app.config.dim === 3) request.plane = view.plane(all[drag.pose][drag.vertex]);
   const answer = await api.existence(request);
   app.existence = answer.cells ? { ...answer, dim: app.config.dim, plane: request.plane } : null;

@@ -1,4 +1,4 @@
-#include "experiments/measures_json.hpp"
+#include "engine/measures_json.hpp"
 
 #include <cmath>
 

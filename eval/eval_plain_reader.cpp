@@ -10,8 +10,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "experiments/eval.hpp"
-#include "experiments/eval_case.hpp"
+#include "eval/eval_case.hpp"
 
 namespace uam {
 
@@ -22,7 +21,7 @@ constexpr int kMaxSkippedDepth = 8;
 // Longest integer token converted through int64 (10^18 < 2^63).
 constexpr std::size_t kMaxIntegerDigits = 18;
 // Coordinates of the largest pose: D + 1 points of D numbers.
-constexpr std::size_t kMaxPoseNumbers = (kMaxGeneralDimension + 1) * kMaxGeneralDimension;
+constexpr std::size_t kMaxPoseNumbers = (kMaxMatfunDimension + 1) * kMaxMatfunDimension;
 
 class Scanner {
  public:
@@ -193,10 +192,10 @@ class Scanner {
 };
 
 // [[x, y(, z)], ...] of D + 1 points into a D x (D + 1) matrix; D from the first pose.
-// Any D up to kMaxGeneralDimension: the solver, which may come later, decides (read_plain_case).
+// Any D up to kMaxMatfunDimension: the solver, which may come later, decides (read_plain_case).
 bool read_pose(Scanner* s, int* dimension, Eigen::MatrixXd* pose) {
   std::array<double, kMaxPoseNumbers> coordinates;
-  std::array<int, kMaxGeneralDimension + 2> lengths;
+  std::array<int, kMaxMatfunDimension + 2> lengths;
   std::size_t count = 0;
   int points = 0;
   if (!s->take('[')) return false;
@@ -217,7 +216,7 @@ bool read_pose(Scanner* s, int* dimension, Eigen::MatrixXd* pose) {
   const int d = points - 1;
   if (*dimension == 0) *dimension = d;
   if (d != *dimension) return false;
-  if (d < 1 || d > kMaxGeneralDimension) return false;
+  if (d < 1 || d > kMaxMatfunDimension) return false;
   for (int i = 0; i < points; ++i)
     if (lengths[static_cast<std::size_t>(i)] != d) return false;
   *pose = Eigen::Map<const Eigen::MatrixXd>(coordinates.data(), d, d + 1);
@@ -226,11 +225,11 @@ bool read_pose(Scanner* s, int* dimension, Eigen::MatrixXd* pose) {
 
 }  // namespace
 
-std::optional<EvalCase> read_plain_case(std::string_view line) {
+std::optional<EvalRequest> read_plain_case(std::string_view line) {
   if (line.size() > kMaxLineBytes) return std::nullopt;
   Scanner s(line);
   if (!s.take('{')) return std::nullopt;
-  EvalCase c;
+  EvalRequest c;
   std::optional<std::string_view> method, solver;
   bool have_id = false, have_poses = false, have_times = false;
   // The poses may come before the solver: their dimension is checked at the end.
@@ -265,13 +264,13 @@ std::optional<EvalCase> read_plain_case(std::string_view line) {
         if (have_poses) return std::nullopt;
         have_poses = true;
         if (!s.take('[')) return std::nullopt;
-        c.poses.reserve(3);
+        c.problem.poses.reserve(3);
         if (!s.peek(']')) {
           do {
             Eigen::MatrixXd pose;
-            if (c.poses.size() >= kMaxPoses || !read_pose(&s, &dimension, &pose))
+            if (c.problem.poses.size() >= kMaxPoses || !read_pose(&s, &dimension, &pose))
               return std::nullopt;
-            c.poses.push_back(std::move(pose));
+            c.problem.poses.push_back(std::move(pose));
           } while (s.take(','));
         }
         if (!s.take(']')) return std::nullopt;
@@ -290,13 +289,14 @@ std::optional<EvalCase> read_plain_case(std::string_view line) {
     if (!s.take('}')) return std::nullopt;
   }
   if (!s.at_end() || !method || !have_poses || !have_times) return std::nullopt;
-  c.kind = find_motion_kind(std::string(*method));
-  if (!c.kind || wrong_pose_count(*c.kind, c.poses.size())) return std::nullopt;
-  if (solver && *solver != "closed-form" && *solver != "matfun") return std::nullopt;
-  c.general = solver && *solver == "matfun";
-  if (c.general && !c.kind->closed_form) return std::nullopt;
-  if (!c.general && dimension != 2 && dimension != 3) return std::nullopt;
-  c.dimension = dimension;
+  c.problem.method = std::string(*method);
+  const std::optional<Solver> chosen = solver ? parse_solver(*solver) : Solver::kClosedForm;
+  if (!chosen) return std::nullopt;
+  c.problem.solver = *chosen;
+  if (*chosen == Solver::kClosedForm && dimension != 2 && dimension != 3) return std::nullopt;
+  if (check_method(c.problem.method, *chosen) ||
+      check_pose_count(*find_method(c.problem.method), c.problem.poses.size()))
+    return std::nullopt;
   return c;
 }
 

@@ -1,5 +1,3 @@
-#include "experiments/eval.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -11,16 +9,11 @@
 #include <ostream>
 #include <sstream>
 #include <system_error>
+#include <uam/eval.hpp>
 
-#include "comparison/catalog.hpp"
-#include "experiments/eval_case.hpp"
+#include "eval/eval_case.hpp"
 #include "io/number_text.hpp"
 #include "parallel/parallel_for.hpp"
-#include "reference/matfun.hpp"
-#include "solver/branches.hpp"
-#include "solver/key_times.hpp"
-#include "solver/solve.hpp"
-#include "solver/uam_spline.hpp"
 
 namespace uam {
 
@@ -89,17 +82,17 @@ int nesting_depth(const std::string& line) {
 }
 
 // Dimension of a pose: its number of points minus one, checked against its points' lengths.
-// The closed form takes D = 2 or 3, the general solver 1 <= D <= kMaxGeneralDimension.
+// The closed form takes D = 2 or 3, the general solver 1 <= D <= kMaxMatfunDimension.
 int pose_dimension(const json& pose, const std::string& where, bool general) {
   if (!pose.is_array() || pose.empty()) throw InputError{where + " is not a list of points"};
   const int d = static_cast<int>(pose.size()) - 1;
   if (!general && d != 2 && d != 3)
     throw InputError{where + " has " + std::to_string(pose.size()) +
                      " points; a pose has 3 (2D triangle) or 4 (3D tetrahedron)"};
-  if (general && (d < 1 || d > kMaxGeneralDimension))
+  if (general && (d < 1 || d > kMaxMatfunDimension))
     throw InputError{where + " has " + std::to_string(pose.size()) +
                      " points; the matfun solver takes 2 to " +
-                     std::to_string(kMaxGeneralDimension + 1)};
+                     std::to_string(kMaxMatfunDimension + 1)};
   for (std::size_t i = 0; i < pose.size(); ++i)
     if (!pose[i].is_array() || static_cast<int>(pose[i].size()) != d)
       throw InputError{where + " point " + std::to_string(i) + " is not a list of " +
@@ -118,71 +111,66 @@ Eigen::MatrixXd read_pose(const json& pose, int d, const std::string& where) {
   return v;
 }
 
-// `out` followed by a motion's frames: its vertices (a D x (D+1) matrix per time, from
-// `vertices_at`) to 17 digits; a pose beyond double range makes the line invalid input.
-template <class VerticesAt>
-std::string append_frames(std::string out, const std::vector<double>& times,
-                          VerticesAt vertices_at) {
-  out += '[';
+// `out` followed by a motion's frames: its vertices (a D x (D+1) matrix per time) to 17
+// digits; a time outside where the motion is defined, or a pose that is not finite there, gives
+// the failure instead (invalid-input thrown as InputError, else returned).
+std::optional<Failure> append_frames(std::string* out, const std::vector<double>& times,
+                                     const SolvedMotion& motion) {
+  const int d = motion.dimension();
+  const auto per = static_cast<std::size_t>(d * (d + 1));
+  double v[(kMaxMatfunDimension + 1) * kMaxMatfunDimension];
+  // A number takes at most 24 characters and its separator; a frame adds 2 per point.
+  out->reserve(out->size() + times.size() * (25 * per + 2 * static_cast<std::size_t>(d + 1) + 3) +
+               2);
+  *out += '[';
   for (std::size_t i = 0; i < times.size(); ++i) {
-    const auto v = vertices_at(times[i]);
-    // A number takes at most 24 characters and its separator; a frame adds 2 per point.
-    if (i == 0)
-      out.reserve(out.size() +
-                  times.size() * static_cast<std::size_t>(25 * v.size() + 2 * v.cols() + 3) + 2);
-    if (!v.allFinite()) {
-      std::ostringstream msg;
-      msg.precision(17);
-      msg << "the pose at t = " << times[i] << " is beyond the range of double precision";
-      throw InputError{msg.str()};
-    }
-    out += i ? ",[" : "[";
-    for (Eigen::Index p = 0; p < v.cols(); ++p) {
-      out += p ? ",[" : "[";
-      for (Eigen::Index k = 0; k < v.rows(); ++k) {
-        if (k) out += ',';
-        append_number(out, v(k, p));
+    motion.vertices(times[i], v);
+    for (std::size_t k = 0; k < per; ++k)
+      if (!std::isfinite(v[k])) {
+        Failure f = motion.undefined_at(times[i]);
+        if (f.reason == Reason::kInvalidInput) throw InputError{f.message};
+        return f;
       }
-      out += ']';
+    *out += i ? ",[" : "[";
+    for (int p = 0; p <= d; ++p) {
+      *out += p ? ",[" : "[";
+      for (int k = 0; k < d; ++k) {
+        if (k) *out += ',';
+        append_number(*out, v[p * d + k]);
+      }
+      *out += ']';
     }
-    out += ']';
+    *out += ']';
   }
-  return out + "]";
+  *out += ']';
+  return std::nullopt;
 }
 
-// The answer line of an existing motion (append_frames).
-template <class VerticesAt>
-std::string motion_line(const std::string& id, const std::vector<double>& times,
-                        VerticesAt vertices_at) {
-  return append_frames("{\"id\":" + id + ",\"exists\":true,\"frames\":", times, vertices_at) + "}";
+// The failure line of a failed solve; invalid input (poses outside what double precision can
+// relate) is thrown, to be answered as invalid input (exit status 2).
+std::string failure_answer(const std::string& id, const Failure& f) {
+  if (f.reason == Reason::kInvalidInput) throw InputError{f.message};
+  return failure_line(id, reason_name(f.reason), f.message);
 }
 
-// The answer of a closed-form method. With key times (t0, t1, t2), uam-mid only, the motion is
-// the UAM through the poses at s = 0, tau, 1 (solver/key_times.hpp), framed at
-// s = (t - t0) / (t2 - t0).
-template <int D>
-std::string answer(const std::string& id, Method method, const std::vector<Vertices<D>>& vs,
-                   const std::vector<double>& key_times, const std::vector<double>& times,
-                   bool* exists) {
-  const bool keyed = !key_times.empty();
-  const Result<ClosedFormMotion<D>> motion =
-      keyed ? solve_uam_at_tau<D>(vs, key_time_fraction({key_times[0], key_times[1], key_times[2]}))
-            : solve_closed_form<D>(method, vs);
-  // Poses outside what double precision can relate are invalid input (exit status 2).
-  if (!motion && motion.failure().reason == Reason::kInvalidInput)
-    throw InputError{motion.failure().message};
-  if (!motion)
-    return failure_line(id, reason_name(motion.failure().reason), motion.failure().message);
-  const double t0 = keyed ? key_times.front() : 0.0;
-  const double span = keyed ? key_times.back() - t0 : 1.0;
-  std::string out = motion_line(
-      id, times, [&](double t) { return motion->vertices(keyed ? (t - t0) / span : t); });
+// The answer of one motion: {"id", "exists": true, "frames"}.
+std::string motion_answer(const EvalRequest& c, bool* exists) {
+  const MethodInfo& method = *find_method(c.problem.method);
+  if (method.unit_interval)
+    for (std::size_t i = 0; i < c.times.size(); ++i)
+      if (!(c.times[i] >= 0.0 && c.times[i] <= 1.0))
+        throw InputError{"times[" + std::to_string(i) + "]: the comparison motion " + method.name +
+                         " is defined on [0, 1] only"};
+  const Result<SolvedMotion> motion = solve(c.problem);
+  if (!motion) return failure_answer(c.id, motion.failure());
+  std::string out = "{\"id\":" + c.id + ",\"exists\":true,\"frames\":";
+  if (auto f = append_frames(&out, c.times, *motion)) return failure_answer(c.id, *f);
   *exists = true;  // only once every frame is in range
-  return out;
+  return out + "}";
 }
 
 // [[re, im], ...] of complex numbers, to 17 digits.
-void append_complex_list(std::string& out, const std::vector<cplx>& values) {
+void append_complex_list(std::string& out, const std::vector<std::complex<double>>& values) {
   out += '[';
   for (std::size_t j = 0; j < values.size(); ++j) {
     out += j ? ",[" : "[";
@@ -194,30 +182,18 @@ void append_complex_list(std::string& out, const std::vector<cplx>& values) {
   out += ']';
 }
 
-// The answer with every real UAM (solver/branches.hpp, key_times.hpp): {"id", "exists": true,
-// "motions": [{"frames", "branch", "measure", "default", ("family")}, ...], "complete",
-// "searched"}, the motions in increasing measure; "branch" gives the arccosh index and value
-// at each eigenvalue of G1 or c (none at key times off 1/2).
-template <int D>
-std::string all_branches_answer(const EvalCase& c, Method method, bool* exists) {
-  const std::vector<Vertices<D>> vs = fixed_poses<D>(c);
-  const bool keyed = !c.key_times.empty();
-  const double tau =
-      keyed ? key_time_fraction({c.key_times[0], c.key_times[1], c.key_times[2]}) : 0.5;
-  // (A "bound" is refused with key times, so c.bound is the default there.)
-  const Result<BranchSet<D>> all =
-      keyed ? solve_all_uam_at_tau<D>(vs, tau) : solve_all_closed_form<D>(method, vs, c.bound);
-  if (!all && all.failure().reason == Reason::kInvalidInput)
-    throw InputError{all.failure().message};
-  if (!all) return failure_line(c.id, reason_name(all.failure().reason), all.failure().message);
-  const double t0 = keyed ? c.key_times.front() : 0.0;
-  const double span = keyed ? c.key_times.back() - t0 : 1.0;
+// The answer with every real UAM (uam::solve_all): {"id", "exists": true, "motions":
+// [{"frames", "branch", "measure", "default", ("family")}, ...], "complete", "searched"}, the
+// motions in increasing measure; "branch" gives the arccosh index and value at each eigenvalue
+// of G1 or c (none at key times off 1/2).
+std::string all_branches_answer(const EvalRequest& c, bool* exists) {
+  const Result<SolvedBranches> all = solve_all(c.problem);
+  if (!all) return failure_answer(c.id, all.failure());
   std::string out = "{\"id\":" + c.id + ",\"exists\":true,\"motions\":[";
   for (std::size_t i = 0; i < all->motions.size(); ++i) {
-    const BranchMotion<D>& b = all->motions[i];
+    const SolvedBranch& b = all->motions[i];
     out += i ? ",{\"frames\":" : "{\"frames\":";
-    out = append_frames(std::move(out), c.times,
-                        [&](double t) { return b.motion.vertices(keyed ? (t - t0) / span : t); });
+    if (auto f = append_frames(&out, c.times, b.motion)) return failure_answer(c.id, *f);
     if (!b.index.empty()) {
       out += ",\"branch\":{\"index\":[";
       for (std::size_t j = 0; j < b.index.size(); ++j) {
@@ -227,7 +203,7 @@ std::string all_branches_answer(const EvalCase& c, Method method, bool* exists) 
       out += "],\"eigenvalue\":";
       append_complex_list(out, b.eigenvalue);
       out += ",\"arccosh\":";
-      append_complex_list(out, b.root);
+      append_complex_list(out, b.arccosh);
       out += '}';
     }
     out += ",\"measure\":";
@@ -238,67 +214,9 @@ std::string all_branches_answer(const EvalCase& c, Method method, bool* exists) 
              ",\"description\":" + json(b.family).dump() + "}";
     out += '}';
   }
-  out += std::string("],\"complete\":") + (all->complete ? "true" : "false") + ",\"searched\":" +
-         json(all->searched).dump(-1, ' ', false, json::error_handler_t::replace) + "}";
+  out += std::string("],\"complete\":") + (all->complete ? "true" : "false") +
+         ",\"searched\":" + dump_text(all->searched) + "}";
   *exists = true;
-  return out;
-}
-
-// The answer of uam-spline (solver/uam_spline.hpp) at its key times (default: uniform over
-// [0, 1]); its end pieces extend it to any t.
-template <int D>
-std::string spline_answer(const std::string& id, const std::vector<Vertices<D>>& vs,
-                          const std::vector<double>& key_times, const std::vector<double>& times,
-                          bool* exists) {
-  const Result<UamSpline<D>> spline = solve_uam_spline<D>(vs, key_times);
-  if (!spline && spline.failure().reason == Reason::kInvalidInput)
-    throw InputError{spline.failure().message};
-  if (!spline)
-    return failure_line(id, reason_name(spline.failure().reason), spline.failure().message);
-  std::string out = motion_line(id, times, [&](double t) { return spline->vertices(t); });
-  *exists = true;
-  return out;
-}
-
-// The answer of a comparison motion (comparison/catalog.hpp), defined on t in [0, 1].
-template <int D>
-std::string comparison_answer(const std::string& id, const std::string& name,
-                              const std::vector<Vertices<D>>& vs, const std::vector<double>& times,
-                              bool* exists) {
-  for (std::size_t i = 0; i < times.size(); ++i)
-    if (!(times[i] >= 0.0 && times[i] <= 1.0))
-      throw InputError{"times[" + std::to_string(i) + "]: the comparison motion " + name +
-                       " is defined on [0, 1] only"};
-  const auto motion = make_motion<D>(name, vs);
-  if (!motion && motion.failure().reason == Reason::kInvalidInput)
-    throw InputError{motion.failure().message};
-  if (!motion)
-    return failure_line(id, reason_name(motion.failure().reason), motion.failure().message);
-  // bisam's inner SAM is checked at sample times only (comparison/sam_splines.hpp): a time
-  // between them where it does not exist gives no real pose.
-  for (double t : times)
-    if (!(*motion)->pose(t).allFinite()) {
-      std::ostringstream msg;
-      msg.precision(17);
-      msg << name << " has no real pose at t = " << t
-          << " (an inner SAM of its construction does not exist there)";
-      return failure_line(id, "no-real-solution", msg.str());
-    }
-  std::string out =
-      motion_line(id, times, [&](double t) { return vertices_of<D>((*motion)->pose(t)); });
-  *exists = true;
-  return out;
-}
-
-// The same answer through the general matrix-function path (reference/matfun.hpp), any D.
-std::string general_answer(const std::string& id, Method method,
-                           const std::vector<Eigen::MatrixXd>& vs, const std::vector<double>& times,
-                           bool* exists) {
-  const auto motion = reference::matfun_solve(method, vs);
-  if (!motion)
-    return failure_line(id, reason_name(motion.failure().reason), motion.failure().message);
-  std::string out = motion_line(id, times, [&](double t) { return motion->vertices(t); });
-  *exists = true;  // only once every frame is in range
   return out;
 }
 
@@ -308,7 +226,7 @@ namespace {
 
 // The case of any line, read by nlohmann::json, or the InputError that words what is wrong with
 // it, checked in the order the contract documents; *id is set as soon as the line gives one.
-EvalCase read_json_case(const std::string& line, std::string* id) {
+EvalRequest read_json_case(const std::string& line, std::string* id) {
   if (line.size() > kMaxLineBytes) throw InputError{too_long(line.size())};
   if (line.find('\0') != std::string::npos)
     throw InputError{"the line contains a NUL byte at offset " + std::to_string(line.find('\0'))};
@@ -324,31 +242,33 @@ EvalCase read_json_case(const std::string& line, std::string* id) {
     throw InputError{std::string("a number is out of the range of double: ") + e.what()};
   }
   if (!in.is_object()) throw InputError{"the line is not a JSON object"};
-  EvalCase c;
+  EvalRequest c;
+  Problem& p = c.problem;
   if (in.contains("id")) *id = c.id = in["id"].dump(-1, ' ', false, json::error_handler_t::replace);
   if (!in.contains("method") || !in["method"].is_string())
     throw InputError{"field \"method\" is missing or not a string"};
-  const Result<const MotionKind*> named = kind_named(in["method"].get<std::string>());
-  if (!named) throw InputError{named.failure().message};
-  c.kind = *named;
+  p.method = in["method"].get<std::string>();
+  if (auto f = check_method(p.method, Solver::kClosedForm)) throw InputError{f->message};
+  const MethodInfo& method = *find_method(p.method);
   if (in.contains("solver")) {  // "closed-form" (the default) or "matfun"
-    if (!in["solver"].is_string() || (in["solver"] != "closed-form" && in["solver"] != "matfun"))
-      throw InputError{"field \"solver\" must be \"closed-form\" or \"matfun\""};
-    c.general = in["solver"] == "matfun";
-    if (c.general && !c.kind->closed_form)
-      throw InputError{"the matfun solver takes sam, uam-rest and uam-mid only"};
+    const std::optional<Solver> solver =
+        in["solver"].is_string() ? parse_solver(in["solver"].get<std::string>()) : std::nullopt;
+    if (!solver) throw InputError{"field \"solver\" must be \"closed-form\" or \"matfun\""};
+    p.solver = *solver;
+    if (auto f = check_method(p.method, p.solver)) throw InputError{f->message};
   }
+  const bool general = p.solver == Solver::kMatfun;
   if (!in.contains("poses") || !in["poses"].is_array())
     throw InputError{"field \"poses\" is missing or not a list"};
   const json& poses = in["poses"];
   if (poses.size() > kMaxPoses)
     throw InputError{"field \"poses\" has " + std::to_string(poses.size()) +
                      " poses, more than the " + std::to_string(kMaxPoses) + " a line may have"};
-  if (auto fail = wrong_pose_count(*c.kind, poses.size())) throw InputError{fail->message};
-  c.dimension = pose_dimension(poses[0], "pose 0", c.general);
-  for (std::size_t p = 1; p < poses.size(); ++p)
-    if (pose_dimension(poses[p], "pose " + std::to_string(p), c.general) != c.dimension)
-      throw InputError{"pose " + std::to_string(p) + " is not " + std::to_string(c.dimension) +
+  if (auto fail = check_pose_count(method, poses.size())) throw InputError{fail->message};
+  const int dimension = pose_dimension(poses[0], "pose 0", general);
+  for (std::size_t k = 1; k < poses.size(); ++k)
+    if (pose_dimension(poses[k], "pose " + std::to_string(k), general) != dimension)
+      throw InputError{"pose " + std::to_string(k) + " is not " + std::to_string(dimension) +
                        "D like pose 0 (mixed dimensions)"};
   if (!in.contains("times") || !in["times"].is_array())
     throw InputError{"field \"times\" is missing or not a list"};
@@ -357,88 +277,42 @@ EvalCase read_json_case(const std::string& line, std::string* id) {
                      " times, more than the " + std::to_string(kMaxTimes) + " a line may have"};
   for (std::size_t i = 0; i < in["times"].size(); ++i)
     c.times.push_back(finite_number(in["times"][i], "times[" + std::to_string(i) + "]"));
-  for (std::size_t p = 0; p < poses.size(); ++p)
-    c.poses.push_back(read_pose(poses[p], c.dimension, "pose " + std::to_string(p)));
-  if (in.contains("key_times")) {  // one increasing time per pose (solver/key_times.hpp)
+  for (std::size_t k = 0; k < poses.size(); ++k)
+    p.poses.push_back(read_pose(poses[k], dimension, "pose " + std::to_string(k)));
+  if (in.contains("key_times")) {  // one increasing time per pose (docs/math.md, "Key times")
     const json& keys = in["key_times"];
-    const bool spline = c.kind->name == "uam-spline";
-    if (c.kind->name != "uam-mid" && !spline)
+    if (!method.takes_key_times)
       throw InputError{"field \"key_times\" is taken by uam-mid and uam-spline only"};
-    if (c.general) throw InputError{"the matfun solver takes no \"key_times\""};
+    if (general) throw InputError{"the matfun solver takes no \"key_times\""};
     if (!keys.is_array()) throw InputError{"field \"key_times\" is not a list"};
-    if (keys.size() != poses.size())
-      throw InputError{"field \"key_times\" has " + std::to_string(keys.size()) +
-                       " times; it takes one per pose (" + std::to_string(poses.size()) + ")"};
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-      c.key_times.push_back(finite_number(keys[i], "key_times[" + std::to_string(i) + "]"));
-      if (i > 0 && !(c.key_times[i] > c.key_times[i - 1])) {
-        std::ostringstream msg;
-        msg.precision(17);
-        msg << "field \"key_times\" must increase: key_times[" << i << "] = " << c.key_times[i]
-            << " is not above key_times[" << i - 1 << "] = " << c.key_times[i - 1];
-        throw InputError{msg.str()};
-      }
-    }
-    if (!std::isfinite(c.key_times.back() - c.key_times.front()))
-      throw InputError{"field \"key_times\" spans more than double range"};
-    for (std::size_t i = 1; i + 1 < keys.size(); ++i) {
-      // Each inner time must stay apart from its neighbours in the times each piece runs on.
-      const double before = (c.key_times[i] - c.key_times[i - 1]),
-                   after = (c.key_times[i + 1] - c.key_times[i]);
-      const double fraction = before / (before + after);
-      if (!(fraction > 0.0 && fraction < 1.0))
-        throw InputError{"field \"key_times\": key_times[" + std::to_string(i) +
-                         "] rounds onto a neighbour"};
-    }
-    if (!spline) {
-      const double tau = key_time_fraction({c.key_times[0], c.key_times[1], c.key_times[2]});
-      if (!(tau > 0.0 && tau < 1.0))
-        throw InputError{"field \"key_times\": its middle time rounds onto an end"};
-    }
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      p.key_times.push_back(finite_number(keys[i], "key_times[" + std::to_string(i) + "]"));
+    if (auto f = check_key_times(method, p.solver, p.key_times, poses.size()))
+      throw InputError{f->message};
   }
-  c.bound = thresholds::kBranchBound;
-  if (in.contains("branches")) {  // "all" (solver/branches.hpp) or "default"
+  if (in.contains("branches")) {  // "all" (uam::solve_all) or "default"
     if (!in["branches"].is_string() || (in["branches"] != "all" && in["branches"] != "default"))
       throw InputError{"field \"branches\" must be \"all\" or \"default\""};
     c.all_branches = in["branches"] == "all";
-    if (c.all_branches && c.kind->name != "uam-rest" && c.kind->name != "uam-mid")
-      throw InputError{"\"branches\": \"all\" is taken by uam-rest and uam-mid only"};
-    if (c.all_branches && c.general) throw InputError{"the matfun solver takes no \"branches\""};
   }
   if (in.contains("bound")) {  // |Im arccosh| <= pi + bound (with "branches": "all")
     if (!c.all_branches)
       throw InputError{"field \"bound\" is taken with \"branches\": \"all\" only"};
-    if (!c.key_times.empty())
+    if (!p.key_times.empty())
       throw InputError{
           "field \"bound\" is not taken with \"key_times\" (the default bound is used)"};
-    c.bound = finite_number(in["bound"], "bound");
-    if (!(c.bound >= 0.0 && c.bound <= thresholds::kMaxBranchBound))
-      throw InputError{
-          "field \"bound\" must lie in [0, 16 pi] (radians beyond the principal "
-          "strip |Im arccosh| <= pi)"};
+    p.bound = finite_number(in["bound"], "bound");
   }
+  if (c.all_branches)
+    if (auto f = check_branch_options(method, p.solver, !p.key_times.empty(), p.bound))
+      throw InputError{f->message};
   return c;
 }
 
-// The answer to a case, whichever reader made it; throws InputError for what the solve finds
+// The answer to a request, whichever reader made it; throws InputError for what the solve finds
 // out of range.
-std::string answer_case(const EvalCase& c, bool* exists) {
-  const std::string& name = c.kind->name;
-  if (name == "uam-spline")
-    return c.dimension == 2
-               ? spline_answer<2>(c.id, fixed_poses<2>(c), c.key_times, c.times, exists)
-               : spline_answer<3>(c.id, fixed_poses<3>(c), c.key_times, c.times, exists);
-  if (!c.kind->closed_form)
-    return c.dimension == 2 ? comparison_answer<2>(c.id, name, fixed_poses<2>(c), c.times, exists)
-                            : comparison_answer<3>(c.id, name, fixed_poses<3>(c), c.times, exists);
-  const Method method = *parse_method(name);  // a closed-form kind is a method name
-  if (c.general) return general_answer(c.id, method, c.poses, c.times, exists);
-  if (c.all_branches)
-    return c.dimension == 2 ? all_branches_answer<2>(c, method, exists)
-                            : all_branches_answer<3>(c, method, exists);
-  return c.dimension == 2
-             ? answer<2>(c.id, method, fixed_poses<2>(c), c.key_times, c.times, exists)
-             : answer<3>(c.id, method, fixed_poses<3>(c), c.key_times, c.times, exists);
+std::string answer_request(const EvalRequest& c, bool* exists) {
+  return c.all_branches ? all_branches_answer(c, exists) : motion_answer(c, exists);
 }
 
 // The answer to a line: through the plain-line reader when `plain_first` and the line is plain,
@@ -448,11 +322,11 @@ std::string answer_line(const std::string& line, bool plain_first, bool* invalid
   *exists = false;
   std::string id = "null";
   try {
-    std::optional<EvalCase> plain;
+    std::optional<EvalRequest> plain;
     if (plain_first) plain = read_plain_case(line);
-    const EvalCase c = plain ? std::move(*plain) : read_json_case(line, &id);
+    const EvalRequest c = plain ? std::move(*plain) : read_json_case(line, &id);
     id = c.id;
-    return answer_case(c, exists);
+    return answer_request(c, exists);
   } catch (const InputError& e) {
     *invalid = true;
     return failure_line(id, "invalid-input", e.message);
@@ -468,8 +342,8 @@ std::string answer_line(const std::string& line, bool plain_first, bool* invalid
 
 }  // namespace
 
-std::optional<EvalCase> read_eval_case(const std::string& line, std::string* id,
-                                       std::string* error) {
+std::optional<EvalRequest> read_eval_request(const std::string& line, std::string* id,
+                                             std::string* error) {
   *id = "null";
   try {
     return read_json_case(line, id);

@@ -1,0 +1,108 @@
+// The evaluators behind uam::SolvedMotion (include/uam/engine.hpp): one for every motion in 2D
+// and 3D (any motion behind comparison/any_motion.hpp's interface, on fixed-size matrices) and
+// one for the matrix-function path in any dimension (reference/matfun.hpp).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <uam/engine.hpp>
+#include <vector>
+
+#include "comparison/any_motion.hpp"
+#include "reference/matfun.hpp"
+
+namespace uam::detail {
+
+class MotionModel {
+ public:
+  explicit MotionModel(Problem problem) : problem_(std::move(problem)) {}
+  virtual ~MotionModel() = default;
+
+  const Problem& problem() const { return problem_; }
+  int dimension() const { return static_cast<int>(problem_.poses.front().rows()); }
+  virtual bool unit_interval() const = 0;
+  virtual std::vector<double> knots() const = 0;
+  virtual Eigen::MatrixXd frame(double t) const = 0;
+  virtual void vertices(double t, double* out) const = 0;
+  virtual Failure undefined_at(double t) const = 0;
+  virtual bool has_analytic_derivatives() const = 0;
+  virtual std::optional<FrameState> state(double t) const = 0;
+
+  std::optional<Eigen::MatrixXd> k, v;  // local acceleration and initial velocity, if any
+
+ private:
+  Problem problem_;
+};
+
+/// A motion in 2D or 3D behind the experiments' interface.
+template <int D>
+class FixedModel final : public MotionModel {
+ public:
+  FixedModel(Problem problem, std::shared_ptr<const AnyMotion<D>> motion, bool unit_interval)
+      : MotionModel(std::move(problem)), motion_(std::move(motion)), unit_(unit_interval) {}
+
+  const AnyMotion<D>& motion() const { return *motion_; }
+
+  bool unit_interval() const override { return unit_; }
+  std::vector<double> knots() const override { return motion_->knots(); }
+  Eigen::MatrixXd frame(double t) const override { return motion_->pose(t); }
+  void vertices(double t, double* out) const override {
+    Eigen::Map<Vertices<D>> target(out);
+    target = vertices_of<D>(motion_->pose(t));
+  }
+  Failure undefined_at(double t) const override;
+  bool has_analytic_derivatives() const override {
+    return motion_->analytic_state(0.0).has_value();
+  }
+  std::optional<FrameState> state(double t) const override;
+
+ private:
+  std::shared_ptr<const AnyMotion<D>> motion_;
+  bool unit_;
+};
+
+/// A closed-form motion in normalised time s = (t - t0) / span (uam-mid at key times t0, t1,
+/// t0 + span: solver/key_times.hpp), read in the key times' own clock.
+template <int D>
+class KeyTimedClosedForm final : public AnyMotion<D> {
+ public:
+  KeyTimedClosedForm(ClosedFormMotion<D> motion, double t0, double span)
+      : motion_(std::move(motion)), t0_(t0), span_(span) {}
+  std::string name() const override { return "uam-mid"; }
+  std::vector<double> knots() const override { return {t0_, t0_ + span_}; }
+  Hom<D> piece_pose(int, double t) const override { return motion_.pose((t - t0_) / span_); }
+  std::optional<MotionState<D>> analytic_state(double t) const override {
+    MotionState<D> s = motion_.state((t - t0_) / span_);
+    s.velocity /= span_;
+    s.acceleration /= span_ * span_;
+    return s;
+  }
+  const ClosedFormMotion<D>& motion() const { return motion_; }
+  double span() const { return span_; }
+
+ private:
+  ClosedFormMotion<D> motion_;
+  double t0_, span_;
+};
+
+/// The general path in any dimension (no analytic derivatives).
+class MatfunModel final : public MotionModel {
+ public:
+  MatfunModel(Problem problem, reference::MatfunMotion motion);
+
+  bool unit_interval() const override { return false; }
+  std::vector<double> knots() const override { return {0.0, 1.0}; }
+  Eigen::MatrixXd frame(double t) const override { return motion_.f0 * motion_.relative_pose(t); }
+  void vertices(double t, double* out) const override;
+  Failure undefined_at(double t) const override;
+  bool has_analytic_derivatives() const override { return false; }
+  std::optional<FrameState> state(double) const override { return std::nullopt; }
+
+ private:
+  reference::MatfunMotion motion_;
+};
+
+/// The message of a pose beyond double range at t (invalid-input).
+Failure beyond_range_at(double t);
+
+}  // namespace uam::detail

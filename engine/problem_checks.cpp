@@ -1,0 +1,144 @@
+// The method catalog and the checks of a Problem (include/uam/engine.hpp), worded as `uam eval`
+// words its invalid-input answers (docs/eval.md).
+#include <cmath>
+#include <sstream>
+#include <uam/engine.hpp>
+
+#include "comparison/catalog.hpp"
+#include "solver/key_times.hpp"
+#include "solver/thresholds.hpp"
+
+namespace uam {
+
+static_assert(kDefaultBranchBound == thresholds::kBranchBound);
+static_assert(kLargestBranchBound == thresholds::kMaxBranchBound);
+
+const char* solver_name(Solver s) { return s == Solver::kMatfun ? "matfun" : "closed-form"; }
+
+std::optional<Solver> parse_solver(std::string_view name) {
+  if (name == "closed-form") return Solver::kClosedForm;
+  if (name == "matfun") return Solver::kMatfun;
+  return std::nullopt;
+}
+
+const std::vector<MethodInfo>& methods() {
+  static const std::vector<MethodInfo> all = [] {
+    std::vector<MethodInfo> out;
+    for (const MotionKind& k : motion_kinds()) {
+      const bool spline = k.name == "uam-spline";
+      const bool branches = k.name == "uam-rest" || k.name == "uam-mid";
+      out.push_back(MethodInfo{k.name, k.min_poses, k.max_poses, k.closed_form,
+                               k.name == "uam-mid" || spline, branches, !k.closed_form && !spline,
+                               k.summary});
+    }
+    return out;
+  }();
+  return all;
+}
+
+const MethodInfo* find_method(std::string_view name) {
+  for (const MethodInfo& m : methods())
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+std::optional<Failure> check_method(std::string_view method, Solver solver) {
+  const MethodInfo* info = find_method(method);
+  if (!info) return kind_named(std::string(method)).failure();
+  if (solver == Solver::kMatfun && !info->closed_form)
+    return Failure{Reason::kInvalidInput, "the matfun solver takes sam, uam-rest and uam-mid only"};
+  return std::nullopt;
+}
+
+std::optional<Failure> check_pose_count(const MethodInfo& method, std::size_t count) {
+  return wrong_pose_count(*find_motion_kind(method.name), count);
+}
+
+std::optional<Failure> check_key_times(const MethodInfo& method, Solver solver,
+                                       std::span<const double> key_times, std::size_t poses) {
+  const auto invalid = [](std::string m) { return Failure{Reason::kInvalidInput, std::move(m)}; };
+  if (!method.takes_key_times)
+    return invalid("field \"key_times\" is taken by uam-mid and uam-spline only");
+  if (solver == Solver::kMatfun) return invalid("the matfun solver takes no \"key_times\"");
+  if (key_times.size() != poses)
+    return invalid("field \"key_times\" has " + std::to_string(key_times.size()) +
+                   " times; it takes one per pose (" + std::to_string(poses) + ")");
+  for (std::size_t i = 0; i < key_times.size(); ++i) {
+    if (!std::isfinite(key_times[i]))
+      return invalid("key_times[" + std::to_string(i) + "] is not finite");
+    if (i > 0 && !(key_times[i] > key_times[i - 1])) {
+      std::ostringstream msg;
+      msg.precision(17);
+      msg << "field \"key_times\" must increase: key_times[" << i << "] = " << key_times[i]
+          << " is not above key_times[" << i - 1 << "] = " << key_times[i - 1];
+      return invalid(msg.str());
+    }
+  }
+  if (!std::isfinite(key_times.back() - key_times.front()))
+    return invalid("field \"key_times\" spans more than double range");
+  for (std::size_t i = 1; i + 1 < key_times.size(); ++i) {
+    // Each inner time must stay apart from its neighbours in the times each piece runs on.
+    const double before = key_times[i] - key_times[i - 1], after = key_times[i + 1] - key_times[i];
+    const double fraction = before / (before + after);
+    if (!(fraction > 0.0 && fraction < 1.0))
+      return invalid("field \"key_times\": key_times[" + std::to_string(i) +
+                     "] rounds onto a neighbour");
+  }
+  if (method.name == "uam-mid") {
+    const double tau = key_time_fraction({key_times[0], key_times[1], key_times[2]});
+    if (!(tau > 0.0 && tau < 1.0))
+      return invalid("field \"key_times\": its middle time rounds onto an end");
+  }
+  return std::nullopt;
+}
+
+std::optional<Failure> check_branch_options(const MethodInfo& method, Solver solver, bool key_times,
+                                            double bound) {
+  const auto invalid = [](std::string m) { return Failure{Reason::kInvalidInput, std::move(m)}; };
+  if (!method.takes_branches)
+    return invalid("\"branches\": \"all\" is taken by uam-rest and uam-mid only");
+  if (solver == Solver::kMatfun) return invalid("the matfun solver takes no \"branches\"");
+  if (bound != kDefaultBranchBound && key_times)
+    return invalid("field \"bound\" is not taken with \"key_times\" (the default bound is used)");
+  if (!(bound >= 0.0 && bound <= kLargestBranchBound))
+    return invalid(
+        "field \"bound\" must lie in [0, 16 pi] (radians beyond the principal strip "
+        "|Im arccosh| <= pi)");
+  return std::nullopt;
+}
+
+std::optional<Failure> check_problem(const Problem& p) {
+  const auto invalid = [](std::string m) { return Failure{Reason::kInvalidInput, std::move(m)}; };
+  if (auto f = check_method(p.method, p.solver)) return f;
+  const MethodInfo& method = *find_method(p.method);
+  if (auto f = check_pose_count(method, p.poses.size())) return f;
+  const Eigen::Index d = p.poses.front().rows();
+  for (std::size_t i = 0; i < p.poses.size(); ++i) {
+    const Eigen::MatrixXd& pose = p.poses[i];
+    if (pose.rows() != d || pose.cols() != d + 1)
+      return invalid("pose " + std::to_string(i) + " is " + std::to_string(pose.rows()) + " x " +
+                     std::to_string(pose.cols()) +
+                     "; every pose is D x (D+1) like pose 0 (D = " + std::to_string(d) + ")");
+  }
+  if (p.solver == Solver::kClosedForm && d != 2 && d != 3)
+    return invalid("the closed-form solver takes 2D or 3D poses; the matfun solver takes 1 to " +
+                   std::to_string(kMaxMatfunDimension) + " dimensions");
+  if (d < 1 || d > kMaxMatfunDimension)
+    return invalid("the matfun solver takes 1 to " + std::to_string(kMaxMatfunDimension) +
+                   " dimensions, not " + std::to_string(d));
+  for (std::size_t i = 0; i < p.poses.size(); ++i)
+    for (Eigen::Index c = 0; c <= d; ++c)
+      for (Eigen::Index k = 0; k < d; ++k)
+        if (!std::isfinite(p.poses[i](k, c)))
+          return invalid("pose " + std::to_string(i) + " point " + std::to_string(c) +
+                         " coordinate " + std::to_string(k) + " is not finite");
+  if (p.key_times.empty()) return std::nullopt;
+  return check_key_times(method, p.solver, p.key_times, p.poses.size());
+}
+
+std::optional<Failure> check_branch_problem(const Problem& p) {
+  if (auto f = check_problem(p)) return f;
+  return check_branch_options(*find_method(p.method), p.solver, !p.key_times.empty(), p.bound);
+}
+
+}  // namespace uam

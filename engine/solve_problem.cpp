@@ -1,0 +1,102 @@
+// uam::solve(Problem) and uam::solve_all(Problem) (include/uam/engine.hpp): the one dispatch
+// from a method's name to the solver that builds it.
+#include <uam/engine.hpp>
+
+#include "comparison/catalog.hpp"
+#include "engine/motion_model.hpp"
+#include "solver/branches.hpp"
+#include "solver/key_times.hpp"
+#include "solver/solve.hpp"
+#include "solver/uam_spline.hpp"
+
+namespace uam {
+namespace {
+
+template <int D>
+std::vector<Vertices<D>> fixed_poses(const Problem& p) {
+  return std::vector<Vertices<D>>(p.poses.begin(), p.poses.end());
+}
+
+// A closed-form motion in the problem's time: at key times (t0, t1, t2), uam-mid in normalised
+// time s = (t - t0) / (t2 - t0), so that K and V scale by 1 / span^2 and 1 / span.
+template <int D>
+SolvedMotion closed_form_motion(const Problem& p, ClosedFormMotion<D> motion) {
+  std::shared_ptr<const AnyMotion<D>> any;
+  Eigen::MatrixXd k = motion.local_acceleration(), v = motion.initial_velocity();
+  if (p.key_times.empty()) {
+    any = std::make_shared<NamedClosedForm<D>>(p.method, std::move(motion));
+  } else {
+    const double t0 = p.key_times.front(), span = p.key_times.back() - t0;
+    k /= span * span;
+    v /= span;
+    any = std::make_shared<detail::KeyTimedClosedForm<D>>(std::move(motion), t0, span);
+  }
+  auto model = std::make_shared<detail::FixedModel<D>>(p, std::move(any), false);
+  model->k = std::move(k);
+  model->v = std::move(v);
+  return SolvedMotion(std::move(model));
+}
+
+template <int D>
+Result<SolvedMotion> solve_fixed(const Problem& p) {
+  const std::vector<Vertices<D>> vs = fixed_poses<D>(p);
+  if (p.method == "uam-spline") {
+    Result<UamSpline<D>> spline = solve_uam_spline<D>(vs, p.key_times);
+    if (!spline) return spline.failure();
+    return SolvedMotion(std::make_shared<detail::FixedModel<D>>(
+        p, std::make_shared<NamedUamSpline<D>>(std::move(spline.value())), false));
+  }
+  if (const std::optional<Method> method = parse_method(p.method)) {
+    Result<ClosedFormMotion<D>> motion =
+        p.key_times.empty()
+            ? solve_closed_form<D>(*method, vs)
+            : solve_uam_at_tau<D>(
+                  vs, key_time_fraction({p.key_times[0], p.key_times[1], p.key_times[2]}));
+    if (!motion) return motion.failure();
+    return closed_form_motion<D>(p, std::move(motion.value()));
+  }
+  auto made = make_motion<D>(p.method, vs);
+  if (!made) return made.failure();
+  return SolvedMotion(std::make_shared<detail::FixedModel<D>>(p, std::move(made.value()), true));
+}
+
+template <int D>
+Result<SolvedBranches> solve_all_fixed(const Problem& p) {
+  const std::vector<Vertices<D>> vs = fixed_poses<D>(p);
+  const Method method = *parse_method(p.method);
+  Result<BranchSet<D>> all =
+      p.key_times.empty()
+          ? solve_all_closed_form<D>(method, vs, p.bound)
+          : solve_all_uam_at_tau<D>(
+                vs, key_time_fraction({p.key_times[0], p.key_times[1], p.key_times[2]}));
+  if (!all) return all.failure();
+  SolvedBranches out;
+  out.complete = all->complete;
+  out.searched = std::move(all.value().searched);
+  for (BranchMotion<D>& b : all.value().motions)
+    out.motions.push_back(SolvedBranch{
+        closed_form_motion<D>(p, std::move(b.motion)), std::move(b.eigenvalue), std::move(b.root),
+        std::move(b.index), b.measure, b.is_default, b.family_parameters, std::move(b.family)});
+  return out;
+}
+
+}  // namespace
+
+Result<SolvedMotion> solve(const Problem& problem) {
+  if (auto failure = check_problem(problem)) return *failure;
+  if (problem.solver == Solver::kMatfun) {
+    Result<reference::MatfunMotion> motion =
+        reference::matfun_solve(*parse_method(problem.method), problem.poses);
+    if (!motion) return motion.failure();
+    return SolvedMotion(std::make_shared<detail::MatfunModel>(problem, std::move(motion.value())));
+  }
+  return problem.poses.front().rows() == 2 ? solve_fixed<2>(problem) : solve_fixed<3>(problem);
+}
+
+Result<SolvedBranches> solve_all(const Problem& problem) {
+  if (auto failure = check_branch_problem(problem)) return *failure;
+  return problem.poses.front().rows() == 2 ? solve_all_fixed<2>(problem)
+                                           : solve_all_fixed<3>(problem);
+}
+
+}  // namespace uam

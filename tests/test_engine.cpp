@@ -1,0 +1,275 @@
+// The engine (include/uam/engine.hpp, measures.hpp) through the public headers alone, as a
+// user's program sees it: every method from world-coordinate poses in general position, checked
+// without an oracle (the poses are met at their key times, F'' by differences of F), and equal
+// to the fixed-size API where both give the motion.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <random>
+#include <uam/engine.hpp>
+#include <uam/measures.hpp>
+
+namespace uam {
+namespace {
+
+// A random simplex moved by random affine maps x -> M x + b (M = I + spread * noise): general
+// position in world coordinates, no preferred frame.
+std::vector<Eigen::MatrixXd> random_poses(std::mt19937_64& rng, int d, int count) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  const auto noise = [&](int r, int c) {
+    Eigen::MatrixXd m(r, c);
+    for (int i = 0; i < r; ++i)
+      for (int j = 0; j < c; ++j) m(i, j) = n(rng);
+    return m;
+  };
+  Eigen::MatrixXd p0 = Eigen::MatrixXd::Zero(d, d + 1);
+  p0.rightCols(d) = Eigen::MatrixXd::Identity(d, d);
+  p0 += 0.3 * noise(d, d + 1);
+  p0.colwise() += noise(d, 1).col(0);
+  std::vector<Eigen::MatrixXd> poses = {p0};
+  for (int k = 1; k < count; ++k) {
+    const Eigen::MatrixXd m = Eigen::MatrixXd::Identity(d, d) + 0.5 * noise(d, d);
+    Eigen::MatrixXd p = m * p0;
+    p.colwise() += noise(d, 1).col(0);
+    poses.push_back(p);
+  }
+  return poses;
+}
+
+// The times at which a problem's motion meets its poses.
+std::vector<double> pose_times(const Problem& p) {
+  if (!p.key_times.empty()) return p.key_times;
+  std::vector<double> t;
+  const auto n = static_cast<double>(p.poses.size());
+  for (std::size_t i = 0; i < p.poses.size(); ++i) t.push_back(static_cast<double>(i) / (n - 1));
+  return t;
+}
+
+double scale_of(const std::vector<Eigen::MatrixXd>& poses) {
+  double s = 0.0;
+  for (const auto& p : poses) s = std::max(s, p.cwiseAbs().maxCoeff());
+  return s;
+}
+
+int poses_for(const MethodInfo& m) {
+  return m.max_poses < 0 ? std::max(m.min_poses, 5) : m.min_poses;
+}
+
+TEST(Engine, EveryMethodMeetsItsPosesInBothDimensions) {
+  std::mt19937_64 rng(20261222);
+  for (const MethodInfo& method : methods()) {
+    int solved = 0;
+    for (int i = 0; i < 24; ++i) {
+      const int d = 2 + i % 2;
+      Problem p{method.name, random_poses(rng, d, poses_for(method))};
+      if (method.takes_key_times && i % 3 == 0) {
+        double t = -1.0 + 0.1 * i;
+        for (std::size_t k = 0; k < p.poses.size(); ++k)
+          p.key_times.push_back(t += 0.3 + 0.05 * static_cast<double>(k));
+      }
+      const Result<SolvedMotion> m = solve(p);
+      if (!m) {
+        EXPECT_NE(m.failure().reason, Reason::kInvalidInput)
+            << method.name << ": " << m.failure().message;
+        continue;
+      }
+      ++solved;
+      EXPECT_EQ(m->method(), method.name);
+      EXPECT_EQ(m->dimension(), d);
+      const std::vector<double> times = pose_times(p);
+      for (std::size_t k = 0; k < times.size(); ++k)
+        EXPECT_LE((m->vertices(times[k]) - p.poses[k]).cwiseAbs().maxCoeff(),
+                  1e-9 * scale_of(p.poses))
+            << method.name << " pose " << k;
+      EXPECT_EQ(m->t_min() == 0.0 && m->t_max() == 1.0, method.unit_interval) << method.name;
+      EXPECT_EQ(m->local_acceleration().has_value(), method.closed_form) << method.name;
+    }
+    EXPECT_GE(solved, 6) << method.name;
+  }
+}
+
+TEST(Engine, ClosedFormsEqualTheFixedSizeApiBitForBit) {
+  std::mt19937_64 rng(7);
+  int compared = 0;
+  for (Method method : {Method::kSam, Method::kUamRest, Method::kUamMid}) {
+    for (int i = 0; i < 30; ++i) {
+      const std::vector<Eigen::MatrixXd> poses = random_poses(rng, 3, pose_count(method));
+      const Result<SolvedMotion> any = solve(Problem{method_name(method), poses});
+      const Result<Motion<3>> fixed =
+          solve<3>(method, std::vector<Vertices<3>>(poses.begin(), poses.end()));
+      ASSERT_EQ(any.ok(), fixed.ok());
+      if (!fixed) {
+        EXPECT_EQ(any.failure().message, fixed.failure().message);
+        continue;
+      }
+      ++compared;
+      for (double t : {-0.4, 0.0, 0.37, 0.5, 1.0, 1.6}) {
+        EXPECT_EQ(any->vertices(t), Eigen::MatrixXd(fixed->vertices(t)));
+        EXPECT_EQ(any->frame(t), Eigen::MatrixXd(fixed->frame(t)));
+      }
+      EXPECT_EQ(*any->local_acceleration(), Eigen::MatrixXd(fixed->local_acceleration()));
+      EXPECT_EQ(*any->initial_velocity(), Eigen::MatrixXd(fixed->initial_velocity()));
+    }
+  }
+  EXPECT_GE(compared, 40);
+}
+
+// At key times t0 < t1 < t2 the motion is read in their clock: F'' = F K with K in that clock
+// (A'' = A K by central differences of the frames), and the poses are met at t0, t1, t2.
+TEST(Engine, KeyTimedUamMidHasItsAccelerationInTheKeyTimesClock) {
+  std::mt19937_64 rng(11);
+  int checked = 0;
+  for (int i = 0; i < 20; ++i) {
+    Problem p{"uam-mid", random_poses(rng, 2 + i % 2, 3), {2.0, 2.0 + 0.4 + 0.05 * i, 5.5}};
+    const Result<SolvedMotion> m = solve(p);
+    if (!m) continue;
+    ++checked;
+    const Eigen::MatrixXd& k = *m->local_acceleration();
+    for (double t : {1.5, 3.1, 5.0}) {
+      const double h = 1e-3;
+      const Eigen::MatrixXd second =
+          (m->frame(t + h) - 2.0 * m->frame(t) + m->frame(t - h)) / (h * h);
+      const Eigen::MatrixXd predicted = m->frame(t) * k;
+      EXPECT_LE((second - predicted).cwiseAbs().maxCoeff(),
+                1e-4 * (1.0 + predicted.cwiseAbs().maxCoeff()));
+      const std::optional<FrameState> s = m->state(t);
+      ASSERT_TRUE(s.has_value());
+      EXPECT_LE((s->acceleration - predicted).cwiseAbs().maxCoeff(),
+                1e-9 * (1.0 + predicted.cwiseAbs().maxCoeff()));
+    }
+  }
+  EXPECT_GE(checked, 10);
+}
+
+TEST(Engine, InvalidProblemsFailWithTheWordsOfUamEval) {
+  std::mt19937_64 rng(3);
+  const auto two = random_poses(rng, 2, 2), three = random_poses(rng, 2, 3);
+  const auto message = [](const Problem& p) {
+    const Result<SolvedMotion> m = solve(p);
+    EXPECT_FALSE(m.ok());
+    EXPECT_EQ(m.failure().reason, Reason::kInvalidInput);
+    return m.failure().message;
+  };
+  EXPECT_NE(message({"spline", two}).find("unknown method \"spline\""), std::string::npos);
+  EXPECT_EQ(message({"uam-mid", two}), "method uam-mid takes 3 poses, got 2");
+  EXPECT_EQ(message({"sam", two, {0, 1}}),
+            "field \"key_times\" is taken by uam-mid and uam-spline only");
+  EXPECT_EQ(message({"uam-mid", three, {0, 0, 1}}),
+            "field \"key_times\" must increase: key_times[1] = 0 is not above key_times[0] = 0");
+  EXPECT_EQ(message({"polar", two, {}, Solver::kMatfun}),
+            "the matfun solver takes sam, uam-rest and uam-mid only");
+  auto nan = two;
+  nan[1](1, 2) = std::nan("");
+  EXPECT_EQ(message({"sam", nan}), "pose 1 point 2 coordinate 1 is not finite");
+  auto mixed = two;
+  mixed[1] = random_poses(rng, 3, 1)[0];
+  EXPECT_NE(message({"sam", mixed}).find("every pose is D x (D+1) like pose 0"), std::string::npos);
+  EXPECT_EQ(solve_all(Problem{"sam", two}).failure().message,
+            "\"branches\": \"all\" is taken by uam-rest and uam-mid only");
+}
+
+TEST(Engine, ComparisonMotionsAreDefinedOnTheUnitInterval) {
+  std::mt19937_64 rng(5);
+  const Result<SolvedMotion> m = solve(Problem{"polar", random_poses(rng, 2, 2)});
+  ASSERT_TRUE(m.ok());
+  EXPECT_EQ(m->t_min(), 0.0);
+  EXPECT_EQ(m->t_max(), 1.0);
+  EXPECT_FALSE(m->has_analytic_derivatives());
+  // Differenced derivatives still give F'' on the piece: compare with differences of frames.
+  const std::optional<FrameState> s = m->state(0.4);
+  ASSERT_TRUE(s.has_value());
+  const double h = 1e-3;
+  const Eigen::MatrixXd second =
+      (m->frame(0.4 + h) - 2.0 * m->frame(0.4) + m->frame(0.4 - h)) / (h * h);
+  EXPECT_LE((second - s->acceleration).cwiseAbs().maxCoeff(),
+            1e-4 * (1.0 + second.cwiseAbs().maxCoeff()));
+}
+
+TEST(Engine, MatfunSolvesAnyDimensionAndAgreesWithTheClosedForm) {
+  std::mt19937_64 rng(9);
+  int agreed = 0;
+  for (int i = 0; i < 10; ++i) {
+    const auto poses = random_poses(rng, 3, 3);
+    const Result<SolvedMotion> closed = solve(Problem{"uam-mid", poses});
+    const Result<SolvedMotion> general = solve(Problem{"uam-mid", poses, {}, Solver::kMatfun});
+    if (!closed || !general) continue;
+    ++agreed;
+    EXPECT_FALSE(general->state(0.3).has_value());
+    EXPECT_LE((closed->vertices(0.3) - general->vertices(0.3)).cwiseAbs().maxCoeff(),
+              1e-8 * scale_of(poses));
+  }
+  EXPECT_GE(agreed, 5);
+  const auto four = random_poses(rng, 4, 2);
+  const Result<SolvedMotion> m = solve(Problem{"sam", four, {}, Solver::kMatfun});
+  ASSERT_TRUE(m.ok()) << m.failure().message;
+  EXPECT_EQ(m->dimension(), 4);
+  EXPECT_LE((m->vertices(1.0) - four[1]).cwiseAbs().maxCoeff(), 1e-9 * scale_of(four));
+  EXPECT_FALSE(measure(*m).ok());
+}
+
+TEST(Engine, BatchesEqualTheLoopOfSingleSolves) {
+  std::mt19937_64 rng(13);
+  for (const char* method : {"uam-mid", "bisam", "uam-spline"}) {
+    const int count = 40, d = 2, n = 3;
+    std::vector<double> points;
+    for (int i = 0; i < count; ++i)
+      for (const Eigen::MatrixXd& p : random_poses(rng, d, n))
+        points.insert(points.end(), p.data(), p.data() + p.size());
+    points[7] = std::nan("");  // problem 0 has a non-finite coordinate
+    const PoseBatch batch{method, Solver::kClosedForm, {}, d, n, points.data(), count};
+    const std::vector<double> times = {0.0, 0.25, 0.8, 1.0};
+    std::vector<double> out(count * times.size() * d * (d + 1));
+    const std::vector<BatchStatus> status = sample_vertices_each(batch, times, out.data(), 2);
+    const std::vector<Result<SolvedMotion>> solved = solve_each(batch, 2);
+    EXPECT_EQ(status[0], batch_status(Reason::kInvalidInput));
+    int exists = 0;
+    for (int i = 0; i < count; ++i) {
+      Problem p{method, {}};
+      for (int k = 0; k < n; ++k)
+        p.poses.push_back(
+            Eigen::Map<const Eigen::MatrixXd>(points.data() + (i * n + k) * d * (d + 1), d, d + 1));
+      const Result<SolvedMotion> single = solve(p);
+      ASSERT_EQ(single.ok(), solved[i].ok()) << method << " " << i;
+      EXPECT_EQ(single.ok(), status[i] == kBatchExists) << method << " " << i;
+      if (!single) continue;
+      ++exists;
+      for (std::size_t j = 0; j < times.size(); ++j) {
+        const Eigen::MatrixXd v = single->vertices(times[j]);
+        EXPECT_EQ(v, solved[i]->vertices(times[j]));
+        EXPECT_EQ(v, Eigen::Map<const Eigen::MatrixXd>(
+                         out.data() + (i * times.size() + j) * d * (d + 1), d, d + 1));
+      }
+    }
+    EXPECT_GE(exists, 10) << method;
+  }
+}
+
+TEST(Engine, MeasuresOfASamAreSteady) {
+  std::mt19937_64 rng(17);
+  for (int i = 0; i < 10; ++i) {
+    const Result<SolvedMotion> m = solve(Problem{"sam", random_poses(rng, 3, 2)});
+    if (!m) continue;
+    const Result<MotionMeasures> measures = measure(*m, 40);
+    ASSERT_TRUE(measures.ok());
+    EXPECT_TRUE(measures->analytic);
+    EXPECT_LE(measures->unsteadiness_max, 1e-9 * (1.0 + measures->accel_mean_norm));  // W' = 0
+    EXPECT_NE(measures_to_json(*measures).find("\"unsteadiness_max\""), std::string::npos);
+    return;
+  }
+  FAIL() << "no SAM among the random cases";
+}
+
+TEST(Engine, FrameVerticesAreTheTranslationAndTheEdgesAddedToIt) {
+  Eigen::MatrixXd f(3, 3);
+  f << 2, 0, 5,  //
+      1, 3, 7,   //
+      0, 0, 1;
+  Eigen::MatrixXd v(2, 3);
+  v << 5, 7, 5,  //
+      7, 8, 10;
+  EXPECT_EQ(frame_vertices(f), v);
+}
+
+}  // namespace
+}  // namespace uam
