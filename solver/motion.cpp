@@ -98,8 +98,61 @@ Hom<D> ClosedFormMotion<D>::sinhc_part(double t) const {
 }
 
 template <int D>
+void ClosedFormMotion<D>::evaluate_late_times_from(ClosedFormMotion end, double after) {
+  end_ = std::make_shared<const ClosedFormMotion>(std::move(end));
+  end_after_ = after;
+}
+
+template <int D>
+void ClosedFormMotion<D>::evaluate_middle_times_from(ClosedFormMotion middle, double lo,
+                                                     double hi) {
+  middle_ = std::make_shared<const ClosedFormMotion>(std::move(middle));
+  middle_lo_ = lo;
+  middle_hi_ = hi;
+}
+
+template <int D>
+std::optional<Hom<D>> ClosedFormMotion<D>::pose_from(Base base, double t) const {
+  const Hom<D> right = reframe_ ? reframe_->r : Hom<D>::Identity();
+  switch (base) {
+    case Base::kFirst:
+      return pencil_ ? pencil_->pose(t) : to_world(own_pose(t));
+    case Base::kMiddle:
+      if (!middle_) return std::nullopt;
+      return Hom<D>(middle_->pose(t - 0.5) * right);
+    case Base::kLast:
+      if (!end_) return std::nullopt;
+      return Hom<D>(end_->pose(1.0 - t) * right);
+  }
+  return std::nullopt;
+}
+
+template <int D>
+std::optional<MotionState<D>> ClosedFormMotion<D>::nearer_state(double t) const {
+  MotionState<D> s;
+  if (middle_ && t > middle_lo_ && t <= middle_hi_) {
+    s = middle_->state(t - 0.5);
+  } else if (end_ && t > end_after_) {
+    // F(t) = F1 B(1 - t): d/dt = -d/du, d^2/dt^2 = d^2/du^2.
+    s = end_->state(1.0 - t);
+    s.velocity = -s.velocity;
+  } else {
+    return std::nullopt;
+  }
+  // A reframed motion's ends were solved from Fk R^-1 (checked_solve in solve.cpp), whose world
+  // frames are F(t) R^-1.
+  if (reframe_) {
+    s.pose = s.pose * reframe_->r;
+    s.velocity = s.velocity * reframe_->r;
+    s.acceleration = s.acceleration * reframe_->r;
+  }
+  return s;
+}
+
+template <int D>
 MotionState<D> ClosedFormMotion<D>::state(double t) const {
   if (pencil_) return pencil_->state(t);
+  if (auto nearer = nearer_state(t)) return *nearer;
   MotionState<D> s = own_state(t);
   s.pose = to_world(s.pose);
   s.velocity = to_world(s.velocity);
@@ -109,7 +162,15 @@ MotionState<D> ClosedFormMotion<D>::state(double t) const {
 
 template <int D>
 Hom<D> ClosedFormMotion<D>::pose(double t) const {
-  return pencil_ ? pencil_->pose(t) : to_world(own_pose(t));
+  if (pencil_) return pencil_->pose(t);
+  const ClosedFormMotion* nearer = nullptr;
+  double at = t;
+  if (middle_ && t > middle_lo_ && t <= middle_hi_)
+    nearer = middle_.get(), at = t - 0.5;
+  else if (end_ && t > end_after_)
+    nearer = end_.get(), at = 1.0 - t;
+  if (!nearer) return to_world(own_pose(t));
+  return reframe_ ? Hom<D>(nearer->pose(at) * reframe_->r) : nearer->pose(at);
 }
 
 template <int D>

@@ -21,6 +21,7 @@
 // instantiation): every file that evaluates a motion links them instead of instantiating the
 // eigenbasis, divided-difference and pencil paths at -O3 again (docs/building.md).
 #include <array>
+#include <memory>
 #include <optional>
 
 #include "solver/eigen_basis.hpp"
@@ -108,6 +109,22 @@ class ClosedFormMotion {
   MotionState<D> state(double t) const;
   Hom<D> pose(double t) const;
 
+  /// Declares `end`, the same motion solved from the last pose backwards (its frame F1 at u = 0,
+  /// the first pose at u = 1): world frames at t > after are then end's at u = 1 - t, so that
+  /// each pose keeps its own digits (docs/math.md, "Evaluating from the nearer pose"). The
+  /// relative forms A(t) stay those from F0. Not with the pencil, which covers every t.
+  void evaluate_late_times_from(ClosedFormMotion end, double after);
+  /// The same for a motion from the middle pose Fm at s = 0: world frames at lo < t <= hi are
+  /// middle's at s = t - 1/2 (uam-mid).
+  void evaluate_middle_times_from(ClosedFormMotion middle, double lo, double hi);
+  bool evaluates_from_both_ends() const { return end_ != nullptr; }
+  /// Which frame an evaluation starts from: the first pose's, the middle pose's, the last's.
+  enum class Base { kFirst, kMiddle, kLast };
+  /// The world frame at t evaluated from that base whatever the nearer pose (the first: F0 A(t),
+  /// or the pencil), or nothing where the motion has no evaluator from it: the checks of every
+  /// evaluator at every pose (solve.cpp).
+  std::optional<Hom<D>> pose_from(Base base, double t) const;
+
   /// World frames from the pencil (F1, F0) for a nearly flat first pose (pencil_motion.hpp):
   /// pose() and state() then use it; the relative forms keep the divided differences.
   void use_pencil(PencilMotion<D> p) { pencil_ = std::move(p); }
@@ -185,6 +202,12 @@ class ClosedFormMotion {
   std::array<hyperbolic::RatioRoot, D> ratio_root_{};
   std::optional<PencilMotion<D>> pencil_;
   std::optional<Reframe> reframe_;
+  // The reversed motion from the last pose (evaluate_late_times_from) and the motion from the
+  // middle pose (evaluate_middle_times_from), shared by copies, with the times they cover.
+  std::shared_ptr<const ClosedFormMotion> end_, middle_;
+  double end_after_ = 0.5, middle_lo_ = 0.0, middle_hi_ = 0.0;
+  // The world state from end_ or middle_ where they cover t (else nothing).
+  std::optional<MotionState<D>> nearer_state(double t) const;
 };
 
 extern template class ClosedFormMotion<2>;

@@ -263,9 +263,9 @@ Hom<D> right_divided(const Hom<D>& f, const Hom<D>& r0) {
   return out;
 }
 
-// The solve of method m from N frames (N = pose_count(m)).
+// The solve of method m from N frames (N = pose_count(m)), evaluated from the first.
 template <int D, std::size_t N>
-Result<ClosedFormMotion<D>> unchecked_solve(Method m, const std::array<Hom<D>, N>& f) {
+Result<ClosedFormMotion<D>> solve_from_first(Method m, const std::array<Hom<D>, N>& f) {
   if constexpr (N == 3) {
     return uam_mid_of_frames<D>(f);
   } else {
@@ -273,21 +273,114 @@ Result<ClosedFormMotion<D>> unchecked_solve(Method m, const std::array<Hom<D>, N
   }
 }
 
+// The largest |coordinate| of a frame's vertices (its translation o, and o plus each edge).
+template <int D>
+double vertex_scale(const Hom<D>& frame) {
+  const auto o = frame.template topRightCorner<D, 1>();
+  double m = o.cwiseAbs().maxCoeff();
+  for (int k = 0; k < D; ++k)
+    m = std::max(m, (o + frame.template block<D, 1>(0, k)).cwiseAbs().maxCoeff());
+  return m;
+}
+
+// The same motion from its other poses, for the times nearer them (docs/math.md, "Evaluating
+// from the nearer pose"): F(t) = F0 A(t) carries F0's rounding into every frame, so a later
+// pose much smaller than the first (or far from it, relative to its size) would keep only the
+// first's digits. Seen from F1 backwards the SAM and the uam-mid are those of the reversed
+// frames (log G1^-1 = -log G1 on the principal branch; c is symmetric in F0 and F1); the UAM
+// from rest has the same K and, from F1, the velocity -F1^-1 F'(1) = -H A'(1) with H = F1^-1 F0
+// and A'(1) = K S(1) (no cancellation: V = 0). The uam-mid seen from Fm is
+// C(s) + d R'(0) S(s), d = Fm^-1 (F1 - F0) / 2, R'(0) = sqrt K / sinh(sqrt K / 2) (motion.hpp):
+// B(+-1/2) = c +- d. A pose becomes a base only where the first pose is more than
+// kNearerPoseScaleRatio times larger (below that F0 keeps its digits), and not where it is
+// nearly flat (frame condition above kFlatFirstPose): its inverse would amplify what F0 keeps.
+// Where each evaluator takes over: the last pose's past kLateTimes2 (two poses) or kLateTimes3
+// (three), the middle pose's in (kMiddleTimes[0], kMiddleTimes[1]]: each time from its nearest
+// pose.
+constexpr double kLateTimes2 = 0.5, kLateTimes3 = 0.75;
+constexpr double kMiddleTimes[2] = {0.25, 0.75};
+
+template <int D, std::size_t N>
+void evaluate_from_nearer_poses(Method m, const std::array<Hom<D>, N>& f,
+                                const std::array<Hom<D>, N>& world, ClosedFormMotion<D>* motion) {
+  if (motion->uses_pencil()) return;
+  // (f: the frames solved from, the world's or those of the rigid frame; sizes are the world's.)
+  const auto base_worth = [&](std::size_t k, const FrameInverse<D>& inv) {
+    return vertex_scale<D>(world[0]) >
+               thresholds::kNearerPoseScaleRatio * vertex_scale<D>(world[k]) &&
+           frame_condition<D>(f[k], inv) <= thresholds::kFlatFirstPose;
+  };
+  const Hom<D>& last = f[N - 1];
+  const FrameInverse<D> inv = inverse_of<D>(last);
+  const double late = N == 3 ? kLateTimes3 : kLateTimes2;
+  if (base_worth(N - 1, inv)) {
+    if (m == Method::kUamRest) {
+      const Hom<D> h = relative_motion<D>(inv, f[0]);
+      const Hom<D> w = with_last_row<D>(h * motion->relative_state(1.0).velocity, 0.0);
+      motion->evaluate_late_times_from(
+          ClosedFormMotion<D>::accelerated(last, motion->local_acceleration(), -w), late);
+    } else {
+      std::array<Hom<D>, N> reversed;
+      for (std::size_t i = 0; i < N; ++i) reversed[i] = f[N - 1 - i];
+      Result<ClosedFormMotion<D>> end = solve_from_first<D, N>(m, reversed);
+      if (end) motion->evaluate_late_times_from(std::move(end.value()), late);
+    }
+  }
+  if constexpr (N == 3) {
+    const FrameInverse<D> inv_m = inverse_of<D>(f[1]);
+    if (!base_worth(1, inv_m)) return;
+    const Hom<D>& k = motion->local_acceleration();
+    const Hom<D> d = 0.5 * (relative_motion<D>(inv_m, f[2]) - relative_motion<D>(inv_m, f[0]));
+    const HomogeneousFunction<D> of_k(k, homogeneous_spectrum<D>(k));
+    const Hom<D> w = with_last_row<D>(d * of_k(SinhRatioKernel(0.0, 0.5, true)), 0.0);
+    if (!w.allFinite()) return;
+    motion->evaluate_middle_times_from(ClosedFormMotion<D>::accelerated(f[1], k, w),
+                                       kMiddleTimes[0], kMiddleTimes[1]);
+  }
+}
+
+// The solve of method m from N frames, each time evaluated from its nearest pose.
+template <int D, std::size_t N>
+Result<ClosedFormMotion<D>> unchecked_solve(Method m, const std::array<Hom<D>, N>& f,
+                                            const std::array<Hom<D>, N>& world) {
+  Result<ClosedFormMotion<D>> r = solve_from_first<D, N>(m, f);
+  if (r) evaluate_from_nearer_poses<D, N>(m, f, world, &r.value());
+  return r;
+}
+
 // How far a motion's vertices lie from its poses, max_i |P(t_i) - P_i| / scale (t_i = 0, 1/2,
-// 1 as the method has poses), or infinity where a vertex is not finite (the evaluation
-// overflowed: poses whose sizes differ by more than double range, whose G1 or K entries are
-// beyond the square root of the largest double).
+// 1 as the method has poses), evaluated from the first pose; and where it evaluates from the
+// nearer pose (evaluate_from_nearer_poses), how far each other evaluator lies from its own pose
+// and from the first's at the times where it takes over: the same motion, checked. Infinity
+// where a vertex is not finite (the evaluation overflowed: poses whose sizes differ by more
+// than double range, whose G1 or K entries are beyond the square root of the largest double).
 template <int D>
 double pose_residual(const ClosedFormMotion<D>& motion, const std::vector<Vertices<D>>& poses,
                      double scale) {
+  using Base = typename ClosedFormMotion<D>::Base;
   const std::size_t n = poses.size();
   double worst = 0.0;
+  const auto miss = [&](const std::optional<Hom<D>>& f, const Vertices<D>& target) {
+    const Vertices<D> v = vertices_of<D>(*f);
+    worst = v.allFinite() ? std::max(worst, (v - target).cwiseAbs().maxCoeff() / scale) : HUGE_VAL;
+  };
   for (std::size_t i = 0; i < n; ++i) {
     const double t = n == 2 ? double(i) : 0.5 * double(i);
     if (t == 0.0 && motion.uses_eigenbasis() && !motion.is_reframed()) continue;  // A(0) = I
-    const Vertices<D> v = motion.vertices(t);
-    if (!v.allFinite()) return HUGE_VAL;
-    worst = std::max(worst, (v - poses[i]).cwiseAbs().maxCoeff() / scale);
+    miss(motion.pose_from(Base::kFirst, t), poses[i]);
+  }
+  const auto agrees = [&](Base base, double own_time, const Vertices<D>& own,
+                          std::initializer_list<double> switches) {
+    if (!motion.pose_from(base, own_time)) return;
+    miss(motion.pose_from(base, own_time), own);
+    for (double t : switches)
+      miss(motion.pose_from(base, t), vertices_of<D>(*motion.pose_from(Base::kFirst, t)));
+  };
+  if (n == 2) {
+    agrees(Base::kLast, 1.0, poses[1], {kLateTimes2});
+  } else {
+    agrees(Base::kLast, 1.0, poses[2], {kLateTimes3});
+    agrees(Base::kMiddle, 0.5, poses[1], {kMiddleTimes[0], kMiddleTimes[1]});
   }
   return worst;
 }
@@ -343,7 +436,7 @@ Result<ClosedFormMotion<D>> checked_solve(Method m, const std::vector<Vertices<D
   const auto f = frames_of<D, N>(pointers);
   if (!f) return f.failure();
   const double scale = configuration_scale<D>(poses);
-  Result<ClosedFormMotion<D>> r = unchecked_solve<D, N>(m, *f);
+  Result<ClosedFormMotion<D>> r = unchecked_solve<D, N>(m, *f, *f);
   if (!r) return r;
   // Most solves pass at the first test; the frame conditions are formed only when needed.
   const double residual = pose_residual<D>(*r, poses, scale);
@@ -354,7 +447,7 @@ Result<ClosedFormMotion<D>> checked_solve(Method m, const std::vector<Vertices<D
   std::array<Hom<D>, N> rigid;
   rigid[0] = x;
   for (std::size_t i = 1; i < N; ++i) rigid[i] = right_divided<D>((*f)[i], r0);
-  Result<ClosedFormMotion<D>> again = unchecked_solve<D, N>(m, rigid);
+  Result<ClosedFormMotion<D>> again = unchecked_solve<D, N>(m, rigid, *f);
   double second = HUGE_VAL;
   if (again) {
     again.value().reframe((*f)[0], r0);

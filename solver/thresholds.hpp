@@ -79,6 +79,14 @@ inline constexpr double kMaxFastFrameCondition = 1e3;
 // stress runs' failures began at cond ~1e7), and accepted when it reproduces both poses within
 // kPencilBoundary eps cond_F(E0) of their size: the accuracy that conditioning allows.
 inline constexpr double kFlatFirstPose = 1e4;
+// A later pose is a base of its own (ClosedFormMotion::evaluate_late_times_from, docs/math.md
+// "Evaluating from the nearer pose") where the first pose's vertices are more than this many
+// times larger than its: F0 A(t) meets pose k to about eps |F0| / |Fk| of pose k's own size per
+// unit conditioning, so below 1e3 every pose keeps 1e3 eps ~ 2e-13 of its own scale (inside
+// the 1e-12 per unit conditioning the project holds it to), and the motion keeps the one
+// evaluator whose accuracy the stress and high-precision runs measured. Above it the other
+// evaluators cost the later pose no digits (measured: 1e-16 of its scale at ratio 1e44).
+inline constexpr double kNearerPoseScaleRatio = 1e3;
 inline constexpr double kPencilBoundary = 64.0;
 // Its eigenvectors X may be far from orthogonal: a flat P0 whose flat direction turns gives a
 // complex pair of size ~1/sqrt(h) whose eigenvectors both lie near that direction (kappa(X)

@@ -273,3 +273,125 @@ TEST(Engine, FrameVerticesAreTheTranslationAndTheEdgesAddedToIt) {
 
 }  // namespace
 }  // namespace uam
+
+namespace uam {
+namespace {
+
+// A well-shaped simplex of size `scale` in general position, at an offset of `offset` times
+// its size from the origin, turned at random.
+template <int D>
+Vertices<D> sized_pose(std::mt19937_64& rng, double scale, double offset) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  Vertices<D> v = Vertices<D>::Zero();
+  v.template rightCols<D>() = Eigen::Matrix<double, D, D>::Identity();
+  for (int i = 0; i < D; ++i)
+    for (int j = 0; j <= D; ++j) v(i, j) += 0.2 * n(rng);
+  Eigen::Matrix<double, D, D> q =
+      Eigen::HouseholderQR<Eigen::Matrix<double, D, D>>(
+          Eigen::Matrix<double, D, D>::NullaryExpr([&]() { return n(rng); }))
+          .householderQ();
+  Eigen::Matrix<double, D, 1> shift;
+  for (int i = 0; i < D; ++i) shift(i) = offset * n(rng);
+  return scale * ((q * v).colwise() + shift);
+}
+
+template <int D>
+double own_scale(const Vertices<D>& p) {
+  return p.cwiseAbs().maxCoeff();
+}
+
+// Each pose is met within 1e-12 of its own scale (the poses are well shaped: their conditioning
+// is a few units), whatever the ratio of their sizes: the motion evaluates each time from its
+// nearer pose (docs/math.md, "Evaluating from the nearer pose").
+template <int D>
+void expect_each_pose_keeps_its_digits() {
+  std::mt19937_64 rng(20261222 + D);
+  int solved = 0;
+  double worst = 0.0;
+  for (const double exponent : {0.0, 3.0, 10.0, 44.0, 100.0, 200.0})
+    for (const Method method : {Method::kSam, Method::kUamRest, Method::kUamMid})
+      for (int trial = 0; trial < 6; ++trial) {
+        const double ratio = std::pow(10.0, -exponent);
+        std::vector<Vertices<D>> poses = {sized_pose<D>(rng, 1e50, 0.5)};
+        if (method == Method::kUamMid)
+          poses.push_back(sized_pose<D>(rng, 1e50 * std::sqrt(ratio), 0.5));
+        poses.push_back(sized_pose<D>(rng, 1e50 * ratio, 0.5));
+        const Result<Motion<D>> m = solve<D>(method, poses);
+        if (!m) {
+          EXPECT_NE(m.failure().reason, Reason::kIllConditioned)
+              << method_name(method) << " ratio 1e-" << exponent << ": " << m.failure().message;
+          continue;
+        }
+        ++solved;
+        const std::vector<double> times = method == Method::kUamMid
+                                              ? std::vector<double>{0.0, 0.5, 1.0}
+                                              : std::vector<double>{0.0, 1.0};
+        for (std::size_t k = 0; k < poses.size(); ++k) {
+          const double err =
+              (m->vertices(times[k]) - poses[k]).cwiseAbs().maxCoeff() / own_scale<D>(poses[k]);
+          worst = std::max(worst, err);
+          EXPECT_LE(err, 1e-12) << method_name(method) << " ratio 1e-" << exponent << " pose " << k;
+        }
+      }
+  EXPECT_GE(solved, 40);
+  std::printf("[nearer pose] %dD: %d motions, worst miss of a pose in its own scale %.3g\n", D,
+              solved, worst);
+}
+
+TEST(NearerPose, EachPoseKeepsItsDigitsWhateverTheSizeRatio2D) {
+  expect_each_pose_keeps_its_digits<2>();
+}
+TEST(NearerPose, EachPoseKeepsItsDigitsWhateverTheSizeRatio3D) {
+  expect_each_pose_keeps_its_digits<3>();
+}
+
+// The tetrahedron of size 1e-89 to one of size 1e-133 (docs/reliability.md): the SAM used to
+// meet P1 to 1e-16 of the first pose's scale only, 1e28 of P1's own.
+TEST(NearerPose, ATetrahedronShrunkBy1e44KeepsItsDigits) {
+  std::mt19937_64 rng(89);
+  // P1: P0's shape, perturbed, moved and shrunk by 1e-44 (so that the SAM exists).
+  const Vertices<3> shape = sized_pose<3>(rng, 1.0, 0.6);
+  const std::vector<Vertices<3>> poses = {1e-89 * shape,
+                                          1e-133 * (shape + 0.1 * sized_pose<3>(rng, 1.0, 3.0))};
+  for (const Method method : {Method::kSam, Method::kUamRest}) {
+    const Result<Motion<3>> m = solve<3>(method, poses);
+    ASSERT_TRUE(m.ok()) << m.failure().message;
+    EXPECT_LE((m->vertices(1.0) - poses[1]).cwiseAbs().maxCoeff(), 1e-14 * own_scale<3>(poses[1]));
+  }
+}
+
+// Where the evaluation changes base (t = 1/2; 1/4 and 3/4 for uam-mid), the two sides agree to
+// rounding of the frames there, and so do their derivatives: the motion is one C-infinity curve.
+TEST(NearerPose, TheHalvesAgreeAtTheSwitchWithTheirDerivatives) {
+  std::mt19937_64 rng(12);
+  int checked = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const Method method = trial % 3 == 0   ? Method::kSam
+                          : trial % 3 == 1 ? Method::kUamRest
+                                           : Method::kUamMid;
+    std::vector<Vertices<3>> poses = {sized_pose<3>(rng, 1.0, 0.5)};
+    if (method == Method::kUamMid) poses.push_back(sized_pose<3>(rng, 1e-3, 0.5));
+    poses.push_back(sized_pose<3>(rng, 1e-6, 0.5));
+    const Result<Motion<3>> m = solve<3>(method, poses);
+    if (!m) continue;
+    ++checked;
+    const std::vector<double> switches =
+        method == Method::kUamMid ? std::vector<double>{0.25, 0.75} : std::vector<double>{0.5};
+    for (double t : switches) {
+      const double after = std::nextafter(t, 1.0);
+      const Vertices<3> a = m->vertices(t), b = m->vertices(after);
+      const double size = a.cwiseAbs().maxCoeff();
+      EXPECT_LE((a - b).cwiseAbs().maxCoeff(), 1e-12 * size) << method_name(method) << " t=" << t;
+      const Vertices<3> va = m->vertex_velocities(t), vb = m->vertex_velocities(after);
+      EXPECT_LE((va - vb).cwiseAbs().maxCoeff(), 1e-10 * va.cwiseAbs().maxCoeff())
+          << method_name(method);
+      const Vertices<3> aa = m->vertex_accelerations(t), ab = m->vertex_accelerations(after);
+      EXPECT_LE((aa - ab).cwiseAbs().maxCoeff(), 1e-9 * aa.cwiseAbs().maxCoeff())
+          << method_name(method);
+    }
+  }
+  EXPECT_GE(checked, 15);
+}
+
+}  // namespace
+}  // namespace uam
