@@ -58,6 +58,8 @@ if(UAM_SANITIZE OR UAM_BUILD_FUZZERS)
 endif()
 
 include(GNUInstallDirs)
+# <uam/version.hpp>, generated from the project's version (installed with the public headers).
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/uam/version.hpp @ONLY)
 # Position-independent throughout: the installed static libraries and the Python module (a
 # shared object) are made of the same objects (Debian's GCC builds PIE executables anyway).
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
@@ -88,6 +90,8 @@ endif()
 # it is made of and its Eigen dependency; uam::eval adds the `uam eval` contract).
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/uam TYPE INCLUDE)
+install(FILES ${PROJECT_BINARY_DIR}/generated/uam/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/uam)
 install(TARGETS uam_engine uam_eval uam_solver uam_comparison uam_matfun uam_analysis
                 uam_parallel uam_io
         EXPORT uamTargets ARCHIVE LIBRARY)
@@ -99,6 +103,14 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/uamConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/uamConfig.cmake ${PROJECT_BINARY_DIR}/uamConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uam)
+
+# `cmake --build build --target api-docs`: the API reference of the public headers (Doxygen),
+# into build/api-docs/html; any warning fails it (tests/CMakeLists.txt runs it as a test).
+find_program(UAM_DOXYGEN doxygen)
+uam_require(UAM_DOXYGEN doxygen)
+configure_file(docs/api/Doxyfile.in ${PROJECT_BINARY_DIR}/Doxyfile @ONLY)
+add_custom_target(api-docs COMMAND ${UAM_DOXYGEN} ${PROJECT_BINARY_DIR}/Doxyfile
+                  COMMENT "API reference into ${PROJECT_BINARY_DIR}/api-docs/html" VERBATIM)
 
 # `cpack -G DEB`: a Debian package of the same install tree.
 set(CPACK_PACKAGE_NAME uam)

@@ -2,6 +2,8 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <string>
+#include <uam/version.hpp>
 #include <vector>
 
 #include "cli/command.hpp"
@@ -14,6 +16,7 @@ int run_command_line(int argc, const char* const* argv, bool parse_only) {
       "uam: steady (SAM) and uniformly accelerated (UAM) affine motions in closed form.\n"
       "Run 'uam <command> --help' for the options of a command."};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("uam ") + kVersion);
 
   const std::vector<cli::Command> commands = {
       cli::add_eval_command(app),   cli::add_demo_command(app),

@@ -15,10 +15,13 @@ uam_require(pybind11_FOUND pybind11-dev)
 pybind11_add_module(uam_python MODULE uam_python.cpp)
 set_target_properties(uam_python PROPERTIES OUTPUT_NAME uam
                                             LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_compile_definitions(uam_python PRIVATE UAM_VERSION="${PROJECT_VERSION}")
 # The public API alone (tests/CMakeLists.txt checks its includes).
 target_link_libraries(uam_python PRIVATE uam::uam uam_warnings)
 
 set(UAM_PYTHON_INSTALL_DIR "lib/python3/dist-packages"
     CACHE PATH "Where `cmake --install` puts the Python module, relative to the prefix (Debian: /usr)")
 install(TARGETS uam_python LIBRARY DESTINATION ${UAM_PYTHON_INSTALL_DIR})
+# The type stubs beside the module (PEP 561: IDEs and mypy read uam.pyi next to uam.*.so), in
+# the build tree too, so that tests/python checks them against the module it imports.
+configure_file(uam.pyi ${PROJECT_BINARY_DIR}/python/uam.pyi COPYONLY)
+install(FILES uam.pyi DESTINATION ${UAM_PYTHON_INSTALL_DIR})

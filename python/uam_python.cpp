@@ -16,6 +16,7 @@
 #include <string>
 #include <uam/engine.hpp>
 #include <uam/measures.hpp>
+#include <uam/version.hpp>
 #include <vector>
 
 namespace py = pybind11;
@@ -362,7 +363,7 @@ PYBIND11_MODULE(uam, module) {
       "  solve_many(method, poses, solver, threads, key_times)    -> (status, motions)\n"
       "  vertices_many(method, poses, t, solver, threads, key_times) -> (status, vertices)\n"
       "METHODS gives each method's pose counts; STATUS_NAMES the batch statuses.";
-  module.attr("__version__") = UAM_VERSION;
+  module.attr("__version__") = uam::kVersion;
 
   static py::exception<ReasonError> error(module, "Error");
   py::register_exception<NoRealSolution>(module, "NoRealSolution", error.ptr());

@@ -18,6 +18,7 @@ packages=(
   python3-pytest python3-matplotlib       # its tests and examples/notebook.py
   clang-14 libclang-rt-14-dev  # libFuzzer targets (scripts/fuzz.sh)
   libcpp-httplib-dev  # `uam view`'s HTTP server (viewer/)
+  doxygen             # the API reference of the public headers (docs/api)
   chromium chromium-driver python3-selenium  # the viewer's page tests (tests/browser)
 )
 missing=()

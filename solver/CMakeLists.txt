@@ -21,6 +21,7 @@ add_library(uam_solver
   vocabulary.cpp)
 add_library(uam::solver ALIAS uam_solver)
 target_include_directories(uam_solver PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                             $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
                                              $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(uam_solver PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:uam_warnings>)

@@ -120,6 +120,9 @@ if(NOT UAM_SANITIZE AND NOT UAM_BUILD_FUZZERS)
     PASS_REGULAR_EXPRESSION "largest miss of Pm at t = 1/2")
 endif()
 
+# The API reference of the public headers builds without a warning (docs/api/Doxyfile.in).
+add_test(NAME Docs.ApiReferenceBuildsWithoutWarnings COMMAND ${UAM_DOXYGEN} ${PROJECT_BINARY_DIR}/Doxyfile)
+
 # The doors (`uam eval`, the viewer, Python) reach the engine through the public API only.
 add_test(NAME Package.DoorsIncludeOnlyThePublicApi
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_door_includes.sh ${PROJECT_SOURCE_DIR})

@@ -20,6 +20,7 @@ fi
 # The Python module, where it was built, imports from the prefix's dist-packages alone.
 module=$(find "$work/prefix" -name 'uam.cpython-*.so' | head -n 1)
 if [ -n "$module" ]; then
+  test -f "$(dirname "$module")/uam.pyi"  # the type stubs beside it
   python=$(command -v /usr/bin/python3 || command -v python3)
   (cd "$work" && PYTHONPATH="$(dirname "$module")" "$python" -c \
      "import uam; assert uam.__file__.startswith('$work'), uam.__file__; print('python module', uam.__version__)")

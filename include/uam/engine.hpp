@@ -31,6 +31,7 @@
 #include <string>
 #include <string_view>
 #include <uam/uam.hpp>
+#include <uam/version.hpp>
 #include <utility>
 #include <vector>
 

@@ -96,6 +96,9 @@ def check_against_eval(case, answer):
 
 def test_version():
     assert uam.__version__.count(".") == 2
+    # `uam --version` reports the same version (both from project(uam VERSION) in CMake).
+    out = subprocess.run([UAM, "--version"], capture_output=True, text=True)
+    assert out.returncode == 0 and out.stdout.strip() == "uam " + uam.__version__
 
 
 def test_golden_cases_agree_with_uam_eval_to_the_last_bit():
@@ -390,3 +393,19 @@ def test_help_covers_every_function():
     for name in ("vertices", "velocity", "acceleration", "frame", "frames", "measures"):
         assert len(getattr(uam.Motion, name).__doc__ or "") > 20, name
     assert "key_times" in uam.solve.__doc__
+
+
+def test_type_stubs_name_every_public_function_and_method():
+    """uam.pyi (installed beside the module) declares what the module has, and nothing else."""
+    import ast
+
+    stub_path = os.path.join(os.path.dirname(uam.__file__), "uam.pyi")
+    tree = ast.parse(open(stub_path).read())
+    functions = {n.name for n in tree.body if isinstance(n, ast.FunctionDef)}
+    classes = {n.name: n for n in tree.body if isinstance(n, ast.ClassDef)}
+    module_functions = {n for n in dir(uam) if callable(getattr(uam, n)) and not n.startswith("_")
+                        and not isinstance(getattr(uam, n), type)}
+    assert functions == module_functions
+    assert set(classes) == {n for n in dir(uam) if isinstance(getattr(uam, n), type)}
+    motion_members = {n.name for n in classes["Motion"].body if isinstance(n, ast.FunctionDef)}
+    assert motion_members == {n for n in dir(uam.Motion) if not n.startswith("_")}
