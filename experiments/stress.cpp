@@ -427,6 +427,17 @@ void check_one(std::uint64_t seed, std::int64_t index, Tally* tallies) {
           << tolerance;
         fail(s.str());
       }
+      // Sizes that differ by up to 1e300: each pose is also met in its own scale (the motion
+      // evaluates from the nearer pose: docs/math.md, "Evaluating from the nearer pose").
+      if (d.family == Family::kScaleRatio) {
+        const double own = (v - poses[i]).cwiseAbs().maxCoeff() / sampling::scale_of<D>({poses[i]});
+        if (!(own <= tolerance)) {
+          std::ostringstream s;
+          s << method_name(m) << ": pose " << i << " missed by " << own << " of its own scale > "
+            << tolerance;
+          fail(s.str());
+        }
+      }
     }
     for (double tt : {-1.0, 0.25, 0.75, 2.0})
       if (!motion->vertices(tt).allFinite()) {

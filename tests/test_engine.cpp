@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <random>
 #include <uam/engine.hpp>
@@ -310,12 +311,17 @@ void expect_each_pose_keeps_its_digits() {
   double worst = 0.0;
   for (const double exponent : {0.0, 3.0, 10.0, 44.0, 100.0, 200.0})
     for (const Method method : {Method::kSam, Method::kUamRest, Method::kUamMid})
-      for (int trial = 0; trial < 6; ++trial) {
-        const double ratio = std::pow(10.0, -exponent);
-        std::vector<Vertices<D>> poses = {sized_pose<D>(rng, 1e50, 0.5)};
-        if (method == Method::kUamMid)
-          poses.push_back(sized_pose<D>(rng, 1e50 * std::sqrt(ratio), 0.5));
-        poses.push_back(sized_pose<D>(rng, 1e50 * ratio, 0.5));
+      for (int trial = 0; trial < 9; ++trial) {
+        // Sizes shrinking (1, sqrt r, r), growing (r, 1, 1), or small in the middle only
+        // (1, r, 1; uam-mid), r = 10^-exponent.
+        const double r = std::pow(10.0, -exponent);
+        const int pattern = method == Method::kUamMid ? trial % 3 : trial % 2;
+        const std::array<double, 3> size = pattern == 0   ? std::array{1.0, std::sqrt(r), r}
+                                           : pattern == 1 ? std::array{r, 1.0, 1.0}
+                                                          : std::array{1.0, r, 1.0};
+        std::vector<Vertices<D>> poses = {sized_pose<D>(rng, 1e50 * size[0], 0.5)};
+        if (method == Method::kUamMid) poses.push_back(sized_pose<D>(rng, 1e50 * size[1], 0.5));
+        poses.push_back(sized_pose<D>(rng, 1e50 * size[2], 0.5));
         const Result<Motion<D>> m = solve<D>(method, poses);
         if (!m) {
           EXPECT_NE(m.failure().reason, Reason::kIllConditioned)
