@@ -304,29 +304,35 @@ template <int D, std::size_t N>
 void evaluate_from_nearer_poses(Method m, const std::array<Hom<D>, N>& f,
                                 const std::array<Hom<D>, N>& world, ClosedFormMotion<D>* motion) {
   if (motion->uses_pencil()) return;
-  // (f: the frames solved from, the world's or those of the rigid frame; sizes are the world's.)
+  // f: the frames solved from (the world's or the rigid frame's); sizes are the world's, and
+  // looked at first: most motions have no pose 1e3 times smaller than the first.
   const auto base_worth = [&](std::size_t k, const FrameInverse<D>& inv) {
+    return frame_condition<D>(f[k], inv) <= thresholds::kFlatFirstPose;
+  };
+  const auto smaller = [&](std::size_t k) {
     return vertex_scale<D>(world[0]) >
-               thresholds::kNearerPoseScaleRatio * vertex_scale<D>(world[k]) &&
-           frame_condition<D>(f[k], inv) <= thresholds::kFlatFirstPose;
+           thresholds::kNearerPoseScaleRatio * vertex_scale<D>(world[k]);
   };
   const Hom<D>& last = f[N - 1];
-  const FrameInverse<D> inv = inverse_of<D>(last);
   const double late = N == 3 ? kLateTimes3 : kLateTimes2;
-  if (base_worth(N - 1, inv)) {
-    if (m == Method::kUamRest) {
-      const Hom<D> h = relative_motion<D>(inv, f[0]);
-      const Hom<D> w = with_last_row<D>(h * motion->relative_state(1.0).velocity, 0.0);
-      motion->evaluate_late_times_from(
-          ClosedFormMotion<D>::accelerated(last, motion->local_acceleration(), -w), late);
-    } else {
-      std::array<Hom<D>, N> reversed;
-      for (std::size_t i = 0; i < N; ++i) reversed[i] = f[N - 1 - i];
-      Result<ClosedFormMotion<D>> end = solve_from_first<D, N>(m, reversed);
-      if (end) motion->evaluate_late_times_from(std::move(end.value()), late);
+  if (smaller(N - 1)) {
+    const FrameInverse<D> inv = inverse_of<D>(last);
+    if (base_worth(N - 1, inv)) {
+      if (m == Method::kUamRest) {
+        const Hom<D> h = relative_motion<D>(inv, f[0]);
+        const Hom<D> w = with_last_row<D>(h * motion->relative_state(1.0).velocity, 0.0);
+        motion->evaluate_late_times_from(
+            ClosedFormMotion<D>::accelerated(last, motion->local_acceleration(), -w), late);
+      } else {
+        std::array<Hom<D>, N> reversed;
+        for (std::size_t i = 0; i < N; ++i) reversed[i] = f[N - 1 - i];
+        Result<ClosedFormMotion<D>> end = solve_from_first<D, N>(m, reversed);
+        if (end) motion->evaluate_late_times_from(std::move(end.value()), late);
+      }
     }
   }
   if constexpr (N == 3) {
+    if (!smaller(1)) return;
     const FrameInverse<D> inv_m = inverse_of<D>(f[1]);
     if (!base_worth(1, inv_m)) return;
     const Hom<D>& k = motion->local_acceleration();
