@@ -13,9 +13,8 @@
 #pragma once
 
 #include <string>
-#include <vector>
-
 #include <uam/measures.hpp>
+#include <vector>
 
 #include "comparison/any_motion.hpp"
 

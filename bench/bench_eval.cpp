@@ -8,10 +8,10 @@
 
 #include <sstream>
 #include <string>
+#include <uam/eval.hpp>
 #include <vector>
 
 #include "bench/inputs.hpp"
-#include <uam/eval.hpp>
 
 namespace uam::bench {
 namespace {

@@ -4,9 +4,9 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <uam/eval.hpp>
 
 #include "cli/command.hpp"
-#include <uam/eval.hpp>
 #include "io/output.hpp"
 
 namespace uam::cli {

@@ -39,7 +39,10 @@ template <int D>
 class FixedModel final : public MotionModel {
  public:
   FixedModel(Problem problem, std::shared_ptr<const AnyMotion<D>> motion, bool unit_interval)
-      : MotionModel(std::move(problem)), motion_(std::move(motion)), unit_(unit_interval) {}
+      : MotionModel(std::move(problem)),
+        motion_(std::move(motion)),
+        unit_(unit_interval),
+        analytic_(motion_->analytic_state(0.0).has_value()) {}
 
   const AnyMotion<D>& motion() const { return *motion_; }
 
@@ -51,14 +54,13 @@ class FixedModel final : public MotionModel {
     target = vertices_of<D>(motion_->pose(t));
   }
   Failure undefined_at(double t) const override;
-  bool has_analytic_derivatives() const override {
-    return motion_->analytic_state(0.0).has_value();
-  }
+  bool has_analytic_derivatives() const override { return analytic_; }
   std::optional<FrameState> state(double t) const override;
 
  private:
   std::shared_ptr<const AnyMotion<D>> motion_;
   bool unit_;
+  bool analytic_;  // F' and F'' in closed form (the motion's own analytic_state)
 };
 
 /// A closed-form motion in normalised time s = (t - t0) / span (uam-mid at key times t0, t1,

@@ -281,9 +281,9 @@ EvalRequest read_json_case(const std::string& line, std::string* id) {
     p.poses.push_back(read_pose(poses[k], dimension, "pose " + std::to_string(k)));
   if (in.contains("key_times")) {  // one increasing time per pose (docs/math.md, "Key times")
     const json& keys = in["key_times"];
-    if (!method.takes_key_times)
-      throw InputError{"field \"key_times\" is taken by uam-mid and uam-spline only"};
-    if (general) throw InputError{"the matfun solver takes no \"key_times\""};
+    // The method and solver are checked before the list (check_key_times words both).
+    if (!method.takes_key_times || general)
+      throw InputError{check_key_times(method, p.solver, {}, poses.size())->message};
     if (!keys.is_array()) throw InputError{"field \"key_times\" is not a list"};
     for (std::size_t i = 0; i < keys.size(); ++i)
       p.key_times.push_back(finite_number(keys[i], "key_times[" + std::to_string(i) + "]"));

@@ -10,10 +10,10 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <uam/eval.hpp>
 #include <vector>
 
 #include "comparison/catalog.hpp"
-#include <uam/eval.hpp>
 #include "eval/eval_case.hpp"
 #include "testing/seed.hpp"
 
