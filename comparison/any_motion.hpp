@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "solver/motion.hpp"
+#include "solver/order_n.hpp"
 #include "solver/uam_spline.hpp"
 
 namespace uam {
@@ -68,6 +69,22 @@ class NamedUamSpline final : public AnyMotion<D> {
 
  private:
   UamSpline<D> spline_;
+};
+
+/// An order-n motion from rest (solver/order_n.hpp) behind the common interface.
+template <int D>
+class NamedOrderN final : public AnyMotion<D> {
+ public:
+  NamedOrderN(std::string name, OrderNMotion<D> motion)
+      : name_(std::move(name)), motion_(std::move(motion)) {}
+  std::string name() const override { return name_; }
+  Hom<D> piece_pose(int, double t) const override { return motion_.pose(t); }
+  std::optional<MotionState<D>> analytic_state(double t) const override { return motion_.state(t); }
+  const OrderNMotion<D>& motion() const { return motion_; }
+
+ private:
+  std::string name_;
+  OrderNMotion<D> motion_;
 };
 
 }  // namespace uam

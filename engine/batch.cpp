@@ -11,6 +11,7 @@ namespace {
 // Problem i of the batch, its poses copied out of the points.
 Problem problem_of(const PoseBatch& b, std::int64_t i) {
   Problem p{b.method, {}, b.key_times, b.solver};
+  p.order = b.order;
   const int d = b.dimension;
   const std::int64_t per_pose = static_cast<std::int64_t>(d + 1) * d;
   const double* data = b.points + i * b.pose_count * per_pose;

@@ -29,6 +29,7 @@ class MotionModel {
   virtual std::optional<FrameState> state(double t) const = 0;
 
   std::optional<Eigen::MatrixXd> k, v;  // local acceleration and initial velocity, if any
+  std::optional<Eigen::MatrixXd> m;     // the order-n motions' A^-1 A^(n)
 
  private:
   Problem problem_;

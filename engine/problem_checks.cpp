@@ -28,9 +28,14 @@ const std::vector<MethodInfo>& methods() {
       const bool spline = k.name == "uam-spline";
       const bool branches = k.name == "uam-rest" || k.name == "uam-mid";
       out.push_back(MethodInfo{k.name, k.min_poses, k.max_poses, k.closed_form,
-                               k.name == "uam-mid" || spline, branches, !k.closed_form && !spline,
-                               k.summary});
+                               k.name == "uam-mid" || spline, branches, false,
+                               !k.closed_form && !spline, k.summary});
     }
+    out.push_back(
+        MethodInfo{"order-n-rest", 2, 2, false, false, false, true, false,
+                   "constant n-th local derivative from rest, F_n(t^n M), \"order\" 1..6"});
+    out.push_back(MethodInfo{"jerk-rest", 2, 2, false, false, false, true, false,
+                             "constant local jerk from rest, F_3(t^3 M) (order-n-rest, order 3)"});
     return out;
   }();
   return all;
@@ -44,14 +49,46 @@ const MethodInfo* find_method(std::string_view name) {
 
 std::optional<Failure> check_method(std::string_view method, Solver solver) {
   const MethodInfo* info = find_method(method);
-  if (!info) return kind_named(std::string(method)).failure();
+  if (!info) {
+    std::string known;
+    for (const MethodInfo& m : methods()) known += (known.empty() ? "" : ", ") + m.name;
+    return Failure{Reason::kInvalidInput, "unknown method \"" + std::string(method) +
+                                              "\" (expected one of " + known + ")"};
+  }
   if (solver == Solver::kMatfun && !info->closed_form)
     return Failure{Reason::kInvalidInput, "the matfun solver takes sam, uam-rest and uam-mid only"};
   return std::nullopt;
 }
 
 std::optional<Failure> check_pose_count(const MethodInfo& method, std::size_t count) {
-  return wrong_pose_count(*find_motion_kind(method.name), count);
+  if (const MotionKind* kind = find_motion_kind(method.name)) return wrong_pose_count(*kind, count);
+  // order-n-rest and jerk-rest: two poses
+  if (count == 2) return std::nullopt;
+  return Failure{Reason::kInvalidInput,
+                 "method " + method.name + " takes 2 poses, not " + std::to_string(count)};
+}
+
+std::optional<Failure> check_order(const MethodInfo& method, int order) {
+  const auto invalid = [](std::string m) { return Failure{Reason::kInvalidInput, std::move(m)}; };
+  if (method.name == "order-n-rest") {
+    if (order == 0) return invalid("method order-n-rest takes the field \"order\" (1 to 6)");
+    if (order < kMinMotionOrder || order > kMaxMotionOrder)
+      return invalid("field \"order\" must be an integer from 1 to 6, not " +
+                     std::to_string(order));
+    return std::nullopt;
+  }
+  if (order == 0) return std::nullopt;
+  if (method.name == "jerk-rest") {
+    if (order == 3) return std::nullopt;
+    return invalid("jerk-rest is order 3; field \"order\" " + std::to_string(order) +
+                   " is taken by order-n-rest");
+  }
+  return invalid("field \"order\" is taken by order-n-rest and jerk-rest only");
+}
+
+int motion_order(const Problem& problem) {
+  if (problem.method == "jerk-rest") return 3;
+  return problem.method == "order-n-rest" ? problem.order : 0;
 }
 
 std::optional<Failure> check_key_times(const MethodInfo& method, Solver solver,
@@ -132,6 +169,7 @@ std::optional<Failure> check_problem(const Problem& p) {
         if (!std::isfinite(p.poses[i](k, c)))
           return invalid("pose " + std::to_string(i) + " point " + std::to_string(c) +
                          " coordinate " + std::to_string(k) + " is not finite");
+  if (auto f = check_order(method, p.order)) return f;
   if (p.key_times.empty()) return std::nullopt;
   return check_key_times(method, p.solver, p.key_times, p.poses.size());
 }

@@ -6,6 +6,7 @@
 #include "engine/motion_model.hpp"
 #include "solver/branches.hpp"
 #include "solver/key_times.hpp"
+#include "solver/order_n.hpp"
 #include "solver/solve.hpp"
 #include "solver/uam_spline.hpp"
 
@@ -37,9 +38,39 @@ SolvedMotion closed_form_motion(const Problem& p, ClosedFormMotion<D> motion) {
   return SolvedMotion(std::move(model));
 }
 
+// An order-n motion from rest (solver/order_n.hpp). Orders 1 and 2 are the SAM and the UAM from
+// rest: where G1 has an eigenvalue on their cut, the motion is the one sam and uam-rest return
+// there (a non-principal real one where it exists: docs/math.md, "Every real UAM"), or their
+// failure.
+template <int D>
+Result<SolvedMotion> order_n_motion(const Problem& p, const std::vector<Vertices<D>>& vs, int n) {
+  Result<OrderNMotion<D>> motion = solve_order_n_rest<D>(n, vs[0], vs[1]);
+  std::shared_ptr<detail::FixedModel<D>> model;
+  if (motion) {
+    model = std::make_shared<detail::FixedModel<D>>(
+        p, std::make_shared<NamedOrderN<D>>(p.method, motion.value()), false);
+    model->m = motion->local_derivative();
+  } else if (n <= 2 && motion.failure().reason == Reason::kNoRealSolution) {
+    Result<ClosedFormMotion<D>> other =
+        solve_closed_form<D>(n == 1 ? Method::kSam : Method::kUamRest, vs);
+    if (!other) return other.failure();
+    const Eigen::MatrixXd m = n == 1 ? other->initial_velocity() : other->local_acceleration();
+    model = std::make_shared<detail::FixedModel<D>>(
+        p, std::make_shared<NamedClosedForm<D>>(p.method, std::move(other.value())), false);
+    model->m = m;
+  } else {
+    return motion.failure();
+  }
+  const Eigen::MatrixXd m = *model->m;
+  if (n == 1) model->k = m * m, model->v = m;
+  if (n == 2) model->k = m, model->v = Eigen::MatrixXd::Zero(m.rows(), m.cols());
+  return SolvedMotion(std::move(model));
+}
+
 template <int D>
 Result<SolvedMotion> solve_fixed(const Problem& p) {
   const std::vector<Vertices<D>> vs = fixed_poses<D>(p);
+  if (const int n = motion_order(p); n > 0) return order_n_motion<D>(p, vs, n);
   if (p.method == "uam-spline") {
     Result<UamSpline<D>> spline = solve_uam_spline<D>(vs, p.key_times);
     if (!spline) return spline.failure();

@@ -84,6 +84,7 @@ Failure SolvedMotion::undefined_at(double t) const { return model_->undefined_at
 bool SolvedMotion::has_analytic_derivatives() const { return model_->has_analytic_derivatives(); }
 std::optional<FrameState> SolvedMotion::state(double t) const { return model_->state(t); }
 const std::optional<Eigen::MatrixXd>& SolvedMotion::local_acceleration() const { return model_->k; }
+const std::optional<Eigen::MatrixXd>& SolvedMotion::local_derivative() const { return model_->m; }
 const std::optional<Eigen::MatrixXd>& SolvedMotion::initial_velocity() const { return model_->v; }
 
 }  // namespace uam

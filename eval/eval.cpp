@@ -290,6 +290,15 @@ EvalRequest read_json_case(const std::string& line, std::string* id) {
     if (auto f = check_key_times(method, p.solver, p.key_times, poses.size()))
       throw InputError{f->message};
   }
+  if (in.contains("order")) {  // order-n-rest's n (docs/math.md, "Order-n motions from rest")
+    const json& order = in["order"];
+    if (!order.is_number_integer())
+      throw InputError{"field \"order\" must be an integer from 1 to 6"};
+    const auto n = order.get<std::int64_t>();
+    p.order = n >= kMinMotionOrder && n <= kMaxMotionOrder ? static_cast<int>(n) : -1;
+    if (p.order < 0) throw InputError{"field \"order\" must be an integer from 1 to 6"};
+  }
+  if (auto f = check_order(method, p.order)) throw InputError{f->message};
   if (in.contains("branches")) {  // "all" (uam::solve_all) or "default"
     if (!in["branches"].is_string() || (in["branches"] != "all" && in["branches"] != "default"))
       throw InputError{"field \"branches\" must be \"all\" or \"default\""};

@@ -279,7 +279,7 @@ std::optional<EvalRequest> read_plain_case(std::string_view line) {
         have_times = true;
         c.times.reserve(8);
         if (!s.numbers(&c.times, kMaxTimes)) return std::nullopt;
-      } else if (*key == "key_times" || *key == "branches" || *key == "bound") {
+      } else if (*key == "key_times" || *key == "branches" || *key == "bound" || *key == "order") {
         // checked and worded by the JSON reader
         return std::nullopt;
       } else if (!s.skip_value(0)) {  // other fields are ignored, as by the JSON reader
@@ -295,7 +295,8 @@ std::optional<EvalRequest> read_plain_case(std::string_view line) {
   c.problem.solver = *chosen;
   if (*chosen == Solver::kClosedForm && dimension != 2 && dimension != 3) return std::nullopt;
   if (check_method(c.problem.method, *chosen) ||
-      check_pose_count(*find_method(c.problem.method), c.problem.poses.size()))
+      check_pose_count(*find_method(c.problem.method), c.problem.poses.size()) ||
+      check_order(*find_method(c.problem.method), 0))
     return std::nullopt;
   return c;
 }

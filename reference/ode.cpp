@@ -26,6 +26,19 @@ struct MatrixSystem {
   }
 };
 
+// (A, A', .., A^(n-1))' = (A', .., A^(n-1), A M), each block row-major, one after the other.
+template <int D>
+struct OrderNSystem {
+  Hom<D> m;
+  int n;
+  void operator()(const State& x, State& dxdt, double) const {
+    constexpr int s = D + 1;
+    using Block = Eigen::Matrix<double, s, s, Eigen::RowMajor>;
+    std::copy(x.begin() + s * s, x.end(), dxdt.begin());
+    Eigen::Map<Block>(dxdt.data() + (n - 1) * s * s) = Eigen::Map<const Block>(x.data()) * m;
+  }
+};
+
 // Z' = B Z for one row: z = (r^T, r'^T), B = [[0, I], [K^T, 0]].
 template <int D>
 struct RowSystem {
@@ -97,6 +110,24 @@ std::vector<Hom<D>> integrate_motion(const Hom<D>& k, const Hom<D>& v,
   return poses;
 }
 
+template <int D>
+std::vector<Hom<D>> integrate_order_n(const Hom<D>& m, int n, const std::vector<double>& times,
+                                      const OdeOptions& options) {
+  constexpr int s = D + 1;
+  using Block = Eigen::Matrix<double, s, s, Eigen::RowMajor>;
+  State x0(static_cast<std::size_t>(n * s * s), 0.0);
+  Eigen::Map<Block>(x0.data()) = Hom<D>::Identity();
+  const auto states = states_at(OrderNSystem<D>{m, n}, x0, times, options);
+  std::vector<Hom<D>> poses(times.size());
+  for (std::size_t i = 0; i < times.size(); ++i)
+    poses[i] = Eigen::Map<const Block>(states[i].data());
+  return poses;
+}
+
+template std::vector<Hom<2>> integrate_order_n<2>(const Hom<2>&, int, const std::vector<double>&,
+                                                  const OdeOptions&);
+template std::vector<Hom<3>> integrate_order_n<3>(const Hom<3>&, int, const std::vector<double>&,
+                                                  const OdeOptions&);
 template std::vector<Hom<2>> integrate_motion<2>(const Hom<2>&, const Hom<2>&,
                                                  const std::vector<double>&, const OdeOptions&);
 template std::vector<Hom<3>> integrate_motion<3>(const Hom<3>&, const Hom<3>&,

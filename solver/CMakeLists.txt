@@ -11,7 +11,9 @@ add_library(uam_solver
   key_time_spectrum.cpp
   key_times.cpp
   matrix_function.cpp
+  mittag_leffler.cpp
   motion.cpp
+  order_n.cpp
   pencil_motion.cpp
   pose.cpp
   public_api.cpp

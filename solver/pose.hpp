@@ -8,6 +8,7 @@
 #include <limits>
 #include <string_view>
 #include <uam/uam.hpp>
+#include <utility>
 #include <vector>
 
 #include "solver/types.hpp"
@@ -123,6 +124,41 @@ double configuration_scale(const std::vector<Vertices<D>>& poses) {
   const double extent = (hi - lo).cwiseAbs().maxCoeff();
   const double diagonal = extent > 0.0 ? extent * ((hi - lo) / extent).norm() : 0.0;
   return std::max(diagonal, m);
+}
+
+/// The frame X = [[s Q, o0], [0, 1]] of the first pose's vertex o0 and the orthonormal Q of
+/// E0 = Q R (Householder QR; s a power of two near |E0|), and R0 = X^-1 F0 = [[R / s, 0], [0, 1]],
+/// so that F0 = X R0. Relative motions in X are the world motion W = F1 F0^-1 seen from a
+/// rigid, unit-size frame: a map that is structured in world coordinates (a shear along any
+/// direction) stays as well conditioned as in the world, while in the first pose's own frame
+/// it is conjugated by E0 (docs/math.md, "Solving in the rigid frame").
+template <int D>
+std::pair<Hom<D>, Hom<D>> rigid_frame(const Hom<D>& f0) {
+  const Lin<D> e0 = f0.template topLeftCorner<D, D>();
+  const double size = e0.cwiseAbs().maxCoeff();
+  const double p = power_of_two_scale(size);
+  const double s = p > 0.0 ? 1.0 / p : size;
+  const Eigen::HouseholderQR<Lin<D>> qr(e0);
+  const Lin<D> q = qr.householderQ();
+  Hom<D> x = Hom<D>::Identity(), r0 = Hom<D>::Identity();
+  x.template topLeftCorner<D, D>() = s * q;
+  x.template topRightCorner<D, 1>() = f0.template topRightCorner<D, 1>();
+  r0.template topLeftCorner<D, D>() = qr.matrixQR().template triangularView<Eigen::Upper>();
+  r0.template topLeftCorner<D, D>() /= s;
+  return {x, r0};
+}
+
+/// F R0^-1 for a frame F: its edges E (R0's linear block)^-1, by a triangular solve.
+template <int D>
+Hom<D> right_divided(const Hom<D>& f, const Hom<D>& r0) {
+  Hom<D> out = f;
+  const Lin<D> r = r0.template topLeftCorner<D, D>();
+  out.template topLeftCorner<D, D>() =
+      r.transpose()
+          .template triangularView<Eigen::Lower>()
+          .solve(Lin<D>(f.template topLeftCorner<D, D>().transpose()))
+          .transpose();
+  return out;
 }
 
 /// The rotation of the plane by `radians`, counterclockwise.

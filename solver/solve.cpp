@@ -228,41 +228,6 @@ Result<ClosedFormMotion<D>> uam_mid_of_frames(const std::array<Hom<D>, 3>& f) {
                                                            EvaluationPath::kDividedDifferencesOnly);
 }
 
-// The frame X = [[s Q, o0], [0, 1]] of the first pose's vertex o0 and the orthonormal Q of
-// E0 = Q R (Householder QR; s a power of two near |E0|), and R0 = X^-1 F0 = [[R / s, 0], [0, 1]],
-// so that F0 = X R0. Relative motions in X are the world motion W = F1 F0^-1 seen from a
-// rigid, unit-size frame: a map that is structured in world coordinates (a shear along any
-// direction) stays as well conditioned as in the world, while in the first pose's own frame
-// it is conjugated by E0 (docs/math.md, "Solving in the rigid frame").
-template <int D>
-std::pair<Hom<D>, Hom<D>> rigid_frame(const Hom<D>& f0) {
-  const Lin<D> e0 = f0.template topLeftCorner<D, D>();
-  const double size = e0.cwiseAbs().maxCoeff();
-  const double p = power_of_two_scale(size);
-  const double s = p > 0.0 ? 1.0 / p : size;
-  const Eigen::HouseholderQR<Lin<D>> qr(e0);
-  const Lin<D> q = qr.householderQ();
-  Hom<D> x = Hom<D>::Identity(), r0 = Hom<D>::Identity();
-  x.template topLeftCorner<D, D>() = s * q;
-  x.template topRightCorner<D, 1>() = f0.template topRightCorner<D, 1>();
-  r0.template topLeftCorner<D, D>() = qr.matrixQR().template triangularView<Eigen::Upper>();
-  r0.template topLeftCorner<D, D>() /= s;
-  return {x, r0};
-}
-
-// F R0^-1 for a frame F: its edges E (R0's linear block)^-1, by a triangular solve.
-template <int D>
-Hom<D> right_divided(const Hom<D>& f, const Hom<D>& r0) {
-  Hom<D> out = f;
-  const Lin<D> r = r0.template topLeftCorner<D, D>();
-  out.template topLeftCorner<D, D>() =
-      r.transpose()
-          .template triangularView<Eigen::Lower>()
-          .solve(Lin<D>(f.template topLeftCorner<D, D>().transpose()))
-          .transpose();
-  return out;
-}
-
 // The solve of method m from N frames (N = pose_count(m)), evaluated from the first.
 template <int D, std::size_t N>
 Result<ClosedFormMotion<D>> solve_from_first(Method m, const std::array<Hom<D>, N>& f) {
@@ -466,20 +431,23 @@ Result<ClosedFormMotion<D>> checked_solve(Method m, const std::vector<Vertices<D
     return Failure{Reason::kInvalidInput,
                    "the motion overflows double precision at its poses: the poses differ in "
                    "size by more than its range"};
+  return missed_poses_failure(std::min(residual, second), bound);
+}
+
+}  // namespace
+
+Failure missed_poses_failure(double residual, double bound) {
   std::ostringstream msg;
   msg.precision(3);
-  if (!std::isfinite(std::min(residual, second)))
+  if (!std::isfinite(residual))
     msg << "the computed motion overflows double precision at its poses";
   else
-    msg << "the computed motion misses its poses by " << std::min(residual, second)
-        << " of their scale";
+    msg << "the computed motion misses its poses by " << residual << " of their scale";
   msg << ", beyond the " << bound
       << " that their conditioning allows (solved in the first pose's frame and in its "
       << "rigid frame)";
   return Failure{Reason::kIllConditioned, msg.str()};
 }
-
-}  // namespace
 
 template <int D>
 Result<ClosedFormMotion<D>> unchecked_sam(const Vertices<D>& p0, const Vertices<D>& p1) {

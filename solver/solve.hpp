@@ -58,6 +58,10 @@ std::optional<Failure> classify_principal(Method m, const std::vector<Vertices<D
 template <int D>
 Result<Hom<D>> closed_form_argument(Method m, const std::vector<Vertices<D>>& poses);
 
+/// The ill-conditioned failure of a motion that misses its poses by `residual` (relative to
+/// their scale; infinite where it overflows) after the rigid-frame retry, beyond `bound`.
+Failure missed_poses_failure(double residual, double bound);
+
 /// The largest pose residual that solve_closed_form accepts after its rigid-frame retry:
 /// kConditionedResidual eps kappa_F kappa_cut (at most kMaxPoseResidual), for poses whose frames
 /// exist (else kMaxPoseResidual).

@@ -28,6 +28,7 @@ add_executable(uam_reference_tests
   test_branches.cpp
   test_cosh_sinh_series.cpp
   test_flat_first_pose.cpp
+  test_order_n.cpp
   test_reference_high_precision.cpp
   test_reference_least_squares.cpp
   test_reference_matfun.cpp
@@ -35,7 +36,8 @@ add_executable(uam_reference_tests
   test_thesis_errata.cpp
   test_thesis_transcription.cpp)
 target_link_libraries(uam_reference_tests PRIVATE uam::solver uam::reference uam_testing
-                                                  uam_analysis GTest::gtest_main uam_warnings)
+                                                  uam_analysis nlohmann_json::nlohmann_json
+                                                  GTest::gtest_main uam_warnings)
 # The thesis ledger test reads docs/thesis-ledger.csv, docs/thesis-errata.md and README.md.
 target_compile_definitions(uam_reference_tests PRIVATE UAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -64,6 +64,7 @@ TEST(Engine, EveryMethodMeetsItsPosesInBothDimensions) {
     for (int i = 0; i < 24; ++i) {
       const int d = 2 + i % 2;
       Problem p{method.name, random_poses(rng, d, poses_for(method))};
+      if (method.name == "order-n-rest") p.order = 1 + i % 6;
       if (method.takes_key_times && i % 3 == 0) {
         double t = -1.0 + 0.1 * i;
         for (std::size_t k = 0; k < p.poses.size(); ++k)
@@ -84,7 +85,10 @@ TEST(Engine, EveryMethodMeetsItsPosesInBothDimensions) {
                   1e-9 * scale_of(p.poses))
             << method.name << " pose " << k;
       EXPECT_EQ(m->t_min() == 0.0 && m->t_max() == 1.0, method.unit_interval) << method.name;
-      EXPECT_EQ(m->local_acceleration().has_value(), method.closed_form) << method.name;
+      const bool k_constant = method.closed_form ||
+                              (method.takes_order && p.order <= 2 && method.name == "order-n-rest");
+      EXPECT_EQ(m->local_acceleration().has_value(), k_constant) << method.name;
+      EXPECT_EQ(m->local_derivative().has_value(), method.takes_order) << method.name;
     }
     EXPECT_GE(solved, 6) << method.name;
   }

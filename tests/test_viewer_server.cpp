@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
+#include <uam/engine.hpp>
 #include <uam/eval.hpp>
 
 #include "comparison/catalog.hpp"
@@ -433,7 +434,7 @@ TEST(ViewerServer, MeasuresSeparateTheUamFromTheBlend) {
   EXPECT_EQ(post_json(client, "/api/measures", line, 400)["reason"], "invalid-input");
   const auto methods = client.Get("/api/methods");
   ASSERT_TRUE(methods);
-  EXPECT_EQ(json::parse(methods->body)["methods"].size(), motion_kinds().size());
+  EXPECT_EQ(json::parse(methods->body)["methods"].size(), uam::methods().size());
 }
 
 }  // namespace

@@ -12,6 +12,8 @@
 //                  (docs/math.md, "Key times"); in 2D and 3D, or with Solver::kMatfun in any
 //                  dimension 1 .. kMaxMatfunDimension through Eigen's general matrix functions
 //                  (an independent path, docs/references.md);
+//   order-n-rest   constant n-th local derivative from rest, A(t) = F_n(t^n M), n = 1 .. 6
+//                  (jerk-rest: n = 3; docs/math.md, "Order-n motions from rest");
 //   uam-spline     C1 UAM pieces through any number of poses at their key times
 //                  (docs/math.md, "UAM splines");
 //   comparison     lerp, polar, alexa, bisam, polysam, polysam-four-point, polyuam
@@ -60,9 +62,14 @@ struct MethodInfo {
   bool closed_form;          // sam, uam-rest, uam-mid
   bool takes_key_times;      // uam-mid and uam-spline
   bool takes_branches;       // uam-rest and uam-mid (solve_all)
+  bool takes_order;          // order-n-rest (and jerk-rest, whose order is 3)
   bool unit_interval;        // defined on t in [0, 1] only (the comparison motions)
   std::string summary;
 };
+
+/// The orders order-n-rest takes.
+inline constexpr int kMinMotionOrder = 1;
+inline constexpr int kMaxMotionOrder = 6;
 
 /// Every method, closed forms first.
 const std::vector<MethodInfo>& methods();
@@ -88,6 +95,9 @@ struct Problem {
   Solver solver = Solver::kClosedForm;
   /// solve_all only: arccosh values within |Im theta| <= pi + bound; not with key times.
   double bound = kDefaultBranchBound;
+  /// order-n-rest: the order n, kMinMotionOrder .. kMaxMotionOrder; jerk-rest: 3 or 0; the
+  /// other methods: 0 (not given).
+  int order = 0;
 };
 
 /// Invalid input in `problem`, in the words of `uam eval`: an unknown method, a pose count the
@@ -109,6 +119,11 @@ std::optional<Failure> check_key_times(const MethodInfo& method, Solver solver,
                                        std::span<const double> key_times, std::size_t poses);
 std::optional<Failure> check_branch_options(const MethodInfo& method, Solver solver, bool key_times,
                                             double bound);
+/// The order of an order-n motion: given for order-n-rest, in [1, 6]; 3 or none for jerk-rest;
+/// none (0) for the other methods.
+std::optional<Failure> check_order(const MethodInfo& method, int order);
+/// The order n of the motion `problem` asks for: order-n-rest's, 3 for jerk-rest, else 0.
+int motion_order(const Problem& problem);
 
 /// A world frame and its first two time derivatives, (D+1) x (D+1) each.
 struct FrameState {
@@ -158,10 +173,15 @@ class SolvedMotion {
   std::optional<FrameState> state(double t) const;
 
   /// K = F^-1 F'' (constant; L^2 for a SAM) in the problem's time, for sam, uam-rest and uam-mid
-  /// with either solver; nothing for the others.
+  /// with either solver, and order-n-rest at orders 1 and 2; nothing for the others.
   const std::optional<Eigen::MatrixXd>& local_acceleration() const;
   /// V = A'(0) relative to the first pose, in the same cases (L for a SAM, 0 from rest).
   const std::optional<Eigen::MatrixXd>& initial_velocity() const;
+
+  /// M = A^-1 A^(n), constant, relative to the first pose, for the order-n motions from rest
+  /// (order-n-rest, jerk-rest; the K of uam-rest at n = 2, the L of sam at n = 1); nothing for
+  /// the others.
+  const std::optional<Eigen::MatrixXd>& local_derivative() const;
 
   /// The evaluator (for the project's own measures).
   const detail::MotionModel& model() const { return *model_; }
@@ -209,6 +229,7 @@ struct PoseBatch {
   int pose_count = 2;
   const double* points = nullptr;
   std::int64_t count = 0;
+  int order = 0;  // Problem::order
 };
 
 /// Each problem of the batch solved on `threads` workers (0: one per core); a problem with a

@@ -1,0 +1,192 @@
+#include "solver/order_n.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "solver/mittag_leffler.hpp"
+#include "solver/solve.hpp"
+#include "solver/spectrum.hpp"
+#include "solver/thresholds.hpp"
+
+namespace uam {
+
+namespace ml = mittag_leffler;
+
+template <int D>
+OrderNMotion<D>::OrderNMotion(int order, const Hom<D>& x, const Hom<D>& r, const Hom<D>& m_x,
+                              bool principal)
+    : n_(order),
+      x_(x),
+      r_(r),
+      r_inv_(r.inverse()),
+      m_(with_last_row<D>(r_inv_ * m_x * r, 0.0)),
+      generator_(m_x, homogeneous_spectrum<D>(m_x)),
+      principal_(principal) {}
+
+template <int D>
+Hom<D> OrderNMotion<D>::own(double t, int m) const {
+  return with_last_row<D>(generator_(ml::MittagLefflerKernel(n_, t, m)), m == 0 ? 1.0 : 0.0);
+}
+
+template <int D>
+MotionState<D> OrderNMotion<D>::relative_state(double t) const {
+  return {r_inv_ * own(t, 0) * r_, r_inv_ * own(t, 1) * r_, r_inv_ * own(t, 2) * r_};
+}
+
+template <int D>
+MotionState<D> OrderNMotion<D>::state(double t) const {
+  return {with_last_row<D>(x_ * own(t, 0) * r_, 1.0), with_last_row<D>(x_ * own(t, 1) * r_, 0.0),
+          with_last_row<D>(x_ * own(t, 2) * r_, 0.0)};
+}
+
+template <int D>
+Hom<D> OrderNMotion<D>::pose(double t) const {
+  return with_last_row<D>(x_ * own(t, 0) * r_, 1.0);
+}
+
+namespace {
+
+constexpr std::string_view kG1Name = "G1 = F0^-1 F1";
+
+std::string order_function(int n) {
+  if (n == 1) return "F_1^-1 = log";
+  if (n == 2) return "F_2^-1 = arccosh^2";
+  return "F_" + std::to_string(n) + "^-1";
+}
+
+std::string eigenvalue_text(cplx z) {
+  std::ostringstream msg;
+  msg.precision(17);
+  if (z.imag() == 0.0)
+    msg << z.real();
+  else
+    msg << z.real() << (z.imag() > 0 ? " + " : " - ") << std::abs(z.imag()) << "i";
+  return msg.str();
+}
+
+// Whether z lies on the cut (-inf, lambda_c] of F_n^-1, or within rounding of it
+// (thresholds::kCutRounding, as for the SAM and the UAMs: which side a rounded eigenvalue falls
+// on is an accident).
+bool on_cut(cplx z, double cut_end) {
+  const double scale = std::max(1.0, std::abs(z));
+  const double to_cut = z.real() > cut_end ? std::abs(z - cut_end) : std::abs(z.imag());
+  return to_cut <= thresholds::kCutRounding * scale;
+}
+
+// kappa_cut of the residual bound: (1 + |z - lambda_c|) / dist(z, cut) over the eigenvalues
+// (the inverse's derivative grows like the inverse distance to the branch point), and for an
+// eigenvalue on the continued branch the distance to the critical values that end its piece.
+template <int D>
+double cut_condition(int n, const Spectrum& s) {
+  const double cut_end = ml::first_critical_point(n).value;
+  double kappa = 1.0;
+  for (int k = 0; k < D; ++k) {
+    const cplx z = s.node[k];
+    double reach = z.real() > cut_end ? std::abs(z - cut_end) : std::abs(z.imag());
+    if (z.imag() == 0.0 && z.real() <= cut_end)
+      if (const auto root = ml::nearest_real_root(n, z.real())) reach = root->reach;
+    kappa = std::max(kappa, (1.0 + std::abs(z - cut_end)) / reach);
+  }
+  return kappa;
+}
+
+// M_X = F_n^-1(X^-1 F1 R^-1) in the frame X (F0 = X R): the motion, unchecked.
+template <int D>
+Result<OrderNMotion<D>> solve_in_frame(int n, const Hom<D>& x, const Hom<D>& r,
+                                       const Hom<D>& f1_right, Spectrum* spectrum) {
+  const Hom<D> g = relative_motion<D>(x, f1_right);
+  const auto beyond_range = [](std::string what) {
+    return Failure{Reason::kInvalidInput,
+                   what +
+                       " overflows double precision: the poses differ in size by more than "
+                       "its range"};
+  };
+  if (!g.allFinite()) return beyond_range(std::string(kG1Name));
+  Spectrum s = homogeneous_spectrum<D>(g);
+  const double cut_end = ml::first_critical_point(n).value;
+  if (n >= 3 && s.has_pair && s.node[0].real() <= cut_end && on_cut(s.node[0], cut_end)) {
+    // A pair within rounding of the cut is a real double eigenvalue there, rounded (G1 = -30 I
+    // in any frame but its own): taken as the double eigenvalue it is, on the continued branch,
+    // instead of principal values on either side of the cut, which differ by O(1) across it.
+    s.node[0] = s.node[1] = s.node[0].real();
+    s.has_pair = false;
+  }
+  bool principal = true;
+  for (int k = 0; k < D; ++k) {
+    const cplx z = s.node[k];
+    if (!std::isfinite(z.real()) || !std::isfinite(z.imag()))
+      return beyond_range("the eigenvalues of " + std::string(kG1Name));
+    if (!on_cut(z, cut_end)) continue;
+    if (n <= 2) {
+      std::ostringstream msg;
+      msg.precision(17);
+      msg << "the linear part of " << kG1Name << " has the eigenvalue " << eigenvalue_text(z)
+          << (z.imag() == 0.0 && z.real() <= cut_end ? " on" : ", within rounding of,")
+          << " the branch cut (-inf, " << cut_end << "] of " << order_function(n)
+          << ", so no real principal M exists";
+      return Failure{Reason::kNoRealSolution, msg.str()};
+    }
+    // n >= 3: a real eigenvalue on the cut takes its nearest real root; a pair within rounding
+    // of the cut takes the principal values on either side (both real generators).
+    if (z.imag() == 0.0 && z.real() <= cut_end) principal = false;
+  }
+  *spectrum = s;
+  const Hom<D> m = with_last_row<D>(
+      HomogeneousFunction<D>(g, s)(ml::MittagLefflerInverseKernel(n, !principal)), 0.0);
+  if (!m.allFinite()) return beyond_range("M = " + order_function(n) + "(G1)");
+  return OrderNMotion<D>(n, x, r, m, principal);
+}
+
+// max |P(t) - P_t| / scale at t = 0 and 1 (infinity where a vertex is not finite).
+template <int D>
+double pose_residual(const OrderNMotion<D>& motion, const Vertices<D>& p0, const Vertices<D>& p1,
+                     double scale) {
+  double worst = 0.0;
+  for (const auto& [t, p] : {std::pair{0.0, &p0}, std::pair{1.0, &p1}}) {
+    const Vertices<D> v = vertices_of<D>(motion.pose(t));
+    worst = v.allFinite() ? std::max(worst, (v - *p).cwiseAbs().maxCoeff() / scale) : HUGE_VAL;
+  }
+  return worst;
+}
+
+}  // namespace
+
+template <int D>
+Result<OrderNMotion<D>> solve_order_n_rest(int n, const Vertices<D>& p0, const Vertices<D>& p1) {
+  if (n < ml::kMinOrder || n > ml::kMaxOrder)
+    return Failure{Reason::kInvalidInput, "the order must lie in [1, 6], not " + std::to_string(n)};
+  const auto f0 = world_from_local<D>(p0, "pose 0");
+  if (!f0) return f0.failure();
+  const auto f1 = world_from_local<D>(p1, "pose 1");
+  if (!f1) return f1.failure();
+  const double scale = configuration_scale<D>({p0, p1});
+  Spectrum s;
+  Result<OrderNMotion<D>> first = solve_in_frame<D>(n, *f0, Hom<D>::Identity(), *f1, &s);
+  if (!first) return first;
+  const double residual = pose_residual<D>(*first, p0, p1, scale);
+  if (residual <= thresholds::kPoseResidual * thresholds::kEps) return first;
+  // Else again in the rigid frame of the first pose, and the closer of the two within the bound
+  // of the poses' conditioning (thresholds::kConditionedResidual).
+  const double kappa_f = std::max({1.0, frame_condition<D>(*f0), frame_condition<D>(*f1)});
+  const double bound = std::min(
+      thresholds::kConditionedResidual * thresholds::kEps * kappa_f * cut_condition<D>(n, s),
+      thresholds::kMaxPoseResidual);
+  const auto [x, r0] = rigid_frame<D>(*f0);
+  Spectrum rigid_spectrum;
+  Result<OrderNMotion<D>> again =
+      solve_in_frame<D>(n, x, r0, right_divided<D>(*f1, r0), &rigid_spectrum);
+  const double second = again ? pose_residual<D>(*again, p0, p1, scale) : HUGE_VAL;
+  if (second < residual && second <= bound) return again;
+  if (residual <= bound) return first;
+  return missed_poses_failure(std::min(residual, second), bound);
+}
+
+template class OrderNMotion<2>;
+template class OrderNMotion<3>;
+template Result<OrderNMotion<2>> solve_order_n_rest<2>(int, const Vertices<2>&, const Vertices<2>&);
+template Result<OrderNMotion<3>> solve_order_n_rest<3>(int, const Vertices<3>&, const Vertices<3>&);
+
+}  // namespace uam
