@@ -6,6 +6,7 @@
 #include "comparison/matrix_interpolation.hpp"
 #include "comparison/polyuam.hpp"
 #include "comparison/sam_splines.hpp"
+#include "solver/order_n.hpp"
 #include "solver/solve.hpp"
 #include "solver/thresholds.hpp"
 
@@ -24,6 +25,7 @@ const std::vector<MotionKind>& motion_kinds() {
       {"polysam-four-point", 2, -1, false, "polysam through SAM four-point subdivision"},
       {"polyuam", 4, -1, false, "blended UAMs over consecutive triples (thesis ch. 6)"},
       {"uam-spline", 2, -1, false, "C1 UAM pieces through every pose, least acceleration jumps"},
+      {"jerk-rest", 2, 2, false, "constant local jerk from rest, F_3(t^3 M) (order-n-rest, n = 3)"},
   };
   return kinds;
 }
@@ -105,6 +107,11 @@ Result<std::shared_ptr<const AnyMotion<D>>> make_motion(const std::string& name,
     auto spline = solve_uam_spline<D>(poses);
     if (!spline) return spline.failure();
     return Ptr(std::make_shared<NamedUamSpline<D>>(std::move(*spline)));
+  }
+  if (name == "jerk-rest") {  // checked at its poses by its solver
+    auto motion = solve_order_n_rest<D>(3, poses[0], poses[1]);
+    if (!motion) return motion.failure();
+    return Ptr(std::make_shared<NamedOrderN<D>>(name, std::move(*motion)));
   }
   return checked<D>(make_polyuam<D>(poses), poses);
 }

@@ -21,7 +21,8 @@ struct MotionKind {
 };
 
 /// sam, uam-rest, uam-mid, lerp, polar, alexa, bisam, polysam, polysam-four-point, polyuam,
-/// uam-spline (the order-n motions from rest are the engine's: include/uam/engine.hpp).
+/// uam-spline, jerk-rest (order-n-rest, which takes its order, is the engine's:
+/// include/uam/engine.hpp).
 const std::vector<MotionKind>& motion_kinds();
 /// The kind of that name, or nullptr.
 const MotionKind* find_motion_kind(const std::string& name);

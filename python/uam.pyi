@@ -38,6 +38,8 @@ class Motion:
     def K(self) -> npt.NDArray[np.float64]: ...
     @property
     def V(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def M(self) -> npt.NDArray[np.float64]: ...
     def vertices(self, t: Times) -> npt.NDArray[np.float64]: ...
     def velocity(self, t: Times) -> npt.NDArray[np.float64]: ...
     def acceleration(self, t: Times) -> npt.NDArray[np.float64]: ...
@@ -50,6 +52,7 @@ def solve(
     poses: ArrayLike,
     solver: str = "closed-form",
     key_times: Optional[Sequence[float]] = None,
+    order: int = 0,
 ) -> Motion: ...
 def solve_all(
     method: str,
@@ -63,6 +66,7 @@ def solve_many(
     solver: str = "closed-form",
     threads: int = 0,
     key_times: Optional[Sequence[float]] = None,
+    order: int = 0,
 ) -> tuple[npt.NDArray[np.int8], list[Optional[Motion]]]: ...
 def vertices_many(
     method: str,
@@ -71,4 +75,5 @@ def vertices_many(
     solver: str = "closed-form",
     threads: int = 0,
     key_times: Optional[Sequence[float]] = None,
+    order: int = 0,
 ) -> tuple[npt.NDArray[np.int8], npt.NDArray[np.float64]]: ...

@@ -110,8 +110,9 @@ std::vector<double> key_times_of(const std::optional<std::vector<double>>& key_t
 
 // The problem of one configuration: `method` through the poses of a (N, d+1, d) array.
 Problem problem_of(const std::string& method, const py::object& poses, const std::string& solver,
-                   const std::optional<std::vector<double>>& key_times) {
+                   const std::optional<std::vector<double>>& key_times, int order = 0) {
   Problem p{method, {}, key_times_of(key_times), solver_named(solver)};
+  p.order = order;
   const auto array = as_double_array(poses, "poses");
   const int d = pose_dimension(array, 0, p.solver == Solver::kMatfun);
   const py::ssize_t per = static_cast<py::ssize_t>(d + 1) * d;
@@ -170,6 +171,12 @@ class PyMotion {
     if (!m_.local_acceleration())
       throw InvalidInput(method() + " is not a motion of constant local acceleration");
     return *m_.local_acceleration();
+  }
+  DynamicMatrix m() const {
+    if (!m_.local_derivative())
+      throw InvalidInput(method() +
+                         " is not an order-n motion from rest (order-n-rest, jerk-rest)");
+    return *m_.local_derivative();
   }
   DynamicMatrix v() const {
     if (!m_.initial_velocity())
@@ -246,8 +253,8 @@ class PyMotion {
 };
 
 PyMotion solve_one(const std::string& method, const py::object& poses, const std::string& solver,
-                   const std::optional<std::vector<double>>& key_times) {
-  Result<SolvedMotion> m = solve(problem_of(method, poses, solver, key_times));
+                   const std::optional<std::vector<double>>& key_times, int order) {
+  Result<SolvedMotion> m = solve(problem_of(method, poses, solver, key_times, order));
   if (!m) raise(m.failure());
   return PyMotion(std::move(m.value()));
 }
@@ -286,7 +293,8 @@ py::dict solve_all_of(const std::string& method, const py::object& poses, double
 
 // The batch of a (M, N, d+1, d) array, which `array` keeps alive.
 PoseBatch batch_of(const std::string& method, const py::array_t<double, py::array::c_style>& array,
-                   const std::string& solver, const std::optional<std::vector<double>>& key_times) {
+                   const std::string& solver, const std::optional<std::vector<double>>& key_times,
+                   int order) {
   const Solver s = solver_named(solver);
   const int d = pose_dimension(array, 1, s == Solver::kMatfun);
   return PoseBatch{method,
@@ -295,7 +303,8 @@ PoseBatch batch_of(const std::string& method, const py::array_t<double, py::arra
                    d,
                    static_cast<int>(array.shape(1)),
                    array.data(),
-                   static_cast<std::int64_t>(array.shape(0))};
+                   static_cast<std::int64_t>(array.shape(0)),
+                   order};
 }
 
 py::array_t<std::int8_t> status_array(const std::vector<BatchStatus>& s) {
@@ -305,9 +314,9 @@ py::array_t<std::int8_t> status_array(const std::vector<BatchStatus>& s) {
 }
 
 py::tuple solve_many(const std::string& method, const py::object& poses, const std::string& solver,
-                     int threads, const std::optional<std::vector<double>>& key_times) {
+                     int threads, const std::optional<std::vector<double>>& key_times, int order) {
   const auto array = as_double_array(poses, "poses");
-  const PoseBatch batch = batch_of(method, array, solver, key_times);
+  const PoseBatch batch = batch_of(method, array, solver, key_times, order);
   std::vector<Result<SolvedMotion>> solved;
   {
     py::gil_scoped_release release;
@@ -327,9 +336,9 @@ py::tuple solve_many(const std::string& method, const py::object& poses, const s
 
 py::tuple vertices_many(const std::string& method, const py::object& poses, const py::object& t,
                         const std::string& solver, int threads,
-                        const std::optional<std::vector<double>>& key_times) {
+                        const std::optional<std::vector<double>>& key_times, int order) {
   const auto array = as_double_array(poses, "poses");
-  const PoseBatch batch = batch_of(method, array, solver, key_times);
+  const PoseBatch batch = batch_of(method, array, solver, key_times, order);
   const auto times = as_double_array(t, "t");
   if (times.ndim() != 1) throw InvalidInput("t must be a 1-D array of times");
   const py::ssize_t nt = times.shape(0);
@@ -358,10 +367,11 @@ PYBIND11_MODULE(uam, module) {
       "Poses are arrays of shape (N_poses, D+1, D): each pose is its D+1 points (D = 2 or 3;\n"
       "any D with solver='matfun'). Every call goes through the engine of the C++ library\n"
       "(<uam/engine.hpp>), so the numbers and failure messages are those of `uam eval`.\n\n"
-      "  solve(method, poses, solver, key_times)      -> Motion\n"
+      "  solve(method, poses, solver, key_times, order) -> Motion\n"
       "  solve_all(method, poses, bound, key_times)   -> every real UAM (a dict)\n"
-      "  solve_many(method, poses, solver, threads, key_times)    -> (status, motions)\n"
-      "  vertices_many(method, poses, t, solver, threads, key_times) -> (status, vertices)\n"
+      "  solve_many(method, poses, solver, threads, key_times, order)    -> (status, motions)\n"
+      "  vertices_many(method, poses, t, solver, threads, key_times, order) -> (status, "
+      "vertices)\n"
       "METHODS gives each method's pose counts; STATUS_NAMES the batch statuses.";
   module.attr("__version__") = uam::kVersion;
 
@@ -420,6 +430,9 @@ PYBIND11_MODULE(uam, module) {
                              "K = A^-1 A'', the constant local acceleration (L^2 for a SAM); "
                              "K = arccosh(G1)^2 (uam-rest), 4 arccosh(c)^2 (uam-mid); in the "
                              "key times' clock where they are given.")
+      .def_property_readonly("M", &PyMotion::m,
+                             "M = A^-1 A^(n), the constant n-th local derivative of order-n-rest "
+                             "and jerk-rest (A(t) = F_n(t^n M)).")
       .def_property_readonly("V", &PyMotion::v,
                              "V = A'(0): L = log G1 for a SAM, 0 for a UAM from rest, "
                              "(Gm - C(1/2)) S(1/2)^-1 for uam-mid.")
@@ -427,10 +440,13 @@ PYBIND11_MODULE(uam, module) {
 
   module.def("solve", &solve_one, py::arg("method"), py::arg("poses"),
              py::arg("solver") = "closed-form", py::arg("key_times") = py::none(),
+             py::arg("order") = 0,
              "The motion `method` (uam.METHODS) through `poses` (N_poses, D+1, D): P0, P1 for "
              "sam and uam-rest, P0, Pm, P1 for uam-mid (Pm at t = 1/2), or more for the spline "
              "motions. key_times (uam-mid, uam-spline): one increasing time per pose, at which "
-             "the motion meets it and in whose clock it is read. Raises uam.NoRealSolution (no "
+             "the motion meets it and in whose clock it is read. order (order-n-rest): n from 1 "
+             "to 6, A(t) = F_n(t^n M) with M = A^-1 A^(n) constant (Motion.M). Raises "
+             "uam.NoRealSolution (no "
              "real motion: an eigenvalue on the branch cut, (-inf, 0] for the log of a SAM, "
              "(-inf, -1] for arccosh, that no other branch avoids), uam.DegeneratePose, "
              "uam.InvalidInput, uam.IllConditioned or uam.NotFound (a search found none, with "
@@ -446,13 +462,13 @@ PYBIND11_MODULE(uam, module) {
              "\"searched\". Raises uam.NoRealSolution only where no real UAM exists.");
   module.def("solve_many", &solve_many, py::arg("method"), py::arg("poses"),
              py::arg("solver") = "closed-form", py::arg("threads") = 0,
-             py::arg("key_times") = py::none(),
+             py::arg("key_times") = py::none(), py::arg("order") = 0,
              "Solves each configuration of poses (M, N_poses, D+1, D) on `threads` workers "
              "(0: all cores) without the GIL. Returns (status, motions): status[i] indexes "
              "uam.STATUS_NAMES (0 exists), motions[i] a Motion or None.");
   module.def("vertices_many", &vertices_many, py::arg("method"), py::arg("poses"), py::arg("t"),
              py::arg("solver") = "closed-form", py::arg("threads") = 0,
-             py::arg("key_times") = py::none(),
+             py::arg("key_times") = py::none(), py::arg("order") = 0,
              "The vertices of each configuration's motion at the times t (1-D): returns "
              "(status, vertices) with vertices of shape (M, len(t), D+1, D), NaN where "
              "status != 0 (a failed solve, or a time outside the motion's domain).");

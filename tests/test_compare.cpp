@@ -4,9 +4,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "comparison/catalog.hpp"
 #include "experiments/compare.hpp"
 
 namespace uam {
@@ -24,7 +26,14 @@ TEST(Compare, MeasuresEveryMotionOnEveryNamedConfiguration) {
   for (const auto& c : doc) {
     const std::string name = c["configuration"];
     EXPECT_TRUE(std::filesystem::exists(o.out_dir + "/compare-" + name + ".png")) << name;
-    ASSERT_EQ(c["motions"].size(), 11u);
+    ASSERT_EQ(c["motions"].size(), motion_kinds().size());
+    // The principal order-3 branch reaches past arccosh's cut (lambda_c(3) = -4.79 < -1), and
+    // real roots past its own: wherever uam-rest exists, jerk-rest does.
+    std::map<std::string, bool> exists;
+    for (const auto& m : c["motions"]) exists[m["method"]] = m["exists"];
+    if (exists["uam-rest"]) {
+      EXPECT_TRUE(exists["jerk-rest"]) << name;
+    }
     for (const auto& m : c["motions"]) {
       if (!m["exists"].get<bool>()) continue;
       EXPECT_LT(m["boundary_error"].get<double>(), 1e-12) << name << " " << m["method"];

@@ -58,7 +58,10 @@ def random_cases(seed, per_method):
         for i in range(per_method):
             d = 2 + i % 2
             poses = random_poses(rng, d, pose_count(method))
-            cases.append({"method": method, "poses": poses.tolist(), "times": TIMES})
+            case = {"method": method, "poses": poses.tolist(), "times": TIMES}
+            if method == "order-n-rest":
+                case["order"] = 1 + i % 6
+            cases.append(case)
     for method in ("sam", "uam-rest", "uam-mid"):  # the general path, in 2D, 3D and 4D
         for d in (2, 3, 4):
             poses = random_poses(rng, d, 3 if method == "uam-mid" else 2)
@@ -81,14 +84,21 @@ def check_against_eval(case, answer):
     """The module's motion (or exception) is `uam eval`'s answer, bit for bit."""
     solver = case.get("solver", "closed-form")
     keys = case.get("key_times")
+    order = case.get("order", 0)
     if answer["exists"]:
-        motion = uam.solve(case["method"], np.array(case["poses"]), solver=solver, key_times=keys)
+        motion = uam.solve(
+            case["method"], np.array(case["poses"]), solver=solver, key_times=keys, order=order
+        )
         ours = motion.vertices(np.array(case["times"]))
         assert np.array_equal(ours, np.array(answer["frames"])), case
     else:
         with pytest.raises(EXCEPTION_OF[answer["reason"]]) as raised:
             motion = uam.solve(
-                case["method"], np.array(case["poses"]), solver=solver, key_times=keys
+                case["method"],
+                np.array(case["poses"]),
+                solver=solver,
+                key_times=keys,
+                order=order,
             )
             motion.vertices(np.array(case["times"]))
         assert str(raised.value) == answer["message"], case
@@ -117,10 +127,27 @@ def test_random_cases_of_every_method_agree_with_uam_eval():
     cases = random_cases(seed=20261217, per_method=12)
     answers = run_eval(cases)
     seen = {c["method"] for c, a in zip(cases, answers) if a["exists"]}
-    # order-n-rest needs its "order", which the module does not pass yet (jerk-rest is order 3).
-    assert seen == set(uam.METHODS) - {"order-n-rest"}
+    assert seen == set(uam.METHODS)
     for case, answer in zip(cases, answers):
         check_against_eval(case, answer)
+
+
+def test_order_n_motions_meet_their_constant_nth_derivative():
+    rng = np.random.default_rng(5)
+    poses = random_poses(rng, 2, 2)
+    jerk = uam.solve("jerk-rest", poses)
+    three = uam.solve("order-n-rest", poses, order=3)
+    t = np.linspace(-0.5, 1.5, 9)
+    assert np.array_equal(jerk.vertices(t), three.vertices(t))
+    assert np.allclose(three.vertices(np.array([0.0, 1.0])), poses, atol=1e-12)
+    assert three.M.shape == (3, 3)
+    assert np.allclose(uam.solve("order-n-rest", poses, order=2).M, uam.solve("uam-rest", poses).K)
+    with pytest.raises(uam.InvalidInput):
+        uam.solve("order-n-rest", poses)
+    with pytest.raises(uam.InvalidInput):
+        uam.solve("sam", poses).M
+    status, _ = uam.solve_many("order-n-rest", np.array([poses, poses]), order=4)
+    assert list(status) == [0, 0]
 
 
 def test_failures_raise_the_reason_of_uam_eval():
