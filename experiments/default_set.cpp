@@ -10,6 +10,7 @@
 #include "experiments/existence_map.hpp"
 #include "experiments/figures.hpp"
 #include "experiments/key_time_map.hpp"
+#include "experiments/order_region.hpp"
 #include "experiments/property_suite.hpp"
 #include "io/output.hpp"
 
@@ -127,6 +128,21 @@ int run_experiment_set(const ExperimentSetOptions& o, std::ostream& out, std::os
              "the Newton solve and the independent Ceres fit find a UAM through the three poses "
              "at (0, tau, 1), and whether they agree; `key-time-map.csv` (every cell) and "
              "`key-time-map.json` (the counts).\n\n";
+  }
+  // Past the thesis: where the order-n motions from rest exist.
+  {
+    std::ostringstream log;
+    OrderRegionOptions r;
+    r.out_dir = o.out_dir + "/order-n";
+    step("order-n motions from rest (order-n/)", run_order_region(r, log, err));
+    index << "## Order-n motions from rest: `order-n/`\n\n"
+          << "```\n"
+          << log.str() << "```\n\n"
+          << "`order-region.png` / `.svg`: over the eigenvalues lambda of G1, where the solver "
+             "returns a real M on the principal branch of F_n^-1, on the real roots past its cut "
+             "(n >= 3), or none, for n = 1 (sam) to 4; `order-region.csv` (every cell) and "
+             "`order-region.json` (lambda_c, the counts, the boundary found on the real axis). "
+             "docs/math.md, \"Order-n motions from rest\".\n\n";
   }
   // The thesis's figures.
   {

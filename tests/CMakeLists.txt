@@ -52,6 +52,7 @@ add_executable(uam_driver_tests
   test_golden.cpp
   test_hostile_input.cpp
   test_measures.cpp
+  test_order_region.cpp
   test_number_text.cpp
   test_property_suite.cpp
   test_shards.cpp)
