@@ -37,6 +37,8 @@ const std::vector<MethodInfo>& methods() {
                    "constant n-th local derivative from rest, F_n(t^n M), \"order\" 1..6"});
     out.push_back(MethodInfo{"jerk-rest", 2, 2, false, false, false, true, false,
                              "constant local jerk from rest, F_3(t^3 M) (order-n-rest, order 3)"});
+    out.push_back(MethodInfo{"order-3", 4, 4, false, false, false, false, false,
+                             "constant local jerk through four poses at t = 0, 1/3, 2/3, 1"});
     return out;
   }();
   return all;
@@ -63,10 +65,11 @@ std::optional<Failure> check_method(std::string_view method, Solver solver) {
 
 std::optional<Failure> check_pose_count(const MethodInfo& method, std::size_t count) {
   if (const MotionKind* kind = find_motion_kind(method.name)) return wrong_pose_count(*kind, count);
-  // order-n-rest and jerk-rest: two poses
-  if (count == 2) return std::nullopt;
-  return Failure{Reason::kInvalidInput,
-                 "method " + method.name + " takes 2 poses, not " + std::to_string(count)};
+  // order-n-rest, jerk-rest (two poses) and order-3 (four)
+  if (count == static_cast<std::size_t>(method.min_poses)) return std::nullopt;
+  return Failure{Reason::kInvalidInput, "method " + method.name + " takes " +
+                                            std::to_string(method.min_poses) + " poses, not " +
+                                            std::to_string(count)};
 }
 
 std::optional<Failure> check_order(const MethodInfo& method, int order) {

@@ -71,6 +71,15 @@ template <int D>
 Result<SolvedMotion> solve_fixed(const Problem& p) {
   const std::vector<Vertices<D>> vs = fixed_poses<D>(p);
   if (const int n = motion_order(p); n > 0) return order_n_motion<D>(p, vs, n);
+  if (p.method == "order-3") {
+    Result<OrderNMotion<D>> motion = solve_order_3_through_four<D>(vs);
+    if (!motion) return motion.failure();
+    auto model = std::make_shared<detail::FixedModel<D>>(
+        p, std::make_shared<NamedOrderN<D>>(p.method, motion.value()), false);
+    model->m = motion->local_derivative();
+    model->v = motion->initial_derivatives().front();
+    return SolvedMotion(std::move(model));
+  }
   if (p.method == "uam-spline") {
     Result<UamSpline<D>> spline = solve_uam_spline<D>(vs, p.key_times);
     if (!spline) return spline.failure();

@@ -112,11 +112,14 @@ std::vector<Hom<D>> integrate_motion(const Hom<D>& k, const Hom<D>& v,
 
 template <int D>
 std::vector<Hom<D>> integrate_order_n(const Hom<D>& m, int n, const std::vector<double>& times,
-                                      const OdeOptions& options) {
+                                      const OdeOptions& options,
+                                      const std::vector<Hom<D>>& initial) {
   constexpr int s = D + 1;
   using Block = Eigen::Matrix<double, s, s, Eigen::RowMajor>;
   State x0(static_cast<std::size_t>(n * s * s), 0.0);
   Eigen::Map<Block>(x0.data()) = Hom<D>::Identity();
+  for (std::size_t k = 1; k < static_cast<std::size_t>(n) && k <= initial.size(); ++k)
+    Eigen::Map<Block>(x0.data() + k * s * s) = initial[k - 1];
   const auto states = states_at(OrderNSystem<D>{m, n}, x0, times, options);
   std::vector<Hom<D>> poses(times.size());
   for (std::size_t i = 0; i < times.size(); ++i)
@@ -125,9 +128,9 @@ std::vector<Hom<D>> integrate_order_n(const Hom<D>& m, int n, const std::vector<
 }
 
 template std::vector<Hom<2>> integrate_order_n<2>(const Hom<2>&, int, const std::vector<double>&,
-                                                  const OdeOptions&);
+                                                  const OdeOptions&, const std::vector<Hom<2>>&);
 template std::vector<Hom<3>> integrate_order_n<3>(const Hom<3>&, int, const std::vector<double>&,
-                                                  const OdeOptions&);
+                                                  const OdeOptions&, const std::vector<Hom<3>>&);
 template std::vector<Hom<2>> integrate_motion<2>(const Hom<2>&, const Hom<2>&,
                                                  const std::vector<double>&, const OdeOptions&);
 template std::vector<Hom<3>> integrate_motion<3>(const Hom<3>&, const Hom<3>&,

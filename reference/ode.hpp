@@ -32,11 +32,12 @@ template <int D>
 std::vector<Hom<D>> integrate_motion(const Hom<D>& k, const Hom<D>& v,
                                      const std::vector<double>& times, const OdeOptions& options);
 
-/// A(t) of the order-n motion from rest (solver/order_n.hpp) for each requested time, from
-/// A(0) = I, A^(k)(0) = 0 for 0 < k < n, A^(n) = A M: the state (A, A', .., A^(n-1)) integrated
-/// by the same stepper, never through F_n.
+/// A(t) of the order-n motion (solver/order_n.hpp) for each requested time, from A(0) = I,
+/// A^(k)(0) = initial[k - 1] for 0 < k < n (0 past the list: from rest), A^(n) = A M: the state
+/// (A, A', .., A^(n-1)) integrated by the same stepper, never through F_n.
 template <int D>
 std::vector<Hom<D>> integrate_order_n(const Hom<D>& m, int n, const std::vector<double>& times,
-                                      const OdeOptions& options);
+                                      const OdeOptions& options,
+                                      const std::vector<Hom<D>>& initial = {});
 
 }  // namespace uam::reference

@@ -328,6 +328,7 @@ cplx MittagLefflerKernel::value(cplx u) const {
     const cplx w = unit_root(n_, k) * r;
     cplx term = std::exp(t_ * w);
     for (int i = 0; i < m_; ++i) term *= w;
+    for (int i = 0; i > m_; --i) term /= w;
     sum += term;
   }
   sum /= double(n_);
@@ -360,6 +361,7 @@ void MittagLefflerKernel::taylor(cplx c, int order, cplx* out) const {
     const TaylorSeries w = unit_root(n_, k) * r;
     TaylorSeries term = exp(t_ * w);
     for (int i = 0; i < m_; ++i) term = term * w;
+    for (int i = 0; i > m_; --i) term = term / w;
     sum = sum + term;
   }
   for (int k = 0; k <= order; ++k) out[k] = sum[k] / double(n_);

@@ -49,6 +49,9 @@ std::optional<RealRoot> nearest_real_root(int n, double z);
 
 /// d^m/dt^m F_n(t^n u), m = 0, 1, 2: entire in u, the motion A(t) = F_n(t^n M) and its first two
 /// time derivatives at the eigenvalues u of M; (1/n) sum_k (w^k r)^m exp(w^k t r), r^n = u.
+/// For -n < m < 0 the same sum is the m-fold antiderivative c_-m(t; u) = sum_j t^(n j - m) u^j /
+/// (n j - m)!, the solution of c^(n) = c u with c^(k)(0) = 1 at k = -m and 0 otherwise: the
+/// motions with free initial derivatives are sums of these (docs/math.md).
 class MittagLefflerKernel final : public Kernel {
  public:
   MittagLefflerKernel(int n, double t, int m) : n_(n), t_(t), m_(m) {}

@@ -17,18 +17,30 @@ namespace ml = mittag_leffler;
 
 template <int D>
 OrderNMotion<D>::OrderNMotion(int order, const Hom<D>& x, const Hom<D>& r, const Hom<D>& m_x,
-                              bool principal)
+                              bool principal, std::vector<Hom<D>> initial)
     : n_(order),
       x_(x),
       r_(r),
       r_inv_(r.inverse()),
       m_(with_last_row<D>(r_inv_ * m_x * r, 0.0)),
       generator_(m_x, homogeneous_spectrum<D>(m_x)),
-      principal_(principal) {}
+      principal_(principal),
+      initial_(std::move(initial)) {}
+
+template <int D>
+std::vector<Hom<D>> OrderNMotion<D>::initial_derivatives() const {
+  std::vector<Hom<D>> out;
+  for (const Hom<D>& d : initial_) out.push_back(with_last_row<D>(r_inv_ * d * r_, 0.0));
+  return out;
+}
 
 template <int D>
 Hom<D> OrderNMotion<D>::own(double t, int m) const {
-  return with_last_row<D>(generator_(ml::MittagLefflerKernel(n_, t, m)), m == 0 ? 1.0 : 0.0);
+  // d^m/dt^m c_k = c_(k-m): the kernel of index m - k (mittag_leffler.hpp).
+  Hom<D> a = generator_(ml::MittagLefflerKernel(n_, t, m));
+  for (std::size_t k = 1; k <= initial_.size(); ++k)
+    a += initial_[k - 1] * generator_(ml::MittagLefflerKernel(n_, t, m - static_cast<int>(k)));
+  return with_last_row<D>(a, m == 0 ? 1.0 : 0.0);
 }
 
 template <int D>
@@ -184,9 +196,164 @@ Result<OrderNMotion<D>> solve_order_n_rest(int n, const Vertices<D>& p0, const V
   return missed_poses_failure(std::min(residual, second), bound);
 }
 
+namespace {
+
+// Newton on E(M) = P2 3 F_3(M / 27) - P1 3 F_3(-M / 27) - (P3 - I) over the top D rows of M.
+template <int D>
+class FourPoseEquation {
+ public:
+  static constexpr int kUnknowns = D * (D + 1);
+  using Vec = Eigen::Matrix<double, kUnknowns, 1>;
+
+  explicit FourPoseEquation(const std::array<Hom<D>, 4>& g) : g_(g) {}
+
+  Vec residual(const Hom<D>& m) const {
+    const HomogeneousFunction<D> f(m, homogeneous_spectrum<D>(m));
+    const Hom<D> e = g_[2] * f(ml::MittagLefflerKernel(3, 1.0 / 3.0, 0)) * 3.0 -
+                     g_[1] * f(ml::MittagLefflerKernel(3, -1.0 / 3.0, 0)) * 3.0 - g_[3] +
+                     Hom<D>::Identity();
+    return flat(e);
+  }
+  static Vec flat(const Hom<D>& x) {
+    Vec v;
+    for (int i = 0; i < D; ++i)
+      for (int j = 0; j <= D; ++j) v(i * (D + 1) + j) = x(i, j);
+    return v;
+  }
+  static Hom<D> unflat(const Vec& v) {
+    Hom<D> x = Hom<D>::Zero();
+    for (int i = 0; i < D; ++i)
+      for (int j = 0; j <= D; ++j) x(i, j) = v(i * (D + 1) + j);
+    return x;
+  }
+
+  // Damped Newton with a forward-difference Jacobian (step kJacobianStep |M|: the columns keep
+  // about half the digits, which Newton's convergence to the residual's rounding does not
+  // need). Nothing where it stalls above kConverged or leaves double range.
+  std::optional<Hom<D>> solve(Hom<D> m, double scale) const {
+    constexpr double kJacobianStep = 1e-7;
+    constexpr int kIterations = 60;
+    // Converged: the residual at a few hundred eps of the relative motions' size (their own
+    // rounding times the growth of F_3), or stalled within kConverged of it.
+    const double done = 1e2 * thresholds::kEps * scale, kConverged = 1e4 * thresholds::kEps * scale;
+    Vec e = residual(m);
+    for (int it = 0; it < kIterations; ++it) {
+      if (!e.allFinite()) return std::nullopt;
+      if (e.norm() <= done) return m;
+      const double h = kJacobianStep * std::max(1.0, m.cwiseAbs().maxCoeff());
+      Eigen::Matrix<double, kUnknowns, kUnknowns> jac;
+      const Vec x = flat(m);
+      for (int j = 0; j < kUnknowns; ++j) {
+        Vec xj = x;
+        xj(j) += h;
+        jac.col(j) = (residual(unflat(xj)) - e) / h;
+      }
+      const Vec step = jac.colPivHouseholderQr().solve(-e);
+      if (!step.allFinite()) return std::nullopt;
+      double lambda = 1.0;
+      bool moved = false;
+      for (int halving = 0; halving < 12 && !moved; ++halving, lambda *= 0.5) {
+        const Hom<D> trial = unflat(x + lambda * step);
+        const Vec et = residual(trial);
+        if (et.allFinite() && et.norm() < e.norm()) m = trial, e = et, moved = true;
+      }
+      if (!moved) break;
+    }
+    if (e.allFinite() && e.norm() <= kConverged) return m;
+    return std::nullopt;
+  }
+
+ private:
+  std::array<Hom<D>, 4> g_;
+};
+
+}  // namespace
+
+template <int D>
+Result<OrderNMotion<D>> solve_order_3_through_four(const std::vector<Vertices<D>>& poses) {
+  if (poses.size() != 4)
+    return Failure{Reason::kInvalidInput,
+                   "order-3 takes 4 poses, not " + std::to_string(poses.size())};
+  std::array<Hom<D>, 4> f, g;
+  for (int k = 0; k < 4; ++k) {
+    const auto frame = world_from_local<D>(poses[k], "pose " + std::to_string(k));
+    if (!frame) return frame.failure();
+    f[k] = *frame;
+  }
+  for (int k = 0; k < 4; ++k) g[k] = relative_motion<D>(f[0], f[k]);
+  for (const Hom<D>& x : g)
+    if (!x.allFinite())
+      return Failure{Reason::kInvalidInput,
+                     "the relative motions F0^-1 Fk overflow double precision: the poses differ "
+                     "in size by more than its range"};
+  const FourPoseEquation<D> equation(g);
+  double size = 1.0;
+  for (const Hom<D>& x : g) size = std::max(size, x.cwiseAbs().maxCoeff());
+  // Seeds: the cubic through the poses, whose third derivative is 27 (P3 - 3 P2 + 3 P1 - P0);
+  // the motion from rest through P0 and P3; none.
+  std::vector<Hom<D>> seeds = {
+      with_last_row<D>(27.0 * (g[3] - 3.0 * g[2] + 3.0 * g[1] - Hom<D>::Identity()), 0.0)};
+  if (auto rest = solve_order_n_rest<D>(3, poses[0], poses[3]))
+    seeds.push_back(rest->local_derivative());
+  seeds.push_back(Hom<D>::Zero());
+  const double scale = configuration_scale<D>(poses);
+  const double kappa = std::max({frame_condition<D>(f[0]), frame_condition<D>(f[1]),
+                                 frame_condition<D>(f[2]), frame_condition<D>(f[3]), 1.0});
+  double best = HUGE_VAL;
+  for (const Hom<D>& seed : seeds) {
+    const std::optional<Hom<D>> m = equation.solve(seed, size);
+    if (!m) continue;
+    // V and W from P1 and P2:
+    //   [V W] [[c1(h), c1(2h)], [c2(h), c2(2h)]] = [P1 - c0(h), P2 - c0(2h)],  h = 1/3.
+    const HomogeneousFunction<D> fm(*m, homogeneous_spectrum<D>(*m));
+    constexpr int S = D + 1;
+    Eigen::Matrix<double, 2 * S, 2 * S> b;
+    Eigen::Matrix<double, S, 2 * S> rhs;
+    for (int k = 1; k <= 2; ++k) {
+      const double t = k / 3.0;
+      b.template block<S, S>(0, (k - 1) * S) = fm(ml::MittagLefflerKernel(3, t, -1));
+      b.template block<S, S>(S, (k - 1) * S) = fm(ml::MittagLefflerKernel(3, t, -2));
+      rhs.template block<S, S>(0, (k - 1) * S) = g[k] - fm(ml::MittagLefflerKernel(3, t, 0));
+    }
+    const Eigen::Matrix<double, 2 * S, S> vw =
+        b.transpose().colPivHouseholderQr().solve(rhs.transpose());
+    if (!vw.allFinite()) continue;
+    const Hom<D> v = with_last_row<D>(vw.template topRows<S>().transpose(), 0.0);
+    const Hom<D> w = with_last_row<D>(vw.template bottomRows<S>().transpose(), 0.0);
+    OrderNMotion<D> motion(3, f[0], Hom<D>::Identity(), *m, true, {v, w});
+    double residual = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      const Vertices<D> at = vertices_of<D>(motion.pose(k / 3.0));
+      residual = at.allFinite() ? std::max(residual, (at - poses[k]).cwiseAbs().maxCoeff() / scale)
+                                : HUGE_VAL;
+    }
+    // The bar: kConditionedResidual eps times the frames' condition and that of the linear
+    // system for V and W (which amplifies the poses' rounding into V and W).
+    const Eigen::JacobiSVD<Eigen::Matrix<double, 2 * S, 2 * S>> svd(b);
+    const double kappa_b = svd.singularValues()(0) / svd.singularValues()(2 * S - 1);
+    const double bound = std::min(
+        thresholds::kConditionedResidual * thresholds::kEps * kappa * std::max(1.0, kappa_b),
+        thresholds::kMaxPoseResidual);
+    if (residual <= bound) return motion;
+    best = std::min(best, residual);
+  }
+  std::ostringstream msg;
+  msg.precision(3);
+  msg << "no order-3 motion found: Newton on P3 - I = P2 3 F_3(M / 27) - P1 3 F_3(-M / 27) from "
+         "the cubic through the poses, the motion from rest and M = 0";
+  if (std::isfinite(best))
+    msg << " converged only to motions that miss their poses (by " << best << " of their scale)";
+  else
+    msg << " did not converge";
+  msg << "; no proof says that none exists";
+  return Failure{Reason::kNotFound, msg.str()};
+}
+
 template class OrderNMotion<2>;
 template class OrderNMotion<3>;
 template Result<OrderNMotion<2>> solve_order_n_rest<2>(int, const Vertices<2>&, const Vertices<2>&);
 template Result<OrderNMotion<3>> solve_order_n_rest<3>(int, const Vertices<3>&, const Vertices<3>&);
+template Result<OrderNMotion<2>> solve_order_3_through_four<2>(const std::vector<Vertices<2>>&);
+template Result<OrderNMotion<3>> solve_order_3_through_four<3>(const std::vector<Vertices<3>>&);
 
 }  // namespace uam

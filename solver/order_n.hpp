@@ -9,6 +9,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "solver/matrix_function.hpp"
 #include "solver/pose.hpp"
@@ -19,15 +20,20 @@ namespace uam {
 template <int D>
 class OrderNMotion {
  public:
-  /// The motion X F_n(t^n M_X) R: M_X the generator in the frame X of the solve, F0 = X R
-  /// (R = I when solved in F0 itself; docs/math.md, "Solving in the rigid frame").
-  OrderNMotion(int order, const Hom<D>& x, const Hom<D>& r, const Hom<D>& m_x, bool principal);
+  /// The motion X A_X(t) R, A_X(t) = F_n(t^n M_X) + sum_k D_k c_k(t; M_X) with D_k = A_X^(k)(0),
+  /// k = 1 .. n - 1 (`initial`; empty: from rest), M_X the generator in the frame X of the
+  /// solve, F0 = X R (R = I when solved in F0 itself; docs/math.md, "Solving in the rigid
+  /// frame").
+  OrderNMotion(int order, const Hom<D>& x, const Hom<D>& r, const Hom<D>& m_x, bool principal,
+               std::vector<Hom<D>> initial = {});
 
   int order() const { return n_; }
   /// Whether every eigenvalue took the principal branch of F_n^-1.
   bool principal() const { return principal_; }
   /// M = A^-1 A^(n), constant, in the first pose's frame (corner 0).
   const Hom<D>& local_derivative() const { return m_; }
+  /// A^(k)(0), k = 1 .. n - 1, relative to the first pose (empty: from rest).
+  std::vector<Hom<D>> initial_derivatives() const;
   /// F0, the frame of the first pose.
   Hom<D> world_from_local0() const { return x_ * r_; }
 
@@ -38,13 +44,14 @@ class OrderNMotion {
   Hom<D> pose(double t) const;
 
  private:
-  // d^m/dt^m F_n(t^n M_X), m = 0, 1, 2 (the kernels of mittag_leffler.hpp).
+  // d^m/dt^m A_X(t), m = 0, 1, 2 (the kernels of mittag_leffler.hpp).
   Hom<D> own(double t, int m) const;
 
   int n_;
   Hom<D> x_, r_, r_inv_, m_;
   HomogeneousFunction<D> generator_;  // functions of M_X
   bool principal_;
+  std::vector<Hom<D>> initial_;  // D_k in the frame X
 };
 
 /// The order-n motion from rest through p0 and p1 (1 <= order <= mittag_leffler::kMaxOrder),
@@ -55,6 +62,16 @@ class OrderNMotion {
 /// residual) or invalid-input (beyond double range).
 template <int D>
 Result<OrderNMotion<D>> solve_order_n_rest(int order, const Vertices<D>& p0, const Vertices<D>& p1);
+
+/// The order-3 motion through four poses at t = 0, 1/3, 2/3, 1, with free initial velocity and
+/// acceleration (docs/math.md, "Through n + 1 poses"): M from Newton on
+///   P3 - I = P2 3 F_3(M / 27) - P1 3 F_3(-M / 27)   (Pk = F0^-1 Fk),
+/// seeded by the cubic through the poses (M ~ 27 times their third difference), by the motion
+/// from rest through P0 and P3, and by M = 0, in that order; then V and W from P1 and P2, a
+/// linear system. Returned only once it meets all four poses; not-found where no seed converges
+/// (no proof says that no real motion exists).
+template <int D>
+Result<OrderNMotion<D>> solve_order_3_through_four(const std::vector<Vertices<D>>& poses);
 
 extern template class OrderNMotion<2>;
 extern template class OrderNMotion<3>;

@@ -88,7 +88,9 @@ TEST(Engine, EveryMethodMeetsItsPosesInBothDimensions) {
       const bool k_constant = method.closed_form ||
                               (method.takes_order && p.order <= 2 && method.name == "order-n-rest");
       EXPECT_EQ(m->local_acceleration().has_value(), k_constant) << method.name;
-      EXPECT_EQ(m->local_derivative().has_value(), method.takes_order) << method.name;
+      EXPECT_EQ(m->local_derivative().has_value(),
+                method.takes_order || method.name == "order-3")
+          << method.name;
     }
     EXPECT_GE(solved, 6) << method.name;
   }

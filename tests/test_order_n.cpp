@@ -338,6 +338,106 @@ TEST(OrderN, BeyondTheCutOrdersOneAndTwoSaySoAndHigherOrdersTakeTheRealRoot) {
   }
 }
 
+// ---- order 3 through four poses --------------------------------------------------------------
+
+// A true order-3 motion through four poses: M, V and W sampled, the poses at t = 0, 1/3, 2/3, 1
+// made by the ODE reference (never F_3), then solved back: the sampled motion must come back.
+template <int D>
+void true_four_pose_motions_come_back(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  int same = 0, count = 0;
+  for (int i = 0; i < 200; ++i) {
+    const Vertices<D> p0 = random_pose<D>(rng);
+    const Hom<D> f0 = *world_from_local<D>(p0, "p0");
+    const double size = 0.2 + 20.0 * (i % 10) / 10.0;  // |M| entries up to 18
+    Hom<D> m = Hom<D>::Zero(), v = Hom<D>::Zero(), w = Hom<D>::Zero();
+    for (int r = 0; r < D; ++r)
+      for (int c = 0; c <= D; ++c) m(r, c) = size * g(rng), v(r, c) = g(rng), w(r, c) = g(rng);
+    const auto ode =
+        reference::integrate_order_n<D>(m, 3, {1.0 / 3.0, 2.0 / 3.0, 1.0, 0.5}, {}, {v, w});
+    std::vector<Vertices<D>> poses = {p0};
+    for (int k = 0; k < 3; ++k) poses.push_back(vertices_of<D>(f0 * ode[k]));
+    const auto motion = solve_order_3_through_four<D>(poses);
+    ASSERT_TRUE(motion) << "case " << i << ": " << motion.failure().message;
+    ++count;
+    const double scale = configuration_scale<D>(poses);
+    for (int k = 0; k < 4; ++k)
+      EXPECT_LE((vertices_of<D>(motion->pose(k / 3.0)) - poses[k]).cwiseAbs().maxCoeff(),
+                1e-10 * scale)
+          << "case " << i << " pose " << k;
+    const double gap =
+        max_error<D>(motion->local_derivative(), m) / (1.0 + m.cwiseAbs().maxCoeff());
+    const std::vector<Hom<D>> initial = motion->initial_derivatives();
+    ASSERT_EQ(initial.size(), 2u);
+    if (size <= 10.0 || gap <= 1e-7) {
+      // Up to |M| ~ 10 Newton from the cubic's seed reaches the sampled motion every time.
+      EXPECT_LE(gap, 1e-7) << "case " << i << ", |M| ~ " << size;
+      same += gap <= 1e-7;
+      EXPECT_LE(
+          (vertices_of<D>(motion->pose(0.5)) - vertices_of<D>(f0 * ode[3])).cwiseAbs().maxCoeff(),
+          1e-9 * scale)
+          << "case " << i;
+      EXPECT_LE(max_error<D>(initial[0], v), 1e-7 * (1.0 + v.cwiseAbs().maxCoeff())) << i;
+      EXPECT_LE(max_error<D>(initial[1], w), 1e-7 * (1.0 + w.cwiseAbs().maxCoeff())) << i;
+    } else {
+      // Beyond, the four poses may carry more than one real order-3 motion, and Newton may reach
+      // another: it must then be one, by the ODE from its own M, V and W.
+      const auto own = reference::integrate_order_n<D>(motion->local_derivative(), 3,
+                                                       {1.0 / 3.0, 2.0 / 3.0, 1.0}, {}, initial);
+      for (int k = 0; k < 3; ++k)
+        EXPECT_LE((vertices_of<D>(f0 * own[k]) - poses[k + 1]).cwiseAbs().maxCoeff(), 1e-8 * scale)
+            << "case " << i << " (another motion) pose " << k + 1;
+    }
+  }
+  std::printf("order 3 through four poses, %dD: %d of %d sampled motions given back\n", D, same,
+              count);
+}
+
+TEST(OrderThree, TrueMotionsThroughFourPosesAreGivenBack2D) {
+  true_four_pose_motions_come_back<2>(51);
+}
+TEST(OrderThree, TrueMotionsThroughFourPosesAreGivenBack3D) {
+  true_four_pose_motions_come_back<3>(52);
+}
+
+// Four poses in general position (each a world map of the last): either a motion that meets all
+// four and agrees with the ODE reference between them, or not-found with its message.
+TEST(OrderThree, GeneralPosesMeetTheirPosesOrSayNotFound) {
+  std::mt19937 rng(53);
+  int solved = 0;
+  for (int i = 0; i < 300; ++i) {
+    std::vector<Vertices<2>> poses = {random_pose<2>(rng)};
+    for (int k = 0; k < 3; ++k) poses.push_back(moved<2>(poses.back(), rng));
+    const auto motion = solve_order_3_through_four<2>(poses);
+    if (!motion) {
+      EXPECT_EQ(motion.failure().reason, Reason::kNotFound) << motion.failure().message;
+      EXPECT_NE(motion.failure().message.find("no proof"), std::string::npos);
+      continue;
+    }
+    ++solved;
+    const double scale = configuration_scale<2>(poses);
+    for (int k = 0; k < 4; ++k)
+      EXPECT_LE((vertices_of<2>(motion->pose(k / 3.0)) - poses[k]).cwiseAbs().maxCoeff(),
+                1e-6 * scale)
+          << "case " << i << " pose " << k;
+    const auto ode = reference::integrate_order_n<2>(motion->local_derivative(), 3, {0.5, 1.2}, {},
+                                                     motion->initial_derivatives());
+    const Hom<2> f0 = *world_from_local<2>(poses[0], "p0");
+    for (int k = 0; k < 2; ++k) {
+      const Hom<2> want = f0 * ode[k];
+      // A = c0 + V c1 + W c2 cancels from the sizes of its terms: the bar scales with them.
+      const std::vector<Hom<2>> vw = motion->initial_derivatives();
+      const double terms = 1.0 + vw[0].cwiseAbs().maxCoeff() + vw[1].cwiseAbs().maxCoeff();
+      EXPECT_LE(max_error<2>(motion->pose(k == 0 ? 0.5 : 1.2), want),
+                1e-9 * terms * std::max(1.0, want.cwiseAbs().maxCoeff()))
+          << "case " << i;
+    }
+  }
+  std::printf("order 3 through four general poses: %d of 300 solved\n", solved);
+  EXPECT_GE(solved, 30);
+}
+
 // ---- orders 1 and 2 against the golden cases and the SAM and UAM solvers ------------------
 
 std::vector<nlohmann::json> read_lines(const std::filesystem::path& p) {

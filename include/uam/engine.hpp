@@ -14,6 +14,8 @@
 //                  (an independent path, docs/references.md);
 //   order-n-rest   constant n-th local derivative from rest, A(t) = F_n(t^n M), n = 1 .. 6
 //                  (jerk-rest: n = 3; docs/math.md, "Order-n motions from rest");
+//   order-3        constant local jerk through four poses at t = 0, 1/3, 2/3, 1 (Newton on M,
+//                  docs/math.md, "Through n + 1 poses");
 //   uam-spline     C1 UAM pieces through any number of poses at their key times
 //                  (docs/math.md, "UAM splines");
 //   comparison     lerp, polar, alexa, bisam, polysam, polysam-four-point, polyuam
@@ -175,12 +177,13 @@ class SolvedMotion {
   /// K = F^-1 F'' (constant; L^2 for a SAM) in the problem's time, for sam, uam-rest and uam-mid
   /// with either solver, and order-n-rest at orders 1 and 2; nothing for the others.
   const std::optional<Eigen::MatrixXd>& local_acceleration() const;
-  /// V = A'(0) relative to the first pose, in the same cases (L for a SAM, 0 from rest).
+  /// V = A'(0) relative to the first pose, in the same cases (L for a SAM, 0 from rest), and
+  /// for order-3.
   const std::optional<Eigen::MatrixXd>& initial_velocity() const;
 
-  /// M = A^-1 A^(n), constant, relative to the first pose, for the order-n motions from rest
-  /// (order-n-rest, jerk-rest; the K of uam-rest at n = 2, the L of sam at n = 1); nothing for
-  /// the others.
+  /// M = A^-1 A^(n), constant, relative to the first pose, for the order-n motions (order-n-rest,
+  /// jerk-rest, order-3; the K of uam-rest at n = 2, the L of sam at n = 1); nothing for the
+  /// others.
   const std::optional<Eigen::MatrixXd>& local_derivative() const;
 
   /// The evaluator (for the project's own measures).
