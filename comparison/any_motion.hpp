@@ -71,20 +71,28 @@ class NamedUamSpline final : public AnyMotion<D> {
   UamSpline<D> spline_;
 };
 
-/// An order-n motion from rest (solver/order_n.hpp) behind the common interface.
+/// An order-n motion (solver/order_n.hpp) behind the common interface, read in the clock
+/// t = t0 + span s of its key times (s: the motion's own normalised time).
 template <int D>
 class NamedOrderN final : public AnyMotion<D> {
  public:
-  NamedOrderN(std::string name, OrderNMotion<D> motion)
-      : name_(std::move(name)), motion_(std::move(motion)) {}
+  NamedOrderN(std::string name, OrderNMotion<D> motion, double t0 = 0.0, double span = 1.0)
+      : name_(std::move(name)), motion_(std::move(motion)), t0_(t0), span_(span) {}
   std::string name() const override { return name_; }
-  Hom<D> piece_pose(int, double t) const override { return motion_.pose(t); }
-  std::optional<MotionState<D>> analytic_state(double t) const override { return motion_.state(t); }
+  std::vector<double> knots() const override { return {t0_, t0_ + span_}; }
+  Hom<D> piece_pose(int, double t) const override { return motion_.pose((t - t0_) / span_); }
+  std::optional<MotionState<D>> analytic_state(double t) const override {
+    MotionState<D> s = motion_.state((t - t0_) / span_);
+    s.velocity /= span_;
+    s.acceleration /= span_ * span_;
+    return s;
+  }
   const OrderNMotion<D>& motion() const { return motion_; }
 
  private:
   std::string name_;
   OrderNMotion<D> motion_;
+  double t0_, span_;
 };
 
 }  // namespace uam

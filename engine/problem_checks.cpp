@@ -37,7 +37,7 @@ const std::vector<MethodInfo>& methods() {
                    "constant n-th local derivative from rest, F_n(t^n M), \"order\" 1..6"});
     out.push_back(MethodInfo{"jerk-rest", 2, 2, false, false, false, true, false,
                              "constant local jerk from rest, F_3(t^3 M) (order-n-rest, order 3)"});
-    out.push_back(MethodInfo{"order-3", 4, 4, false, false, false, false, false,
+    out.push_back(MethodInfo{"order-3", 4, 4, false, true, false, false, false,
                              "constant local jerk through four poses at t = 0, 1/3, 2/3, 1"});
     return out;
   }();
@@ -99,7 +99,7 @@ std::optional<Failure> check_key_times(const MethodInfo& method, Solver solver,
                                        std::span<const double> key_times, std::size_t poses) {
   const auto invalid = [](std::string m) { return Failure{Reason::kInvalidInput, std::move(m)}; };
   if (!method.takes_key_times)
-    return invalid("field \"key_times\" is taken by uam-mid and uam-spline only");
+    return invalid("field \"key_times\" is taken by uam-mid, uam-spline and order-3 only");
   if (solver == Solver::kMatfun) return invalid("the matfun solver takes no \"key_times\"");
   if (key_times.size() != poses)
     return invalid("field \"key_times\" has " + std::to_string(key_times.size()) +

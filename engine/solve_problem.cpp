@@ -1,5 +1,6 @@
 // uam::solve(Problem) and uam::solve_all(Problem) (include/uam/engine.hpp): the one dispatch
 // from a method's name to the solver that builds it.
+#include <array>
 #include <uam/engine.hpp>
 
 #include "comparison/catalog.hpp"
@@ -72,12 +73,18 @@ Result<SolvedMotion> solve_fixed(const Problem& p) {
   const std::vector<Vertices<D>> vs = fixed_poses<D>(p);
   if (const int n = motion_order(p); n > 0) return order_n_motion<D>(p, vs, n);
   if (p.method == "order-3") {
-    Result<OrderNMotion<D>> motion = solve_order_3_through_four<D>(vs);
+    // At key times t0..t3 the motion runs in s = (t - t0) / span: M, V scale by span^-3, span^-1.
+    const std::array<double, 4> times =
+        p.key_times.empty()
+            ? std::array<double, 4>{0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0}
+            : std::array<double, 4>{p.key_times[0], p.key_times[1], p.key_times[2], p.key_times[3]};
+    Result<OrderNMotion<D>> motion = solve_order_3_through_four<D>(vs, times);
     if (!motion) return motion.failure();
+    const double t0 = times[0], span = times[3] - times[0];
     auto model = std::make_shared<detail::FixedModel<D>>(
-        p, std::make_shared<NamedOrderN<D>>(p.method, motion.value()), false);
-    model->m = motion->local_derivative();
-    model->v = motion->initial_derivatives().front();
+        p, std::make_shared<NamedOrderN<D>>(p.method, motion.value(), t0, span), false);
+    model->m = Eigen::MatrixXd(motion->local_derivative() / (span * span * span));
+    model->v = Eigen::MatrixXd(motion->initial_derivatives().front() / span);
     return SolvedMotion(std::move(model));
   }
   if (p.method == "uam-spline") {

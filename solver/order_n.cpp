@@ -198,32 +198,67 @@ Result<OrderNMotion<D>> solve_order_n_rest(int n, const Vertices<D>& p0, const V
 
 namespace {
 
-// Newton on E(M) = P2 3 F_3(M / 27) - P1 3 F_3(-M / 27) - (P3 - I) over the top D rows of M.
+// The order-3 motion through four poses at normalised times 0 < s1 < s2 < 1, as an equation in M
+// alone (docs/math.md, "Through n + 1 poses"): for a given M, V and W follow linearly from P1
+// and P2,
+//   [V W] [[c1(s1), c1(s2)], [c2(s1), c2(s2)]] = [P1 - c0(s1), P2 - c0(s2)],
+// and E(M) = c0(1) + V c1(1) + W c2(1) - P3 is what is left at the last pose (Pk = F0^-1 Fk).
+// At equal steps (s1, s2 = 1/3, 2/3) Newton runs on the samples' recurrence instead,
+//   E(M) = P2 3 F_3(M / 27) - P1 3 F_3(-M / 27) - (P3 - I),
+// free of the linear solve: it converges from more of the seeds (264 against 226 of 300
+// general four-pose sets, tests/test_order_n.cpp).
 template <int D>
 class FourPoseEquation {
  public:
-  static constexpr int kUnknowns = D * (D + 1);
+  static constexpr int S = D + 1;
+  static constexpr int kUnknowns = D * S;
   using Vec = Eigen::Matrix<double, kUnknowns, 1>;
+  using Block = Eigen::Matrix<double, 2 * S, 2 * S>;
 
-  explicit FourPoseEquation(const std::array<Hom<D>, 4>& g) : g_(g) {}
+  FourPoseEquation(const std::array<Hom<D>, 4>& g, double s1, double s2)
+      : g_(g), s_{s1, s2}, uniform_(s1 == 1.0 / 3.0 && s2 == 2.0 / 3.0) {}
 
   Vec residual(const Hom<D>& m) const {
+    if (!uniform_) return at(m).residual;
     const HomogeneousFunction<D> f(m, homogeneous_spectrum<D>(m));
-    const Hom<D> e = g_[2] * f(ml::MittagLefflerKernel(3, 1.0 / 3.0, 0)) * 3.0 -
-                     g_[1] * f(ml::MittagLefflerKernel(3, -1.0 / 3.0, 0)) * 3.0 - g_[3] +
-                     Hom<D>::Identity();
-    return flat(e);
+    return flat(g_[2] * f(ml::MittagLefflerKernel(3, 1.0 / 3.0, 0)) * 3.0 -
+                g_[1] * f(ml::MittagLefflerKernel(3, -1.0 / 3.0, 0)) * 3.0 - g_[3] +
+                Hom<D>::Identity());
+  }
+
+  struct At {
+    Hom<D> v, w;
+    Block b;  // the linear system's matrix
+    Vec residual;
+  };
+  At at(const Hom<D>& m) const {
+    const HomogeneousFunction<D> fm(m, homogeneous_spectrum<D>(m));
+    const auto c = [&](double t, int k) { return fm(ml::MittagLefflerKernel(3, t, -k)); };
+    At out;
+    Eigen::Matrix<double, S, 2 * S> rhs;
+    for (int k = 0; k < 2; ++k) {
+      out.b.template block<S, S>(0, k * S) = c(s_[k], 1);
+      out.b.template block<S, S>(S, k * S) = c(s_[k], 2);
+      rhs.template block<S, S>(0, k * S) = g_[k + 1] - c(s_[k], 0);
+    }
+    const Eigen::Matrix<double, 2 * S, S> vw =
+        out.b.transpose().colPivHouseholderQr().solve(rhs.transpose());
+    out.v = with_last_row<D>(vw.template topRows<S>().transpose(), 0.0);
+    out.w = with_last_row<D>(vw.template bottomRows<S>().transpose(), 0.0);
+    out.residual = flat(c(1.0, 0) + out.v * c(1.0, 1) + out.w * c(1.0, 2) - g_[3]);
+    if (!vw.allFinite()) out.residual.setConstant(HUGE_VAL);
+    return out;
   }
   static Vec flat(const Hom<D>& x) {
     Vec v;
     for (int i = 0; i < D; ++i)
-      for (int j = 0; j <= D; ++j) v(i * (D + 1) + j) = x(i, j);
+      for (int j = 0; j <= D; ++j) v(i * S + j) = x(i, j);
     return v;
   }
   static Hom<D> unflat(const Vec& v) {
     Hom<D> x = Hom<D>::Zero();
     for (int i = 0; i < D; ++i)
-      for (int j = 0; j <= D; ++j) x(i, j) = v(i * (D + 1) + j);
+      for (int j = 0; j <= D; ++j) x(i, j) = v(i * S + j);
     return x;
   }
 
@@ -265,15 +300,22 @@ class FourPoseEquation {
 
  private:
   std::array<Hom<D>, 4> g_;
+  std::array<double, 2> s_;
+  bool uniform_;
 };
 
 }  // namespace
 
 template <int D>
-Result<OrderNMotion<D>> solve_order_3_through_four(const std::vector<Vertices<D>>& poses) {
+Result<OrderNMotion<D>> solve_order_3_through_four(const std::vector<Vertices<D>>& poses,
+                                                   std::array<double, 4> times) {
   if (poses.size() != 4)
     return Failure{Reason::kInvalidInput,
                    "order-3 takes 4 poses, not " + std::to_string(poses.size())};
+  const double span = times[3] - times[0];
+  const double s1 = (times[1] - times[0]) / span, s2 = (times[2] - times[0]) / span;
+  if (!(0.0 < s1 && s1 < s2 && s2 < 1.0))
+    return Failure{Reason::kInvalidInput, "order-3 takes four increasing times"};
   std::array<Hom<D>, 4> f, g;
   for (int k = 0; k < 4; ++k) {
     const auto frame = world_from_local<D>(poses[k], "pose " + std::to_string(k));
@@ -286,13 +328,17 @@ Result<OrderNMotion<D>> solve_order_3_through_four(const std::vector<Vertices<D>
       return Failure{Reason::kInvalidInput,
                      "the relative motions F0^-1 Fk overflow double precision: the poses differ "
                      "in size by more than its range"};
-  const FourPoseEquation<D> equation(g);
+  const FourPoseEquation<D> equation(g, s1, s2);
   double size = 1.0;
   for (const Hom<D>& x : g) size = std::max(size, x.cwiseAbs().maxCoeff());
-  // Seeds: the cubic through the poses, whose third derivative is 27 (P3 - 3 P2 + 3 P1 - P0);
-  // the motion from rest through P0 and P3; none.
-  std::vector<Hom<D>> seeds = {
-      with_last_row<D>(27.0 * (g[3] - 3.0 * g[2] + 3.0 * g[1] - Hom<D>::Identity()), 0.0)};
+  // Seeds: the cubic through the poses, whose third derivative is 6 times their third divided
+  // difference (27 (P3 - 3 P2 + 3 P1 - P0) at equal steps); the motion from rest through P0 and
+  // P3; none.
+  const std::array<double, 4> s = {0.0, s1, s2, 1.0};
+  std::array<Hom<D>, 4> dd = g;
+  for (int level = 1; level < 4; ++level)
+    for (int k = 3; k >= level; --k) dd[k] = (dd[k] - dd[k - 1]) / (s[k] - s[k - level]);
+  std::vector<Hom<D>> seeds = {with_last_row<D>(6.0 * dd[3], 0.0)};
   if (auto rest = solve_order_n_rest<D>(3, poses[0], poses[3]))
     seeds.push_back(rest->local_derivative());
   seeds.push_back(Hom<D>::Zero());
@@ -303,34 +349,19 @@ Result<OrderNMotion<D>> solve_order_3_through_four(const std::vector<Vertices<D>
   for (const Hom<D>& seed : seeds) {
     const std::optional<Hom<D>> m = equation.solve(seed, size);
     if (!m) continue;
-    // V and W from P1 and P2:
-    //   [V W] [[c1(h), c1(2h)], [c2(h), c2(2h)]] = [P1 - c0(h), P2 - c0(2h)],  h = 1/3.
-    const HomogeneousFunction<D> fm(*m, homogeneous_spectrum<D>(*m));
-    constexpr int S = D + 1;
-    Eigen::Matrix<double, 2 * S, 2 * S> b;
-    Eigen::Matrix<double, S, 2 * S> rhs;
-    for (int k = 1; k <= 2; ++k) {
-      const double t = k / 3.0;
-      b.template block<S, S>(0, (k - 1) * S) = fm(ml::MittagLefflerKernel(3, t, -1));
-      b.template block<S, S>(S, (k - 1) * S) = fm(ml::MittagLefflerKernel(3, t, -2));
-      rhs.template block<S, S>(0, (k - 1) * S) = g[k] - fm(ml::MittagLefflerKernel(3, t, 0));
-    }
-    const Eigen::Matrix<double, 2 * S, S> vw =
-        b.transpose().colPivHouseholderQr().solve(rhs.transpose());
-    if (!vw.allFinite()) continue;
-    const Hom<D> v = with_last_row<D>(vw.template topRows<S>().transpose(), 0.0);
-    const Hom<D> w = with_last_row<D>(vw.template bottomRows<S>().transpose(), 0.0);
-    OrderNMotion<D> motion(3, f[0], Hom<D>::Identity(), *m, true, {v, w});
+    const auto solved = equation.at(*m);
+    OrderNMotion<D> motion(3, f[0], Hom<D>::Identity(), *m, true, {solved.v, solved.w});
     double residual = 0.0;
     for (int k = 0; k < 4; ++k) {
-      const Vertices<D> at = vertices_of<D>(motion.pose(k / 3.0));
-      residual = at.allFinite() ? std::max(residual, (at - poses[k]).cwiseAbs().maxCoeff() / scale)
-                                : HUGE_VAL;
+      const Vertices<D> v = vertices_of<D>(motion.pose(s[k]));
+      residual = v.allFinite() ? std::max(residual, (v - poses[k]).cwiseAbs().maxCoeff() / scale)
+                               : HUGE_VAL;
     }
     // The bar: kConditionedResidual eps times the frames' condition and that of the linear
     // system for V and W (which amplifies the poses' rounding into V and W).
-    const Eigen::JacobiSVD<Eigen::Matrix<double, 2 * S, 2 * S>> svd(b);
-    const double kappa_b = svd.singularValues()(0) / svd.singularValues()(2 * S - 1);
+    const Eigen::JacobiSVD<typename FourPoseEquation<D>::Block> svd(solved.b);
+    const double kappa_b =
+        svd.singularValues()(0) / svd.singularValues()(svd.singularValues().size() - 1);
     const double bound = std::min(
         thresholds::kConditionedResidual * thresholds::kEps * kappa * std::max(1.0, kappa_b),
         thresholds::kMaxPoseResidual);
@@ -339,8 +370,8 @@ Result<OrderNMotion<D>> solve_order_3_through_four(const std::vector<Vertices<D>
   }
   std::ostringstream msg;
   msg.precision(3);
-  msg << "no order-3 motion found: Newton on P3 - I = P2 3 F_3(M / 27) - P1 3 F_3(-M / 27) from "
-         "the cubic through the poses, the motion from rest and M = 0";
+  msg << "no order-3 motion found: Newton on M (V and W from the middle poses) from the cubic "
+         "through the poses, the motion from rest and M = 0";
   if (std::isfinite(best))
     msg << " converged only to motions that miss their poses (by " << best << " of their scale)";
   else
@@ -353,7 +384,9 @@ template class OrderNMotion<2>;
 template class OrderNMotion<3>;
 template Result<OrderNMotion<2>> solve_order_n_rest<2>(int, const Vertices<2>&, const Vertices<2>&);
 template Result<OrderNMotion<3>> solve_order_n_rest<3>(int, const Vertices<3>&, const Vertices<3>&);
-template Result<OrderNMotion<2>> solve_order_3_through_four<2>(const std::vector<Vertices<2>>&);
-template Result<OrderNMotion<3>> solve_order_3_through_four<3>(const std::vector<Vertices<3>>&);
+template Result<OrderNMotion<2>> solve_order_3_through_four<2>(const std::vector<Vertices<2>>&,
+                                                               std::array<double, 4>);
+template Result<OrderNMotion<3>> solve_order_3_through_four<3>(const std::vector<Vertices<3>>&,
+                                                               std::array<double, 4>);
 
 }  // namespace uam

@@ -8,6 +8,7 @@
 // every G1 whose eigenvalues on the cut are simple there (docs/math.md).
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -63,15 +64,17 @@ class OrderNMotion {
 template <int D>
 Result<OrderNMotion<D>> solve_order_n_rest(int order, const Vertices<D>& p0, const Vertices<D>& p1);
 
-/// The order-3 motion through four poses at t = 0, 1/3, 2/3, 1, with free initial velocity and
-/// acceleration (docs/math.md, "Through n + 1 poses"): M from Newton on
-///   P3 - I = P2 3 F_3(M / 27) - P1 3 F_3(-M / 27)   (Pk = F0^-1 Fk),
-/// seeded by the cubic through the poses (M ~ 27 times their third difference), by the motion
-/// from rest through P0 and P3, and by M = 0, in that order; then V and W from P1 and P2, a
-/// linear system. Returned only once it meets all four poses; not-found where no seed converges
-/// (no proof says that no real motion exists).
+/// The order-3 motion through four poses at increasing times t0 < t1 < t2 < t3 (by default
+/// 0, 1/3, 2/3, 1), with free initial velocity and acceleration, read in normalised time
+/// s = (t - t0) / (t3 - t0) (docs/math.md, "Through n + 1 poses"): M from damped Newton on what
+/// the last pose is missed by, V and W following linearly from the middle two; seeded by the
+/// cubic through the poses (its third derivative), by the motion from rest through P0 and P3,
+/// and by M = 0, in that order. Returned only once it meets all four poses; not-found where no
+/// seed converges (no proof says that no real motion exists).
 template <int D>
-Result<OrderNMotion<D>> solve_order_3_through_four(const std::vector<Vertices<D>>& poses);
+Result<OrderNMotion<D>> solve_order_3_through_four(const std::vector<Vertices<D>>& poses,
+                                                   std::array<double, 4> times = {0.0, 1.0 / 3.0,
+                                                                                  2.0 / 3.0, 1.0});
 
 extern template class OrderNMotion<2>;
 extern template class OrderNMotion<3>;

@@ -88,8 +88,7 @@ TEST(Engine, EveryMethodMeetsItsPosesInBothDimensions) {
       const bool k_constant = method.closed_form ||
                               (method.takes_order && p.order <= 2 && method.name == "order-n-rest");
       EXPECT_EQ(m->local_acceleration().has_value(), k_constant) << method.name;
-      EXPECT_EQ(m->local_derivative().has_value(),
-                method.takes_order || method.name == "order-3")
+      EXPECT_EQ(m->local_derivative().has_value(), method.takes_order || method.name == "order-3")
           << method.name;
     }
     EXPECT_GE(solved, 6) << method.name;
@@ -161,7 +160,7 @@ TEST(Engine, InvalidProblemsFailWithTheWordsOfUamEval) {
   EXPECT_NE(message({"spline", two}).find("unknown method \"spline\""), std::string::npos);
   EXPECT_EQ(message({"uam-mid", two}), "method uam-mid takes 3 poses, got 2");
   EXPECT_EQ(message({"sam", two, {0, 1}}),
-            "field \"key_times\" is taken by uam-mid and uam-spline only");
+            "field \"key_times\" is taken by uam-mid, uam-spline and order-3 only");
   EXPECT_EQ(message({"uam-mid", three, {0, 0, 1}}),
             "field \"key_times\" must increase: key_times[1] = 0 is not above key_times[0] = 0");
   EXPECT_EQ(message({"polar", two, {}, Solver::kMatfun}),

@@ -280,7 +280,8 @@ TEST(Eval, BadKeyTimesAreInvalidInputWithAMessage) {
   std::string sam = case_line("y", "sam", std::string("[") + kTriangle + "," + kMoved + "]");
   sam.insert(sam.rfind('}'), R"(, "key_times": [0, 1])");
   const auto r = testing::run_process(testing::uam_binary() + " eval", sam);
-  EXPECT_NE(r.out.find("is taken by uam-mid and uam-spline only"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("is taken by uam-mid, uam-spline and order-3 only"), std::string::npos)
+      << r.out;
   // uam-spline takes the same checks, for any number of poses.
   const std::string four =
       std::string("[") + kTriangle + "," + kMid + "," + kMoved + "," + kTriangle + "]";

@@ -401,6 +401,32 @@ TEST(OrderThree, TrueMotionsThroughFourPosesAreGivenBack3D) {
   true_four_pose_motions_come_back<3>(52);
 }
 
+// At key times: a sampled motion through poses at t = 0, s1, s2, 1 with uneven steps comes back.
+TEST(OrderThree, TrueMotionsAtKeyTimesAreGivenBack) {
+  std::mt19937 rng(54);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> u(0.05, 0.95);
+  for (int i = 0; i < 100; ++i) {
+    const Vertices<2> p0 = random_pose<2>(rng);
+    const Hom<2> f0 = *world_from_local<2>(p0, "p0");
+    Hom<2> m = Hom<2>::Zero(), v = Hom<2>::Zero(), w = Hom<2>::Zero();
+    for (int r = 0; r < 2; ++r)
+      for (int c = 0; c <= 2; ++c) m(r, c) = 3.0 * g(rng), v(r, c) = g(rng), w(r, c) = g(rng);
+    double a = u(rng), b = u(rng);
+    if (a > b) std::swap(a, b);
+    if (b - a < 0.05) continue;
+    const auto ode = reference::integrate_order_n<2>(m, 3, {a, b, 1.0}, {}, {v, w});
+    std::vector<Vertices<2>> poses = {p0};
+    for (int k = 0; k < 3; ++k) poses.push_back(vertices_of<2>(f0 * ode[k]));
+    // The same motion in a clock that starts at -2 and runs 4 times as long.
+    const auto motion =
+        solve_order_3_through_four<2>(poses, {-2.0, -2.0 + 4.0 * a, -2.0 + 4.0 * b, 2.0});
+    ASSERT_TRUE(motion) << "case " << i << ": " << motion.failure().message;
+    EXPECT_LE(max_error<2>(motion->local_derivative(), m), 1e-7 * (1.0 + m.cwiseAbs().maxCoeff()))
+        << "case " << i << ", s = " << a << ", " << b;
+  }
+}
+
 // Four poses in general position (each a world map of the last): either a motion that meets all
 // four and agrees with the ODE reference between them, or not-found with its message.
 TEST(OrderThree, GeneralPosesMeetTheirPosesOrSayNotFound) {

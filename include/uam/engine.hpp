@@ -14,8 +14,8 @@
 //                  (an independent path, docs/references.md);
 //   order-n-rest   constant n-th local derivative from rest, A(t) = F_n(t^n M), n = 1 .. 6
 //                  (jerk-rest: n = 3; docs/math.md, "Order-n motions from rest");
-//   order-3        constant local jerk through four poses at t = 0, 1/3, 2/3, 1 (Newton on M,
-//                  docs/math.md, "Through n + 1 poses");
+//   order-3        constant local jerk through four poses at t = 0, 1/3, 2/3, 1 or at key times
+//                  (Newton on M, docs/math.md, "Through n + 1 poses");
 //   uam-spline     C1 UAM pieces through any number of poses at their key times
 //                  (docs/math.md, "UAM splines");
 //   comparison     lerp, polar, alexa, bisam, polysam, polysam-four-point, polyuam
@@ -62,7 +62,7 @@ struct MethodInfo {
   std::string name;          // as `uam eval` spells it
   int min_poses, max_poses;  // the poses it interpolates (max_poses -1: any number)
   bool closed_form;          // sam, uam-rest, uam-mid
-  bool takes_key_times;      // uam-mid and uam-spline
+  bool takes_key_times;      // uam-mid, uam-spline and order-3
   bool takes_branches;       // uam-rest and uam-mid (solve_all)
   bool takes_order;          // order-n-rest (and jerk-rest, whose order is 3)
   bool unit_interval;        // defined on t in [0, 1] only (the comparison motions)
@@ -91,7 +91,7 @@ struct Problem {
   std::string method;
   /// The poses, each D x (D+1): D = 2 or 3, or 1 .. kMaxMatfunDimension with kMatfun.
   std::vector<Eigen::MatrixXd> poses;
-  /// One increasing time per pose (uam-mid, uam-spline), or empty: the method's own times
+  /// One increasing time per pose (uam-mid, uam-spline, order-3), or empty: the method's own times
   /// (0, (1/2,) 1; uniform over [0, 1] for the spline). The motion is then read in these times.
   std::vector<double> key_times;
   Solver solver = Solver::kClosedForm;
