@@ -71,12 +71,13 @@ class NamedUamSpline final : public AnyMotion<D> {
   UamSpline<D> spline_;
 };
 
-/// An order-n motion (solver/order_n.hpp) behind the common interface, read in the clock
-/// t = t0 + span s of its key times (s: the motion's own normalised time).
-template <int D>
-class NamedOrderN final : public AnyMotion<D> {
+/// A motion with pose(s) and state(s) in its own normalised time s (a closed form at key times,
+/// an order-n motion), read in the clock t = t0 + span s of its key times: velocities scale by
+/// 1 / span, accelerations by 1 / span^2.
+template <int D, class Motion>
+class InKeyTimeClock final : public AnyMotion<D> {
  public:
-  NamedOrderN(std::string name, OrderNMotion<D> motion, double t0 = 0.0, double span = 1.0)
+  InKeyTimeClock(std::string name, Motion motion, double t0 = 0.0, double span = 1.0)
       : name_(std::move(name)), motion_(std::move(motion)), t0_(t0), span_(span) {}
   std::string name() const override { return name_; }
   std::vector<double> knots() const override { return {t0_, t0_ + span_}; }
@@ -87,12 +88,17 @@ class NamedOrderN final : public AnyMotion<D> {
     s.acceleration /= span_ * span_;
     return s;
   }
-  const OrderNMotion<D>& motion() const { return motion_; }
+  const Motion& motion() const { return motion_; }
+  double span() const { return span_; }
 
  private:
   std::string name_;
-  OrderNMotion<D> motion_;
+  Motion motion_;
   double t0_, span_;
 };
+
+/// An order-n motion (solver/order_n.hpp) behind the common interface.
+template <int D>
+using NamedOrderN = InKeyTimeClock<D, OrderNMotion<D>>;
 
 }  // namespace uam

@@ -67,26 +67,7 @@ class FixedModel final : public MotionModel {
 /// A closed-form motion in normalised time s = (t - t0) / span (uam-mid at key times t0, t1,
 /// t0 + span: solver/key_times.hpp), read in the key times' own clock.
 template <int D>
-class KeyTimedClosedForm final : public AnyMotion<D> {
- public:
-  KeyTimedClosedForm(ClosedFormMotion<D> motion, double t0, double span)
-      : motion_(std::move(motion)), t0_(t0), span_(span) {}
-  std::string name() const override { return "uam-mid"; }
-  std::vector<double> knots() const override { return {t0_, t0_ + span_}; }
-  Hom<D> piece_pose(int, double t) const override { return motion_.pose((t - t0_) / span_); }
-  std::optional<MotionState<D>> analytic_state(double t) const override {
-    MotionState<D> s = motion_.state((t - t0_) / span_);
-    s.velocity /= span_;
-    s.acceleration /= span_ * span_;
-    return s;
-  }
-  const ClosedFormMotion<D>& motion() const { return motion_; }
-  double span() const { return span_; }
-
- private:
-  ClosedFormMotion<D> motion_;
-  double t0_, span_;
-};
+using KeyTimedClosedForm = InKeyTimeClock<D, ClosedFormMotion<D>>;
 
 /// The general path in any dimension (no analytic derivatives).
 class MatfunModel final : public MotionModel {

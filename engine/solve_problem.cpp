@@ -31,7 +31,7 @@ SolvedMotion closed_form_motion(const Problem& p, ClosedFormMotion<D> motion) {
     const double t0 = p.key_times.front(), span = p.key_times.back() - t0;
     k /= span * span;
     v /= span;
-    any = std::make_shared<detail::KeyTimedClosedForm<D>>(std::move(motion), t0, span);
+    any = std::make_shared<detail::KeyTimedClosedForm<D>>("uam-mid", std::move(motion), t0, span);
   }
   auto model = std::make_shared<detail::FixedModel<D>>(p, std::move(any), false);
   model->k = std::move(k);
