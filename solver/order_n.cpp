@@ -212,8 +212,11 @@ class FourPoseEquation {
  public:
   static constexpr int S = D + 1;
   static constexpr int kUnknowns = D * S;
-  using Vec = Eigen::Matrix<double, kUnknowns, 1>;
-  using Block = Eigen::Matrix<double, 2 * S, 2 * S>;
+  // Dynamic sizes for the Newton step, the linear system and its SVD: one instantiation of each
+  // decomposition instead of one per fixed size (fixed 12 x 12 and 8 x 8 QR and SVD took this
+  // file to 100 s at -O3; docs/building.md).
+  using Vec = Eigen::VectorXd;
+  using Block = Eigen::MatrixXd;
 
   FourPoseEquation(const std::array<Hom<D>, 4>& g, double s1, double s2)
       : g_(g), s_{s1, s2}, uniform_(s1 == 1.0 / 3.0 && s2 == 2.0 / 3.0) {}
@@ -235,22 +238,22 @@ class FourPoseEquation {
     const HomogeneousFunction<D> fm(m, homogeneous_spectrum<D>(m));
     const auto c = [&](double t, int k) { return fm(ml::MittagLefflerKernel(3, t, -k)); };
     At out;
-    Eigen::Matrix<double, S, 2 * S> rhs;
+    out.b.resize(2 * S, 2 * S);
+    Eigen::MatrixXd rhs(S, 2 * S);
     for (int k = 0; k < 2; ++k) {
       out.b.template block<S, S>(0, k * S) = c(s_[k], 1);
       out.b.template block<S, S>(S, k * S) = c(s_[k], 2);
       rhs.template block<S, S>(0, k * S) = g_[k + 1] - c(s_[k], 0);
     }
-    const Eigen::Matrix<double, 2 * S, S> vw =
-        out.b.transpose().colPivHouseholderQr().solve(rhs.transpose());
-    out.v = with_last_row<D>(vw.template topRows<S>().transpose(), 0.0);
-    out.w = with_last_row<D>(vw.template bottomRows<S>().transpose(), 0.0);
+    const Eigen::MatrixXd vw = out.b.transpose().colPivHouseholderQr().solve(rhs.transpose());
+    out.v = with_last_row<D>(Hom<D>(vw.topRows(S).transpose()), 0.0);
+    out.w = with_last_row<D>(Hom<D>(vw.bottomRows(S).transpose()), 0.0);
     out.residual = flat(c(1.0, 0) + out.v * c(1.0, 1) + out.w * c(1.0, 2) - g_[3]);
     if (!vw.allFinite()) out.residual.setConstant(HUGE_VAL);
     return out;
   }
   static Vec flat(const Hom<D>& x) {
-    Vec v;
+    Vec v(kUnknowns);
     for (int i = 0; i < D; ++i)
       for (int j = 0; j <= D; ++j) v(i * S + j) = x(i, j);
     return v;
@@ -276,7 +279,7 @@ class FourPoseEquation {
       if (!e.allFinite()) return std::nullopt;
       if (e.norm() <= done) return m;
       const double h = kJacobianStep * std::max(1.0, m.cwiseAbs().maxCoeff());
-      Eigen::Matrix<double, kUnknowns, kUnknowns> jac;
+      Eigen::MatrixXd jac(kUnknowns, kUnknowns);
       const Vec x = flat(m);
       for (int j = 0; j < kUnknowns; ++j) {
         Vec xj = x;
