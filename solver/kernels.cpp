@@ -15,11 +15,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Distance from z to the real ray (-inf, a].
-double distance_to_ray(cplx z, double a) {
-  return z.real() > a ? std::abs(z - a) : std::abs(z.imag());
-}
-
 }  // namespace
 
 // ---- log ---------------------------------------------------------------------------------

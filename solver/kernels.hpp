@@ -15,6 +15,12 @@ struct TaylorCentre {
   double radius;
 };
 
+/// Distance from z to the real ray (-inf, a]: the branch cut of log (a = 0), arccosh^2 (a = -1)
+/// and the Mittag-Leffler inverses (a = lambda_c, mittag_leffler.hpp).
+inline double distance_to_ray(cplx z, double a) {
+  return z.real() > a ? std::abs(z - a) : std::abs(z.imag());
+}
+
 class Kernel {
  public:
   virtual ~Kernel() = default;

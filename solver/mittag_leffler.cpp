@@ -61,10 +61,6 @@ const std::vector<double>& inverse_factorials(int n) {
 // The n-th roots of unity w^k = exp(2 pi i k / n), w^0 = 1 exactly.
 cplx unit_root(int n, int k) { return k == 0 ? cplx(1.0) : std::polar(1.0, 2.0 * kPi * k / n); }
 
-double distance_to_ray(cplx z, double a) {
-  return z.real() > a ? std::abs(z - a) : std::abs(z.imag());
-}
-
 // The continuation of a root of F_n(x) = z from (z_from, x_from) along the segment to z_to
 // (Euler predictor, Newton corrector, steps halved where the corrector strays), then polished.
 std::optional<cplx> follow(int n, cplx z_from, cplx x_from, cplx z_to) {

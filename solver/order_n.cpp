@@ -84,7 +84,7 @@ std::string eigenvalue_text(cplx z) {
 // on is an accident).
 bool on_cut(cplx z, double cut_end) {
   const double scale = std::max(1.0, std::abs(z));
-  const double to_cut = z.real() > cut_end ? std::abs(z - cut_end) : std::abs(z.imag());
+  const double to_cut = distance_to_ray(z, cut_end);
   return to_cut <= thresholds::kCutRounding * scale;
 }
 
@@ -97,7 +97,7 @@ double cut_condition(int n, const Spectrum& s) {
   double kappa = 1.0;
   for (int k = 0; k < D; ++k) {
     const cplx z = s.node[k];
-    double reach = z.real() > cut_end ? std::abs(z - cut_end) : std::abs(z.imag());
+    double reach = distance_to_ray(z, cut_end);
     if (z.imag() == 0.0 && z.real() <= cut_end)
       if (const auto root = ml::nearest_real_root(n, z.real())) reach = root->reach;
     kappa = std::max(kappa, (1.0 + std::abs(z - cut_end)) / reach);
