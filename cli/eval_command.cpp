@@ -4,6 +4,8 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <uam/engine.hpp>
 #include <uam/eval.hpp>
 
 #include "cli/command.hpp"
@@ -66,12 +68,25 @@ int run_eval_command(const EvalFiles& files) {
 }  // namespace
 
 Command add_eval_command(CLI::App& app) {
+  std::string methods_text;
+  for (const MethodInfo& m : methods()) {
+    const std::string poses = m.max_poses < 0 ? std::to_string(m.min_poses) + " or more"
+                              : m.min_poses == m.max_poses ? std::to_string(m.min_poses)
+                                                           : std::to_string(m.min_poses) + " to " +
+                                                                 std::to_string(m.max_poses);
+    methods_text += "  " + m.name + " (" + poses + " poses): " + m.summary + "\n";
+  }
   auto* eval = app.add_subcommand(
       "eval",
-      "Read JSON Lines cases on stdin, write one JSON answer per line on stdout.\n"
-      "Case: {\"id\": ..., \"method\": \"sam\"|\"uam-rest\"|\"uam-mid\", \"poses\": [P0, (Pm,) P1],"
-      " \"times\": [t, ...]}\nExit status: 0 when every line was valid, 2 when any was not, "
-      "3 when the input could not be read or the answers not written.");
+      "Read JSON Lines cases on stdin, write one JSON answer per line on stdout (README, "
+      "\"uam eval\").\n"
+      "Case: {\"id\": ..., \"method\": ..., \"poses\": [P0, ..., Pn], \"times\": [t, ...]}, and "
+      "where the method takes them \"key_times\": [t0, ..., tn] (uam-mid, uam-spline, order-3), "
+      "\"order\": n (order-n-rest, 1 to 6), \"branches\": \"all\" (uam-rest, uam-mid, order-3: "
+      "every real motion found) with \"bound\", \"solver\": \"matfun\".\nMethods:\n" +
+          methods_text +
+          "Exit status: 0 when every line was valid, 2 when any was not, 3 when the input could "
+          "not be read or the answers not written.");
   auto files = std::make_shared<EvalFiles>();
   eval->add_option("-i,--input", files->input, "input file ('-': stdin)")->capture_default_str();
   eval->add_option("-o,--output", files->output, "output file ('-': stdout)")

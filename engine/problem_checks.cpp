@@ -37,7 +37,7 @@ const std::vector<MethodInfo>& methods() {
                    "constant n-th local derivative from rest, F_n(t^n M), \"order\" 1..6"});
     out.push_back(MethodInfo{"jerk-rest", 2, 2, false, false, false, true, false,
                              "constant local jerk from rest, F_3(t^3 M) (order-n-rest, order 3)"});
-    out.push_back(MethodInfo{"order-3", 4, 4, false, true, false, false, false,
+    out.push_back(MethodInfo{"order-3", 4, 4, false, true, true, false, false,
                              "constant local jerk through four poses at t = 0, 1/3, 2/3, 1"});
     return out;
   }();
@@ -137,8 +137,10 @@ std::optional<Failure> check_branch_options(const MethodInfo& method, Solver sol
                                             double bound) {
   const auto invalid = [](std::string m) { return Failure{Reason::kInvalidInput, std::move(m)}; };
   if (!method.takes_branches)
-    return invalid("\"branches\": \"all\" is taken by uam-rest and uam-mid only");
+    return invalid("\"branches\": \"all\" is taken by uam-rest, uam-mid and order-3 only");
   if (solver == Solver::kMatfun) return invalid("the matfun solver takes no \"branches\"");
+  if (method.name == "order-3" && bound != kDefaultBranchBound)
+    return invalid("field \"bound\" is not taken by order-3 (its list comes from Newton's seeds)");
   if (bound != kDefaultBranchBound && key_times)
     return invalid("field \"bound\" is not taken with \"key_times\" (the default bound is used)");
   if (!(bound >= 0.0 && bound <= kLargestBranchBound))

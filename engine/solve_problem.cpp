@@ -68,24 +68,36 @@ Result<SolvedMotion> order_n_motion(const Problem& p, const std::vector<Vertices
   return SolvedMotion(std::move(model));
 }
 
+// order-3's times: the key times, or 0, 1/3, 2/3, 1.
+std::array<double, 4> order_3_times(const Problem& p) {
+  return p.key_times.empty() ? std::array<double, 4>{0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0}
+                             : std::array<double, 4>{p.key_times[0], p.key_times[1], p.key_times[2],
+                                                     p.key_times[3]};
+}
+
+// An order-3 motion in the problem's time: at key times t0..t3 it runs in s = (t - t0) / span,
+// so that M and V scale by span^-3 and span^-1.
+template <int D>
+SolvedMotion order_3_motion(const Problem& p, OrderNMotion<D> motion) {
+  const std::array<double, 4> times = order_3_times(p);
+  const double t0 = times[0], span = times[3] - times[0];
+  const Eigen::MatrixXd m = motion.local_derivative() / (span * span * span);
+  const Eigen::MatrixXd v = motion.initial_derivatives().front() / span;
+  auto model = std::make_shared<detail::FixedModel<D>>(
+      p, std::make_shared<NamedOrderN<D>>(p.method, std::move(motion), t0, span), false);
+  model->m = m;
+  model->v = v;
+  return SolvedMotion(std::move(model));
+}
+
 template <int D>
 Result<SolvedMotion> solve_fixed(const Problem& p) {
   const std::vector<Vertices<D>> vs = fixed_poses<D>(p);
   if (const int n = motion_order(p); n > 0) return order_n_motion<D>(p, vs, n);
   if (p.method == "order-3") {
-    // At key times t0..t3 the motion runs in s = (t - t0) / span: M, V scale by span^-3, span^-1.
-    const std::array<double, 4> times =
-        p.key_times.empty()
-            ? std::array<double, 4>{0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0}
-            : std::array<double, 4>{p.key_times[0], p.key_times[1], p.key_times[2], p.key_times[3]};
-    Result<OrderNMotion<D>> motion = solve_order_3_through_four<D>(vs, times);
+    Result<OrderNMotion<D>> motion = solve_order_3_through_four<D>(vs, order_3_times(p));
     if (!motion) return motion.failure();
-    const double t0 = times[0], span = times[3] - times[0];
-    auto model = std::make_shared<detail::FixedModel<D>>(
-        p, std::make_shared<NamedOrderN<D>>(p.method, motion.value(), t0, span), false);
-    model->m = Eigen::MatrixXd(motion->local_derivative() / (span * span * span));
-    model->v = Eigen::MatrixXd(motion->initial_derivatives().front() / span);
-    return SolvedMotion(std::move(model));
+    return order_3_motion<D>(p, std::move(motion.value()));
   }
   if (p.method == "uam-spline") {
     Result<UamSpline<D>> spline = solve_uam_spline<D>(vs, p.key_times);
@@ -107,9 +119,27 @@ Result<SolvedMotion> solve_fixed(const Problem& p) {
   return SolvedMotion(std::make_shared<detail::FixedModel<D>>(p, std::move(made.value()), true));
 }
 
+// Every order-3 motion Newton reaches (solve_all_order_3_through_four): a list that may be
+// incomplete, as `searched` says.
+template <int D>
+Result<SolvedBranches> solve_all_order_3(const Problem& p, const std::vector<Vertices<D>>& vs) {
+  Result<OrderThreeList<D>> all = solve_all_order_3_through_four<D>(vs, order_3_times(p));
+  if (!all) return all.failure();
+  SolvedBranches out;
+  out.complete = false;
+  out.searched = std::move(all.value().searched);
+  for (OrderThreeListed<D>& o : all.value().motions) {
+    SolvedBranch b{
+        order_3_motion<D>(p, std::move(o.motion)), {}, {}, {}, o.measure, o.is_default, 0, {}};
+    out.motions.push_back(std::move(b));
+  }
+  return out;
+}
+
 template <int D>
 Result<SolvedBranches> solve_all_fixed(const Problem& p) {
   const std::vector<Vertices<D>> vs = fixed_poses<D>(p);
+  if (p.method == "order-3") return solve_all_order_3<D>(p, vs);
   const Method method = *parse_method(p.method);
   Result<BranchSet<D>> all =
       p.key_times.empty()

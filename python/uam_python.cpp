@@ -266,7 +266,7 @@ py::dict solve_all_of(const std::string& method, const py::object& poses, double
                       const std::optional<std::vector<double>>& key_times) {
   const MethodInfo* info = find_method(method);
   if (!info || !info->takes_branches)
-    throw InvalidInput("solve_all takes uam-rest or uam-mid, not \"" + method + "\"");
+    throw InvalidInput("solve_all takes uam-rest, uam-mid or order-3, not \"" + method + "\"");
   Problem p = problem_of(method, poses, "closed-form", key_times);
   p.bound = bound;
   const Result<SolvedBranches> all = solve_all(p);
@@ -459,7 +459,9 @@ PYBIND11_MODULE(uam, module) {
              "dict with \"motions\" (a list of dicts: \"motion\", \"index\", \"eigenvalue\", "
              "\"arccosh\", \"measure\", \"default\", \"family_parameters\", \"family\"; in "
              "increasing measure, the one uam.solve returns marked default), \"complete\" and "
-             "\"searched\". Raises uam.NoRealSolution only where no real UAM exists.");
+             "\"searched\". Raises uam.NoRealSolution only where no real UAM exists. For order-3: "
+             "every order-3 motion Newton reaches from its seeds (\"complete\" false, "
+             "\"searched\" says from which; the bound is not taken).");
   module.def("solve_many", &solve_many, py::arg("method"), py::arg("poses"),
              py::arg("solver") = "closed-form", py::arg("threads") = 0,
              py::arg("key_times") = py::none(), py::arg("order") = 0,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -307,80 +308,182 @@ class FourPoseEquation {
   bool uniform_;
 };
 
+// The four poses of an order-3 problem with what every candidate M is checked by: their frames,
+// the relative motions, the equation, the seeds and the bar of the residual.
+template <int D>
+class FourPoseProblem {
+ public:
+  static Result<FourPoseProblem> make(const std::vector<Vertices<D>>& poses,
+                                      std::array<double, 4> times) {
+    if (poses.size() != 4)
+      return Failure{Reason::kInvalidInput,
+                     "order-3 takes 4 poses, not " + std::to_string(poses.size())};
+    const double span = times[3] - times[0];
+    const double s1 = (times[1] - times[0]) / span, s2 = (times[2] - times[0]) / span;
+    if (!(0.0 < s1 && s1 < s2 && s2 < 1.0))
+      return Failure{Reason::kInvalidInput, "order-3 takes four increasing times"};
+    std::array<Hom<D>, 4> f, g;
+    for (int k = 0; k < 4; ++k) {
+      const auto frame = world_from_local<D>(poses[k], "pose " + std::to_string(k));
+      if (!frame) return frame.failure();
+      f[k] = *frame;
+    }
+    for (int k = 0; k < 4; ++k) g[k] = relative_motion<D>(f[0], f[k]);
+    for (const Hom<D>& x : g)
+      if (!x.allFinite())
+        return Failure{Reason::kInvalidInput,
+                       "the relative motions F0^-1 Fk overflow double precision: the poses differ "
+                       "in size by more than its range"};
+    return FourPoseProblem(poses, f, g, s1, s2);
+  }
+
+  // Seeds: the cubic through the poses, whose third derivative is 6 times their third divided
+  // difference (27 (P3 - 3 P2 + 3 P1 - P0) at equal steps); the motion from rest through P0 and
+  // P3; none.
+  std::vector<Hom<D>> seeds() const {
+    std::array<Hom<D>, 4> dd = g_;
+    for (int level = 1; level < 4; ++level)
+      for (int k = 3; k >= level; --k) dd[k] = (dd[k] - dd[k - 1]) / (s_[k] - s_[k - level]);
+    std::vector<Hom<D>> out = {with_last_row<D>(6.0 * dd[3], 0.0)};
+    if (auto rest = solve_order_n_rest<D>(3, poses_[0], poses_[3]))
+      out.push_back(rest->local_derivative());
+    out.push_back(Hom<D>::Zero());
+    return out;
+  }
+
+  // Newton from `seed`, then the motion if it meets all four poses within the bar:
+  // kConditionedResidual eps times the frames' condition and that of the linear system for V and
+  // W (which amplifies the poses' rounding into V and W). *residual is what it missed by.
+  std::optional<OrderNMotion<D>> from_seed(const Hom<D>& seed, double* residual) const {
+    *residual = HUGE_VAL;
+    const std::optional<Hom<D>> m = equation_.solve(seed, size_);
+    if (!m) return std::nullopt;
+    const auto solved = equation_.at(*m);
+    OrderNMotion<D> motion(3, f_[0], Hom<D>::Identity(), *m, true, {solved.v, solved.w});
+    double worst = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      const Vertices<D> v = vertices_of<D>(motion.pose(s_[k]));
+      worst = v.allFinite() ? std::max(worst, (v - poses_[k]).cwiseAbs().maxCoeff() / scale_)
+                            : HUGE_VAL;
+    }
+    *residual = worst;
+    const Eigen::JacobiSVD<typename FourPoseEquation<D>::Block> svd(solved.b);
+    const double kappa_b =
+        svd.singularValues()(0) / svd.singularValues()(svd.singularValues().size() - 1);
+    const double bound = std::min(
+        thresholds::kConditionedResidual * thresholds::kEps * kappa_ * std::max(1.0, kappa_b),
+        thresholds::kMaxPoseResidual);
+    if (worst <= bound) return motion;
+    return std::nullopt;
+  }
+
+ private:
+  FourPoseProblem(const std::vector<Vertices<D>>& poses, const std::array<Hom<D>, 4>& f,
+                  const std::array<Hom<D>, 4>& g, double s1, double s2)
+      : poses_(poses), f_(f), g_(g), s_{0.0, s1, s2, 1.0}, equation_(g, s1, s2) {
+    for (const Hom<D>& x : g) size_ = std::max(size_, x.cwiseAbs().maxCoeff());
+    scale_ = configuration_scale<D>(poses);
+    kappa_ = std::max({frame_condition<D>(f[0]), frame_condition<D>(f[1]), frame_condition<D>(f[2]),
+                       frame_condition<D>(f[3]), 1.0});
+  }
+
+  std::vector<Vertices<D>> poses_;
+  std::array<Hom<D>, 4> f_, g_;
+  std::array<double, 4> s_;
+  FourPoseEquation<D> equation_;
+  double size_ = 1.0, scale_ = 1.0, kappa_ = 1.0;
+};
+
+constexpr const char* kSeedsSearched =
+    "Newton on M (V and W from the middle poses) from the cubic through the poses, the motion "
+    "from rest and M = 0";
+
+// The integral over [0, 1] of |A'''(s)|_F^2 = |A(s) M|_F^2 in the first pose's frame (Simpson's
+// rule on kMeasureIntervals): the size of the motion's jerk, which orders a list of motions.
+template <int D>
+double jerk_measure(const OrderNMotion<D>& motion) {
+  constexpr int kMeasureIntervals = 32;
+  double sum = 0.0;
+  for (int i = 0; i <= kMeasureIntervals; ++i) {
+    const double s = static_cast<double>(i) / kMeasureIntervals;
+    const double w = i == 0 || i == kMeasureIntervals ? 1.0 : (i % 2 ? 4.0 : 2.0);
+    sum += w * (motion.relative_state(s).pose * motion.local_derivative()).squaredNorm();
+  }
+  return sum / (3.0 * kMeasureIntervals);
+}
+
 }  // namespace
 
 template <int D>
 Result<OrderNMotion<D>> solve_order_3_through_four(const std::vector<Vertices<D>>& poses,
                                                    std::array<double, 4> times) {
-  if (poses.size() != 4)
-    return Failure{Reason::kInvalidInput,
-                   "order-3 takes 4 poses, not " + std::to_string(poses.size())};
-  const double span = times[3] - times[0];
-  const double s1 = (times[1] - times[0]) / span, s2 = (times[2] - times[0]) / span;
-  if (!(0.0 < s1 && s1 < s2 && s2 < 1.0))
-    return Failure{Reason::kInvalidInput, "order-3 takes four increasing times"};
-  std::array<Hom<D>, 4> f, g;
-  for (int k = 0; k < 4; ++k) {
-    const auto frame = world_from_local<D>(poses[k], "pose " + std::to_string(k));
-    if (!frame) return frame.failure();
-    f[k] = *frame;
-  }
-  for (int k = 0; k < 4; ++k) g[k] = relative_motion<D>(f[0], f[k]);
-  for (const Hom<D>& x : g)
-    if (!x.allFinite())
-      return Failure{Reason::kInvalidInput,
-                     "the relative motions F0^-1 Fk overflow double precision: the poses differ "
-                     "in size by more than its range"};
-  const FourPoseEquation<D> equation(g, s1, s2);
-  double size = 1.0;
-  for (const Hom<D>& x : g) size = std::max(size, x.cwiseAbs().maxCoeff());
-  // Seeds: the cubic through the poses, whose third derivative is 6 times their third divided
-  // difference (27 (P3 - 3 P2 + 3 P1 - P0) at equal steps); the motion from rest through P0 and
-  // P3; none.
-  const std::array<double, 4> s = {0.0, s1, s2, 1.0};
-  std::array<Hom<D>, 4> dd = g;
-  for (int level = 1; level < 4; ++level)
-    for (int k = 3; k >= level; --k) dd[k] = (dd[k] - dd[k - 1]) / (s[k] - s[k - level]);
-  std::vector<Hom<D>> seeds = {with_last_row<D>(6.0 * dd[3], 0.0)};
-  if (auto rest = solve_order_n_rest<D>(3, poses[0], poses[3]))
-    seeds.push_back(rest->local_derivative());
-  seeds.push_back(Hom<D>::Zero());
-  const double scale = configuration_scale<D>(poses);
-  const double kappa = std::max({frame_condition<D>(f[0]), frame_condition<D>(f[1]),
-                                 frame_condition<D>(f[2]), frame_condition<D>(f[3]), 1.0});
+  Result<FourPoseProblem<D>> problem = FourPoseProblem<D>::make(poses, times);
+  if (!problem) return problem.failure();
   double best = HUGE_VAL;
-  for (const Hom<D>& seed : seeds) {
-    const std::optional<Hom<D>> m = equation.solve(seed, size);
-    if (!m) continue;
-    const auto solved = equation.at(*m);
-    OrderNMotion<D> motion(3, f[0], Hom<D>::Identity(), *m, true, {solved.v, solved.w});
-    double residual = 0.0;
-    for (int k = 0; k < 4; ++k) {
-      const Vertices<D> v = vertices_of<D>(motion.pose(s[k]));
-      residual = v.allFinite() ? std::max(residual, (v - poses[k]).cwiseAbs().maxCoeff() / scale)
-                               : HUGE_VAL;
-    }
-    // The bar: kConditionedResidual eps times the frames' condition and that of the linear
-    // system for V and W (which amplifies the poses' rounding into V and W).
-    const Eigen::JacobiSVD<typename FourPoseEquation<D>::Block> svd(solved.b);
-    const double kappa_b =
-        svd.singularValues()(0) / svd.singularValues()(svd.singularValues().size() - 1);
-    const double bound = std::min(
-        thresholds::kConditionedResidual * thresholds::kEps * kappa * std::max(1.0, kappa_b),
-        thresholds::kMaxPoseResidual);
-    if (residual <= bound) return motion;
+  for (const Hom<D>& seed : problem->seeds()) {
+    double residual = HUGE_VAL;
+    if (std::optional<OrderNMotion<D>> motion = problem->from_seed(seed, &residual)) return *motion;
     best = std::min(best, residual);
   }
   std::ostringstream msg;
   msg.precision(3);
-  msg << "no order-3 motion found: Newton on M (V and W from the middle poses) from the cubic "
-         "through the poses, the motion from rest and M = 0";
+  msg << "no order-3 motion found: " << kSeedsSearched;
   if (std::isfinite(best))
     msg << " converged only to motions that miss their poses (by " << best << " of their scale)";
   else
     msg << " did not converge";
   msg << "; no proof says that none exists";
   return Failure{Reason::kNotFound, msg.str()};
+}
+
+template <int D>
+Result<OrderThreeList<D>> solve_all_order_3_through_four(const std::vector<Vertices<D>>& poses,
+                                                         std::array<double, 4> times) {
+  Result<FourPoseProblem<D>> problem = FourPoseProblem<D>::make(poses, times);
+  if (!problem) return problem.failure();
+  // The default's seeds first, so that the default motion is the first found; then the cubic's
+  // seed moved by kExtraSeeds random generators with entries of sizes kSeedSizes (a fixed
+  // random seed: the list is the same on every run).
+  constexpr int kExtraSeeds = 48;
+  constexpr std::array<double, 4> kSeedSizes = {1.0, 4.0, 16.0, 64.0};
+  // Two Newton limits are one motion when their M agree to this relative amount: converged M
+  // agree to ~1e-10, distinct motions differ by O(1).
+  constexpr double kSameMotion = 1e-6;
+  std::vector<Hom<D>> seeds = problem->seeds();
+  const std::size_t default_seeds = seeds.size();
+  const Hom<D> cubic = seeds.front();
+  std::mt19937 rng(20261222);
+  std::normal_distribution<double> normal;
+  for (int i = 0; i < kExtraSeeds; ++i) {
+    Hom<D> r = Hom<D>::Zero();
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b <= D; ++b) r(a, b) = normal(rng);
+    seeds.push_back(cubic + kSeedSizes[i % kSeedSizes.size()] * r);
+  }
+  OrderThreeList<D> out;
+  bool default_found = false;
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    double residual = HUGE_VAL;
+    std::optional<OrderNMotion<D>> motion = problem->from_seed(seeds[i], &residual);
+    if (!motion) continue;
+    const Hom<D>& m = motion->local_derivative();
+    bool seen = false;
+    for (const OrderThreeListed<D>& o : out.motions)
+      seen = seen || (o.motion.local_derivative() - m).cwiseAbs().maxCoeff() <=
+                         kSameMotion * (1.0 + m.cwiseAbs().maxCoeff());
+    if (seen) continue;
+    const bool is_default = !default_found && i < default_seeds;
+    default_found = default_found || is_default;
+    out.motions.push_back(OrderThreeListed<D>{*motion, jerk_measure<D>(*motion), is_default});
+  }
+  std::sort(out.motions.begin(), out.motions.end(),
+            [](const OrderThreeListed<D>& a, const OrderThreeListed<D>& b) {
+              return a.measure < b.measure;
+            });
+  out.searched = std::string(kSeedsSearched) + ", and from " + std::to_string(kExtraSeeds) +
+                 " random moves of the cubic's seed of sizes 1 to 64: the list holds the distinct "
+                 "motions these reached; no proof says that it holds every real one";
+  return out;
 }
 
 template class OrderNMotion<2>;
@@ -391,5 +494,9 @@ template Result<OrderNMotion<2>> solve_order_3_through_four<2>(const std::vector
                                                                std::array<double, 4>);
 template Result<OrderNMotion<3>> solve_order_3_through_four<3>(const std::vector<Vertices<3>>&,
                                                                std::array<double, 4>);
+template Result<OrderThreeList<2>> solve_all_order_3_through_four<2>(
+    const std::vector<Vertices<2>>&, std::array<double, 4>);
+template Result<OrderThreeList<3>> solve_all_order_3_through_four<3>(
+    const std::vector<Vertices<3>>&, std::array<double, 4>);
 
 }  // namespace uam

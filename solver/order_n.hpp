@@ -10,6 +10,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "solver/matrix_function.hpp"
@@ -75,6 +76,29 @@ template <int D>
 Result<OrderNMotion<D>> solve_order_3_through_four(const std::vector<Vertices<D>>& poses,
                                                    std::array<double, 4> times = {0.0, 1.0 / 3.0,
                                                                                   2.0 / 3.0, 1.0});
+
+/// One motion of solve_all_order_3_through_four's list.
+template <int D>
+struct OrderThreeListed {
+  OrderNMotion<D> motion;
+  double measure = 0.0;     // the integral over normalised time of |A'''|_F^2, first pose's frame
+  bool is_default = false;  // the motion solve_order_3_through_four returns
+};
+
+template <int D>
+struct OrderThreeList {
+  std::vector<OrderThreeListed<D>> motions;  // in increasing measure; empty: none found
+  std::string searched;                      // the seeds, and that the list may be incomplete
+};
+
+/// Every order-3 motion through the four poses that Newton reaches from the default's seeds and
+/// from random moves of the cubic's seed (fixed random seed), distinct by M, each checked as
+/// solve_order_3_through_four checks its answer. The list may lack real motions (`searched`);
+/// it fails only on the poses (invalid-input, degenerate-pose).
+template <int D>
+Result<OrderThreeList<D>> solve_all_order_3_through_four(const std::vector<Vertices<D>>& poses,
+                                                         std::array<double, 4> times = {
+                                                             0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0});
 
 extern template class OrderNMotion<2>;
 extern template class OrderNMotion<3>;

@@ -160,6 +160,45 @@ TEST(Eval, AllBranchesListEveryTurnWithThePrincipalAsDefault) {
   EXPECT_EQ(ans[4]["reason"], "invalid-input");
 }
 
+// "branches": "all" for order-3: every motion Newton reaches, each through the four poses, the
+// default the same bytes as without "branches", complete false (no enumeration proves the list
+// whole); "bound" is not taken.
+TEST(Eval, AllOrderThreeMotionsMeetThePosesWithTheDefaultAmongThem) {
+  const std::string poses =
+      "[[[0,0],[1,0],[0.2,0.9]],[[0.1,0.0],[1.1,0.15],[0.15,0.92]],[[0.2,0.0],[1.2,0.3],[0.1,0.95]]"
+      ","
+      "[[0.5,0.1],[1.4,0.6],[0.1,1.0]]]";
+  const std::string times = R"(, "times": [0, 0.3333333333333333, 0.6666666666666666, 1])";
+  const std::string in = R"({"id": 1, "method": "order-3", "poses": )" + poses + times + "}\n" +
+                         R"({"id": 2, "method": "order-3", "poses": )" + poses + times +
+                         R"(, "branches": "all"})" + "\n" +
+                         R"({"id": 3, "method": "order-3", "poses": )" + poses + times +
+                         R"(, "branches": "all", "bound": 1})" + "\n";
+  const auto r = testing::run_process(testing::uam_binary() + " eval", in);
+  EXPECT_EQ(r.exit_status, 2);  // line 3 is invalid
+  const auto ans = answers(r.out);
+  ASSERT_EQ(ans.size(), 3u);
+  ASSERT_TRUE(ans[0]["exists"].get<bool>()) << r.out;
+  ASSERT_TRUE(ans[1]["exists"].get<bool>()) << r.out;
+  EXPECT_FALSE(ans[1]["complete"].get<bool>());
+  EXPECT_NE(ans[1]["searched"].get<std::string>().find("no proof"), std::string::npos);
+  const json p = json::parse(poses);
+  int defaults = 0;
+  for (const auto& m : ans[1]["motions"]) {
+    if (m["default"].get<bool>()) {
+      ++defaults;
+      EXPECT_EQ(m["frames"], ans[0]["frames"]);
+    }
+    for (int k = 0; k < 4; ++k)
+      for (int v = 0; v < 3; ++v)
+        for (int c = 0; c < 2; ++c)
+          EXPECT_NEAR(m["frames"][k][v][c].get<double>(), p[k][v][c].get<double>(), 1e-12);
+  }
+  EXPECT_EQ(defaults, 1);
+  EXPECT_EQ(ans[2]["reason"], "invalid-input");
+  EXPECT_NE(ans[2]["message"].get<std::string>().find("not taken by order-3"), std::string::npos);
+}
+
 // Every malformed line is answered with invalid-input and a message naming the problem; the
 // valid lines around it are still answered; the exit status is 2.
 TEST(Eval, MalformedLinesGetInvalidInputAndTheRestIsAnswered) {

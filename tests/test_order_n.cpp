@@ -401,6 +401,75 @@ TEST(OrderThree, TrueMotionsThroughFourPosesAreGivenBack3D) {
   true_four_pose_motions_come_back<3>(52);
 }
 
+// The list of every order-3 motion Newton reaches: each one meets the poses by the ODE from its
+// own M, V and W, no two are the same, the default is among them, and a sampled motion is given
+// back by the default or listed, also where M is large enough for the poses to carry several.
+template <int D>
+void sampled_motions_are_listed(unsigned seed, int count) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  int listed = 0, by_default = 0, several = 0;
+  for (int i = 0; i < count; ++i) {
+    const Vertices<D> p0 = random_pose<D>(rng);
+    const Hom<D> f0 = *world_from_local<D>(p0, "p0");
+    const double size = 2.0 + 58.0 * (i % 8) / 7.0;  // |M| entries up to 60
+    Hom<D> m = Hom<D>::Zero(), v = Hom<D>::Zero(), w = Hom<D>::Zero();
+    for (int r = 0; r < D; ++r)
+      for (int c = 0; c <= D; ++c) m(r, c) = size * g(rng), v(r, c) = g(rng), w(r, c) = g(rng);
+    const auto ode = reference::integrate_order_n<D>(m, 3, {1.0 / 3.0, 2.0 / 3.0, 1.0}, {}, {v, w});
+    std::vector<Vertices<D>> poses = {p0};
+    for (int k = 0; k < 3; ++k) poses.push_back(vertices_of<D>(f0 * ode[k]));
+    const double scale = configuration_scale<D>(poses);
+    const auto list = solve_all_order_3_through_four<D>(poses);
+    ASSERT_TRUE(list) << list.failure().message;
+    EXPECT_NE(list->searched.find("no proof"), std::string::npos);
+    const auto single = solve_order_3_through_four<D>(poses);
+    int defaults = 0;
+    bool found = false;
+    for (std::size_t a = 0; a < list->motions.size(); ++a) {
+      const auto& o = list->motions[a];
+      const auto own = reference::integrate_order_n<D>(o.motion.local_derivative(), 3,
+                                                       {1.0 / 3.0, 2.0 / 3.0, 1.0}, {},
+                                                       o.motion.initial_derivatives());
+      for (int k = 0; k < 3; ++k)
+        EXPECT_LE((vertices_of<D>(f0 * own[k]) - poses[k + 1]).cwiseAbs().maxCoeff(), 1e-8 * scale)
+            << "case " << i << ", motion " << a << ", pose " << k + 1;
+      if (a > 0) {
+        EXPECT_GE(o.measure, list->motions[a - 1].measure);
+      }
+      for (std::size_t b = 0; b < a; ++b)
+        EXPECT_GT(
+            max_error<D>(o.motion.local_derivative(), list->motions[b].motion.local_derivative()),
+            1e-6 * (1.0 + o.motion.local_derivative().cwiseAbs().maxCoeff()));
+      if (o.is_default) {
+        ++defaults;
+        ASSERT_TRUE(single);
+        EXPECT_EQ(max_error<D>(o.motion.local_derivative(), single->local_derivative()), 0.0);
+      }
+      found = found || max_error<D>(o.motion.local_derivative(), m) <=
+                           1e-7 * (1.0 + m.cwiseAbs().maxCoeff());
+    }
+    EXPECT_EQ(defaults, single ? 1 : 0) << "case " << i;
+    listed += found;
+    several += list->motions.size() > 1;
+    by_default += single && max_error<D>(single->local_derivative(), m) <=
+                                1e-7 * (1.0 + m.cwiseAbs().maxCoeff());
+    EXPECT_TRUE(found) << "case " << i << ", |M| ~ " << size << ": " << list->motions.size()
+                       << " motions listed, none the sampled one";
+  }
+  std::printf(
+      "order 3 through four poses, %dD, |M| entries up to 60: %d of %d sampled motions listed "
+      "(%d by the default), %d lists with more than one motion\n",
+      D, listed, count, by_default, several);
+}
+
+TEST(OrderThree, SampledMotionsAreListedAmongAllThatNewtonReaches2D) {
+  sampled_motions_are_listed<2>(61, 80);
+}
+TEST(OrderThree, SampledMotionsAreListedAmongAllThatNewtonReaches3D) {
+  sampled_motions_are_listed<3>(62, 80);
+}
+
 // At key times: a sampled motion through poses at t = 0, s1, s2, 1 with uneven steps comes back.
 TEST(OrderThree, TrueMotionsAtKeyTimesAreGivenBack) {
   std::mt19937 rng(54);
