@@ -15,7 +15,8 @@ target_include_directories(uam_matfun PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_
 target_link_libraries(uam_matfun PUBLIC uam_solver PRIVATE $<BUILD_INTERFACE:uam_warnings>)
 set_target_properties(uam_matfun PROPERTIES EXPORT_NAME matfun)
 
-add_library(uam_reference high_precision.cpp least_squares.cpp ode.cpp screw.cpp thesis.cpp)
+add_library(uam_reference high_precision.cpp high_precision_order_n.cpp mpreal_matrix.cpp least_squares.cpp
+                          least_squares_order_n.cpp ode.cpp screw.cpp thesis.cpp)
 add_library(uam::reference ALIAS uam_reference)
 target_include_directories(uam_reference PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(uam_reference SYSTEM PRIVATE ${MPREAL_INCLUDE_DIR})

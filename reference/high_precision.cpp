@@ -1,19 +1,25 @@
 #include "reference/high_precision.hpp"
 
-#include <mpreal.h>
-
 #include <algorithm>
 #include <sstream>
 #include <string>
-#include <unsupported/Eigen/MPRealSupport>
 
 #include "reference/matrix_functions.hpp"
+#include "reference/mpreal_matrix.hpp"
 
 namespace uam::reference {
 
-using Real = mpfr::mpreal;
-using MatR = Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic>;
-using VecR = Eigen::Matrix<Real, Eigen::Dynamic, 1>;
+using mp::exponential;
+using mp::frame_of;
+using mp::inf_norm;
+using mp::MatR;
+using mp::max_abs;
+using mp::PrecisionScope;
+using mp::Real;
+using mp::to_double;
+using mp::to_real;
+using mp::VecR;
+using mp::vertices_of;
 
 struct HighPrecisionMotion::State {
   Method method = Method::kSam;
@@ -33,75 +39,6 @@ constexpr int kMaxNewtonSteps = 40;
 // Converged when the misfit is within 2^(24 - bits) of the relative motion's size: 24 bits for
 // the conditioning of exp and of the Jacobian solve, still ~2^-232 at 256 bits.
 constexpr int kResidualSlackBits = 24;
-
-// MPFR's default precision is per thread; every mpreal made inside the scope has `bits`.
-class PrecisionScope {
- public:
-  explicit PrecisionScope(int bits) : previous_(mpfr::mpreal::get_default_prec()) {
-    mpfr::mpreal::set_default_prec(bits);
-  }
-  ~PrecisionScope() { mpfr::mpreal::set_default_prec(previous_); }
-  PrecisionScope(const PrecisionScope&) = delete;
-  PrecisionScope& operator=(const PrecisionScope&) = delete;
-
- private:
-  mpfr_prec_t previous_;
-};
-
-MatR to_real(const DynamicMatrix& m) {
-  MatR r(m.rows(), m.cols());
-  for (Eigen::Index i = 0; i < m.rows(); ++i)
-    for (Eigen::Index j = 0; j < m.cols(); ++j) r(i, j) = Real(m(i, j));
-  return r;
-}
-
-Eigen::VectorXd to_double(const VecR& m) {
-  Eigen::VectorXd r(m.size());
-  for (Eigen::Index i = 0; i < m.size(); ++i) r(i) = m(i).toDouble();
-  return r;
-}
-
-DynamicMatrix to_double(const MatR& m) {
-  DynamicMatrix r(m.rows(), m.cols());
-  for (Eigen::Index i = 0; i < m.rows(); ++i)
-    for (Eigen::Index j = 0; j < m.cols(); ++j) r(i, j) = m(i, j).toDouble();
-  return r;
-}
-
-Real max_abs(const MatR& m) {
-  Real w = 0;
-  for (Eigen::Index i = 0; i < m.size(); ++i) w = std::max(w, Real(abs(m(i))));
-  return w;
-}
-
-// Frame [[p1 - p0, ..., p0], [0, 1]] with the differences formed at the working precision.
-MatR frame_of(const DynamicMatrix& p) {
-  const Eigen::Index n = p.rows();
-  MatR f = MatR::Identity(n + 1, n + 1);
-  for (Eigen::Index k = 0; k < n; ++k)
-    for (Eigen::Index i = 0; i < n; ++i) f(i, k) = Real(p(i, k + 1)) - Real(p(i, 0));
-  for (Eigen::Index i = 0; i < n; ++i) f(i, n) = Real(p(i, 0));
-  return f;
-}
-
-// exp(X) by Taylor's series on X / 2^s with ||X / 2^s||_1 <= 2^-8, summed until a term is
-// below the working epsilon, then squared s times: every step exact to the working precision,
-// no eigen-decomposition (so confluent spectra and Jordan blocks need no care).
-MatR exponential(const MatR& x) {
-  const Real norm = x.cwiseAbs().colwise().sum().maxCoeff();
-  int squarings = 0;
-  if (norm > 0)
-    squarings = std::max(0, static_cast<int>(mpfr::ceil(mpfr::log2(norm)).toLong()) + 8);
-  const MatR y = x / mpfr::ldexp(Real(1), squarings);
-  const Real eps = mpfr::ldexp(Real(1), -static_cast<int>(mpfr::mpreal::get_default_prec()));
-  MatR sum = MatR::Identity(x.rows(), x.cols()), term = sum;
-  for (int k = 1; term.cwiseAbs().colwise().sum().maxCoeff() > eps; ++k) {
-    term = term * y / Real(k);
-    sum += term;
-  }
-  for (int i = 0; i < squarings; ++i) sum = sum * sum;
-  return sum;
-}
 
 // exp(t [[0, K], [I, 0]]) = [[C(t), K S(t)], [S(t), C(t)]] (thesis eq. 3.24).
 MatR chebyshev_blocks(const MatR& k, const Real& t) {
@@ -216,16 +153,6 @@ DynamicMatrix double_jacobian(const Unknowns& u, const Eigen::VectorXd& x, const
   return j;
 }
 
-// The largest magnitude, NaN if any entry is NaN (std::max would drop it).
-Real inf_norm(const VecR& r) {
-  Real w = 0;
-  for (Eigen::Index i = 0; i < r.size(); ++i) {
-    if (isnan(r(i))) return r(i);
-    w = std::max(w, Real(abs(r(i))));
-  }
-  return w;
-}
-
 // Newton's method on the misfit from *x. The Jacobian is taken in double precision and kept
 // while each step shrinks the misfit by kRefreshContraction or better (its relative error
 // ~1e-10 from central differences makes a kept Jacobian contract by ~1e-10 times the
@@ -320,12 +247,7 @@ DynamicMatrix HighPrecisionMotion::vertices(double t) const {
   const State& s = *state_;
   const MatR a = s.method == Method::kSam ? exponential(Real(t) * s.k)
                                           : pose_from_blocks(chebyshev_blocks(s.k, Real(t)), s.v);
-  const MatR f = s.f0 * a;
-  const Eigen::Index n = f.rows() - 1;
-  MatR p(n, n + 1);
-  p.col(0) = f.block(0, n, n, 1);
-  for (Eigen::Index k = 1; k <= n; ++k) p.col(k) = p.col(0) + f.block(0, k - 1, n, 1);
-  return to_double(p);
+  return vertices_of(MatR(s.f0 * a));
 }
 
 DynamicMatrix HighPrecisionMotion::local_acceleration() const {

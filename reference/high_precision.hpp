@@ -49,3 +49,47 @@ Result<HighPrecisionMotion> high_precision_solve(Method method,
                                                  int bits = kDefaultPrecisionBits);
 
 }  // namespace uam::reference
+
+namespace uam::reference {
+
+/// An order-n motion A^(n) = A M through poses at normalised times (0 =) s_0 < ... < s_p (= 1),
+/// found at high precision as the root of its own defining equations (docs/math.md, "Order-n
+/// motions from rest", "Through n + 1 poses"), never through F_n or its kernels:
+///   A(s) = [I, D_1, ..., D_{n-1}] exp(s C) [I; 0; ...; 0],
+///   C = [[0, ..., 0, M], [I, 0, ..., 0], ..., [0, ..., I, 0]]  (block companion),
+/// the state (A, A', ..., A^(n-1)) of the ODE evolving by its right product with C. With p + 1
+/// poses the unknowns are M and D_1 .. D_{p-1} (the higher D_k are 0): two poses, the motion from
+/// rest; n + 1 poses, order-3's problem. Newton runs on MPFR numbers from a caller's start (the
+/// double Jacobian from Eigen's MatrixFunctions exp of C); convergence to the working precision
+/// certifies a root near the start, not which branch it is on.
+class HighPrecisionOrderN {
+ public:
+  struct State;
+  explicit HighPrecisionOrderN(std::shared_ptr<const State> state) : state_(std::move(state)) {}
+
+  /// Vertices at normalised time s, evaluated at the working precision and rounded to double.
+  DynamicMatrix vertices(double s) const;
+  /// M and D_k = A^(k)(0) (k = 1 .. n - 1, zero where not free), first pose's frame, rounded.
+  DynamicMatrix local_derivative() const;
+  std::vector<DynamicMatrix> initial_derivatives() const;
+  /// Worst misfit to the poses in units of the relative motions, at the working precision.
+  double residual() const;
+  int newton_iterations() const;
+
+ private:
+  std::shared_ptr<const State> state_;
+};
+
+/// Refines (start_m, start_initial) into the order-n motion through `poses` at normalised
+/// `times` (one per pose, the first 0 and the last 1; 2 <= poses <= order + 1). start_initial
+/// holds the free D_k (poses - 2 of them). Fails with kInvalidInput on wrong sizes, and with
+/// kIllConditioned when Newton does not reach the working precision (the message says by how
+/// much it missed).
+Result<HighPrecisionOrderN> high_precision_order_n(int order,
+                                                   const std::vector<DynamicMatrix>& poses,
+                                                   const std::vector<double>& times,
+                                                   const DynamicMatrix& start_m,
+                                                   const std::vector<DynamicMatrix>& start_initial,
+                                                   int bits = kDefaultPrecisionBits);
+
+}  // namespace uam::reference

@@ -62,4 +62,27 @@ template <int D>
 std::vector<Branch<D>> multistart(Method method, const std::vector<Vertices<D>>& poses, int starts,
                                   unsigned seed);
 
+/// A converged fit of an order-n motion A^(n) = A M: M and the free initial derivatives
+/// D_k = A^(k)(0) (k = 1 .. poses - 2), in the first pose's frame.
+template <int D>
+struct OrderNFit {
+  Hom<D> m = Hom<D>::Zero();
+  std::vector<Hom<D>> initial;
+  double misfit = 0.0;  // worst |A(s_i) - G_i| over the poses
+  int iterations = 0;
+};
+
+/// Fits the order-n motion through `poses` at normalised `times` (one per pose, 0 first and 1
+/// last; 2 to order + 1 poses, the D_k beyond the free ones held at 0), by Ceres with automatic
+/// differentiation through the block-companion exponential (reference/least_squares_order_n.cpp;
+/// never F_n or the solver's kernels). Starts from (*start_m, *start_initial) when given, else from
+/// the polynomial through the poses: from rest M = n! (G1 - I); otherwise D_k = k! a_k and
+/// M = n! a_p for the polynomial sum_k a_k s^k of degree p = poses - 1 through them. Fails with
+/// kIllConditioned where the fit does not converge (no evidence that no motion exists), and with
+/// kInvalidInput on wrong sizes.
+template <int D>
+Result<OrderNFit<D>> fit_order_n(int order, const std::vector<Vertices<D>>& poses,
+                                 const std::vector<double>& times, const Hom<D>* start_m = nullptr,
+                                 const std::vector<Hom<D>>* start_initial = nullptr);
+
 }  // namespace uam::reference

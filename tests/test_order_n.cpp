@@ -14,6 +14,8 @@
 #include <random>
 #include <sstream>
 
+#include "reference/high_precision.hpp"
+#include "reference/least_squares.hpp"
 #include "reference/ode.hpp"
 #include "solver/mittag_leffler.hpp"
 #include "solver/order_n.hpp"
@@ -531,6 +533,138 @@ TEST(OrderThree, GeneralPosesMeetTheirPosesOrSayNotFound) {
   }
   std::printf("order 3 through four general poses: %d of 300 solved\n", solved);
   EXPECT_GE(solved, 30);
+}
+
+// ---- against the high-precision and least-squares references ------------------------------
+
+template <int D>
+std::vector<Eigen::MatrixXd> dynamic_poses(const std::vector<Vertices<D>>& poses) {
+  return std::vector<Eigen::MatrixXd>(poses.begin(), poses.end());
+}
+
+// From rest, orders 3 and 4: the MPFR reference refines the solver's M into a root of
+// F_n(M) = G1's own equations (the companion exponential) at 128 bits, and the solver's motion
+// lies within 1e-12 x scale x conditioning of it. Ceres, started from n! (G1 - I) and never told
+// the solver's answer, reaches the same M wherever G1 is near I (|G1 - I| <= 0.4: the principal
+// branch is the root nearest 0 there); on the general set, every M it reaches meets the poses
+// by the ODE reference, and the count that is the solver's is reported.
+template <int D>
+void from_rest_agrees_with_the_references(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  int near_agree = 0, general_converged = 0, general_same = 0;
+  double worst_hp = 0.0;
+  constexpr int kCases = 30;
+  for (int i = 0; i < 2 * kCases; ++i) {
+    const bool near = i < kCases;
+    const Vertices<D> p0 = random_pose<D>(rng);
+    Vertices<D> p1 = moved<D>(p0, rng);
+    if (near) {  // a world map within 0.4 / (D + 1) of the identity in each entry
+      Eigen::Matrix<double, D, D> w = Eigen::Matrix<double, D, D>::Identity();
+      for (int r = 0; r < D; ++r)
+        for (int c = 0; c < D; ++c) w(r, c) += 0.1 * g(rng);
+      for (int j = 0; j <= D; ++j) p1.col(j) = w * p0.col(j) + 0.1 * p0.col(0);
+    }
+    const auto motion = solve_order_n_rest<D>(n, p0, p1);
+    ASSERT_TRUE(motion) << motion.failure().message;
+    const double scale = configuration_scale<D>({p0, p1});
+    const auto hp = reference::high_precision_order_n(n, dynamic_poses<D>({p0, p1}), {0.0, 1.0},
+                                                      motion->local_derivative(), {});
+    ASSERT_TRUE(hp) << "case " << i << ": " << hp.failure().message;
+    const double bar = 1e-12 * conditioning<D>(n, p0, p1);
+    for (const double s : {0.25, 0.5, 1.0}) {
+      const double e =
+          (vertices_of<D>(motion->pose(s)) - Vertices<D>(hp->vertices(s))).cwiseAbs().maxCoeff() /
+          scale;
+      EXPECT_LE(e, bar) << "case " << i << ", s = " << s;
+      worst_hp = std::max(worst_hp, e / bar);
+    }
+    const auto fit = reference::fit_order_n<D>(n, {p0, p1}, {0.0, 1.0});
+    const Hom<D>& m = motion->local_derivative();
+    const bool same = fit && max_error<D>(fit->m, m) <= 1e-8 * (1.0 + m.cwiseAbs().maxCoeff());
+    if (near) {
+      EXPECT_TRUE(same) << "case " << i << ": "
+                        << (fit ? "Ceres reached another M" : fit.failure().message);
+      near_agree += same;
+      continue;
+    }
+    if (!fit) continue;
+    ++general_converged;
+    general_same += same;
+    const auto ode = reference::integrate_order_n<D>(fit->m, n, {1.0}, {});
+    const Hom<D> g1 = world_from_local<D>(p0, "p0")->inverse() * *world_from_local<D>(p1, "p1");
+    EXPECT_LE(max_error<D>(ode[0], g1), 1e-8 * (1.0 + g1.cwiseAbs().maxCoeff())) << "case " << i;
+  }
+  std::printf(
+      "order %d from rest, %dD: MPFR within %.3g of the bar; Ceres from n! (G1 - I): %d/%d near I "
+      "the solver's M, %d/%d general converged (%d the solver's)\n",
+      n, D, worst_hp, near_agree, kCases, general_converged, kCases, general_same);
+}
+
+TEST(OrderNReferences, FromRestAgreesWithHighPrecisionAndCeres2D) {
+  from_rest_agrees_with_the_references<2>(3, 71);
+  from_rest_agrees_with_the_references<2>(4, 72);
+}
+TEST(OrderNReferences, FromRestAgreesWithHighPrecisionAndCeres3D) {
+  from_rest_agrees_with_the_references<3>(3, 73);
+  from_rest_agrees_with_the_references<3>(4, 74);
+}
+
+// Order 3 through four poses of a sampled motion (|M| entries ~ 2): Ceres from the cubic through
+// the poses (never the solver's answer) and the MPFR reference from the solver's answer both
+// give the sampled M, V and W back, and the solver's motion lies within 1e-11 of the scale of
+// the MPFR one between the poses.
+template <int D>
+void four_poses_agree_with_the_references(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  constexpr int kCases = 30;
+  int ceres_same = 0;
+  const std::vector<double> times = {0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0};
+  for (int i = 0; i < kCases; ++i) {
+    const Vertices<D> p0 = random_pose<D>(rng);
+    const Hom<D> f0 = *world_from_local<D>(p0, "p0");
+    Hom<D> m = Hom<D>::Zero(), v = Hom<D>::Zero(), w = Hom<D>::Zero();
+    for (int r = 0; r < D; ++r)
+      for (int c = 0; c <= D; ++c) m(r, c) = 2.0 * g(rng), v(r, c) = g(rng), w(r, c) = g(rng);
+    const auto ode = reference::integrate_order_n<D>(m, 3, {1.0 / 3.0, 2.0 / 3.0, 1.0}, {}, {v, w});
+    std::vector<Vertices<D>> poses = {p0};
+    for (int k = 0; k < 3; ++k) poses.push_back(vertices_of<D>(f0 * ode[k]));
+    const double scale = configuration_scale<D>(poses);
+    const auto motion = solve_order_3_through_four<D>(poses);
+    ASSERT_TRUE(motion) << motion.failure().message;
+    const auto initial = motion->initial_derivatives();
+    const auto hp = reference::high_precision_order_n(
+        3, dynamic_poses<D>(poses), times, motion->local_derivative(),
+        {Eigen::MatrixXd(initial[0]), Eigen::MatrixXd(initial[1])});
+    ASSERT_TRUE(hp) << "case " << i << ": " << hp.failure().message;
+    EXPECT_LE(max_error<D>(Hom<D>(hp->local_derivative()), m),
+              1e-9 * (1.0 + m.cwiseAbs().maxCoeff()))
+        << "case " << i;
+    for (const double s : {0.1, 0.5, 0.9})
+      EXPECT_LE(
+          (vertices_of<D>(motion->pose(s)) - Vertices<D>(hp->vertices(s))).cwiseAbs().maxCoeff(),
+          1e-11 * scale)
+          << "case " << i << ", s = " << s;
+    const auto fit = reference::fit_order_n<D>(3, poses, times);
+    const bool same = fit && max_error<D>(fit->m, m) <= 1e-7 * (1.0 + m.cwiseAbs().maxCoeff()) &&
+                      max_error<D>(fit->initial[0], v) <= 1e-7 * (1.0 + v.cwiseAbs().maxCoeff()) &&
+                      max_error<D>(fit->initial[1], w) <= 1e-7 * (1.0 + w.cwiseAbs().maxCoeff());
+    EXPECT_TRUE(same) << "case " << i << ": "
+                      << (fit ? "Ceres reached another motion" : fit.failure().message);
+    ceres_same += same;
+  }
+  std::printf(
+      "order 3 through four poses, %dD: Ceres from the cubic gave back %d/%d sampled "
+      "motions; MPFR agreed on all\n",
+      D, ceres_same, kCases);
+}
+
+TEST(OrderNReferences, ThroughFourPosesAgreesWithHighPrecisionAndCeres2D) {
+  four_poses_agree_with_the_references<2>(75);
+}
+TEST(OrderNReferences, ThroughFourPosesAgreesWithHighPrecisionAndCeres3D) {
+  four_poses_agree_with_the_references<3>(76);
 }
 
 // ---- orders 1 and 2 against the golden cases and the SAM and UAM solvers ------------------
