@@ -26,6 +26,7 @@ const std::vector<MotionKind>& motion_kinds() {
       {"polyuam", 4, -1, false, "blended UAMs over consecutive triples (thesis ch. 6)"},
       {"uam-spline", 2, -1, false, "C1 UAM pieces through every pose, least acceleration jumps"},
       {"jerk-rest", 2, 2, false, "constant local jerk from rest, F_3(t^3 M) (order-n-rest, n = 3)"},
+      {"order-3", 4, 4, false, "constant local jerk through four poses at t = 0, 1/3, 2/3, 1"},
   };
   return kinds;
 }
@@ -110,6 +111,11 @@ Result<std::shared_ptr<const AnyMotion<D>>> make_motion(const std::string& name,
   }
   if (name == "jerk-rest") {  // checked at its poses by its solver
     auto motion = solve_order_n_rest<D>(3, poses[0], poses[1]);
+    if (!motion) return motion.failure();
+    return Ptr(std::make_shared<NamedOrderN<D>>(name, std::move(*motion)));
+  }
+  if (name == "order-3") {  // checked at its poses (t = 0, 1/3, 2/3, 1) by its solver
+    auto motion = solve_order_3_through_four<D>(poses);
     if (!motion) return motion.failure();
     return Ptr(std::make_shared<NamedOrderN<D>>(name, std::move(*motion)));
   }

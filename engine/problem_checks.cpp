@@ -25,7 +25,8 @@ const std::vector<MethodInfo>& methods() {
   static const std::vector<MethodInfo> all = [] {
     std::vector<MethodInfo> out;
     for (const MotionKind& k : motion_kinds()) {
-      if (k.name == "jerk-rest") continue;  // listed below, beside order-n-rest
+      // listed below, with what they take beyond the catalog's poses
+      if (k.name == "jerk-rest" || k.name == "order-3") continue;
       const bool spline = k.name == "uam-spline";
       const bool branches = k.name == "uam-rest" || k.name == "uam-mid";
       out.push_back(MethodInfo{k.name, k.min_poses, k.max_poses, k.closed_form,

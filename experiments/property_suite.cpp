@@ -41,6 +41,9 @@ constexpr double kFiniteDifferenceBar = 1e-6;
 // A property that does not hold generically violates it by O(1): any violation above this is
 // a real one, not rounding.
 constexpr double kViolationBar = 1e-6;
+// A''' by five-point differences of the analytic A'' (constant_local_jerk): its error is ~1e-11
+// of |A'''| at |J| ~ 1e3; 1e-8 leaves three digits for larger J.
+constexpr double kJerkBar = 1e-8;
 
 const std::vector<double> kTimes = {0.0, 0.1, 0.25, 0.4, 0.5, 0.6, 0.75, 0.9, 1.0};
 
@@ -86,10 +89,14 @@ class Suite {
       return method == "sam" ? Claim::kHolds : closed ? Claim::kFails : Claim::kMeasured;
     if (property == "affine-invariance")
       return method == "polar" || method == "alexa" ? Claim::kMeasured : Claim::kHolds;
+    if (property == "constant-local-jerk") return Claim::kHolds;  // jerk-rest and order-3
+    // B(t) = A(1 - t) has B''' = -A'''(1 - t): the reversed motion of an order-3 motion is one
+    // through the reversed poses, but Newton may reach another of them from the reversed poses'
+    // seeds, so order-3's row is measured; jerk-rest is at rest at t = 0 only.
     if (property == "reversibility")
-      return method == "sam" || method == "uam-mid" ? Claim::kHolds
-             : method == "uam-rest"                 ? Claim::kFails
-                                                    : Claim::kMeasured;
+      return method == "sam" || method == "uam-mid"          ? Claim::kHolds
+             : method == "uam-rest" || method == "jerk-rest" ? Claim::kFails
+                                                             : Claim::kMeasured;
     if (property == "sam-is-uam-at-its-midpoint" || property == "sam-is-the-screw-motion")
       return Claim::kHolds;
     // rigid-stays-rigid, similar-stays-similar, no-flips, no-cusps: the SAM's (thesis 2.1).
@@ -202,6 +209,43 @@ class Suite {
         0;
     if (orientation_kept) record("no-flips", name, 0.5, sign_changes, where);
     record("no-cusps", name, 0.5, cusps, where);
+    if (name == "jerk-rest" || name == "order-3") constant_local_jerk(name, **m, where);
+  }
+
+  // The order-3 motions' defining property (docs/math.md, "Order-n motions from rest"):
+  // A''' = A J with J constant. J is read at t = 1/2 as A^-1 A''', and elsewhere the check is
+  // |F'''(t) - F(t) J| / (|F(t)| max(1, |J|)) in the world frame F = F0 A, free of A^-1 (which
+  // amplifies the differences' error where a pose is thin). F''' is the central difference of
+  // the analytic F'' by the five-point stencil with step kJerkStep (error ~ h^4 |A^(7)| / 30,
+  // ~1e-11 relative for |J| ~ 1e3, rounding ~ eps / h ~ 1e-13), under kJerkBar.
+  // The stencil stays inside [0, 1], where the motion is one piece.
+  void constant_local_jerk(const std::string& name, const AnyMotion<D>& motion,
+                           const std::string& where) {
+    constexpr double kJerkStep = 1e-3;
+    struct Jerk {
+      Hom<D> pose, third;
+    };
+    const auto jerk = [&](double t) -> std::optional<Jerk> {
+      t = std::clamp(t, 2.0 * kJerkStep, 1.0 - 2.0 * kJerkStep);
+      const auto at = motion.analytic_state(t), ahead = motion.analytic_state(t + kJerkStep),
+                 behind = motion.analytic_state(t - kJerkStep),
+                 far_ahead = motion.analytic_state(t + 2.0 * kJerkStep),
+                 far_behind = motion.analytic_state(t - 2.0 * kJerkStep);
+      if (!at || !ahead || !behind || !far_ahead || !far_behind) return std::nullopt;
+      return Jerk{at->pose, (8.0 * (ahead->acceleration - behind->acceleration) -
+                             (far_ahead->acceleration - far_behind->acceleration)) /
+                                (12.0 * kJerkStep)};
+    };
+    const std::optional<Jerk> middle = jerk(0.5);
+    if (!middle) return;
+    const Hom<D> j = middle->pose.inverse() * middle->third;
+    const double j_size = std::max(1.0, j.cwiseAbs().maxCoeff());
+    double deviation = 0.0;
+    for (double t : kTimes)
+      if (const auto at = jerk(t))
+        deviation = std::max(deviation, (at->third - at->pose * j).cwiseAbs().maxCoeff() /
+                                            (at->pose.cwiseAbs().maxCoeff() * j_size));
+    record("constant-local-jerk", name, kJerkBar, deviation, where);
   }
 
   // Thesis fig. 3.7: the UAM through the SAM's own midpoint is that SAM.
