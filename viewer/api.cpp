@@ -210,7 +210,8 @@ ApiAnswer existence_of(const Request& r, Clock::time_point deadline) {
                     d,
                     n,
                     points.data(),
-                    static_cast<std::int64_t>(rows) * nx};
+                    static_cast<std::int64_t>(rows) * nx,
+                    problem.order};
     for (const Result<SolvedMotion>& m : solve_each(batch))
       cells.push_back(m ? kBatchExists : batch_status(m.failure().reason));
   }
@@ -305,6 +306,8 @@ ApiAnswer answer_methods() {
                      {"max_poses", k.max_poses},
                      {"closed_form", k.closed_form},
                      {"takes_key_times", k.takes_key_times},
+                     {"takes_branches", k.takes_branches},
+                     {"takes_order", k.takes_order},
                      {"unit_interval", k.unit_interval},
                      {"summary", k.summary}});
   return {200, "application/json", json{{"methods", kinds}}.dump()};

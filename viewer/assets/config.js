@@ -41,7 +41,8 @@ export function defaultConfig() {
     velocities: true,
     accelerations: true,
     existence: true,
-    branches: false, // every real UAM (uam-rest, uam-mid) as thin trails: `"branches": "all"`
+    branches: false, // every real motion (uam-rest, uam-mid, order-3) as thin trails: `"branches": "all"`
+    order: 4, // order-n-rest's n (1 to 6)
     overlayMethod: "uam-mid",
     camera: { yaw: -0.6, pitch: 0.45 },
   };
@@ -85,6 +86,11 @@ export function motionLine(config, kind, times) {
         return { unavailable: `${kind.name} needs its middle pose at t = 1/2` };
       line.key_times = [k[0], mid, k[n - 1]];
     }
+  } else if (kind.min_poses === 4 && kind.max_poses === 4) {
+    // order-3: exactly four poses, at their key times.
+    if (n !== 4) return { unavailable: `${kind.name} takes exactly four poses (A adds one, R removes the last)` };
+    line.poses = ps;
+    if (!uniformKeyTimes(config)) line.key_times = k;
   } else {
     line.poses = ps;
     if (!uniformKeyTimes(config)) {
@@ -92,6 +98,10 @@ export function motionLine(config, kind, times) {
         return { unavailable: `${kind.name} takes uniform key times only` };
       line.key_times = k;
     }
+  }
+  if (kind.name === "order-n-rest") {
+    const n = Number(config.order);
+    line.order = Number.isInteger(n) && n >= 1 && n <= 6 ? n : 4;
   }
   return { line };
 }
