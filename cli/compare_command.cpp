@@ -13,7 +13,8 @@ Command add_compare_command(CLI::App& app) {
   auto* compare = app.add_subcommand(
       "compare",
       "Every motion (sam, uam-rest, uam-mid, lerp, polar, alexa, bisam, polysam, "
-      "polysam-four-point, polyuam, uam-spline) side by side on named configurations: "
+      "polysam-four-point, polyuam, uam-spline, jerk-rest, order-3) side by side on named "
+      "configurations: "
       "local-acceleration "
       "constancy, unsteadiness, vertex arc length, speed, curvature, cusps, flips, rigidity, as a "
       "table (stdout, compare.csv, compare.json) and a figure per configuration.");

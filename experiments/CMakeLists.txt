@@ -1,5 +1,5 @@
 # The experiment drivers behind the `uam` commands: each writes CSV/JSON (and figures).
-add_library(uam_experiments branch_census.cpp compare.cpp crosscheck.cpp default_set.cpp demo.cpp merge.cpp shard.cpp
+add_library(uam_experiments branch_census.cpp compare.cpp crosscheck.cpp crosscheck_order_n.cpp default_set.cpp demo.cpp merge.cpp shard.cpp
                             existence_map.cpp figures.cpp key_time_map.cpp order_region.cpp property_suite.cpp stress.cpp)
 target_include_directories(uam_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)

@@ -13,6 +13,7 @@
 
 #include "analysis/conditioning.hpp"
 #include "analysis/iterative_eigenvalues.hpp"
+#include "experiments/crosscheck_order_n.hpp"
 #include "io/output.hpp"
 #include "reference/high_precision.hpp"
 #include "reference/least_squares.hpp"
@@ -338,6 +339,7 @@ int run_crosscheck(const CrosscheckOptions& options, std::ostream& out, std::ost
   std::array<Pair, kReferences> pairs{};
   Pair closed_cost;
   std::map<std::string, int> matfun_declines, closed_declines;  // per family
+  OrderNPairs order_n = order_n_pairs();
   const auto& regimes = sampling::all_regimes();
   const auto& maps = sampling::all_structured_maps();
   const std::size_t families = regimes.size() + maps.size();
@@ -363,6 +365,9 @@ int run_crosscheck(const CrosscheckOptions& options, std::ostream& out, std::ost
       }
       check_config<D>(draw, i, options.high_precision, &pairs, &closed_cost, &matfun_declines,
                       &closed_declines);
+      crosscheck_order_n<D>(draw.p0, draw.pm, draw.p1,
+                            draw.family + " " + std::to_string(D) + "D #" + std::to_string(i),
+                            options.high_precision, &order_n);
       ++done;
       const double secs =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -382,7 +387,7 @@ int run_crosscheck(const CrosscheckOptions& options, std::ostream& out, std::ost
   out << "crosscheck: " << total << " configurations (" << options.per_regime
       << " per family and dimension: " << regimes.size() << " sampled regimes, " << maps.size()
       << " structured maps in general position; seed " << options.seed
-      << ") x sam, uam-rest, uam-mid, " << secs << " s\n";
+      << ") x sam, uam-rest, uam-mid, jerk-rest, order-3, " << secs << " s\n";
   char head[300];
   std::snprintf(head, sizeof head, "%-32s %6s %6s %7s %8s %10s %6s %6s %12s %10s %12s %5s\n",
                 "closed form vs", "cases", "both", "neither", "disagree", "ref-failed", "at-cut",
@@ -460,6 +465,7 @@ int run_crosscheck(const CrosscheckOptions& options, std::ostream& out, std::ost
   for (const auto& [family, count] : closed_declines) out << " " << family << " " << count;
   out << "\n";
   json["closed_form_declined_per_family"] = closed_declines;
+  json["order_n_pairs"] = report_order_n(order_n, options.high_precision, out, &failures);
   char line[200];
   std::snprintf(line, sizeof line, "closed form itself: %.1f us per case\n",
                 1e6 * closed_cost.seconds / per_case(closed_cost));

@@ -20,6 +20,8 @@ namespace {
 constexpr int kTaylorTerms = 21;
 // Ceres's derivative stride (the Jet width per evaluation pass).
 constexpr int kStride = 4;
+// Ceres iterations before a fit is given up as not converging.
+constexpr int kMaxIterations = 60;
 
 inline double value_of(double x) { return x; }
 template <typename T, int N>
@@ -173,7 +175,8 @@ Result<OrderNFit<D>> fit_order_n(int order, const std::vector<Vertices<D>>& pose
   problem.AddResidualBlock(cost, nullptr, x.data());
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
-  options.max_num_iterations = 200;
+  // Converging fits take 5 to 30 iterations (uam crosscheck); past this one is not converging.
+  options.max_num_iterations = kMaxIterations;
   options.function_tolerance = 1e-30;
   options.gradient_tolerance = 1e-30;
   options.parameter_tolerance = 1e-20;

@@ -26,6 +26,13 @@ TEST(Crosscheck, SmallDefaultSetPassesAndWritesEveryPairAsJson) {
   EXPECT_NE(r.out.find("structured maps in general position"), std::string::npos) << r.out;
   EXPECT_TRUE(report.contains("closed_form_declined_per_family"));
   EXPECT_TRUE(report["matfun_declined_per_family"].is_object());
+  // jerk-rest and order-3, each against odeint, Ceres and MPFR.
+  ASSERT_EQ(report["order_n_pairs"].size(), 6u);
+  for (const auto& p : report["order_n_pairs"]) {
+    EXPECT_GT(p["cases"].get<int>(), 0) << p["method"] << " " << p["reference"];
+    EXPECT_GT(p["both"].get<int>(), 0) << p["method"] << " " << p["reference"];
+    EXPECT_EQ(p["failures"].get<int>(), 0) << p["method"] << " " << p["reference"];
+  }
   ASSERT_EQ(report["pairs"].size(), 7u);
   for (const auto& p : report["pairs"]) {
     EXPECT_GT(p["cases"].get<int>(), 0) << p["reference"];
