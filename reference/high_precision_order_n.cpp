@@ -4,6 +4,7 @@
 #include <sstream>
 #include <string>
 
+#include "reference/fit_support.hpp"
 #include "reference/high_precision.hpp"
 #include "reference/matrix_functions.hpp"
 #include "reference/mpreal_matrix.hpp"
@@ -125,14 +126,7 @@ DynamicMatrix jacobian(const Layout& u, int order, const Eigen::VectorXd& x,
 Result<HighPrecisionOrderN> high_precision_order_n(
     int order, const std::vector<DynamicMatrix>& poses, const std::vector<double>& times,
     const DynamicMatrix& start_m, const std::vector<DynamicMatrix>& start_initial, int bits) {
-  const auto invalid = [](std::string m) { return Failure{Reason::kInvalidInput, std::move(m)}; };
-  if (order < 1) return invalid("the order must be positive");
-  if (poses.size() < 2 || poses.size() > static_cast<std::size_t>(order) + 1)
-    return invalid("an order-n motion takes 2 to n + 1 poses");
-  if (times.size() != poses.size() || times.front() != 0.0 || times.back() != 1.0)
-    return invalid("one normalised time per pose, from 0 to 1");
-  if (start_initial.size() != poses.size() - 2)
-    return invalid("the start gives one initial derivative per pose beyond two");
+  if (auto f = check_order_n_sizes(order, poses.size(), times, start_initial.size())) return *f;
   const mp::PrecisionScope scope(bits);
   auto s = std::make_shared<HighPrecisionOrderN::State>();
   s->order = order;

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 
+#include "reference/fit_support.hpp"
 #include "reference/ode.hpp"
 
 namespace uam::reference {
@@ -18,20 +19,6 @@ constexpr int kSeriesTerms = 12;
 // Two solutions are the same branch when their K differ by less than this relative amount:
 // converged fits agree to ~1e-10, distinct branches differ by O(1) (an extra turn, docs/math.md).
 constexpr double kSameBranch = 1e-6;
-
-inline double value_of(double x) { return x; }
-template <typename T, int N>
-double value_of(const ceres::Jet<T, N>& x) {
-  return x.a;
-}
-
-template <int D>
-Hom<D> frame_of(const Vertices<D>& p) {
-  Hom<D> f = Hom<D>::Identity();
-  for (int k = 0; k < D; ++k) f.template block<D, 1>(0, k) = p.col(k + 1) - p.col(0);
-  f.template block<D, 1>(0, D) = p.col(0);
-  return f;
-}
 
 // A(t) = C(t) + V S(t) by the doubled power series (header comment).
 template <int D, typename T>

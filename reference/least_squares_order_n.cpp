@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string>
 
+#include "reference/fit_support.hpp"
 #include "reference/least_squares.hpp"
 
 namespace uam::reference {
@@ -22,12 +23,6 @@ constexpr int kTaylorTerms = 21;
 constexpr int kStride = 4;
 // Ceres iterations before a fit is given up as not converging.
 constexpr int kMaxIterations = 60;
-
-inline double value_of(double x) { return x; }
-template <typename T, int N>
-double value_of(const ceres::Jet<T, N>& x) {
-  return x.a;
-}
 
 template <typename T>
 using Mat = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
@@ -94,14 +89,6 @@ struct OrderNMisfit {
   }
 };
 
-template <int D>
-Hom<D> frame_of(const Vertices<D>& p) {
-  Hom<D> f = Hom<D>::Identity();
-  for (int k = 0; k < D; ++k) f.template block<D, 1>(0, k) = p.col(k + 1) - p.col(0);
-  f.template block<D, 1>(0, D) = p.col(0);
-  return f;
-}
-
 // The polynomial start of the header: a_k of sum_k a_k s^k through (s_i, G_i), entry by entry.
 std::vector<Eigen::MatrixXd> polynomial_start(const OrderNProblem& p) {
   const int s = p.size;
@@ -142,12 +129,9 @@ template <int D>
 Result<OrderNFit<D>> fit_order_n(int order, const std::vector<Vertices<D>>& poses,
                                  const std::vector<double>& times, const Hom<D>* start_m,
                                  const std::vector<Hom<D>>* start_initial) {
-  const auto invalid = [](std::string m) { return Failure{Reason::kInvalidInput, std::move(m)}; };
-  if (order < 1) return invalid("the order must be positive");
-  if (poses.size() < 2 || poses.size() > static_cast<std::size_t>(order) + 1)
-    return invalid("an order-n motion takes 2 to n + 1 poses");
-  if (times.size() != poses.size() || times.front() != 0.0 || times.back() != 1.0)
-    return invalid("one normalised time per pose, from 0 to 1");
+  if (auto f = check_order_n_sizes(order, poses.size(), times,
+                                   start_initial ? start_initial->size() : poses.size() - 2))
+    return *f;
   OrderNProblem p;
   p.order = order;
   p.size = D + 1;
@@ -157,11 +141,8 @@ Result<OrderNFit<D>> fit_order_n(int order, const std::vector<Vertices<D>>& pose
   for (const Vertices<D>& v : poses) p.g.push_back(f0_inv * frame_of<D>(v));
   std::vector<Eigen::MatrixXd> start = polynomial_start(p);
   if (start_m) start[0] = *start_m;
-  if (start_initial) {
-    if (start_initial->size() != static_cast<std::size_t>(p.free))
-      return invalid("the start gives one initial derivative per pose beyond two");
+  if (start_initial)
     for (int k = 0; k < p.free; ++k) start[k + 1] = (*start_initial)[k];
-  }
   std::vector<double> x(p.unknowns());
   int i = 0;
   for (const Eigen::MatrixXd& b : start)
