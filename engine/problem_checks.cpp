@@ -34,9 +34,9 @@ const std::vector<MethodInfo>& methods() {
                                !k.closed_form && !spline, k.summary});
     }
     out.push_back(
-        MethodInfo{"order-n-rest", 2, 2, false, false, false, true, false,
+        MethodInfo{"order-n-rest", 2, 2, false, false, true, true, false,
                    "constant n-th local derivative from rest, F_n(t^n M), \"order\" 1..6"});
-    out.push_back(MethodInfo{"jerk-rest", 2, 2, false, false, false, true, false,
+    out.push_back(MethodInfo{"jerk-rest", 2, 2, false, false, true, true, false,
                              "constant local jerk from rest, F_3(t^3 M) (order-n-rest, order 3)"});
     out.push_back(MethodInfo{"order-3", 4, 4, false, true, true, false, false,
                              "constant local jerk through four poses at t = 0, 1/3, 2/3, 1"});
@@ -138,10 +138,15 @@ std::optional<Failure> check_branch_options(const MethodInfo& method, Solver sol
                                             double bound) {
   const auto invalid = [](std::string m) { return Failure{Reason::kInvalidInput, std::move(m)}; };
   if (!method.takes_branches)
-    return invalid("\"branches\": \"all\" is taken by uam-rest, uam-mid and order-3 only");
+    return invalid(
+        "\"branches\": \"all\" is taken by uam-rest, uam-mid, order-3, order-n-rest and jerk-rest "
+        "only");
   if (solver == Solver::kMatfun) return invalid("the matfun solver takes no \"branches\"");
   if (method.name == "order-3" && bound != kDefaultBranchBound)
     return invalid("field \"bound\" is not taken by order-3 (its list comes from Newton's seeds)");
+  if (method.takes_order && bound != kDefaultBranchBound)
+    return invalid("field \"bound\" is not taken by " + method.name +
+                   " (its roots are searched to |x|^(1/n) <= 6 pi)");
   if (bound != kDefaultBranchBound && key_times)
     return invalid("field \"bound\" is not taken with \"key_times\" (the default bound is used)");
   if (!(bound >= 0.0 && bound <= kLargestBranchBound))
@@ -183,7 +188,15 @@ std::optional<Failure> check_problem(const Problem& p) {
 
 std::optional<Failure> check_branch_problem(const Problem& p) {
   if (auto f = check_problem(p)) return f;
-  return check_branch_options(*find_method(p.method), p.solver, !p.key_times.empty(), p.bound);
+  if (auto f =
+          check_branch_options(*find_method(p.method), p.solver, !p.key_times.empty(), p.bound))
+    return f;
+  if (const int n = motion_order(p); n > 0 && n < 3)
+    return Failure{
+        Reason::kInvalidInput,
+        "\"branches\": \"all\" lists order-n-rest from order 3 (order 2 is uam-rest, which "
+        "lists its own)"};
+  return std::nullopt;
 }
 
 }  // namespace uam

@@ -8,6 +8,7 @@
 #include "solver/branches.hpp"
 #include "solver/key_times.hpp"
 #include "solver/order_n.hpp"
+#include "solver/order_n_branches.hpp"
 #include "solver/solve.hpp"
 #include "solver/uam_spline.hpp"
 
@@ -136,10 +137,31 @@ Result<SolvedBranches> solve_all_order_3(const Problem& p, const std::vector<Ver
   return out;
 }
 
+// Every real order-n motion from rest within the root bound (solve_all_order_n_rest), n >= 3.
+template <int D>
+Result<SolvedBranches> solve_all_order_n(const Problem& p, const std::vector<Vertices<D>>& vs,
+                                         int n) {
+  Result<OrderNList<D>> all = solve_all_order_n_rest<D>(n, vs[0], vs[1]);
+  if (!all) return all.failure();
+  SolvedBranches out;
+  out.complete = all->complete;
+  out.searched = std::move(all.value().searched);
+  for (OrderNListed<D>& o : all.value().motions) {
+    const Eigen::MatrixXd m = o.motion.local_derivative();
+    auto model = std::make_shared<detail::FixedModel<D>>(
+        p, std::make_shared<NamedOrderN<D>>(p.method, std::move(o.motion)), false);
+    model->m = m;
+    out.motions.push_back(
+        SolvedBranch{SolvedMotion(std::move(model)), {}, {}, {}, o.measure, o.is_default, 0, {}});
+  }
+  return out;
+}
+
 template <int D>
 Result<SolvedBranches> solve_all_fixed(const Problem& p) {
   const std::vector<Vertices<D>> vs = fixed_poses<D>(p);
   if (p.method == "order-3") return solve_all_order_3<D>(p, vs);
+  if (const int n = motion_order(p); n > 0) return solve_all_order_n<D>(p, vs, n);
   const Method method = *parse_method(p.method);
   Result<BranchSet<D>> all =
       p.key_times.empty()

@@ -59,6 +59,7 @@ def solve_all(
     poses: ArrayLike,
     bound: float = ...,
     key_times: Optional[Sequence[float]] = None,
+    order: int = 0,
 ) -> dict[str, Any]: ...
 def solve_many(
     method: str,

@@ -263,11 +263,13 @@ PyMotion solve_one(const std::string& method, const py::object& poses, const std
 // "eigenvalue", "arccosh", "measure", "default", "family_parameters", "family"}, ...],
 // "complete", "searched"}.
 py::dict solve_all_of(const std::string& method, const py::object& poses, double bound,
-                      const std::optional<std::vector<double>>& key_times) {
+                      const std::optional<std::vector<double>>& key_times, int order) {
   const MethodInfo* info = find_method(method);
   if (!info || !info->takes_branches)
-    throw InvalidInput("solve_all takes uam-rest, uam-mid or order-3, not \"" + method + "\"");
-  Problem p = problem_of(method, poses, "closed-form", key_times);
+    throw InvalidInput(
+        "solve_all takes uam-rest, uam-mid, order-3, order-n-rest or jerk-rest, not \"" + method +
+        "\"");
+  Problem p = problem_of(method, poses, "closed-form", key_times, order);
   p.bound = bound;
   const Result<SolvedBranches> all = solve_all(p);
   if (!all) raise(all.failure());
@@ -368,7 +370,7 @@ PYBIND11_MODULE(uam, module) {
       "any D with solver='matfun'). Every call goes through the engine of the C++ library\n"
       "(<uam/engine.hpp>), so the numbers and failure messages are those of `uam eval`.\n\n"
       "  solve(method, poses, solver, key_times, order) -> Motion\n"
-      "  solve_all(method, poses, bound, key_times)   -> every real UAM (a dict)\n"
+      "  solve_all(method, poses, bound, key_times, order) -> every real motion (a dict)\n"
       "  solve_many(method, poses, solver, threads, key_times, order)    -> (status, motions)\n"
       "  vertices_many(method, poses, t, solver, threads, key_times, order) -> (status, "
       "vertices)\n"
@@ -453,6 +455,7 @@ PYBIND11_MODULE(uam, module) {
              "no proof that none exists), with the message of `uam eval`.");
   module.def("solve_all", &solve_all_of, py::arg("method"), py::arg("poses"),
              py::arg("bound") = uam::kDefaultBranchBound, py::arg("key_times") = py::none(),
+             py::arg("order") = 0,
              "Every real UAM of uam-rest or uam-mid through `poses` whose arccosh values theta "
              "have |Im theta| <= pi + bound (docs/math.md, \"Every real UAM\"), or of uam-mid at "
              "its key_times (docs/math.md, \"Key times: the spectrum\"; the default bound): a "
@@ -461,7 +464,9 @@ PYBIND11_MODULE(uam, module) {
              "increasing measure, the one uam.solve returns marked default), \"complete\" and "
              "\"searched\". Raises uam.NoRealSolution only where no real UAM exists. For order-3: "
              "every order-3 motion Newton reaches from its seeds (\"complete\" false, "
-             "\"searched\" says from which; the bound is not taken).");
+             "\"searched\" says from which; the bound is not taken). For order-n-rest (order "
+             "3 to 6) and jerk-rest: every real root at each simple real eigenvalue of G1 within "
+             "|x|^(1/n) <= 6 pi.");
   module.def("solve_many", &solve_many, py::arg("method"), py::arg("poses"),
              py::arg("solver") = "closed-form", py::arg("threads") = 0,
              py::arg("key_times") = py::none(), py::arg("order") = 0,

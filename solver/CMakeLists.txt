@@ -14,6 +14,7 @@ add_library(uam_solver
   mittag_leffler.cpp
   motion.cpp
   order_n.cpp
+  order_n_branches.cpp
   pencil_motion.cpp
   pose.cpp
   public_api.cpp

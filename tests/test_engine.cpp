@@ -172,7 +172,8 @@ TEST(Engine, InvalidProblemsFailWithTheWordsOfUamEval) {
   mixed[1] = random_poses(rng, 3, 1)[0];
   EXPECT_NE(message({"sam", mixed}).find("every pose is D x (D+1) like pose 0"), std::string::npos);
   EXPECT_EQ(solve_all(Problem{"sam", two}).failure().message,
-            "\"branches\": \"all\" is taken by uam-rest, uam-mid and order-3 only");
+            "\"branches\": \"all\" is taken by uam-rest, uam-mid, order-3, order-n-rest and "
+            "jerk-rest only");
 }
 
 TEST(Engine, ComparisonMotionsAreDefinedOnTheUnitInterval) {

@@ -19,6 +19,7 @@
 #include "reference/ode.hpp"
 #include "solver/mittag_leffler.hpp"
 #include "solver/order_n.hpp"
+#include "solver/order_n_branches.hpp"
 #include "solver/solve.hpp"
 
 namespace uam {
@@ -338,6 +339,77 @@ TEST(OrderN, BeyondTheCutOrdersOneAndTwoSaySoAndHigherOrdersTakeTheRealRoot) {
     const Hom<2> f0 = *world_from_local<2>(p0, "p0");
     EXPECT_LE((vertices_of<2>(f0 * ode[0]) - p1).cwiseAbs().maxCoeff(), 1e-9 * 30.0) << n;
   }
+}
+
+// Every real root from rest: a sampled M with real eigenvalues far down the negative axis (past
+// the cut, on other pieces of F_3^-1 than the nearest), in general position in world
+// coordinates, makes G1 by the ODE; the list must hold it, every listed motion must meet the
+// poses by the ODE from its own M, and exactly one is the default.
+template <int D>
+void real_roots_are_listed(unsigned seed, int count) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> root(-2500.0, 20.0);  // |x|^(1/3) up to 13.6
+  int listed = 0, complete = 0;
+  std::size_t most = 0;
+  for (int i = 0; i < count; ++i) {
+    const Vertices<D> p0 = random_pose<D>(rng);
+    const Hom<D> f0 = *world_from_local<D>(p0, "p0");
+    Eigen::Matrix<double, D, D> basis;
+    for (;;) {
+      basis = Eigen::Matrix<double, D, D>::NullaryExpr([&] { return g(rng); });
+      const Eigen::JacobiSVD<Eigen::Matrix<double, D, D>> svd(basis);
+      if (svd.singularValues()(0) < 5.0 * svd.singularValues()(D - 1)) break;
+    }
+    Eigen::Matrix<double, D, 1> x;
+    for (int k = 0; k < D; ++k) x(k) = root(rng);
+    Hom<D> m = Hom<D>::Zero();
+    m.template topLeftCorner<D, D>() = basis * x.asDiagonal() * basis.inverse();
+    for (int k = 0; k < D; ++k) m(k, D) = g(rng);
+    const Hom<D> g1 = reference::integrate_order_n<D>(m, 3, {1.0}, {})[0];
+    const Vertices<D> p1 = vertices_of<D>(Hom<D>(f0 * g1));
+    const auto list = solve_all_order_n_rest<D>(3, p0, p1);
+    ASSERT_TRUE(list) << "case " << i << ": " << list.failure().message;
+    const double scale = configuration_scale<D>({p0, p1});
+    int defaults = 0;
+    bool found = false;
+    for (const auto& o : list->motions) {
+      defaults += o.is_default;
+      const Hom<D> a =
+          reference::integrate_order_n<D>(o.motion.local_derivative(), 3, {1.0}, {})[0];
+      EXPECT_LE((vertices_of<D>(Hom<D>(f0 * a)) - p1).cwiseAbs().maxCoeff(), 1e-7 * scale)
+          << "case " << i;
+      found = found || max_error<D>(o.motion.local_derivative(), m) <=
+                           1e-6 * (1.0 + m.cwiseAbs().maxCoeff());
+    }
+    EXPECT_EQ(defaults, 1) << "case " << i;
+    EXPECT_TRUE(found) << "case " << i << ": " << list->motions.size()
+                       << " listed, x = " << x.transpose() << "; " << list->searched;
+    listed += found;
+    complete += list->complete;
+    most = std::max(most, list->motions.size());
+  }
+  std::printf(
+      "order 3 from rest, %dD, real roots down to -2500: %d of %d sampled motions listed, %d "
+      "lists complete, at most %zu motions in one\n",
+      D, listed, count, complete, most);
+}
+
+TEST(OrderN, EveryRealRootFromRestIsListed2D) { real_roots_are_listed<2>(81, 60); }
+TEST(OrderN, EveryRealRootFromRestIsListed3D) { real_roots_are_listed<3>(82, 40); }
+
+// A quarter turn has complex eigenvalues, whose other roots are not searched: the list holds the
+// default and says it is incomplete; orders below 3 are not listed here.
+TEST(OrderN, ComplexEigenvaluesKeepTheirPrincipalRootAndTheListSaysSo) {
+  const Vertices<2> p0 = (Vertices<2>() << 0.3, 1.3, 0.3, 0.1, 0.1, 1.1).finished();
+  const Vertices<2> p1 = (Vertices<2>() << -0.1, -0.1, -1.1, 0.3, 1.3, 0.3).finished();
+  const auto list = solve_all_order_n_rest<2>(3, p0, p1);
+  ASSERT_TRUE(list) << list.failure().message;
+  EXPECT_FALSE(list->complete);
+  ASSERT_EQ(list->motions.size(), 1u);
+  EXPECT_TRUE(list->motions[0].is_default);
+  EXPECT_NE(list->searched.find("complex"), std::string::npos) << list->searched;
+  EXPECT_EQ(solve_all_order_n_rest<2>(2, p0, p1).failure().reason, Reason::kInvalidInput);
 }
 
 // ---- order 3 through four poses --------------------------------------------------------------

@@ -63,7 +63,7 @@ struct MethodInfo {
   int min_poses, max_poses;  // the poses it interpolates (max_poses -1: any number)
   bool closed_form;          // sam, uam-rest, uam-mid
   bool takes_key_times;      // uam-mid, uam-spline and order-3
-  bool takes_branches;       // uam-rest and uam-mid (solve_all)
+  bool takes_branches;       // uam-rest, uam-mid, order-3, order-n-rest, jerk-rest (solve_all)
   bool takes_order;          // order-n-rest (and jerk-rest, whose order is 3)
   bool unit_interval;        // defined on t in [0, 1] only (the comparison motions)
   std::string summary;

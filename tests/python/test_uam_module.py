@@ -437,3 +437,33 @@ def test_type_stubs_name_every_public_function_and_method():
     assert set(classes) == {n for n in dir(uam) if isinstance(getattr(uam, n), type)}
     motion_members = {n.name for n in classes["Motion"].body if isinstance(n, ast.FunctionDef)}
     assert motion_members == {n for n in dir(uam.Motion) if not n.startswith("_")}
+
+
+def test_solve_all_of_the_order_n_motions_lists_what_uam_eval_lists():
+    """order-3 (Newton's list) and order-n-rest (every real root) through uam.solve_all are the
+    "branches": "all" lines of `uam eval`, bit for bit, with exactly one default each."""
+    rng = np.random.default_rng(12)
+    cases = [
+        ({"method": "order-3"}, random_poses(rng, 2, 4)),
+        ({"method": "order-n-rest", "order": 3}, np.array([[[0, 0], [1, 0], [0, 1]],
+                                                           [[0, 0], [-6, 0], [0, -9]]], float)),
+        ({"method": "jerk-rest"}, random_poses(rng, 3, 2)),
+    ]
+    for fields, poses in cases:
+        line = {**fields, "poses": poses.tolist(), "times": TIMES, "branches": "all"}
+        (answer,) = run_eval([line])
+        if not answer["exists"]:
+            continue
+        ours = uam.solve_all(fields["method"], poses, order=fields.get("order", 0))
+        assert ours["complete"] == answer["complete"]
+        assert ours["searched"] == answer["searched"]
+        assert len(ours["motions"]) == len(answer["motions"]) >= 1
+        assert sum(m["default"] for m in ours["motions"]) == 1
+        for mine, theirs in zip(ours["motions"], answer["motions"]):
+            assert np.array_equal(mine["motion"].vertices(np.array(TIMES)), np.array(theirs["frames"]))
+            assert mine["default"] == theirs["default"]
+    # G1 = diag(-6, -9): both eigenvalues past lambda_c = -4.79, each with several real roots.
+    listed = uam.solve_all("order-n-rest", cases[1][1], order=3)
+    assert listed["complete"] and len(listed["motions"]) > 1
+    with pytest.raises(uam.InvalidInput):
+        uam.solve_all("order-n-rest", cases[1][1], order=2)

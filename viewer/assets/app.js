@@ -343,7 +343,7 @@ function readoutHtml() {
     out += `<h3 style="color:${METHOD_COLOURS[k.name]}">${k.name}</h3>`;
     if (app.config.branches && r.branches) {
       const families = r.branches.motions.filter((m) => m.family).length;
-      out += `<div class="branch-count" data-method="${k.name}" data-count="${r.branches.motions.length}">${r.branches.motions.length} ${k.name === "order-3" ? "order-3 motion" : "real UAM"}${r.branches.motions.length === 1 ? "" : "s"} through the poses${families ? ` (${families} representing families)` : ""}${r.branches.complete ? "" : " (list incomplete)"}</div>`;
+      out += `<div class="branch-count" data-method="${k.name}" data-count="${r.branches.motions.length}">${r.branches.motions.length} ${k.name.startsWith("uam") ? "real UAM" : "real motion"}${r.branches.motions.length === 1 ? "" : "s"} through the poses${families ? ` (${families} representing families)` : ""}${r.branches.complete ? "" : " (list incomplete)"}</div>`;
     }
     if (!r.state) {
       out += `<div>${escapeXml(whyMissing(r) || "no motion")}</div>`;
@@ -563,7 +563,7 @@ const KEYS = [
   ["t", "T", "trails", () => { app.config.trails = !app.config.trails; render(); }],
   ["v", "V", "velocity arrows", () => { app.config.velocities = !app.config.velocities; render(); }],
   ["c", "C", "acceleration arrows", () => { app.config.accelerations = !app.config.accelerations; render(); }],
-  ["b", "B", "every real motion found: uam-rest, uam-mid, order-3 (thin trails)", () => { app.config.branches = !app.config.branches; refresh(); }],
+  ["b", "B", "every real motion found: uam-rest, uam-mid, order-3, order-n-rest, jerk-rest (thin trails)", () => { app.config.branches = !app.config.branches; refresh(); }],
   ["n", "N", "order-n-rest's order: 1 to 6", () => { app.config.order = (app.config.order % 6) + 1; setStatus(`order-n-rest: order ${app.config.order}`); refresh(); }],
   ["e", "E", "existence overlay", () => { app.config.existence = !app.config.existence; refresh(); }],
   ["m", "M", "next motion for the existence overlay", () => {
