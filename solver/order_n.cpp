@@ -153,10 +153,11 @@ Result<OrderNMotion<D>> solve_in_frame(int n, const Hom<D>& x, const Hom<D>& r,
   return OrderNMotion<D>(n, x, r, m, principal);
 }
 
-// max |P(t) - P_t| / scale at t = 0 and 1 (infinity where a vertex is not finite).
+}  // namespace
+
 template <int D>
-double pose_residual(const OrderNMotion<D>& motion, const Vertices<D>& p0, const Vertices<D>& p1,
-                     double scale) {
+double pose_residual_at_ends(const OrderNMotion<D>& motion, const Vertices<D>& p0,
+                             const Vertices<D>& p1, double scale) {
   double worst = 0.0;
   for (const auto& [t, p] : {std::pair{0.0, &p0}, std::pair{1.0, &p1}}) {
     const Vertices<D> v = vertices_of<D>(motion.pose(t));
@@ -165,7 +166,17 @@ double pose_residual(const OrderNMotion<D>& motion, const Vertices<D>& p0, const
   return worst;
 }
 
-}  // namespace
+template <int D>
+double derivative_measure(const OrderNMotion<D>& motion) {
+  constexpr int kMeasureIntervals = 32;  // Simpson's rule
+  double sum = 0.0;
+  for (int i = 0; i <= kMeasureIntervals; ++i) {
+    const double s = static_cast<double>(i) / kMeasureIntervals;
+    const double w = i == 0 || i == kMeasureIntervals ? 1.0 : (i % 2 ? 4.0 : 2.0);
+    sum += w * (motion.relative_state(s).pose * motion.local_derivative()).squaredNorm();
+  }
+  return sum / (3.0 * kMeasureIntervals);
+}
 
 template <int D>
 Result<OrderNMotion<D>> solve_order_n_rest(int n, const Vertices<D>& p0, const Vertices<D>& p1) {
@@ -179,7 +190,7 @@ Result<OrderNMotion<D>> solve_order_n_rest(int n, const Vertices<D>& p0, const V
   Spectrum s;
   Result<OrderNMotion<D>> first = solve_in_frame<D>(n, *f0, Hom<D>::Identity(), *f1, &s);
   if (!first) return first;
-  const double residual = pose_residual<D>(*first, p0, p1, scale);
+  const double residual = pose_residual_at_ends<D>(*first, p0, p1, scale);
   if (residual <= thresholds::kPoseResidual * thresholds::kEps) return first;
   // Else again in the rigid frame of the first pose, and the closer of the two within the bound
   // of the poses' conditioning (thresholds::kConditionedResidual).
@@ -191,7 +202,7 @@ Result<OrderNMotion<D>> solve_order_n_rest(int n, const Vertices<D>& p0, const V
   Spectrum rigid_spectrum;
   Result<OrderNMotion<D>> again =
       solve_in_frame<D>(n, x, r0, right_divided<D>(*f1, r0), &rigid_spectrum);
-  const double second = again ? pose_residual<D>(*again, p0, p1, scale) : HUGE_VAL;
+  const double second = again ? pose_residual_at_ends<D>(*again, p0, p1, scale) : HUGE_VAL;
   if (second < residual && second <= bound) return again;
   if (residual <= bound) return first;
   return missed_poses_failure(std::min(residual, second), bound);
@@ -398,20 +409,6 @@ constexpr const char* kSeedsSearched =
     "Newton on M (V and W from the middle poses) from the cubic through the poses, the motion "
     "from rest and M = 0";
 
-// The integral over [0, 1] of |A'''(s)|_F^2 = |A(s) M|_F^2 in the first pose's frame (Simpson's
-// rule on kMeasureIntervals): the size of the motion's jerk, which orders a list of motions.
-template <int D>
-double jerk_measure(const OrderNMotion<D>& motion) {
-  constexpr int kMeasureIntervals = 32;
-  double sum = 0.0;
-  for (int i = 0; i <= kMeasureIntervals; ++i) {
-    const double s = static_cast<double>(i) / kMeasureIntervals;
-    const double w = i == 0 || i == kMeasureIntervals ? 1.0 : (i % 2 ? 4.0 : 2.0);
-    sum += w * (motion.relative_state(s).pose * motion.local_derivative()).squaredNorm();
-  }
-  return sum / (3.0 * kMeasureIntervals);
-}
-
 }  // namespace
 
 template <int D>
@@ -474,7 +471,7 @@ Result<OrderThreeList<D>> solve_all_order_3_through_four(const std::vector<Verti
     if (seen) continue;
     const bool is_default = !default_found && i < default_seeds;
     default_found = default_found || is_default;
-    out.motions.push_back(OrderThreeListed<D>{*motion, jerk_measure<D>(*motion), is_default});
+    out.motions.push_back(OrderThreeListed<D>{*motion, derivative_measure<D>(*motion), is_default});
   }
   std::sort(out.motions.begin(), out.motions.end(),
             [](const OrderThreeListed<D>& a, const OrderThreeListed<D>& b) {
@@ -488,6 +485,12 @@ Result<OrderThreeList<D>> solve_all_order_3_through_four(const std::vector<Verti
 
 template class OrderNMotion<2>;
 template class OrderNMotion<3>;
+template double pose_residual_at_ends<2>(const OrderNMotion<2>&, const Vertices<2>&,
+                                         const Vertices<2>&, double);
+template double pose_residual_at_ends<3>(const OrderNMotion<3>&, const Vertices<3>&,
+                                         const Vertices<3>&, double);
+template double derivative_measure<2>(const OrderNMotion<2>&);
+template double derivative_measure<3>(const OrderNMotion<3>&);
 template Result<OrderNMotion<2>> solve_order_n_rest<2>(int, const Vertices<2>&, const Vertices<2>&);
 template Result<OrderNMotion<3>> solve_order_n_rest<3>(int, const Vertices<3>&, const Vertices<3>&);
 template Result<OrderNMotion<2>> solve_order_3_through_four<2>(const std::vector<Vertices<2>>&,

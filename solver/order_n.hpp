@@ -56,6 +56,16 @@ class OrderNMotion {
   std::vector<Hom<D>> initial_;  // D_k in the frame X
 };
 
+/// max |P(t) - P_t| / scale at t = 0 and 1 (infinity where a vertex is not finite).
+template <int D>
+double pose_residual_at_ends(const OrderNMotion<D>& motion, const Vertices<D>& p0,
+                             const Vertices<D>& p1, double scale);
+
+/// The integral over [0, 1] of |A^(n)(t)|_F^2 = |A(t) M|_F^2 in the first pose's frame (Simpson's
+/// rule, 32 intervals): the size of the motion's n-th derivative, which orders a list of motions.
+template <int D>
+double derivative_measure(const OrderNMotion<D>& motion);
+
 /// The order-n motion from rest through p0 and p1 (1 <= order <= mittag_leffler::kMaxOrder),
 /// returned only once it meets both poses: within thresholds::kPoseResidual eps of their scale,
 /// or else, solved again in the rigid frame of the first pose, the closer of the two within the

@@ -57,32 +57,6 @@ std::vector<double> real_roots(int n, double lambda) {
   return out;
 }
 
-// max |P(t) - P_t| / scale at t = 0 and 1.
-template <int D>
-double pose_miss(const OrderNMotion<D>& motion, const Vertices<D>& p0, const Vertices<D>& p1,
-                 double scale) {
-  double worst = 0.0;
-  for (const auto& [t, p] : {std::pair{0.0, &p0}, std::pair{1.0, &p1}}) {
-    const Vertices<D> v = vertices_of<D>(motion.pose(t));
-    worst = v.allFinite() ? std::max(worst, (v - *p).cwiseAbs().maxCoeff() / scale) : HUGE_VAL;
-  }
-  return worst;
-}
-
-// The integral over [0, 1] of |A(t) M|_F^2 (Simpson's rule on 32 intervals).
-template <int D>
-double derivative_measure(const OrderNMotion<D>& motion) {
-  constexpr int kIntervals = 32;
-  double sum = 0.0;
-  for (int i = 0; i <= kIntervals; ++i) {
-    const double w = i == 0 || i == kIntervals ? 1.0 : (i % 2 ? 4.0 : 2.0);
-    sum += w * (motion.relative_state(static_cast<double>(i) / kIntervals).pose *
-                motion.local_derivative())
-                   .squaredNorm();
-  }
-  return sum / (3.0 * kIntervals);
-}
-
 }  // namespace
 
 template <int D>
@@ -160,7 +134,7 @@ Result<OrderNList<D>> solve_all_order_n_rest(int n, const Vertices<D>& p0, const
     Hom<D> m = m0 + Hom<D>(change.real());
     m.row(D).setZero();
     OrderNMotion<D> motion(n, f0, Hom<D>::Identity(), m, false);
-    const double miss = pose_miss<D>(motion, p0, p1, scale);
+    const double miss = pose_residual_at_ends<D>(motion, p0, p1, scale);
     // The bar of solve_order_n_rest's conditioned check, times the eigenvector matrix's condition
     // and the root's size, through which the projectors carry rounding into M.
     const double bar =
