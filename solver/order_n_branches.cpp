@@ -21,9 +21,10 @@ using cplx = std::complex<double>;
 // (two roots on different pieces of F_n^-1 would make M's eigenvector matrix as ill-conditioned
 // as the eigenvalues are close); eigenvalues within it of 1 meet the corner's 1, whose root is 0.
 constexpr double kDistinct = 1e-6;
-// Steps per unit of y = |x|^(1/n) in the scan for sign changes of F_n(-y^n) - lambda: the roots
-// lie ~ 3.6 apart in y at n = 3 (closer at higher n: 2 pi / sin(pi / n) / ... >= 2.5 at n = 6),
-// so 64 steps per unit separate them with room to spare.
+// Steps per unit of y = |x|^(1/n) in the scan for sign changes of F_n(-y^n) - lambda. For large
+// y, F_n(-y^n) ~ (2 / n) exp(y cos(pi / n)) cos(y sin(pi / n)), so its oscillations (and the
+// roots for a given lambda) lie pi / sin(pi / n) apart in y: 3.6 at n = 3, more at higher n.
+// 64 steps per unit separate them with room to spare.
 constexpr int kScanSteps = 64;
 // Combinations listed at most (three real eigenvalues with five roots each give 125).
 constexpr std::size_t kMaxCombinations = 1000;

@@ -14,8 +14,10 @@ namespace {
 TEST(Crosscheck, SmallDefaultSetPassesAndWritesEveryPairAsJson) {
   const std::string json_path = ::testing::TempDir() + "crosscheck.json";
   std::remove(json_path.c_str());
-  const auto r = testing::run_process(
-      testing::uam_binary() + " crosscheck -n 3 --seed 5 --json " + json_path + " 2>/dev/null", "");
+  const auto r = testing::run_process(testing::uam_binary() +
+                                          " crosscheck -n 3 --seed 5 --order-n-every 3 --json " +
+                                          json_path + " 2>/dev/null",
+                                      "");
   EXPECT_EQ(r.exit_status, 0) << r.out;
   EXPECT_NE(r.out.find("odeint"), std::string::npos) << r.out;
   std::ifstream in(json_path);
