@@ -44,14 +44,22 @@ SolvedMotion closed_form_motion(const Problem& p, ClosedFormMotion<D> motion) {
 // rest: where G1 has an eigenvalue on their cut, the motion is the one sam and uam-rest return
 // there (a non-principal real one where it exists: docs/math.md, "Every real UAM"), or their
 // failure.
+// The model of an order-n motion from rest, with its M as the local derivative.
+template <int D>
+std::shared_ptr<detail::FixedModel<D>> from_rest_model(const Problem& p, OrderNMotion<D> motion) {
+  const Eigen::MatrixXd m = motion.local_derivative();
+  auto model = std::make_shared<detail::FixedModel<D>>(
+      p, std::make_shared<NamedOrderN<D>>(p.method, std::move(motion)), false);
+  model->m = m;
+  return model;
+}
+
 template <int D>
 Result<SolvedMotion> order_n_motion(const Problem& p, const std::vector<Vertices<D>>& vs, int n) {
   Result<OrderNMotion<D>> motion = solve_order_n_rest<D>(n, vs[0], vs[1]);
   std::shared_ptr<detail::FixedModel<D>> model;
   if (motion) {
-    model = std::make_shared<detail::FixedModel<D>>(
-        p, std::make_shared<NamedOrderN<D>>(p.method, motion.value()), false);
-    model->m = motion->local_derivative();
+    model = from_rest_model<D>(p, std::move(motion.value()));
   } else if (n <= 2 && motion.failure().reason == Reason::kNoRealSolution) {
     Result<ClosedFormMotion<D>> other =
         solve_closed_form<D>(n == 1 ? Method::kSam : Method::kUamRest, vs);
@@ -146,14 +154,15 @@ Result<SolvedBranches> solve_all_order_n(const Problem& p, const std::vector<Ver
   SolvedBranches out;
   out.complete = all->complete;
   out.searched = std::move(all.value().searched);
-  for (OrderNListed<D>& o : all.value().motions) {
-    const Eigen::MatrixXd m = o.motion.local_derivative();
-    auto model = std::make_shared<detail::FixedModel<D>>(
-        p, std::make_shared<NamedOrderN<D>>(p.method, std::move(o.motion)), false);
-    model->m = m;
-    out.motions.push_back(
-        SolvedBranch{SolvedMotion(std::move(model)), {}, {}, {}, o.measure, o.is_default, 0, {}});
-  }
+  for (OrderNListed<D>& o : all.value().motions)
+    out.motions.push_back(SolvedBranch{SolvedMotion(from_rest_model<D>(p, std::move(o.motion))),
+                                       {},
+                                       {},
+                                       {},
+                                       o.measure,
+                                       o.is_default,
+                                       0,
+                                       {}});
   return out;
 }
 

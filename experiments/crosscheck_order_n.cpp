@@ -36,7 +36,6 @@ void list(OrderNPair* p, const std::string& what) {
 
 // The pose difference between the solver's motion and a reference's vertices along kTimes,
 // per unit of scale and of frames_condition, recorded against the row's tolerance.
-template <int D>
 void compare(OrderNPair* p, double difference, const std::string& label) {
   ++p->both;
   if (!(difference <= p->worst)) {
@@ -55,7 +54,7 @@ template <int D>
 struct Checked {
   const std::vector<Vertices<D>>& poses;
   std::vector<double> s;  // the poses' normalised times
-  Hom<D> f0, f0_inv;
+  Hom<D> f0;
   double scale, kappa;
 
   // The motion from M and initial derivatives by the ODE, at normalised times `at`.
@@ -95,10 +94,7 @@ void check_method(bool four, const std::vector<Vertices<D>>& poses, const std::s
   const Checked<D> c{
       poses,
       four ? std::vector<double>{0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0} : std::vector<double>{0.0, 1.0},
-      *f0,
-      f0->inverse(),
-      configuration_scale<D>(poses),
-      std::max(1.0, frames_condition<D>(poses))};
+      *f0, configuration_scale<D>(poses), std::max(1.0, frames_condition<D>(poses))};
   const Result<OrderNMotion<D>> solved =
       four ? solve_order_3_through_four<D>(poses) : solve_order_n_rest<D>(3, poses[0], poses[1]);
   const std::string name = label + (four ? " order-3" : " jerk-rest");
@@ -127,7 +123,7 @@ void check_method(bool four, const std::vector<Vertices<D>>& poses, const std::s
                kSameMotion * (1.0 + solved->local_derivative().cwiseAbs().maxCoeff())) {
       ++ceres_row.other_motion;
     } else {
-      compare<D>(&ceres_row, c.difference(c.ode(fit->m, fit->initial, kTimes), *solved), name);
+      compare(&ceres_row, c.difference(c.ode(fit->m, fit->initial, kTimes), *solved), name);
     }
   }
   if (!solved) return;
@@ -137,7 +133,7 @@ void check_method(bool four, const std::vector<Vertices<D>>& poses, const std::s
     const auto start = Clock::now();
     const auto along = c.ode(solved->local_derivative(), solved->initial_derivatives(), kTimes);
     ode_row.seconds += since(start);
-    compare<D>(&ode_row, c.difference(along, *solved), name);
+    compare(&ode_row, c.difference(along, *solved), name);
   }
   // MPFR Newton from the solver's answer: a root of the motion's own equations near it.
   if (high_precision) {
@@ -158,7 +154,7 @@ void check_method(bool four, const std::vector<Vertices<D>>& poses, const std::s
     std::vector<Vertices<D>> along;
     for (double t : kTimes) along.emplace_back(ref->vertices(t));
     mpfr_row.seconds += since(start);
-    compare<D>(&mpfr_row, c.difference(along, *solved), name);
+    compare(&mpfr_row, c.difference(along, *solved), name);
   }
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <ceres/jet.h>
+#include <ceres/solver.h>
 
 #include <optional>
 #include <string>
@@ -16,6 +17,19 @@ inline double value_of(double x) { return x; }
 template <typename T, int N>
 double value_of(const ceres::Jet<T, N>& x) {
   return x.a;
+}
+
+/// The solver options of both fits: dense QR, tolerances far below double rounding (a fit stops
+/// on its iteration cap or on a zero step, and is judged by its misfit), silent.
+inline ceres::Solver::Options fit_options(int max_iterations) {
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = max_iterations;
+  options.function_tolerance = 1e-30;
+  options.gradient_tolerance = 1e-30;
+  options.parameter_tolerance = 1e-20;
+  options.logging_type = ceres::SILENT;
+  return options;
 }
 
 /// The frame [[p1 - p0, ..., p0], [0, 1]] of a pose.

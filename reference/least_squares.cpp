@@ -126,15 +126,8 @@ Result<Fit<D>> solve_from(Method method, const Relative<D>& rel, const Hom<D>& k
           : new ceres::AutoDiffCostFunction<PoseMisfit<D>, n, n, n>(functor);
   problem.AddResidualBlock(cost, nullptr, k, v);
   if (!mid) problem.SetParameterBlockConstant(v);
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_QR;
-  options.max_num_iterations = 200;
-  options.function_tolerance = 1e-30;
-  options.gradient_tolerance = 1e-30;
-  options.parameter_tolerance = 1e-20;
-  options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
+  ceres::Solve(fit_options(200), &problem, &summary);
 
   Fit<D> fit;
   fit.k = PoseMisfit<D>::unpack(k);

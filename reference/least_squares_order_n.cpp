@@ -21,7 +21,9 @@ namespace {
 constexpr int kTaylorTerms = 21;
 // Ceres's derivative stride (the Jet width per evaluation pass).
 constexpr int kStride = 4;
-// Ceres iterations before a fit is given up as not converging.
+// Ceres iterations before a fit is given up: a cap on the cost of a fit that is not converging
+// (`uam crosscheck`'s order-3 fits average 106 ms a case), not a convergence criterion (the
+// misfit is).
 constexpr int kMaxIterations = 60;
 
 template <typename T>
@@ -154,16 +156,8 @@ Result<OrderNFit<D>> fit_order_n(int order, const std::vector<Vertices<D>>& pose
   cost->SetNumResiduals(p.residuals());
   ceres::Problem problem;
   problem.AddResidualBlock(cost, nullptr, x.data());
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_QR;
-  // Converging fits take 5 to 30 iterations (uam crosscheck); past this one is not converging.
-  options.max_num_iterations = kMaxIterations;
-  options.function_tolerance = 1e-30;
-  options.gradient_tolerance = 1e-30;
-  options.parameter_tolerance = 1e-20;
-  options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
+  ceres::Solve(fit_options(kMaxIterations), &problem, &summary);
 
   std::vector<double> residual(p.residuals());
   p.misfit(x.data(), residual.data());

@@ -132,21 +132,21 @@ Result<OrderNList<D>> solve_all_order_n_rest(int n, const Vertices<D>& p0, const
       }
     }
     const bool is_default = std::all_of(at.begin(), at.end(), [](std::size_t a) { return a == 0; });
-    Hom<D> m = m0 + Hom<D>(change.real());
-    m.row(D).setZero();
-    OrderNMotion<D> motion(n, f0, Hom<D>::Identity(), m, false);
-    const double miss = pose_residual_at_ends<D>(motion, p0, p1, scale);
-    // The bar of solve_order_n_rest's conditioned check, times the eigenvector matrix's condition
-    // and the root's size, through which the projectors carry rounding into M.
-    const double bar =
-        std::min(thresholds::kConditionedResidual * thresholds::kEps * kappa_f * kappa_v * largest,
-                 thresholds::kMaxPoseResidual);
-    if (is_default) {
+    if (is_default) {  // checked by solve_order_n_rest
       out.motions.push_back({*principal, roots, derivative_measure<D>(*principal), true});
-    } else if (miss <= bar) {
-      out.motions.push_back({motion, roots, derivative_measure<D>(motion), false});
     } else {
-      ++declined;
+      Hom<D> m = m0 + Hom<D>(change.real());
+      m.row(D).setZero();
+      OrderNMotion<D> motion(n, f0, Hom<D>::Identity(), m, false);
+      // The bar of solve_order_n_rest's conditioned check, times the eigenvector matrix's
+      // condition and the root's size, through which the projectors carry rounding into M.
+      const double bar = std::min(
+          thresholds::kConditionedResidual * thresholds::kEps * kappa_f * kappa_v * largest,
+          thresholds::kMaxPoseResidual);
+      if (pose_residual_at_ends<D>(motion, p0, p1, scale) <= bar)
+        out.motions.push_back({motion, roots, derivative_measure<D>(motion), false});
+      else
+        ++declined;
     }
     more = false;
     for (std::size_t c = 0; c < choices.size() && !more; ++c) {
