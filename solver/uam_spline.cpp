@@ -375,11 +375,12 @@ Result<UamSpline<D>> solve_uam_spline(const std::vector<Vertices<D>>& poses,
   auto found = search(backwards);
   if (!found) found = search(!backwards);
   if (!found)
-    return Failure{Reason::kNoRealSolution,
+    return Failure{Reason::kNotFound,
                    "no real C1 UAM spline through the poses was found: Gauss-Newton on the "
                    "piece accelerations converged from none of its starts (the triples' UAMs "
                    "at key times, and the pieces' SAMs), nor along the homotopy that closes "
-                   "the SAMs' velocity gaps, in either time direction"};
+                   "the SAMs' velocity gaps, in either time direction; no proof says that none "
+                   "exists"};
   const std::vector<Hom<D>>& k = found->first;
   const int iterations = found->second;
 

@@ -74,8 +74,9 @@ class UamSpline {
 
 /// The uam-spline through `poses` at `key_times` (one per pose, increasing; empty: uniform over
 /// [0, 1]). Fails with kInvalidInput for fewer than 2 poses or bad key times, with a pose's
-/// reason for a degenerate one, kNoRealSolution when two poses have no SAM (N = 2) or the
-/// Gauss-Newton iteration finds no real C1 spline from its starts, and kIllConditioned when the
+/// reason for a degenerate one, kNoRealSolution when two poses have no SAM (N = 2: a proof),
+/// kNotFound when the Gauss-Newton iteration finds no real C1 spline from its starts (which
+/// proves nothing), and kIllConditioned when the
 /// spline found misses its poses beyond their conditioning.
 template <int D>
 Result<UamSpline<D>> solve_uam_spline(const std::vector<Vertices<D>>& poses,

@@ -53,8 +53,8 @@ TYPED_TEST(ComparisonMotions, EveryMotionReachesItsPosesAtItsTimes) {
       // alexa needs real logarithms of the world frames themselves, which random poses lack.
       if (!m && kind.name == "alexa" && m.failure().reason == Reason::kNoRealSolution) continue;
       // uam-spline's search for its C1 spline may end without one on these large steps (3 of
-      // the 100 seeded trials); each such answer is no-real-solution, and they stay rare.
-      if (!m && kind.name == "uam-spline" && m.failure().reason == Reason::kNoRealSolution) {
+      // the 100 seeded trials); each such answer is not-found (no proof), and they stay rare.
+      if (!m && kind.name == "uam-spline" && m.failure().reason == Reason::kNotFound) {
         ++splines_not_found;
         continue;
       }

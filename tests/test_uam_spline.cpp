@@ -120,7 +120,7 @@ void check_generic(unsigned seed) {
       const Generic<D> g = generic_poses<D>(sampler, n);
       const auto spline = solve_uam_spline<D>(g.poses, g.keys);
       if (!spline) {
-        EXPECT_EQ(spline.failure().reason, Reason::kNoRealSolution) << spline.failure().message;
+        EXPECT_EQ(spline.failure().reason, Reason::kNotFound) << spline.failure().message;
         continue;
       }
       ++solved;
