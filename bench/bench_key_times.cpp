@@ -1,13 +1,15 @@
 // uam-mid at key times (solver/key_times.hpp) against the closed form at tau = 1/2 and against
-// the Ceres fit (reference/least_squares.hpp), on the same generic poses:
-//   key-times-solve/<d>/<tau percent>  the continued Newton solve, the poses declared at tau
+// the Ceres fit (reference/least_squares.hpp):
+//   key-times-solve/<d>/<tau percent>  the solve on the poses of true UAMs at 0, tau, 1 (a real
+//                                       motion exists for each; the solved fraction beside)
 //   key-times-solve/<d>/50             the same call at tau = 1/2: the closed form
 //   key-times-evaluate/<d>             A(t) of the motion found at tau = 0.3
 //   key-times-spectrum/<d>/<tau percent>  the roots of det T alone (solver/key_time_spectrum.hpp)
 //   key-times-all/<d>/<tau percent>    every real UAM at tau (solve_all_uam_at_tau): the spectrum,
 //                                       a polished motion per linear block, and the continuations
-//   ceres-key-time-fit/<d>/<tau percent>  the Ceres fit at the same key times, from its
+//   ceres-key-time-fit/<d>/<tau percent>  the Ceres fit of the same true-UAM poses, from its
 //                                       parabola start (reference/least_squares.hpp)
+// The spectrum and the listing run on generic uam-mid poses declared at tau.
 //   uam-spline-solve/<d>/<N>   uam-spline (solver/uam_spline.hpp) through N poses of one true
 //                              UAM at random key times, and through the same poses moved by 2%
 //   uam-spline-evaluate/<d>    F(t) of an 8-pose uam-spline
@@ -26,10 +28,20 @@
 namespace uam::bench {
 namespace {
 
+// The poses at 0, tau, 1 of kSetSize true UAMs (testing/true_uam.hpp: K and V N(0, 0.8^2) in
+// the first pose's frame, frames by Eigen's exponential), as the key-time tests draw them.
+template <int D>
+std::vector<std::vector<Vertices<D>>> true_uam_poses(double tau) {
+  sampling::ConfigurationSampler<D> sampler(20261223);
+  std::vector<std::vector<Vertices<D>>> set;
+  for (int c = 0; c < kSetSize; ++c) set.push_back(testing::sample_uam<D>(sampler).poses(tau));
+  return set;
+}
+
 template <int D>
 void BM_KeyTimeSolve(benchmark::State& state) {
-  const auto set = pose_set<D>(Method::kUamMid, sampling::Regime::kGeneric);
   const double tau = static_cast<double>(state.range(0)) / 100.0;
+  const auto set = true_uam_poses<D>(tau);
   int solved = 0, calls = 0;
   std::size_t i = 0;
   for (auto _ : state) {
@@ -96,8 +108,8 @@ void BM_KeyTimeEvaluate(benchmark::State& state) {
 
 template <int D>
 void BM_CeresKeyTimeFit(benchmark::State& state) {
-  const auto set = pose_set<D>(Method::kUamMid, sampling::Regime::kGeneric);
   const double tau = static_cast<double>(state.range(0)) / 100.0;
+  const auto set = true_uam_poses<D>(tau);
   int fitted = 0, calls = 0;
   std::size_t i = 0;
   for (auto _ : state) {
