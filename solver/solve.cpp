@@ -270,9 +270,13 @@ void evaluate_from_nearer_poses(Method m, const std::array<Hom<D>, N>& f,
                                 const std::array<Hom<D>, N>& world, ClosedFormMotion<D>* motion) {
   if (motion->uses_pencil()) return;
   // f: the frames solved from (the world's or the rigid frame's); sizes are the world's, and
-  // looked at first: most motions have no pose 1e3 times smaller than the first.
+  // looked at first: most motions have no pose 1e3 times smaller than the first. A pose is a
+  // base where its inverse amplifies rounding less than evaluating from F0 would: its frame
+  // condition at most kFlatFirstPose, or at most the ratio of the first pose's size to its own
+  // (F0's rounding, eps |F0|, is that many of its own eps).
   const auto base_worth = [&](std::size_t k, const FrameInverse<D>& inv) {
-    return frame_condition<D>(f[k], inv) <= thresholds::kFlatFirstPose;
+    const double ratio = vertex_scale<D>(world[0]) / vertex_scale<D>(world[k]);
+    return frame_condition<D>(f[k], inv) <= std::max(thresholds::kFlatFirstPose, ratio);
   };
   const auto smaller = [&](std::size_t k) {
     return vertex_scale<D>(world[0]) >

@@ -372,6 +372,37 @@ TEST(NearerPose, ATetrahedronShrunkBy1e44KeepsItsDigits) {
   }
 }
 
+// A later pose 1e197 times smaller than the first and nearly flat (frame condition ~5e4, above
+// kFlatFirstPose) is still the better base: from F0 it would keep none of its digits (the
+// stress run's configuration 235507 missed it by 3e181 of its own scale), from its own frame
+// it keeps all but ~log10(condition) of them.
+TEST(NearerPose, ANearlyFlatTinyPoseIsStillABase) {
+  std::mt19937_64 rng(235507);
+  const Vertices<3> shape = sized_pose<3>(rng, 1.0, 0.6);
+  // Squashed by 2e-5 along a direction in general position.
+  const Eigen::Vector3d n = Eigen::Vector3d(0.48, -0.6, 0.64).normalized();
+  const Eigen::Vector3d centre = shape.rowwise().mean();
+  Vertices<3> flat = shape;
+  for (int j = 0; j < 4; ++j) flat.col(j) -= (1.0 - 2e-5) * n.dot(shape.col(j) - centre) * n;
+  const std::vector<Vertices<3>> poses = {1e11 * sized_pose<3>(rng, 1.0, 0.6), 1e-186 * flat};
+  // cond_F of its edge matrix, above the 1e4 (kFlatFirstPose) past which a pose used to be
+  // refused as a base; the bar is the solver's, 1e4 eps cond_F (kConditionedResidual).
+  Eigen::Matrix3d edges;
+  for (int j = 0; j < 3; ++j) edges.col(j) = flat.col(j + 1) - flat.col(0);
+  const double condition = edges.norm() * edges.inverse().norm();
+  ASSERT_GT(condition, 1e4);
+  int solved = 0;
+  for (const Method method : {Method::kSam, Method::kUamRest}) {
+    const Result<Motion<3>> m = solve<3>(method, poses);
+    if (!m) continue;
+    ++solved;
+    EXPECT_LE((m->vertices(1.0) - poses[1]).cwiseAbs().maxCoeff(),
+              1e4 * 2.220446049250313e-16 * condition * own_scale<3>(poses[1]))
+        << method_name(method) << ", frame condition " << condition;
+  }
+  EXPECT_GE(solved, 1);
+}
+
 // Where the evaluation changes base (t = 1/2; 1/4 and 3/4 for uam-mid), the two sides agree to
 // rounding of the frames there, and so do their derivatives: the motion is one C-infinity curve.
 TEST(NearerPose, TheHalvesAgreeAtTheSwitchWithTheirDerivatives) {
