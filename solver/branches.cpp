@@ -78,9 +78,15 @@ Option conjugate_pair(cplx root, int k) {
 }
 
 // The real-K values of arccosh at a simple real eigenvalue lambda (branches.hpp), |Im| <= reach.
+// Below -1 there are none, except within rounding of the branch point (kCutRounding, as
+// branch_cut_failure decides it): a half turn given in any frame lands at -1 - 1e-16 as often
+// as at -1 + 1e-16, and is taken at -1, arccosh = i pi (n + n % 2).
 std::vector<Option> simple_real_options(double lambda, double reach) {
   if (lambda > 1.0) return {single(hyperbolic::principal_acosh(lambda), 0)};
-  if (lambda < -1.0) return {};
+  if (lambda < -1.0) {
+    if (-1.0 - lambda > thresholds::kCutRounding * std::abs(lambda)) return {};
+    lambda = -1.0;
+  }
   const double phi = std::acos(lambda);
   std::vector<Option> out;
   double previous = -1.0;
@@ -244,12 +250,14 @@ std::optional<Derogatory<D>> derogatory(const Lin<D>& m_lin, const Spectrum& s) 
     const auto sigma = svd.singularValues();
     if (sigma(1) > tol || sigma(0) <= tol) return std::nullopt;
     // M - lambda I = sigma_0 u v^T: the eigenspace is v's orthogonal complement, u the other
-    // eigenvector, with eigenvalue lambda + sigma_0 v.u.
+    // eigenvector. Its eigenvalue is the spectrum's third node, real with the other two: the
+    // value the principal solve decides existence on (lambda + sigma_0 v.u, from the SVD, rounds
+    // at ~tol, which put a half turn's -1 + 3.5e-13 at -1 - 8.5e-13, past the branch point).
     Derogatory<D> d{lambda, 2, Lin<D>::Zero(), 0.0};
     d.basis.col(0) = svd.matrixV().col(1);
     d.basis.col(1) = svd.matrixV().col(2);
     d.basis.col(2) = svd.matrixU().col(0);
-    d.other = lambda + sigma(0) * svd.matrixV().col(0).dot(svd.matrixU().col(0));
+    d.other = s.node[static_cast<std::size_t>(3 - a - b)].real();
     if (std::abs(d.other - lambda) <= std::sqrt(tol)) return std::nullopt;  // also defective
     return d;
   }

@@ -170,6 +170,33 @@ TEST(Branches, ATurnAboutAnAxisListsItsExtraTurnsThroughAMidpoint) {
     EXPECT_LE(pose_miss<3>(b.motion, poses, {0.0, 0.5, 1.0}), all->miss_bound);
 }
 
+// A half turn about an axis, with the eigenvalue 1 of G1 double (configuration 919168 of
+// `uam check --stress 10000000 --seed 1`, structured family, as the stress run prints it): the
+// spectrum puts the simple eigenvalue at -1 + 3.5e-13, within rounding of the branch point,
+// where solve finds its motion; the listing took -1 - 8.5e-13 from an SVD and answered
+// no-real-solution. It must list solve's motion as its default.
+TEST(Branches, AHalfTurnNextToADoubleEigenvalueOneListsSolvesMotion) {
+  Vertices<3> p0, p1;
+  p0 << 0.5625, -2.8125, -0.1875, 2.25, 0.375, -2.75, 0.4375, -1.9375, -0.6875, -1.0625, -0.875,
+      -0.3125;
+  p1 << 0.4553571428582537, -0.746173469388362, -0.15688775510261943, 2.9081632653150433,
+      0.05357142857243391, 3.448979591831497, 0.5293367346937123, 0.03698979592138679,
+      -0.8482142857127483, 2.0369897959146908, -0.8290816326523505, 0.6747448979619574;
+  const std::vector<Vertices<3>> poses = {p0, p1};
+  const auto motion = solve_closed_form<3>(Method::kUamRest, poses);
+  ASSERT_TRUE(motion.ok()) << motion.failure().message;
+  const auto all = solve_all_closed_form<3>(Method::kUamRest, poses);
+  ASSERT_TRUE(all.ok()) << all.failure().message;
+  int defaults = 0;
+  for (const BranchMotion<3>& b : all->motions) {
+    EXPECT_LE(pose_miss<3>(b.motion, poses, {0.0, 1.0}), all->miss_bound);
+    if (!b.is_default) continue;
+    ++defaults;
+    EXPECT_EQ(b.motion.vertices(0.3), motion->vertices(0.3));
+  }
+  EXPECT_EQ(defaults, 1);
+}
+
 // The Ceres multistart (reference/least_squares.hpp: random starts, K of size up to (4 pi)^2,
 // never the closed form) finds no real UAM within the default bound that the enumeration lacks:
 // every distinct fit whose ODE check meets the poses and whose arccosh values theta = sqrt(kappa)
