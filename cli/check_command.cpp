@@ -56,6 +56,13 @@ Command add_check_command(CLI::App& app) {
       ->add_option("--stress", a->stress.configurations, "run the stress check on N configurations")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 40));
   check->add_option("--seed", a->stress.seed, "random seed")->capture_default_str();
+  check
+      ->add_option("--comparison-every", a->stress.comparison_every,
+                   "with --stress: the comparison motions (uam-spline, order-3, jerk-rest, ...) "
+                   "on one scale-ratio configuration in K (1: on all of them; each costs ~22 ms "
+                   "of a core, over 300x the rest of a configuration)")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 40))
+      ->capture_default_str();
   check->add_option("--threads", a->stress.threads, "worker threads of --stress (0: all cores)")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();

@@ -359,7 +359,8 @@ void check_branches(Method m, const std::vector<Vertices<D>>& poses,
 }
 
 template <int D>
-void check_one(std::uint64_t seed, std::int64_t index, Tally* tallies) {
+void check_one(std::uint64_t seed, std::int64_t index, std::int64_t comparison_every,
+               Tally* tallies) {
   const Drawn<D> d = draw<D>(seed, index);
   Tally& t = tallies[static_cast<int>(d.family)];
   ++t.cases;
@@ -427,10 +428,16 @@ void check_one(std::uint64_t seed, std::int64_t index, Tally* tallies) {
           << tolerance;
         fail(s.str());
       }
-      // Sizes that differ by up to 1e300: each pose is also met in its own scale (the motion
-      // evaluates from the nearer pose: docs/math.md, "Evaluating from the nearer pose").
+      // Sizes that differ by up to 1e300: each smaller pose is also met in its own scale (the
+      // motion evaluates from the nearer pose: docs/math.md, "Evaluating from the nearer
+      // pose"). The largest is held to the scale of the method's poses, which solve() states
+      // its bound in: the two differ only by the box the smaller poses add to it (up to ~2x).
       if (d.family == Family::kScaleRatio) {
-        const double own = (v - poses[i]).cwiseAbs().maxCoeff() / sampling::scale_of<D>({poses[i]});
+        double largest = 0.0;
+        for (const auto& p : poses) largest = std::max(largest, sampling::scale_of<D>({p}));
+        const double own_scale = sampling::scale_of<D>({poses[i]});
+        const double own = (v - poses[i]).cwiseAbs().maxCoeff() /
+                           (own_scale == largest ? sampling::scale_of<D>(poses) : own_scale);
         if (!(own <= tolerance)) {
           std::ostringstream s;
           s << method_name(m) << ": pose " << i << " missed by " << own << " of its own scale > "
@@ -448,7 +455,11 @@ void check_one(std::uint64_t seed, std::int64_t index, Tally* tallies) {
           fail(std::string(method_name(m)) + ": non-finite pose at t = " + std::to_string(tt));
       }
   }
-  if (d.family == Family::kScaleRatio) check_comparison_motions<D>(d, &t, fail);
+  // The scale-ratio configurations whose pair of family indices (a 2D one and the 3D one after
+  // it) is 0, K, 2K, ... (K = comparison_every): a function of the index alone, so that shards
+  // check the same ones as one run.
+  if (d.family == Family::kScaleRatio && (index / (2 * kFamilies)) % comparison_every == 0)
+    check_comparison_motions<D>(d, &t, fail);
 }
 
 }  // namespace
@@ -487,16 +498,18 @@ namespace {
 // The table on `out`, PASS or FAIL, and the JSON report (if asked for) of a run's tallies.
 // A shard's report also holds what merging needs: its shard, each family's failures before the
 // decline budget (judged on the whole run) and its first failure.
-int report(std::array<Tally, kFamilies> total, std::int64_t n, std::uint64_t seed, int threads,
-           double secs, const Shard& shard, const std::string& json_path, std::ostream& out,
-           std::ostream& err) {
+int report(std::array<Tally, kFamilies> total, std::int64_t n, std::uint64_t seed,
+           std::int64_t comparison_every, int threads, double secs, const Shard& shard,
+           const std::string& json_path, std::ostream& out, std::ostream& err) {
   std::int64_t failures = 0;
   out << "stress test: " << n << " configurations x 3 methods, seed " << seed << ", " << threads
-      << " threads, " << secs << " s" << (shard.sharded() ? ", shard " + shard.name() : "") << "\n";
+      << " threads, " << secs << " s" << (shard.sharded() ? ", shard " + shard.name() : "")
+      << "; comparison motions on 1 scale-ratio configuration in " << comparison_every << "\n";
   out << "family                    cases     motions   declined  out-of-range   failures  worst "
          "boundary error  worst error/tolerance\n";
   std::ostringstream json;
-  json << "{\"configurations\":" << n << ",\"seed\":" << seed << ",\"seconds\":" << secs;
+  json << "{\"configurations\":" << n << ",\"seed\":" << seed
+       << ",\"comparison_every\":" << comparison_every << ",\"seconds\":" << secs;
   if (shard.sharded())
     json << ",\"shard\":{\"index\":" << shard.index << ",\"count\":" << shard.count << "}";
   json << ",\"families\":[";
@@ -566,6 +579,10 @@ int run_stress(const StressOptions& options, std::ostream& out, std::ostream& er
       replay<3>(options.seed, options.replay, out);
     return 0;
   }
+  if (options.comparison_every < 1) {
+    err << "uam check: --comparison-every must be at least 1\n";
+    return exit_code::kBadInput;
+  }
   if (options.shard.sharded() && options.json_path.empty()) {
     err << "uam check: --shard needs --json FILE, the shard's output for uam merge\n";
     return exit_code::kBadInput;
@@ -585,19 +602,19 @@ int run_stress(const StressOptions& options, std::ostream& out, std::ostream& er
     err << "\r[stress] " << std::min(n, chunks * kChunk) << " / " << n << " configurations, "
         << static_cast<long>(seconds()) << " s" << std::flush;
   };
-  parallel_for((n + kChunk - 1) / kChunk, threads,
-               [&](std::int64_t chunk, int worker) {
-                 const std::int64_t begin = first + chunk * kChunk,
-                                    end = std::min(last, begin + kChunk);
-                 for (std::int64_t i = begin; i < end; ++i) {
-                   // Alternate dimensions: even indices of a family in 2D, odd in 3D.
-                   if ((i / kFamilies) % 2 == 0)
-                     check_one<2>(options.seed, i, per_thread[worker].data());
-                   else
-                     check_one<3>(options.seed, i, per_thread[worker].data());
-                 }
-               },
-               options.quiet ? std::function<void(std::int64_t)>() : progress);
+  parallel_for(
+      (n + kChunk - 1) / kChunk, threads,
+      [&](std::int64_t chunk, int worker) {
+        const std::int64_t begin = first + chunk * kChunk, end = std::min(last, begin + kChunk);
+        for (std::int64_t i = begin; i < end; ++i) {
+          // Alternate dimensions: even indices of a family in 2D, odd in 3D.
+          if ((i / kFamilies) % 2 == 0)
+            check_one<2>(options.seed, i, options.comparison_every, per_thread[worker].data());
+          else
+            check_one<3>(options.seed, i, options.comparison_every, per_thread[worker].data());
+        }
+      },
+      options.quiet ? std::function<void(std::int64_t)>() : progress);
   const double secs = seconds();
   if (!options.quiet)
     err << "\r[stress] " << n << " / " << n << " configurations, " << secs << " s\n";
@@ -605,7 +622,8 @@ int run_stress(const StressOptions& options, std::ostream& out, std::ostream& er
   std::array<Tally, kFamilies> total{};
   for (const auto& pt : per_thread)
     for (int f = 0; f < kFamilies; ++f) total[f].merge(pt[f]);
-  return report(total, n, options.seed, threads, secs, options.shard, options.json_path, out, err);
+  return report(total, n, options.seed, options.comparison_every, threads, secs, options.shard,
+                options.json_path, out, err);
 }
 
 int merge_stress(const std::vector<std::string>& shard_jsons, const std::string& json_path,
@@ -613,13 +631,17 @@ int merge_stress(const std::vector<std::string>& shard_jsons, const std::string&
   std::array<Tally, kFamilies> total{};
   std::int64_t n = 0;
   std::uint64_t seed = 0;
+  std::int64_t comparison_every = StressOptions::kDefaultComparisonEvery;
   double secs = 0.0;
   const std::int64_t shards = read_every_shard(
       shard_jsons,
       [&](const nlohmann::json& doc, std::size_t k) {
-        if (k == 0) seed = doc["seed"].get<std::uint64_t>();
+        const auto every = doc.value("comparison_every", StressOptions::kDefaultComparisonEvery);
+        if (k == 0) seed = doc["seed"].get<std::uint64_t>(), comparison_every = every;
         if (doc["seed"].get<std::uint64_t>() != seed)
           throw std::runtime_error("comes from a run with another seed");
+        if (every != comparison_every)
+          throw std::runtime_error("comes from a run with another --comparison-every");
         const auto& families = doc["families"];
         if (families.size() != kFamilies) throw std::runtime_error("lists other families");
         n += doc["configurations"].get<std::int64_t>();
@@ -647,7 +669,8 @@ int merge_stress(const std::vector<std::string>& shard_jsons, const std::string&
       err);
   if (shards == 0) return exit_code::kBadInput;
   // threads: one per shard is all the merged report can say; seconds: summed over shards.
-  return report(total, n, seed, static_cast<int>(shards), secs, Shard{}, json_path, out, err);
+  return report(total, n, seed, comparison_every, static_cast<int>(shards), secs, Shard{},
+                json_path, out, err);
 }
 
 }  // namespace uam

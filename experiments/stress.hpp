@@ -20,6 +20,11 @@ struct StressOptions {
   std::int64_t replay = -1;  // >= 0: print configuration `replay` as `uam eval` lines instead
   bool quiet = false;        // no progress lines
   Shard shard;               // the block of configuration indices this run checks (shard.hpp)
+  // The comparison motions (uam-spline, order-3, jerk-rest, ...) on one scale-ratio
+  // configuration in this many: they cost ~22 ms of a core a configuration, over 300x the rest
+  // of a configuration's checks.
+  std::int64_t comparison_every = kDefaultComparisonEvery;
+  static constexpr std::int64_t kDefaultComparisonEvery = 128;
 };
 
 /// Runs the stress test, prints a table per family (cases, motions, failures, worst boundary

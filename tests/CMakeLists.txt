@@ -93,8 +93,11 @@ foreach(suite uam_solver_tests uam_reference_tests uam_driver_tests uam_viewer_t
   gtest_discover_tests(${suite} DISCOVERY_TIMEOUT 60)
 endforeach()
 
-# The stress driver as a user runs it: every family must pass on 20000 configurations.
-add_test(NAME StressCheck.TwentyThousandConfigurations COMMAND uam check --stress 20000 --seed 7)
+# The stress driver as a user runs it: every family must pass on 20000 configurations, with the
+# comparison motions on 1 scale-ratio configuration in 4 (714 of them; the default, 1 in 128,
+# is for runs of millions).
+add_test(NAME StressCheck.TwentyThousandConfigurations
+         COMMAND uam check --stress 20000 --seed 7 --comparison-every 4)
 # --quiet silences the progress lines (which start "[stress]") and nothing else.
 add_test(NAME StressCheck.QuietHasNoProgressLines COMMAND uam check --stress 100 --quiet)
 set_tests_properties(StressCheck.QuietHasNoProgressLines PROPERTIES

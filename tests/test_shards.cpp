@@ -109,8 +109,8 @@ TEST(Shards, ExistenceMapMergedEqualsUnsharded) {
 TEST(Shards, StressMergedEqualsUnsharded) {
   const fs::path dir = scratch("stress");
   const int configurations = testing::sample_count("UAM_SHARD_STRESS_CONFIGURATIONS", 200);
-  const std::string args =
-      "check --stress " + std::to_string(configurations) + " --seed 11 --quiet";
+  const std::string args = "check --stress " + std::to_string(configurations) +
+                           " --seed 11 --quiet --comparison-every 2";
   ASSERT_EQ(run(args + " --json " + (dir / "full.json").string()), 0);
   std::string shards;
   for (int i = 0; i < 4; ++i) {
@@ -126,6 +126,18 @@ TEST(Shards, StressMergedEqualsUnsharded) {
   merged.erase("seconds");
   EXPECT_EQ(whole, merged);
   EXPECT_EQ(merged["configurations"], configurations);
+  EXPECT_EQ(merged["comparison_every"], 2);
+  EXPECT_GT(merged["families"][6]["comparison_motions"].get<int>(), 0);
+  // Shards of runs with another density of comparison motions are not one run.
+  const fs::path other = dir / "other";
+  fs::create_directories(other);
+  ASSERT_EQ(run("check --stress " + std::to_string(configurations) +
+                " --seed 11 --quiet --comparison-every 3 --shard 1/4 --json " +
+                (other / "stress.json").string()),
+            0);
+  EXPECT_EQ(run("merge --out " + (dir / "mixed").string() + " " + (dir / "s0").string() + " " +
+                other.string() + " " + (dir / "s2").string() + " " + (dir / "s3").string()),
+            2);
 }
 
 TEST(Shards, MergeRefusesAnIncompleteSplit) {
