@@ -95,6 +95,15 @@ Command add_view_command(CLI::App& app) {
                    "longest an API request may compute (longer: 503 with a message)")
       ->check(CLI::Range(0.001, 3600.0))
       ->capture_default_str();
+  view->add_option("--transfer-seconds", o->server.transfer_seconds,
+                   "longest a request may take to arrive whole, and its answer to be taken "
+                   "(longer: the connection is closed)")
+      ->check(CLI::Range(0.001, 3600.0))
+      ->capture_default_str();
+  view->add_option("--max-connections", o->server.max_connections,
+                   "connections served at once (more: 503 at once)")
+      ->check(CLI::Range(1, 4096))
+      ->capture_default_str();
   return {view, [o](const std::string&) { return run_view(*o); }};
 }
 

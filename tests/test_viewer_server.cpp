@@ -1,9 +1,10 @@
 // `uam view`'s server over real HTTP on loopback: /api/eval answers as `uam eval` does (the
 // same bytes), the other endpoints agree with /api/eval and with the math, bad requests get
-// 400 / 404 / 413 / 503, nothing outside the asset folder is served, and concurrent clients
-// get their own answers.
+// 400 / 404 / 413 / 503, nothing outside the asset folder is served, concurrent clients
+// get their own answers, and stalled, trickling or flooding clients leave others served.
 #include <gtest/gtest.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -265,6 +266,171 @@ TEST(ViewerServer, ServesConcurrentClientsTheirOwnAnswers) {
     });
   for (auto& t : clients) t.join();
   EXPECT_EQ(right, kClients * requests);
+}
+
+// A socket connected to the server on loopback, or -1.
+int connect_raw(int port) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<std::uint16_t>(port));
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+bool send_text(int fd, const std::string& text) {
+  return ::send(fd, text.data(), text.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(text.size());
+}
+
+// The headers of a 100 kB upload and the first byte of its body.
+const std::string kStalledUpload =
+    "POST /api/eval HTTP/1.1\r\nHost: localhost\r\nContent-Type: application/x-ndjson\r\n"
+    "Content-Length: 100000\r\n\r\n ";
+
+const std::string kSamLine =
+    "{\"id\":1,\"method\":\"sam\",\"poses\":[[[0,0],[1,0],[0,1]],[[1,0],[2,0.5],[0.8,1.2]]],"
+    "\"times\":[0.5]}\n";
+
+// Everything the server sends until it closes the connection, waiting at most `seconds`
+// for each read; `closed` says whether it did close.
+std::string read_until_closed(int fd, double seconds, bool* closed) {
+  timeval tv{static_cast<time_t>(seconds), 0};
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  std::string got;
+  char buffer[4096];
+  for (;;) {
+    const ssize_t n = ::recv(fd, buffer, sizeof buffer, 0);
+    if (n > 0) {
+      got.append(buffer, static_cast<std::size_t>(n));
+      continue;
+    }
+    *closed = n == 0 || errno == ECONNRESET;
+    return got;
+  }
+}
+
+// A normal request from a client that waits at most 2 s: the bound on how long a
+// well-formed request may wait while others stall.
+void expect_answered_within_two_seconds(int port) {
+  httplib::Client client("127.0.0.1", port);
+  client.set_connection_timeout(2, 0);
+  client.set_read_timeout(2, 0);
+  client.set_write_timeout(2, 0);
+  const auto res = client.Post("/api/eval", kSamLine, "application/x-ndjson");
+  ASSERT_TRUE(res) << "no answer within 2 s: " << httplib::to_string(res.error());
+  EXPECT_EQ(res->status, 200);
+  EXPECT_EQ(res->body, run_eval_on(kSamLine));
+}
+
+TEST(ViewerServer, StalledAndTricklingUploadsLeaveOthersServed) {
+  auto o = options("viewer-stalled");
+  o.transfer_seconds = 60.0;  // the stalled uploads outlast the test: nothing is freed by time
+  RunningServer server(o);
+  constexpr int kStalled = 64;
+  constexpr int kTrickling = 64;
+  std::vector<int> stalled;
+  for (int i = 0; i < kStalled + kTrickling; ++i) {
+    const int fd = connect_raw(server.port());
+    ASSERT_GE(fd, 0);
+    ASSERT_TRUE(send_text(fd, kStalledUpload));
+    stalled.push_back(fd);
+  }
+  std::atomic<bool> done{false};
+  std::thread trickle([&] {  // a byte of body every 50 ms on each trickling upload
+    while (!done) {
+      for (int i = kStalled; i < kStalled + kTrickling; ++i) send_text(stalled[i], " ");
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // every upload has begun
+  expect_answered_within_two_seconds(server.port());
+  expect_answered_within_two_seconds(server.port());
+  done = true;
+  trickle.join();
+  for (int fd : stalled) ::close(fd);
+}
+
+TEST(ViewerServer, ClosesAnUploadThatTricklesPastTheTransferTime) {
+  auto o = options("viewer-trickle");
+  o.transfer_seconds = 0.5;
+  RunningServer server(o);
+  const int fd = connect_raw(server.port());
+  ASSERT_GE(fd, 0);
+  ASSERT_TRUE(send_text(fd, kStalledUpload));
+  // A byte every 50 ms keeps every read far inside any per-read timeout; 100 kB at this pace
+  // would take 80 minutes. The server must close the connection at its whole-request bound.
+  const auto start = std::chrono::steady_clock::now();
+  bool sending = true;
+  while (sending && std::chrono::steady_clock::now() - start < std::chrono::seconds(20)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    sending = send_text(fd, " ");
+    pollfd p{fd, POLLIN, 0};
+    if (::poll(&p, 1, 0) > 0) break;  // the server answered or closed
+  }
+  bool closed = false;
+  const std::string got = read_until_closed(fd, 5.0, &closed);
+  EXPECT_TRUE(closed || !sending) << got;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
+  // Whatever was answered is not a success.
+  EXPECT_EQ(got.find("HTTP/1.1 200"), std::string::npos) << got;
+  ::close(fd);
+  expect_answered_within_two_seconds(server.port());
+}
+
+TEST(ViewerServer, AnswersConnectionsPastItsLimitWith503) {
+  auto o = options("viewer-cap");
+  o.transfer_seconds = 60.0;
+  o.max_connections = 8;
+  RunningServer server(o);
+  std::vector<int> held;
+  for (std::size_t i = 0; i < o.max_connections; ++i) {
+    const int fd = connect_raw(server.port());
+    ASSERT_GE(fd, 0);
+    ASSERT_TRUE(send_text(fd, kStalledUpload));
+    held.push_back(fd);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // every one has its thread
+  for (int i = 0; i < 8; ++i) {
+    const int fd = connect_raw(server.port());
+    ASSERT_GE(fd, 0);
+    ASSERT_TRUE(send_text(fd, "GET / HTTP/1.1\r\nHost: localhost\r\n\r\n"));
+    bool closed = false;
+    const std::string got = read_until_closed(fd, 2.0, &closed);
+    EXPECT_TRUE(closed);
+    EXPECT_EQ(got.rfind("HTTP/1.1 503", 0), 0u) << got;
+    EXPECT_NE(got.find("--max-connections"), std::string::npos) << got;
+    ::close(fd);
+  }
+  // The held uploads end when their clients close; their room is given to others.
+  for (int fd : held) ::close(fd);
+  bool served = false;
+  for (int attempt = 0; attempt < 40 && !served; ++attempt) {
+    httplib::Client client("127.0.0.1", server.port());
+    client.set_read_timeout(2, 0);
+    const auto res = client.Post("/api/eval", kSamLine, "application/x-ndjson");
+    served = res && res->status == 200 && res->body == run_eval_on(kSamLine);
+    if (!served) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  EXPECT_TRUE(served);
+}
+
+TEST(ViewerServer, AFloodOfConnectionsThatCloseAtOnceLeavesOthersServed) {
+  RunningServer server(options("viewer-flood"));
+  constexpr int kConnections = 2000;
+  int opened = 0;
+  for (int i = 0; i < kConnections; ++i) {
+    const int fd = connect_raw(server.port());
+    if (fd < 0) continue;  // the listen backlog was full: refused by the kernel, not a hang
+    ++opened;
+    if (i % 2) send_text(fd, "GET / HTTP/1.1\r\n");  // half of them with a part of a request
+    ::close(fd);
+  }
+  EXPECT_GT(opened, kConnections / 2);
+  expect_answered_within_two_seconds(server.port());
 }
 
 json post_json(httplib::Client& client, const char* path, const json& body, int status = 200) {

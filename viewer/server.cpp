@@ -11,14 +11,17 @@
 #include <sstream>
 
 #include "viewer/api.hpp"
+#include "viewer/connection_guard.hpp"
 
 namespace uam::viewer {
 namespace fs = std::filesystem;
 
 struct Server::State {
+  explicit State(ServerOptions o)
+      : options(std::move(o)), http({options.max_connections, options.transfer_seconds}) {}
   ServerOptions options;
   fs::path assets;  // canonical
-  httplib::Server http;
+  GuardedServer http;
   int port = 0;
 };
 
@@ -71,9 +74,7 @@ void serve_file(const fs::path& file, httplib::Response& res) {
 
 }  // namespace
 
-Server::Server(ServerOptions options) : state_(std::make_unique<State>()) {
-  state_->options = std::move(options);
-}
+Server::Server(ServerOptions options) : state_(std::make_unique<State>(std::move(options))) {}
 
 Server::~Server() = default;
 
@@ -131,10 +132,8 @@ bool Server::bind(std::string* error) {
   // segment waits for the client's delayed acknowledgement (~40 ms a request on loopback).
   s.http.set_tcp_nodelay(true);
   s.http.set_payload_max_length(s.options.max_body_bytes);
-  // A client that stops sending or reading is dropped after this long (the computing time of a
-  // request is bounded by request_seconds, above).
-  s.http.set_read_timeout(10, 0);
-  s.http.set_write_timeout(10, 0);
+  // A client that stops sending or reading is dropped by GuardedServer (transfer_seconds); the
+  // computing time of a request is bounded by request_seconds, above.
   if (s.options.port == 0) {
     s.port = s.http.bind_to_any_port(s.options.host);
     if (s.port <= 0) {
@@ -147,6 +146,10 @@ bool Server::bind(std::string* error) {
     return false;
   } else {
     s.port = s.options.port;
+  }
+  if (!s.http.widen_listen_backlog()) {
+    *error = "cannot set the listen backlog on " + s.options.host;
+    return false;
   }
   return true;
 }

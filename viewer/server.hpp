@@ -1,5 +1,6 @@
 // The HTTP server of `uam view` (cpp-httplib): the page's files from one asset folder and the
-// JSON API of viewer/api.hpp. Requests are served concurrently from a thread pool.
+// JSON API of viewer/api.hpp. Each connection is served on its own thread, within bounds that
+// stalled clients cannot defeat (viewer/connection_guard.hpp).
 #pragma once
 
 #include <cstddef>
@@ -18,6 +19,14 @@ struct ServerOptions {
   /// Longest an API request may compute before it is cut off with 503: the page asks for
   /// ~10^3 frames or a 10^4-cell existence grid, each ~10 ms.
   double request_seconds = 10.0;
+  /// Longest a request may take to arrive whole (headers and body), and its answer to be
+  /// taken: past it the connection is closed. A bound on the whole request, not on each read,
+  /// which a client sending a byte every few seconds would never exceed. 10 s carries the
+  /// largest body at 13 Mbit/s.
+  double transfer_seconds = 10.0;
+  /// Connections served at once, each on its own thread; the next is answered 503. Far above
+  /// what one page opens (a few), so that stalled clients leave room for everyone else.
+  std::size_t max_connections = 256;
 };
 
 class Server {
