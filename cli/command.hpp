@@ -40,5 +40,6 @@ Command add_figure_command(CLI::App& app);
 Command add_experiments_command(CLI::App& app);
 Command add_key_times_command(CLI::App& app);
 Command add_view_command(CLI::App& app);
+Command add_animate_command(CLI::App& app);
 
 }  // namespace uam::cli

@@ -24,7 +24,7 @@ int run_command_line(int argc, const char* const* argv, bool parse_only) {
       cli::add_map_command(app),    cli::add_compare_command(app),
       cli::add_figure_command(app), cli::add_experiments_command(app),
       cli::add_merge_command(app),  cli::add_key_times_command(app),
-      cli::add_view_command(app)};
+      cli::add_view_command(app),   cli::add_animate_command(app)};
 
   app.footer(
       "Exit status: 0 ok; 1 a check, map cell or cross-check pair failed; 2 bad usage or invalid "

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Installs the Debian packages uam builds against (idempotent, apt only).
+# Installs the Debian packages uam builds against (idempotent), and with npm the page-side
+# packages its animation tests load (tests/animate/package-lock.json).
 # Usage: scripts/install-deps.sh   (as root, or with sudo available)
 set -euo pipefail
+cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake pkg-config
   ninja-build        # the build tool (scripts/build.sh): compiles past library boundaries
@@ -20,18 +22,35 @@ packages=(
   libcpp-httplib-dev  # `uam view`'s HTTP server (viewer/)
   doxygen             # the API reference of the public headers (docs/api)
   chromium chromium-driver python3-selenium  # the viewer's page tests (tests/browser)
+  libpugixml-dev libtinyobjloader-dev  # shapes: SVG documents, OBJ meshes (shape/)
+  libtinygltf-dev     # `uam animate`'s .glb (animate/)
+  nodejs              # npm: the glTF validator and three.js of tests/animate
 )
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
-fi
-echo "install-deps: installing ${missing[*]}"
 SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+else
+  echo "install-deps: installing ${missing[*]}"
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+# Debian's nodejs comes without npm (NodeSource's has its own, which Debian's npm would
+# conflict with): Debian's npm only where there is none.
+if ! command -v npm >/dev/null; then
+  $SUDO apt-get install -y -qq --no-install-recommends npm
+fi
+# The page-side packages of the animation tests, as package-lock.json pins them (npm ci: the
+# exact versions and hashes; again only when the lock file has changed).
+lock=tests/animate/package-lock.json
+stamp=tests/animate/node_modules/.uam-lock
+if ! cmp -s "$lock" "$stamp" 2>/dev/null; then
+  echo "install-deps: npm ci in tests/animate"
+  (cd tests/animate && npm ci --no-audit --no-fund --loglevel=error)
+  cp "$lock" "$stamp"
+fi

@@ -55,8 +55,9 @@ add_executable(uam_driver_tests
   test_order_region.cpp
   test_number_text.cpp
   test_property_suite.cpp
+  test_shape.cpp
   test_shards.cpp)
-target_link_libraries(uam_driver_tests PRIVATE uam_test_support uam_experiments GTest::gtest_main
+target_link_libraries(uam_driver_tests PRIVATE uam_test_support uam_experiments uam_animate GTest::gtest_main
                                                uam_warnings)
 target_compile_definitions(uam_driver_tests PRIVATE UAM_GOLDEN_DIR="${UAM_GOLDEN_DIR}")
 add_dependencies(uam_driver_tests uam)
@@ -81,6 +82,20 @@ add_test(NAME Browser.ViewerPage
 set_tests_properties(Browser.ViewerPage PROPERTIES
   ENVIRONMENT "UAM_BINARY=$<TARGET_FILE:uam>;UAM_VIEWER_ASSETS=${PROJECT_SOURCE_DIR}/viewer/assets"
   LABELS browser TIMEOUT 600)
+
+# `uam animate`'s files as their readers read them (tests/animate): the Khronos glTF-Validator
+# (node) and three.js in headless Chromium, from npm (scripts/install-deps.sh runs npm ci).
+find_program(UAM_NODE node)
+if(NOT UAM_NODE OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/animate/node_modules/three/package.json
+   OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/animate/node_modules/gltf-validator/package.json)
+  message(FATAL_ERROR "uam: the animation tests need node and the npm packages of tests/animate "
+                      "(run scripts/install-deps.sh, which runs npm ci there)")
+endif()
+add_test(NAME Animate.Exports
+         COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/animate)
+set_tests_properties(Animate.Exports PROPERTIES
+  ENVIRONMENT "UAM_BINARY=$<TARGET_FILE:uam>" LABELS browser TIMEOUT 600)
 
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   # quadmath.h (the quad-precision oracles) lives in GCC's own include directory, which clang

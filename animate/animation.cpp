@@ -1,0 +1,43 @@
+#include "animate/animation.hpp"
+
+#include <cmath>
+
+namespace uam::animate {
+
+Result<SampledAnimation> sample_animation(const SolvedMotion& motion, const shape::Shape& shape,
+                                          int frames, double fps) {
+  if (shape.dimension != motion.dimension())
+    return Failure{Reason::kInvalidInput, "the shape is " + std::to_string(shape.dimension) +
+                                              "D and the poses " +
+                                              std::to_string(motion.dimension()) + "D"};
+  SampledAnimation a;
+  a.method = motion.method();
+  a.dimension = motion.dimension();
+  a.shape = shape;
+  a.poses = motion.problem().poses;
+  a.fps = fps;
+  const std::vector<double>& keys = motion.problem().key_times;
+  const double first = keys.empty() ? 0.0 : keys.front(), last = keys.empty() ? 1.0 : keys.back();
+  for (int k = 0; k < frames; ++k) {
+    const double t = first + (last - first) * k / (frames - 1);
+    Eigen::MatrixXd c = shape::carrier(motion, t);
+    if (!c.allFinite()) {
+      const Failure why = motion.undefined_at(t);
+      return Failure{why.reason, "the motion is not defined at t = " + std::to_string(t) +
+                                     " (frame " + std::to_string(k) + "): " + why.message};
+    }
+    a.times.push_back(t);
+    a.carriers.push_back(std::move(c));
+  }
+  return a;
+}
+
+Eigen::MatrixXd frame_points(const SampledAnimation& a, std::size_t k) {
+  const Eigen::Index d = a.dimension;
+  const Eigen::MatrixXd& c = a.carriers[k];
+  Eigen::MatrixXd p = c.topLeftCorner(d, d) * shape::shape_points(a.shape);
+  p.colwise() += Eigen::VectorXd(c.topRightCorner(d, 1));
+  return p;
+}
+
+}  // namespace uam::animate

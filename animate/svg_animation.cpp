@@ -1,0 +1,137 @@
+#include "animate/svg_animation.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace uam::animate {
+namespace {
+
+// Significant digits of the numbers written: the carriers and points to 1e-12 of their size,
+// far below a pixel at any zoom a browser allows.
+constexpr int kDigits = 12;
+// Width of the drawing in CSS pixels; its height follows the content's aspect.
+constexpr double kWidthPixels = 640.0;
+// Margin around everything drawn, as a fraction of its larger extent.
+constexpr double kMargin = 0.06;
+
+std::string num(double x) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.*g", kDigits, x == 0.0 ? 0.0 : x);  // no "-0"
+  return text;
+}
+
+std::string path_data(const shape::Path& path) {
+  using Kind = shape::PathCommand::Kind;
+  std::string d;
+  for (const shape::PathCommand& c : path) {
+    if (!d.empty()) d += ' ';
+    switch (c.kind) {
+      case Kind::kMove:
+        d += 'M';
+        break;
+      case Kind::kLine:
+        d += 'L';
+        break;
+      case Kind::kQuadratic:
+        d += 'Q';
+        break;
+      case Kind::kCubic:
+        d += 'C';
+        break;
+      case Kind::kClose:
+        d += 'Z';
+        break;
+    }
+    for (int k = 0; k < c.point_count(); ++k)
+      d += ' ' + num(c.points[k].x()) + ' ' + num(c.points[k].y());
+  }
+  return d;
+}
+
+}  // namespace
+
+std::string svg_animation_text(const SampledAnimation& a) {
+  // Bounds of every frame of the shape and of every pose, in world coordinates.
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;
+  const auto include = [&](const Eigen::MatrixXd& points) {
+    if (points.cols() == 0) return;
+    lo = lo.cwiseMin(Eigen::Vector2d(points.rowwise().minCoeff()));
+    hi = hi.cwiseMax(Eigen::Vector2d(points.rowwise().maxCoeff()));
+  };
+  for (std::size_t k = 0; k < a.carriers.size(); ++k) include(frame_points(a, k));
+  for (const auto& p : a.poses) include(p);
+  const double extent = std::max((hi - lo).maxCoeff(), 1e-300);
+  lo.array() -= kMargin * extent;
+  hi.array() += kMargin * extent;
+  const Eigen::Vector2d size = hi - lo;
+  const double height_pixels = kWidthPixels * size.y() / size.x();
+  const double seconds = static_cast<double>(a.carriers.size() - 1) / a.fps;
+
+  std::ostringstream svg;
+  // The world's y points up: the drawing is flipped into SVG's, whose y points down, so the
+  // view box spans -hi.y .. -lo.y.
+  svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(kWidthPixels) << "\" height=\""
+      << num(height_pixels) << "\" viewBox=\"" << num(lo.x()) << ' ' << num(-hi.y()) << ' '
+      << num(size.x()) << ' ' << num(size.y()) << "\">\n"
+      << "<title>uam " << a.method
+      << ": a shape carried by the motion, t = " << num(a.times.front()) << " to "
+      << num(a.times.back()) << " in " << a.carriers.size() << " frames</title>\n"
+      << "<style>\n"
+      << "@keyframes uam-motion {\n";
+  const std::size_t n = a.carriers.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::MatrixXd& c = a.carriers[k];
+    char percent[32];
+    std::snprintf(percent, sizeof percent, "%.6f%%",
+                  100.0 * static_cast<double>(k) / static_cast<double>(n - 1));
+    svg << "  " << percent << " { transform: matrix(" << num(c(0, 0)) << ", " << num(c(1, 0))
+        << ", " << num(c(0, 1)) << ", " << num(c(1, 1)) << ", " << num(c(0, 2)) << ", "
+        << num(c(1, 2)) << "); }\n";
+  }
+  svg << "}\n"
+      << ".uam-carried { animation: uam-motion " << num(seconds)
+      << "s linear infinite; transform-box: view-box; transform-origin: 0 0; }\n"
+      << "</style>\n"
+      << "<g transform=\"scale(1,-1)\">\n"
+      << "<g class=\"uam-poses\" fill=\"none\" stroke=\"#8c8c8c\" stroke-width=\"1\" "
+         "stroke-dasharray=\"4 3\" vector-effect=\"non-scaling-stroke\">\n";
+  for (const auto& p : a.poses) {
+    svg << "  <polygon vector-effect=\"non-scaling-stroke\" points=\"";
+    for (Eigen::Index c = 0; c < p.cols(); ++c)
+      svg << (c ? " " : "") << num(p(0, c)) << ',' << num(p(1, c));
+    svg << "\"/>\n";
+  }
+  svg << "</g>\n"
+      << "<g class=\"uam-carried\" fill=\"#1f77b4\" fill-opacity=\"0.35\" fill-rule=\"evenodd\" "
+         "stroke=\"#1f77b4\" stroke-width=\"2\">\n";
+  for (const shape::Path& path : a.shape.paths)
+    svg << "  <path vector-effect=\"non-scaling-stroke\" d=\"" << path_data(path) << "\"/>\n";
+  svg << "</g>\n</g>\n</svg>\n";
+  return svg.str();
+}
+
+bool write_svg_animation(const SampledAnimation& a, const std::string& file, std::string* error) {
+  if (a.dimension != 2) {
+    *error = "an SVG animation carries a 2D shape; a 3D one goes to .glb";
+    return false;
+  }
+  const std::string temporary = file + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    out << svg_animation_text(a);
+    if (!out) {
+      *error = "cannot write " + file;
+      return false;
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(temporary, file, ec);
+  if (ec) *error = "cannot write " + file + ": " + ec.message();
+  return !ec;
+}
+
+}  // namespace uam::animate

@@ -1,0 +1,135 @@
+// uam animate: a shape carried by the motion of one `uam eval` line, written as an animation
+// (docs/animate.md): .svg (plays in a browser), .glb (glTF 2.0: Blender, three.js).
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <uam/eval.hpp>
+
+#include "animate/animation.hpp"
+#include "animate/gltf_animation.hpp"
+#include "animate/svg_animation.hpp"
+#include "cli/command.hpp"
+#include "io/output.hpp"
+#include "shape/shape.hpp"
+
+namespace uam::cli {
+namespace {
+
+struct AnimateOptions {
+  std::string case_file;
+  std::string shape_file;
+  std::string out;
+  int frames = 120;
+  double fps = 30.0;
+  bool fit = false;
+};
+
+// The first line of `file` ('-': standard input) that is not blank, or nothing.
+std::optional<std::string> first_line(const std::string& file, std::string* error) {
+  std::ifstream opened;
+  if (file != "-") {
+    opened.open(file);
+    if (!opened) {
+      *error = file + ": cannot be opened";
+      return std::nullopt;
+    }
+  }
+  std::istream& in = file == "-" ? std::cin : opened;
+  for (std::string line; std::getline(in, line);)
+    if (line.find_first_not_of(" \t\r") != std::string::npos) return line;
+  *error = (file == "-" ? std::string("standard input") : file) + ": no `uam eval` line in it";
+  return std::nullopt;
+}
+
+int run_animate(const AnimateOptions& o) {
+  std::string extension = std::filesystem::path(o.out).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension != ".svg" && extension != ".glb") {
+    std::cerr << "uam animate: --out " << o.out
+              << ": the extension names the format, one of .svg (2D) and .glb\n";
+    return exit_code::kBadInput;
+  }
+  std::string error;
+  const auto line = first_line(o.case_file, &error);
+  if (!line) {
+    std::cerr << "uam animate: " << error << "\n";
+    return exit_code::kBadInput;
+  }
+  // The frames' times are the animation's: a line may leave out its "times".
+  std::string text = *line;
+  const nlohmann::json parsed = nlohmann::json::parse(text, nullptr, false);
+  if (parsed.is_object() && !parsed.contains("times")) {
+    nlohmann::json with_times = parsed;
+    with_times["times"] = nlohmann::json::array({0.0});
+    text = with_times.dump();
+  }
+  std::string id;
+  const auto request = read_eval_request(text, &id, &error);
+  if (!request) {
+    std::cerr << "uam animate: " << o.case_file << ": invalid-input: " << error << "\n";
+    return exit_code::kBadInput;
+  }
+  const auto shape = shape::read_shape(o.shape_file);
+  if (!shape) {
+    std::cerr << "uam animate: " << shape.failure().message << "\n";
+    return exit_code::kBadInput;
+  }
+  const Result<SolvedMotion> motion = solve(request->problem);
+  if (!motion) {
+    std::cerr << "uam animate: no " << request->problem.method
+              << " motion through these poses: " << reason_name(motion.failure().reason) << ": "
+              << motion.failure().message << "\n";
+    return exit_code::kCheckFailed;
+  }
+  const shape::Shape placed =
+      o.fit ? shape::fitted_to_pose(*shape, request->problem.poses.front()) : *shape;
+  const auto sampled = animate::sample_animation(*motion, placed, o.frames, o.fps);
+  if (!sampled) {
+    std::cerr << "uam animate: " << sampled.failure().message << "\n";
+    return exit_code::kBadInput;
+  }
+  const bool written = extension == ".svg" ? animate::write_svg_animation(*sampled, o.out, &error)
+                                           : animate::write_gltf_animation(*sampled, o.out, &error);
+  if (!written) {
+    std::cerr << "uam animate: " << error << "\n";
+    return extension == ".svg" && sampled->dimension != 2 ? exit_code::kBadInput
+                                                          : exit_code::kIoError;
+  }
+  std::cout << "uam animate: wrote " << o.out << " (" << request->problem.method << ", " << o.frames
+            << " frames at " << o.fps << " fps, t = " << sampled->times.front() << " to "
+            << sampled->times.back() << ")\n";
+  return exit_code::kOk;
+}
+
+}  // namespace
+
+Command add_animate_command(CLI::App& app) {
+  auto* animate = app.add_subcommand(
+      "animate",
+      "Carry a shape (SVG paths in 2D, an OBJ mesh in 3D, given at the first pose) by the "
+      "motion of one `uam eval` line, and write the animation the output's extension names: "
+      ".svg (plays in a browser) or .glb (glTF 2.0).");
+  auto o = std::make_shared<AnimateOptions>();
+  animate
+      ->add_option("--case", o->case_file,
+                   "a file whose first line is a `uam eval` line ('-': stdin)")
+      ->required();
+  animate->add_option("--shape", o->shape_file, "the shape: .svg (2D) or .obj (3D)")->required();
+  animate->add_option("-o,--out", o->out, "the animation: .svg or .glb")->required();
+  animate
+      ->add_option("--frames", o->frames,
+                   "frames, at uniform times from the first key time to the last")
+      ->check(CLI::Range(animate::kMinFrames, animate::kMaxFrames))
+      ->capture_default_str();
+  animate->add_option("--fps", o->fps, "frames per second")
+      ->check(CLI::Range(1.0, 240.0))
+      ->capture_default_str();
+  animate->add_flag("--fit", o->fit,
+                    "scale and move the shape into the first pose's bounding box (else it is "
+                    "taken in world coordinates as it is)");
+  return {animate, [o](const std::string&) { return run_animate(*o); }};
+}
+
+}  // namespace uam::cli
