@@ -125,6 +125,10 @@ int main(int argc, char** argv) {
               ns(std::string("solve/") + d + "/2/0"),
           "x", 100, false);
 
+  // uam animate (bench_animate.cpp): sampling and writing a large mesh's .glb.
+  row("uam animate .glb, 10^4 triangles x 120 frames", ns("animate-glb/10000/120") / 1e6, " ms",
+      1000, false);
+
   // For information: the numeric references against the closed form, and the other front ends.
   std::printf("\n| ratio (generic inputs) | measured |\n|---|---|\n");
   const auto info = [](const std::string& what, double value, const char* suffix) {

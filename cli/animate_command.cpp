@@ -1,5 +1,5 @@
 // uam animate: a shape carried by the motion of one `uam eval` line, written as an animation
-// (docs/animate.md): .svg (plays in a browser), .glb (glTF 2.0: Blender, three.js).
+// (docs/animate.md): .svg (plays in a browser), .glb (glTF 2.0).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -11,6 +11,7 @@
 #include "animate/gltf_animation.hpp"
 #include "animate/svg_animation.hpp"
 #include "cli/command.hpp"
+#include "experiments/animation_set.hpp"
 #include "io/output.hpp"
 #include "shape/shape.hpp"
 
@@ -24,6 +25,7 @@ struct AnimateOptions {
   int frames = 120;
   double fps = 30.0;
   bool fit = false;
+  std::string builtin;
 };
 
 // The first line of `file` ('-': standard input) that is not blank, or nothing.
@@ -44,6 +46,18 @@ std::optional<std::string> first_line(const std::string& file, std::string* erro
 }
 
 int run_animate(const AnimateOptions& o) {
+  if (!o.builtin.empty()) {
+    if (!o.case_file.empty() || !o.shape_file.empty() || !o.out.empty()) {
+      std::cerr << "uam animate: --builtin takes no --case, --shape or --out\n";
+      return exit_code::kBadInput;
+    }
+    return run_animation_set(o.builtin, std::cout, std::cerr);
+  }
+  if (o.case_file.empty() || o.shape_file.empty() || o.out.empty()) {
+    std::cerr << "uam animate: --case, --shape and --out are required (or --builtin DIR); "
+                 "see uam animate --help\n";
+    return exit_code::kBadInput;
+  }
   std::string extension = std::filesystem::path(o.out).extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (extension != ".svg" && extension != ".glb") {
@@ -112,12 +126,13 @@ Command add_animate_command(CLI::App& app) {
       "motion of one `uam eval` line, and write the animation the output's extension names: "
       ".svg (plays in a browser) or .glb (glTF 2.0).");
   auto o = std::make_shared<AnimateOptions>();
-  animate
-      ->add_option("--case", o->case_file,
-                   "a file whose first line is a `uam eval` line ('-': stdin)")
-      ->required();
-  animate->add_option("--shape", o->shape_file, "the shape: .svg (2D) or .obj (3D)")->required();
-  animate->add_option("-o,--out", o->out, "the animation: .svg or .glb")->required();
+  animate->add_option("--case", o->case_file,
+                      "a file whose first line is a `uam eval` line ('-': stdin)");
+  animate->add_option("--shape", o->shape_file, "the shape: .svg (2D) or .obj (3D)");
+  animate->add_option("-o,--out", o->out, "the animation: .svg or .glb");
+  animate->add_option("--builtin", o->builtin,
+                      "instead, write the built-in animations of `uam experiments` (the letter S "
+                      "under sam, uam-mid and bisam; a torus under a 3D uam-mid) into this folder");
   animate
       ->add_option("--frames", o->frames,
                    "frames, at uniform times from the first key time to the last")

@@ -4,6 +4,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "experiments/animation_set.hpp"
 #include "experiments/branch_census.hpp"
 #include "experiments/compare.hpp"
 #include "experiments/demo.hpp"
@@ -161,6 +162,18 @@ int run_experiment_set(const ExperimentSetOptions& o, std::ostream& out, std::os
     step("trajectories of the built-in configurations (demo/)", run_demo(d, log, err));
     index << "## Trajectories: `demo/`\n\n`trajectories.csv` (vertex positions, velocities, "
              "accelerations over t), `summary.json` (K, V, boundary errors) and `figures/*.svg`.\n";
+  }
+  // A shape carried by the motions.
+  {
+    std::ostringstream log;
+    step("shapes carried by the motions (animate/)",
+         run_animation_set(o.out_dir + "/animate", log, err));
+    index << "\n## Animations: `animate/`\n\n```\n"
+          << log.str()
+          << "```\n\nThe SVG plays in a browser. The .glb files are glTF 2.0 (two nested "
+          << "nodes hold each affine frame), passed by the Khronos validator and played by "
+          << "three.js in the tests (tests/animate). `uam animate` writes such files for any "
+          << "`uam eval` line and shape: docs/animate.md.\n";
   }
   std::string error;
   if (!write_file_atomically(o.out_dir + "/index.md", index.str(), &error)) {

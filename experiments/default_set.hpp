@@ -1,7 +1,8 @@
 // `uam experiments`: the default experiment set behind the README's main command. Runs, into one
 // results folder: the existence maps and a Monte-Carlo estimate (map/), the property suite
 // (check.txt, check.json), the comparison of every motion (compare/), the thesis's figures
-// (figures/) and the trajectories of the built-in configurations (demo/), then writes index.md
+// (figures/), the trajectories of the built-in configurations (demo/) and shapes carried by
+// the motions (animate/), then writes index.md
 // saying where to look.
 #pragma once
 

@@ -46,21 +46,28 @@ std::optional<std::string> check_vertex_lines(std::istream& in, std::size_t* ver
 }  // namespace
 
 Result<Shape> read_obj(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) return Failure{Reason::kInvalidInput, file + ": cannot be read"};
+  return read_obj_text(text.str(), file);
+}
+
+Result<Shape> read_obj_text(const std::string& text, const std::string& file) {
   const auto fail = [&](const std::string& what) -> Failure {
     return {Reason::kInvalidInput, file + ": " + what};
   };
-  std::ifstream in(file);
-  if (!in) return fail("cannot be opened");
+  std::istringstream lines(text);
   std::size_t vertex_count = 0;
-  if (const auto bad = check_vertex_lines(in, &vertex_count)) return fail(*bad);
+  if (const auto bad = check_vertex_lines(lines, &vertex_count)) return fail(*bad);
   if (vertex_count == 0) return fail("holds no vertices ('v' lines)");
 
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
-  config.mtl_search_path = "/nonexistent/";  // materials are not read: only the geometry moves
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(file, config)) return fail("malformed: " + reader.Error());
+  // No material text: only the geometry moves.
+  if (!reader.ParseFromString(text, "", config)) return fail("malformed: " + reader.Error());
   if (reader.Warning().find("out of bounds") != std::string::npos)
     return fail("a face refers to a vertex that is not there (" + reader.Warning() + ")");
   const tinyobj::attrib_t& attrib = reader.GetAttrib();

@@ -55,6 +55,8 @@ Result<Shape> read_shape(const std::string& file);
 /// An SVG document's paths; `name` is the file named in errors.
 Result<Shape> read_svg(std::string_view text, const std::string& name);
 Result<Shape> read_obj(const std::string& file);
+/// An OBJ text's mesh; `name` is the file named in errors.
+Result<Shape> read_obj_text(const std::string& text, const std::string& name);
 
 /// The points of the shape, column by column (2 or 3 rows): path points in order, or vertices.
 Eigen::MatrixXd shape_points(const Shape& shape);

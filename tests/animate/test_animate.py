@@ -194,6 +194,21 @@ def test_every_method_gives_a_valid_glb_in_2d_and_3d(tmp_path):
     assert report.stdout.count("0 errors, 0 warnings") == len(files), report.stdout
 
 
+def test_the_builtin_animations_of_the_results_folder_are_valid(tmp_path):
+    """What `uam experiments` writes into results/animate/ (the same code: run_animation_set)."""
+    run = subprocess.run([UAM, "animate", "--builtin", str(tmp_path)], capture_output=True,
+                         text=True)
+    assert run.returncode == 0, run.stderr
+    files = sorted(str(p) for p in tmp_path.glob("*.glb"))
+    assert [os.path.basename(f) for f in files] == ["letter-s-uam-mid.glb",
+                                                    "torus-uam-mid-3d.glb"]
+    report = subprocess.run(["node", os.path.join(HERE, "validate-gltf.mjs"), *files],
+                            capture_output=True, text=True, cwd=HERE)
+    assert report.returncode == 0, report.stdout + report.stderr
+    svg = (tmp_path / "letter-s-sam-uam-mid-bisam.svg").read_text()
+    assert svg.count("@keyframes") == 3 and svg.count("%") >= 3 * 120
+
+
 @pytest.mark.parametrize("method,dim", [("uam-mid", 3), ("sam", 3), ("polyuam", 3),
                                         ("uam-mid", 2), ("bisam", 2)])
 def test_threejs_moves_the_mesh_as_the_motion(tmp_path, server, browser, served_dir, method, dim):
