@@ -40,4 +40,14 @@ Eigen::MatrixXd frame_points(const SampledAnimation& a, std::size_t k) {
   return p;
 }
 
+void include_bounds(const SampledAnimation& a, Eigen::Vector2d* lo, Eigen::Vector2d* hi) {
+  const auto include = [&](const Eigen::MatrixXd& points) {
+    if (points.cols() == 0) return;
+    *lo = lo->cwiseMin(Eigen::Vector2d(points.topRows(2).rowwise().minCoeff()));
+    *hi = hi->cwiseMax(Eigen::Vector2d(points.topRows(2).rowwise().maxCoeff()));
+  };
+  for (std::size_t k = 0; k < a.carriers.size(); ++k) include(frame_points(a, k));
+  for (const auto& p : a.poses) include(p);
+}
+
 }  // namespace uam::animate

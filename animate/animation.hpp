@@ -35,4 +35,7 @@ Result<SampledAnimation> sample_animation(const SolvedMotion& motion, const shap
 /// The points of the shape at frame k.
 Eigen::MatrixXd frame_points(const SampledAnimation& a, std::size_t k);
 
+/// Widens [*lo, *hi] (2D, world coordinates) to hold the shape at every frame and every pose.
+void include_bounds(const SampledAnimation& a, Eigen::Vector2d* lo, Eigen::Vector2d* hi);
+
 }  // namespace uam::animate

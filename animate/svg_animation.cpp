@@ -57,15 +57,7 @@ std::string svg_animation_text(const std::vector<SampledAnimation>& panels,
   // Bounds of every frame of every shape and of every pose, in world coordinates.
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector2d hi = -lo;
-  const auto include = [&](const Eigen::MatrixXd& points) {
-    if (points.cols() == 0) return;
-    lo = lo.cwiseMin(Eigen::Vector2d(points.rowwise().minCoeff()));
-    hi = hi.cwiseMax(Eigen::Vector2d(points.rowwise().maxCoeff()));
-  };
-  for (const SampledAnimation& a : panels) {
-    for (std::size_t k = 0; k < a.carriers.size(); ++k) include(frame_points(a, k));
-    for (const auto& p : a.poses) include(p);
-  }
+  for (const SampledAnimation& a : panels) include_bounds(a, &lo, &hi);
   const double extent = std::max((hi - lo).maxCoeff(), 1e-300);
   lo.array() -= kMargin * extent;
   hi.array() += kMargin * extent;

@@ -1,5 +1,6 @@
 // uam animate: a shape carried by the motion of one `uam eval` line, written as an animation
-// (docs/animate.md): .svg (plays in a browser), .glb (glTF 2.0).
+// (docs/animate.md): .svg (plays in a browser), .gif and .mp4 (ffmpeg), .png (one frame),
+// .glb (glTF 2.0).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "animate/animation.hpp"
 #include "animate/gltf_animation.hpp"
 #include "animate/svg_animation.hpp"
+#include "animate/video.hpp"
 #include "cli/command.hpp"
 #include "experiments/animation_set.hpp"
 #include "io/output.hpp"
@@ -26,6 +28,7 @@ struct AnimateOptions {
   double fps = 30.0;
   bool fit = false;
   std::string builtin;
+  int frame = 0;
 };
 
 // The first line of `file` ('-': standard input) that is not blank, or nothing.
@@ -60,9 +63,15 @@ int run_animate(const AnimateOptions& o) {
   }
   std::string extension = std::filesystem::path(o.out).extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (extension != ".svg" && extension != ".glb") {
+  const bool video = extension == ".gif" || extension == ".mp4";
+  if (extension != ".svg" && extension != ".glb" && extension != ".png" && !video) {
     std::cerr << "uam animate: --out " << o.out
-              << ": the extension names the format, one of .svg (2D) and .glb\n";
+              << ": the extension names the format, one of .svg, .gif, .mp4, .png (2D) and .glb\n";
+    return exit_code::kBadInput;
+  }
+  if (o.frame >= o.frames) {
+    std::cerr << "uam animate: --frame " << o.frame << " is past the last of " << o.frames
+              << " frames\n";
     return exit_code::kBadInput;
   }
   std::string error;
@@ -104,12 +113,19 @@ int run_animate(const AnimateOptions& o) {
     std::cerr << "uam animate: " << sampled.failure().message << "\n";
     return exit_code::kBadInput;
   }
-  const bool written = extension == ".svg" ? animate::write_svg_animation(*sampled, o.out, &error)
-                                           : animate::write_gltf_animation(*sampled, o.out, &error);
+  if (extension != ".glb" && sampled->dimension != 2) {
+    std::cerr << "uam animate: " << extension << " draws a 2D shape; a 3D one goes to .glb\n";
+    return exit_code::kBadInput;
+  }
+  const bool written =
+      extension == ".svg"   ? animate::write_svg_animation(*sampled, o.out, &error)
+      : extension == ".glb" ? animate::write_gltf_animation(*sampled, o.out, &error)
+      : extension == ".png"
+          ? animate::write_frame_png(*sampled, static_cast<std::size_t>(o.frame), o.out, &error)
+          : animate::write_video(*sampled, o.out, &std::cerr, &error);
   if (!written) {
     std::cerr << "uam animate: " << error << "\n";
-    return extension == ".svg" && sampled->dimension != 2 ? exit_code::kBadInput
-                                                          : exit_code::kIoError;
+    return exit_code::kIoError;
   }
   std::cout << "uam animate: wrote " << o.out << " (" << request->problem.method << ", " << o.frames
             << " frames at " << o.fps << " fps, t = " << sampled->times.front() << " to "
@@ -124,12 +140,12 @@ Command add_animate_command(CLI::App& app) {
       "animate",
       "Carry a shape (SVG paths in 2D, an OBJ mesh in 3D, given at the first pose) by the "
       "motion of one `uam eval` line, and write the animation the output's extension names: "
-      ".svg (plays in a browser) or .glb (glTF 2.0).");
+      ".svg (plays in a browser), .gif or .mp4 (ffmpeg), .png (one frame), or .glb (glTF 2.0).");
   auto o = std::make_shared<AnimateOptions>();
   animate->add_option("--case", o->case_file,
                       "a file whose first line is a `uam eval` line ('-': stdin)");
   animate->add_option("--shape", o->shape_file, "the shape: .svg (2D) or .obj (3D)");
-  animate->add_option("-o,--out", o->out, "the animation: .svg or .glb");
+  animate->add_option("-o,--out", o->out, "the animation: .svg, .gif, .mp4, .png or .glb");
   animate->add_option("--builtin", o->builtin,
                       "instead, write the built-in animations of `uam experiments` (the letter S "
                       "under sam, uam-mid and bisam; a torus under a 3D uam-mid) into this folder");
@@ -140,6 +156,10 @@ Command add_animate_command(CLI::App& app) {
       ->capture_default_str();
   animate->add_option("--fps", o->fps, "frames per second")
       ->check(CLI::Range(1.0, 240.0))
+      ->capture_default_str();
+  animate
+      ->add_option("--frame", o->frame, "with a .png output: the frame drawn (0 to --frames - 1)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   animate->add_flag("--fit", o->fit,
                     "scale and move the shape into the first pose's bounding box (else it is "

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -166,23 +167,90 @@ std::string with_local_surface_ids(const std::string& svg) {
 
 }  // namespace
 
-bool Canvas::save(const std::string& stem, std::string* error) const {
-  std::string png, svg;
-  {
-    cairo_surface_t* image =
-        cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(std::ceil(width_)),
-                                   static_cast<int>(std::ceil(height_)));
-    cairo_t* cr = cairo_create(image);
-    cairo_set_source_surface(cr, recording_, 0, 0);
-    cairo_paint(cr);
-    cairo_destroy(cr);
-    const cairo_status_t st = cairo_surface_write_to_png_stream(image, append_to_string, &png);
-    cairo_surface_destroy(image);
-    if (st != CAIRO_STATUS_SUCCESS) {
-      *error = std::string("cairo PNG: ") + cairo_status_to_string(st);
-      return false;
+namespace {
+
+// The recording replayed into an image surface of the canvas's size (rounded up); the caller
+// destroys it.
+cairo_surface_t* rendered(cairo_surface_t* recording, double width, double height) {
+  cairo_surface_t* image = cairo_image_surface_create(
+      CAIRO_FORMAT_ARGB32, static_cast<int>(std::ceil(width)), static_cast<int>(std::ceil(height)));
+  cairo_t* cr = cairo_create(image);
+  cairo_set_source_surface(cr, recording, 0, 0);
+  cairo_paint(cr);
+  cairo_destroy(cr);
+  cairo_surface_flush(image);
+  return image;
+}
+
+bool png_bytes(cairo_surface_t* recording, double width, double height, std::string* png,
+               std::string* error) {
+  cairo_surface_t* image = rendered(recording, width, height);
+  const cairo_status_t st = cairo_surface_write_to_png_stream(image, append_to_string, png);
+  cairo_surface_destroy(image);
+  if (st != CAIRO_STATUS_SUCCESS) {
+    *error = std::string("cairo PNG: ") + cairo_status_to_string(st);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+void Canvas::path(const std::vector<PathStep>& steps, Colour stroke, Colour fill,
+                  double line_width) {
+  if (steps.empty()) return;
+  cairo_new_path(cr_);
+  for (const PathStep& s : steps) {
+    switch (s.op) {
+      case 'M':
+        cairo_move_to(cr_, s.p[0].x, s.p[0].y);
+        break;
+      case 'L':
+        cairo_line_to(cr_, s.p[0].x, s.p[0].y);
+        break;
+      case 'C':
+        cairo_curve_to(cr_, s.p[0].x, s.p[0].y, s.p[1].x, s.p[1].y, s.p[2].x, s.p[2].y);
+        break;
+      case 'Z':
+        cairo_close_path(cr_);
+        break;
+      default:
+        break;
     }
   }
+  cairo_set_fill_rule(cr_, CAIRO_FILL_RULE_EVEN_ODD);
+  set(cr_, fill);
+  cairo_fill_preserve(cr_);
+  set(cr_, stroke);
+  cairo_set_line_width(cr_, line_width);
+  cairo_stroke(cr_);
+  cairo_set_fill_rule(cr_, CAIRO_FILL_RULE_WINDING);
+}
+
+std::vector<unsigned char> Canvas::pixels(int* width, int* height) const {
+  cairo_surface_t* image = rendered(recording_, width_, height_);
+  *width = cairo_image_surface_get_width(image);
+  *height = cairo_image_surface_get_height(image);
+  const int stride = cairo_image_surface_get_stride(image);
+  const unsigned char* data = cairo_image_surface_get_data(image);
+  const std::size_t row = static_cast<std::size_t>(*width) * 4;
+  std::vector<unsigned char> out(row * static_cast<std::size_t>(*height));
+  for (int y = 0; y < *height; ++y)
+    std::memcpy(out.data() + row * static_cast<std::size_t>(y),
+                data + static_cast<std::ptrdiff_t>(stride) * y, row);
+  cairo_surface_destroy(image);
+  return out;
+}
+
+bool Canvas::save_png(const std::string& file, std::string* error) const {
+  std::string png;
+  return png_bytes(recording_, width_, height_, &png, error) &&
+         write_file_atomically(file, png, error);
+}
+
+bool Canvas::save(const std::string& stem, std::string* error) const {
+  std::string png, svg;
+  if (!png_bytes(recording_, width_, height_, &png, error)) return false;
   {
     cairo_surface_t* vector =
         cairo_svg_surface_create_for_stream(append_to_string, &svg, width_, height_);

@@ -48,8 +48,22 @@ class Canvas {
   void text(Pt at, const std::string& s, double size = 12.0, double anchor = 0.0,
             Colour c = colours::kBlack, double angle = 0.0);
 
+  /// One step of a path: 'M' move to p[0], 'L' line to p[0], 'C' cubic curve through the
+  /// controls p[0], p[1] to p[2], 'Z' close the subpath.
+  struct PathStep {
+    char op;
+    Pt p[3];
+  };
+  /// A path filled (even-odd) and stroked.
+  void path(const std::vector<PathStep>& steps, Colour stroke, Colour fill, double line_width);
+
   /// Writes `stem`.png and `stem`.svg; false with *error on failure (no partial file is left).
   bool save(const std::string& stem, std::string* error) const;
+  /// Writes `file` as PNG alone, as save() does.
+  bool save_png(const std::string& file, std::string* error) const;
+  /// The drawing's pixels, cairo's ARGB32 (B, G, R, A bytes on little-endian machines, the
+  /// background opaque), row by row without padding; *width and *height are the rounded-up size.
+  std::vector<unsigned char> pixels(int* width, int* height) const;
 
  private:
   double width_, height_;

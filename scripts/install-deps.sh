@@ -24,6 +24,7 @@ packages=(
   chromium chromium-driver python3-selenium  # the viewer's page tests (tests/browser)
   libpugixml-dev libtinyobjloader-dev  # shapes: SVG documents, OBJ meshes (shape/)
   libtinygltf-dev     # `uam animate`'s .glb (animate/)
+  ffmpeg              # `uam animate`'s .gif and .mp4, and ffprobe for their tests
   nodejs              # npm: the glTF validator and three.js of tests/animate
 )
 missing=()

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <numbers>
 #include <optional>
 #include <pugixml.hpp>
 #include <string>
@@ -123,13 +124,14 @@ Affine parse_transform(std::string_view text) {
       m(1, 1) = a.size() > 1 ? a[1] : a[0];
     } else if (name == "rotate") {
       want({1, 3});
-      const double r = a[0] * M_PI / 180.0;
+      const double r = a[0] * std::numbers::pi / 180.0;
       Affine turn = Affine::Identity();
       turn << std::cos(r), -std::sin(r), 0, std::sin(r), std::cos(r), 0, 0, 0, 1;
       m = a.size() == 3 ? Affine(translation(a[1], a[2]) * turn * translation(-a[1], -a[2])) : turn;
     } else if (name == "skewX" || name == "skewY") {
       want({1});
-      m(name == "skewX" ? 0 : 1, name == "skewX" ? 1 : 0) = std::tan(a[0] * M_PI / 180.0);
+      m(name == "skewX" ? 0 : 1, name == "skewX" ? 1 : 0) =
+          std::tan(a[0] * std::numbers::pi / 180.0);
     } else {
       throw ReadError{"unknown transform function '" + name + "'"};
     }

@@ -86,10 +86,11 @@ set_tests_properties(Browser.ViewerPage PROPERTIES
 # `uam animate`'s files as their readers read them (tests/animate): the Khronos glTF-Validator
 # (node) and three.js in headless Chromium, from npm (scripts/install-deps.sh runs npm ci).
 find_program(UAM_NODE node)
-if(NOT UAM_NODE OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/animate/node_modules/three/package.json
+find_program(UAM_FFPROBE ffprobe)
+if(NOT UAM_NODE OR NOT UAM_FFPROBE OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/animate/node_modules/three/package.json
    OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/animate/node_modules/gltf-validator/package.json)
-  message(FATAL_ERROR "uam: the animation tests need node and the npm packages of tests/animate "
-                      "(run scripts/install-deps.sh, which runs npm ci there)")
+  message(FATAL_ERROR "uam: the animation tests need node, ffmpeg and the npm packages of "
+                      "tests/animate (run scripts/install-deps.sh, which runs npm ci there)")
 endif()
 add_test(NAME Animate.Exports
          COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider

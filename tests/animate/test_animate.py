@@ -276,6 +276,55 @@ def test_the_svg_animation_plays_the_motion(tmp_path, server, browser, served_di
                                    atol=SVG_TOLERANCE * scale * pixels, rtol=0)
 
 
+def decoded_frame(source, width, height, frame=None):
+    """One frame as RGB floats, decoded by ffmpeg (a PNG, or frame `frame` of a video)."""
+    select = [] if frame is None else ["-vf", f"select=eq(n\\,{frame})", "-vframes", "1"]
+    out = subprocess.run(["ffmpeg", "-v", "error", "-i", str(source), *select, "-f", "rawvideo",
+                          "-pix_fmt", "rgb24", "-"], capture_output=True, check=True).stdout
+    return np.frombuffer(out, np.uint8).reshape(height, width, 3).astype(float)
+
+
+@pytest.mark.parametrize("extension", [".gif", ".mp4"])
+def test_the_video_has_its_frames_and_duration_and_draws_the_cairo_frame(tmp_path, extension):
+    line, shape, _ = make_case(tmp_path, "uam-mid", 2, 900)
+    case = tmp_path / "case.jsonl"
+    case.write_text(json.dumps(line) + "\n")
+    common = [UAM, "animate", "--case", str(case), "--shape", str(shape), "--frames", "50",
+              "--fps", "25"]  # 4 hundredths of a second a frame: exact in a GIF's delays
+    video = tmp_path / ("motion" + extension)
+    run = subprocess.run([*common, "--out", str(video)], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    assert "frame 50 of 50" in run.stderr  # progress
+    probe = json.loads(subprocess.run(
+        ["ffprobe", "-v", "error", "-count_frames", "-show_entries",
+         "stream=nb_read_frames,width,height", "-show_entries", "format=duration", "-of", "json",
+         str(video)], capture_output=True, text=True, check=True).stdout)
+    stream = probe["streams"][0]
+    assert int(stream["nb_read_frames"]) == 50
+    assert float(probe["format"]["duration"]) == pytest.approx(50 / 25, abs=1e-3)
+    width, height = int(stream["width"]), int(stream["height"])
+    # Frame 20 of the video against the cairo drawing of the same t (uam animate --frame 20):
+    # the same picture up to the encoder's loss, far nearer than the drawing 15 frames on.
+    stills = {}
+    for k in (20, 35):
+        still = tmp_path / f"frame-{k}.png"
+        run = subprocess.run([*common, "--out", str(still), "--frame", str(k)], capture_output=True,
+                             text=True)
+        assert run.returncode == 0, run.stderr
+        stills[k] = decoded_frame(still, width, height)
+    frame = decoded_frame(video, width, height, 20)
+    same = np.abs(frame - stills[20]).mean()
+    other = np.abs(frame - stills[35]).mean()
+    assert same < 1.0 and other > 4 * same, (same, other)
+
+
+def test_a_video_of_a_3d_shape_exits_2(tmp_path):
+    line, shape, _ = make_case(tmp_path, "sam", 3, 5)
+    run = animate(tmp_path, line, shape, tmp_path / "out.mp4")
+    assert run.returncode == 2 and "2D" in run.stderr and ".glb" in run.stderr, run.stderr
+    assert not (tmp_path / "out.mp4").exists()
+
+
 BAD_SHAPES = {
     "missing.svg": (None, "no such file"),
     "empty.svg": ("", "empty"),
@@ -324,5 +373,5 @@ def test_a_shape_of_the_wrong_dimension_and_a_bad_output_exit_2(tmp_path):
     write_polygon_svg(svg, [(0, 0), (1, 0), (0, 1)])
     run = animate(tmp_path, motion_line("sam", 3, 5), svg, tmp_path / "out.glb")
     assert run.returncode == 2 and "2D" in run.stderr and "3D" in run.stderr, run.stderr
-    run = animate(tmp_path, motion_line("sam", 2, 5), svg, tmp_path / "out.png")
+    run = animate(tmp_path, motion_line("sam", 2, 5), svg, tmp_path / "out.bmp")
     assert run.returncode == 2 and ".svg" in run.stderr, run.stderr
