@@ -94,7 +94,7 @@ include(CMakePackageConfigHelpers)
 install(DIRECTORY include/uam TYPE INCLUDE)
 install(FILES ${PROJECT_BINARY_DIR}/generated/uam/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/uam)
-install(TARGETS uam_engine uam_eval uam_solver uam_comparison uam_matfun uam_analysis
+install(TARGETS uam_engine uam_eval uam_shape uam_solver uam_comparison uam_matfun uam_analysis
                 uam_parallel uam_io
         EXPORT uamTargets ARCHIVE LIBRARY)
 install(TARGETS uam RUNTIME)

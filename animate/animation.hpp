@@ -7,7 +7,7 @@
 #include <uam/engine.hpp>
 #include <vector>
 
-#include "shape/shape.hpp"
+#include <uam/shape.hpp>
 
 namespace uam::animate {
 

@@ -15,7 +15,7 @@
 #include "cli/command.hpp"
 #include "experiments/animation_set.hpp"
 #include "io/output.hpp"
-#include "shape/shape.hpp"
+#include <uam/shape.hpp>
 
 namespace uam::cli {
 namespace {

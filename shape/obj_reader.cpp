@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "shape/shape.hpp"
+#include <uam/shape.hpp>
 
 namespace uam::shape {
 namespace {

@@ -1,4 +1,4 @@
-#include "shape/shape.hpp"
+#include <uam/shape.hpp>
 
 #include <Eigen/LU>
 #include <filesystem>

@@ -11,7 +11,7 @@
 #include <pugixml.hpp>
 #include <string>
 
-#include "shape/shape.hpp"
+#include <uam/shape.hpp>
 
 namespace uam::shape {
 namespace {

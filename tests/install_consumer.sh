@@ -11,7 +11,7 @@ test -f "$work/prefix/include/uam/uam.hpp"
 test -x "$work/prefix/bin/uam"
 "$work/prefix/bin/uam" --help >/dev/null
 # Only the public headers are installed: no solver internals.
-public='uam/(uam|engine|measures|eval|version)\.hpp$'
+public='uam/(uam|engine|measures|eval|shape|version)\.hpp$'
 if find "$work/prefix/include" -name '*.hpp' | grep -Ev "$public" | grep -q .; then
   echo "install_consumer: internal headers were installed:" >&2
   find "$work/prefix/include" -name '*.hpp' | grep -Ev "$public" >&2

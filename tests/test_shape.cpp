@@ -13,7 +13,7 @@
 
 #include "animate/affine_trs.hpp"
 #include "animate/animation.hpp"
-#include "shape/shape.hpp"
+#include <uam/shape.hpp>
 #include "testing/sampling.hpp"
 #include "testing/seed.hpp"
 

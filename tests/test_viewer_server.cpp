@@ -605,3 +605,45 @@ TEST(ViewerServer, MeasuresSeparateTheUamFromTheBlend) {
 
 }  // namespace
 }  // namespace uam
+
+namespace uam {
+namespace {
+
+TEST(ViewerServer, ShapesAreReadAsUamAnimateReadsThem) {
+  RunningServer server(options("viewer-shape"));
+  auto client = server.client();
+  const std::string svg =
+      "<svg xmlns='http://www.w3.org/2000/svg'><g transform='translate(1 2)'>"
+      "<path d='M 0 0 q 1 1 2 0 C 3 1 4 1 5 0 z'/></g></svg>";
+  const auto res = client.Post("/api/shape?name=s.svg", svg, "text/plain");
+  ASSERT_TRUE(res);
+  ASSERT_EQ(res->status, 200) << res->body;
+  const json answer = json::parse(res->body);
+  EXPECT_EQ(answer["dimension"], 2);
+  // The reader's own points: translate(1 2), relative q, y flipped into the world.
+  EXPECT_EQ(answer["paths"][0][0], json::parse(R"(["M", 1.0, -2.0])"));
+  EXPECT_EQ(answer["paths"][0][1], json::parse(R"(["Q", 2.0, -3.0, 3.0, -2.0])"));
+  EXPECT_EQ(answer["paths"][0][2], json::parse(R"(["C", 4.0, -3.0, 5.0, -3.0, 6.0, -2.0])"));
+  EXPECT_EQ(answer["paths"][0][3], json::parse(R"(["Z"])"));
+  const auto mesh =
+      client.Post("/api/shape?name=t.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "text/plain");
+  ASSERT_TRUE(mesh);
+  ASSERT_EQ(mesh->status, 200);
+  EXPECT_EQ(json::parse(mesh->body)["triangles"], json::parse("[[0, 1, 2]]"));
+  for (const auto& [name, text, words] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"bad.svg", "<svg xmlns='http://www.w3.org/2000/svg'>\n<path d='M 0 nan'/></svg>",
+            "bad.svg: line 2, <path>"},
+           {"bad.obj", "v 0 0 0\nv 1 x 0\n", "bad.obj: line 2"},
+           {"shape.ply", "ply\n", "unknown shape format"}}) {
+    const auto refused = client.Post("/api/shape?name=" + name, text, "text/plain");
+    ASSERT_TRUE(refused);
+    EXPECT_EQ(refused->status, 400);
+    EXPECT_NE(json::parse(refused->body)["message"].get<std::string>().find(words),
+              std::string::npos)
+        << refused->body;
+  }
+}
+
+}  // namespace
+}  // namespace uam

@@ -9,6 +9,7 @@
 #include <uam/engine.hpp>
 #include <uam/eval.hpp>
 #include <uam/measures.hpp>
+#include <uam/shape.hpp>
 #include <vector>
 
 namespace uam::viewer {
@@ -311,6 +312,43 @@ ApiAnswer answer_methods() {
                      {"unit_interval", k.unit_interval},
                      {"summary", k.summary}});
   return {200, "application/json", json{{"methods", kinds}}.dump()};
+}
+
+ApiAnswer answer_shape(const std::string& text, const std::string& name) {
+  std::string extension = name.substr(std::min(name.size(), name.find_last_of('.')));
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const Result<shape::Shape> read =
+      extension == ".svg" ? shape::read_svg(text, name)
+      : extension == ".obj"
+          ? shape::read_obj_text(text, name)
+          : Result<shape::Shape>(Failure{
+                Reason::kInvalidInput, name + ": unknown shape format (.svg for 2D, .obj for 3D)"});
+  if (!read) return failure_answer("null", "invalid-input", read.failure().message);
+  json out = {{"name", name}, {"dimension", read->dimension}};
+  if (read->dimension == 3) {
+    json vertices = json::array(), triangles = json::array();
+    for (const auto& v : read->mesh.vertices) vertices.push_back({v.x(), v.y(), v.z()});
+    for (const auto& t : read->mesh.triangles) triangles.push_back({t[0], t[1], t[2]});
+    out["vertices"] = std::move(vertices);
+    out["triangles"] = std::move(triangles);
+  } else {
+    static constexpr const char* kOps[] = {"M", "L", "Q", "C", "Z"};
+    json paths = json::array();
+    for (const auto& path : read->paths) {
+      json commands = json::array();
+      for (const auto& c : path) {
+        json command = json::array({kOps[static_cast<int>(c.kind)]});
+        for (int k = 0; k < c.point_count(); ++k) {
+          command.push_back(c.points[k].x());
+          command.push_back(c.points[k].y());
+        }
+        commands.push_back(std::move(command));
+      }
+      paths.push_back(std::move(commands));
+    }
+    out["paths"] = std::move(paths);
+  }
+  return {200, "application/json", out.dump(-1, ' ', false, json::error_handler_t::replace)};
 }
 
 }  // namespace uam::viewer

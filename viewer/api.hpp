@@ -9,6 +9,8 @@
 //                   motion exists with that vertex moved to each cell's centre
 //   /api/measures   the measures of `uam compare` (analysis/measures.hpp) of the line's motion
 //   /api/methods    the methods and how many poses each takes
+//   /api/shape      a shape file's text (?name=FILE.svg or .obj: the format) -> its paths or
+//                   mesh in world coordinates, read by <uam/shape.hpp> as `uam animate` reads it
 #pragma once
 
 #include <chrono>
@@ -38,5 +40,10 @@ ApiAnswer answer_state(const std::string& body, Clock::time_point deadline);
 ApiAnswer answer_existence(const std::string& body, Clock::time_point deadline);
 ApiAnswer answer_measures(const std::string& body, Clock::time_point deadline);
 ApiAnswer answer_methods();
+/// {"name", "dimension", "paths": [[["M", x, y], ["C", x1, y1, x2, y2, x, y], ["Z"], ...], ...]}
+/// (commands M, L, Q, C, Z, absolute) or {"name", "dimension": 3, "vertices": [[x, y, z], ...],
+/// "triangles": [[i, j, k], ...]}; 400 with the reader's message (file and line) if it does not
+/// read.
+ApiAnswer answer_shape(const std::string& text, const std::string& name);
 
 }  // namespace uam::viewer

@@ -99,6 +99,12 @@ bool Server::bind(std::string* error) {
   s.http.Post("/api/state", api(&answer_state));
   s.http.Post("/api/existence", api(&answer_existence));
   s.http.Post("/api/measures", api(&answer_measures));
+  s.http.Post("/api/shape", [](const httplib::Request& req, httplib::Response& res) {
+    const ApiAnswer a =
+        answer_shape(req.body, req.has_param("name") ? req.get_param_value("name") : "shape");
+    res.status = a.status;
+    res.set_content(a.body, a.content_type.c_str());
+  });
   s.http.Get("/api/methods", [](const httplib::Request&, httplib::Response& res) {
     const ApiAnswer a = answer_methods();
     res.set_content(a.body, a.content_type.c_str());

@@ -7,6 +7,7 @@ checked against `uam eval` run as a separate process on the same poses.
 import base64
 import json
 import math
+import re
 import os
 import signal
 import subprocess
@@ -424,3 +425,94 @@ def test_every_real_uam_is_drawn_as_thin_trails_with_a_count(browser, server):
     settle(browser)
     assert browser.find_elements(By.CSS_SELECTOR, "polyline.branch-trail") == []
     assert severe_logs(browser) == []
+
+
+def shape_points_on_screen(path_element):
+    """The (x, y) pairs of a drawn path's d attribute, in order."""
+    numbers = [float(v) for v in re.findall(r"-?\d+(?:\.\d+)?(?:e-?\d+)?", path_element.get_attribute("d"))]
+    return list(zip(numbers[0::2], numbers[1::2]))
+
+
+def test_a_loaded_shape_rides_every_shown_motion(browser, server, tmp_path):
+    open_page(browser, server)
+    poses = config(browser)["poses"]["2"]
+    first = poses[0]
+    centre = [sum(p[k] for p in first) / 3 for k in range(2)]
+    size = max(abs(p[k] - centre[k]) for p in first for k in range(2))
+    # A quadrilateral and a cubic curve around the first pose, in world coordinates (the SVG
+    # file's y points down: (x, -y)).
+    world = [[centre[0] + 0.5 * size * c, centre[1] + 0.4 * size * s]
+             for c, s in [(1, 0), (0.3, 1), (-1, 0.2), (-0.2, -1)]]
+    curve = [[centre[0], centre[1]], [centre[0] + size, centre[1] + size],
+             [centre[0] - size, centre[1] + 0.5 * size], [centre[0] + 0.2 * size, centre[1]]]
+    svg = tmp_path / "quad.svg"
+    svg.write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg">'
+        f'<polygon points="{" ".join(f"{x!r},{-y!r}" for x, y in world)}"/>'
+        f'<path d="M {curve[0][0]!r} {-curve[0][1]!r} C {" ".join(f"{x!r} {-y!r}" for x, y in curve[1:])}"/>'
+        "</svg>")
+    fit = browser.find_element(By.ID, "shape-fit")
+    if fit.is_selected():
+        fit.click()  # the shape where it is given (the fit is checked below)
+    browser.find_element(By.ID, "shape-file").send_keys(str(svg))
+    WebDriverWait(browser, 20).until(lambda d: d.execute_script("return window.uam.shape()"))
+    settle(browser)
+    t = config(browser)["t"]
+    view = browser.execute_script("const v = window.uam.views()[0];"
+                                  "return [v.center, v.ppu, v.width, v.height];")
+    (cx, cy), ppu, width, height = view
+    checked = 0
+    for method in config(browser)["methods"]:
+        if method not in ("sam", "uam-rest", "uam-mid", "lerp", "polar", "alexa"):
+            continue
+        line = {"id": 1, "method": method, "times": [t],
+                "poses": poses if method == "uam-mid" else [poses[0], poses[2]]}
+        answer = uam_eval(json.dumps(line) + "\n")[0]
+        if not answer["exists"]:
+            continue
+        v = answer["frames"][0]
+        # The carrier from the first pose to the frame at t, built here: x -> v0 + E E0^-1 (x - p0).
+        e0 = [[first[1][r] - first[0][r], first[2][r] - first[0][r]] for r in range(2)]
+        e = [[v[1][r] - v[0][r], v[2][r] - v[0][r]] for r in range(2)]
+        det = e0[0][0] * e0[1][1] - e0[0][1] * e0[1][0]
+        inv = [[e0[1][1] / det, -e0[0][1] / det], [-e0[1][0] / det, e0[0][0] / det]]
+
+        def carry(x):
+            d = [x[0] - first[0][0], x[1] - first[0][1]]
+            a = [inv[0][0] * d[0] + inv[0][1] * d[1], inv[1][0] * d[0] + inv[1][1] * d[1]]
+            return [v[0][r] + e[r][0] * a[0] + e[r][1] * a[1] for r in range(2)]
+
+        drawn = browser.find_elements(By.CSS_SELECTOR, f'path.shape[data-method="{method}"]')
+        assert len(drawn) == 2, method
+        for element, points in zip(drawn, [world, curve]):
+            on_screen = shape_points_on_screen(element)
+            got = [[cx + (x - width / 2) / ppu, cy - (y - height / 2) / ppu] for x, y in on_screen]
+            assert largest_difference(got, [carry(p) for p in points]) < 0.006 / ppu, method
+        checked += 1
+    assert checked >= 2
+    # A file the reader refuses: its message (file and line) in the status, and no shape drawn.
+    bad = tmp_path / "bad.svg"
+    bad.write_text('<svg xmlns="http://www.w3.org/2000/svg">\n<polygon points="0,0 1,nan 0,1"/></svg>')
+    browser.find_element(By.ID, "shape-file").send_keys(str(bad))
+    WebDriverWait(browser, 20).until(lambda d: "bad.svg" in d.find_element(By.ID, "status").text)
+    status = browser.find_element(By.ID, "status").text
+    assert "line 2, <polygon>" in status, status
+    assert browser.find_elements(By.CSS_SELECTOR, "path.shape") == []
+    # Fitted on loading: the shape's bounding box centred on the first pose's, inside it.
+    fit.click()
+    browser.find_element(By.ID, "shape-file").send_keys(str(svg))
+    WebDriverWait(browser, 20).until(lambda d: d.execute_script("return window.uam.shape()"))
+    shape = browser.execute_script("return window.uam.shape()")
+    pts = [c[i:i + 2] for path in shape["paths"] for c in path for i in range(1, len(c) - 1, 2)]
+    lo = [min(p[k] for p in pts) for k in range(2)]
+    hi = [max(p[k] for p in pts) for k in range(2)]
+    pose_lo = [min(p[k] for p in first) for k in range(2)]
+    pose_hi = [max(p[k] for p in first) for k in range(2)]
+    for k in range(2):
+        assert abs((lo[k] + hi[k]) - (pose_lo[k] + pose_hi[k])) < 1e-12
+        assert hi[k] - lo[k] <= pose_hi[k] - pose_lo[k] + 1e-12
+    assert any(abs((hi[k] - lo[k]) - (pose_hi[k] - pose_lo[k])) < 1e-12 for k in range(2))
+    browser.find_element(By.ID, "shape-clear").click()
+    # The refusal is an HTTP 400, which the browser logs as a failed load: that one only.
+    others = [e for e in severe_logs(browser) if "/api/shape?name=bad.svg" not in e["message"]]
+    assert others == []

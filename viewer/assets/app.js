@@ -5,6 +5,7 @@ import {
   METHOD_COLOURS, decode, definedOn, encode, keyTimes, motionLine, poses,
 } from "./config.js";
 import { View2D, View3D, fitView } from "./view.js";
+import { fitted, loadShape, shapeSvg } from "./shape.js";
 
 const TRAIL_SAMPLES = 121; // frames per trail over the t range
 const READOUT_SAMPLES = 9; // times at which K(t) is compared with K at the current t
@@ -23,6 +24,7 @@ const app = {
   pending: null, // the next refresh asked for while one runs: "all" or "time"
   waiters: [],
   panelViews: [],
+  shape: null, // a shape carried by the shown motions (/api/shape's answer), or null
 };
 
 const $ = (id) => document.getElementById(id);
@@ -305,6 +307,8 @@ function panelSvg(svg, kinds, index) {
           out += `<polyline class="branch-trail" data-method="${k.name}" data-branch="${i}" data-vertex="${v}" points="${pointsAttr(view, m.frames.map((f) => f[v]))}" fill="none" stroke="${colour}" stroke-width="0.5" stroke-opacity="0.5"/>`;
       });
     if (r.frame) out += simplexSvg(view, r.frame.vertices, colour, `class="frame" data-method="${k.name}"`);
+    if (r.frame && app.shape && app.shape.dimension === dim)
+      out += shapeSvg(view, app.shape, ps[0], r.frame.vertices, colour, k.name);
     if (r.state && r.frame) {
       r.state.vertices.forEach((x, v) => {
         if (app.config.velocities && sv) out += arrowSvg(view, x, r.state.velocities[v], sv, "#0a0", "velocity");
@@ -695,6 +699,22 @@ function attachKeyTimes() {
 
 // ---------- start ----------
 
+// Reads a shape file (picked or dropped) and carries it by the shown motions.
+async function useShape(file) {
+  try {
+    app.shape = await loadShape(file);
+    const first = poses({ ...app.config, dim: app.shape.dimension })[0];
+    if ($("shape-fit").checked && first) app.shape = fitted(app.shape, first);
+    const other = app.shape.dimension !== app.config.dim;
+    setStatus(`shape ${app.shape.name} (${app.shape.dimension}D)` +
+              (other ? `: shown with ${app.shape.dimension}D poses (D switches)` : ""));
+  } catch (e) {
+    app.shape = null;
+    setStatus(String(e.message || e));
+  }
+  render();
+}
+
 function buildControls() {
   const methods = $("methods");
   app.kinds.forEach((k, i) => {
@@ -726,6 +746,14 @@ function buildControls() {
   $("export-svg").onclick = press("s");
   $("export-png").onclick = press("g");
   $("help-button").onclick = press(" ");
+  $("shape-file").onchange = (e) => { if (e.target.files[0]) useShape(e.target.files[0]); };
+  $("shape-clear").onclick = () => { app.shape = null; $("shape-file").value = ""; render(); };
+  // A shape file dropped anywhere on the page.
+  document.addEventListener("dragover", (e) => e.preventDefault());
+  document.addEventListener("drop", (e) => {
+    e.preventDefault();
+    if (e.dataTransfer.files[0]) useShape(e.dataTransfer.files[0]);
+  });
   $("show-trails").onchange = press("t");
   $("show-branches").onchange = press("b");
   $("show-velocities").onchange = press("v");
@@ -768,6 +796,7 @@ window.uam = {
   results: () => app.results,
   existence: () => app.existence,
   views: () => app.panelViews,
+  shape: () => app.shape,
   arrowScales: () => app.arrowScales,
   evalLines: evalLinesText,
   svg: svgText,

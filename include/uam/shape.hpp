@@ -1,7 +1,8 @@
-// Shapes carried by motions (docs/animate.md): a shape given in world coordinates at the first
-// pose goes with the motion, a point x to F(t) F(t0)^-1 x, where F is the motion's world frame
-// and t0 its first key time. The map is affine at each t, so a Bezier curve is carried exactly
-// by carrying its control points, and a triangle mesh by carrying its vertices.
+// Shapes carried by motions (docs/animate.md; the library uam::shape, built from shape/): a
+// shape given in world coordinates at the first pose goes with the motion, a point x to F(t)
+// F(t0)^-1 x, where F is the motion's world frame and t0 its first key time. The map is affine at
+// each t, so a Bezier curve is carried exactly by carrying its control points, and a triangle mesh
+// by carrying its vertices.
 #pragma once
 
 #include <Eigen/Core>
