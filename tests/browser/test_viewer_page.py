@@ -12,6 +12,7 @@ import os
 import signal
 import subprocess
 import time
+import urllib.parse
 
 import pytest
 from selenium import webdriver
@@ -516,3 +517,109 @@ def test_a_loaded_shape_rides_every_shown_motion(browser, server, tmp_path):
     # The refusal is an HTTP 400, which the browser logs as a failed load: that one only.
     others = [e for e in severe_logs(browser) if "/api/shape?name=bad.svg" not in e["message"]]
     assert others == []
+
+
+@pytest.mark.parametrize("method,key_times", [("uam-mid", [0.0, 0.3, 1.0]),
+                                               ("uam-spline", [0.0, 0.7, 1.0])])
+def test_the_existence_overlay_is_drawn_at_any_key_times(browser, server, method, key_times):
+    open_page(browser, server)
+    state = dict(config(browser), keyTimes=key_times, overlayMethod=method, existence=True,
+                 methods=[method])
+    browser.get(server + "#" + urllib.parse.quote(json.dumps(state)))
+    browser.refresh()
+    settle(browser)
+    assert config(browser)["keyTimes"] == key_times
+    ActionChains(browser).click_and_hold(vertex(browser, 1, 2)).move_by_offset(12, 8).perform()
+    settle(browser)
+    grid = browser.execute_script("return window.uam.existence()")
+    drawn = browser.find_elements(By.CSS_SELECTOR, "#panels image.existence")
+    ActionChains(browser).release().perform()
+    settle(browser)
+    assert grid is not None and grid["method"] == method, grid
+    assert drawn
+    # The cell under the vertex agrees with `uam eval` at those key times.
+    poses = config(browser)["poses"]["2"]
+    x, y = poses[1][2]
+    g = grid["grid"]
+    col = math.floor((x - g["x"][0]) / (g["x"][1] - g["x"][0]) * g["nx"])
+    row = math.floor((y - g["y"][0]) / (g["y"][1] - g["y"][0]) * g["ny"])
+    poses[1][2] = [g["x"][0] + (col + 0.5) * (g["x"][1] - g["x"][0]) / g["nx"],
+                   g["y"][0] + (row + 0.5) * (g["y"][1] - g["y"][0]) / g["ny"]]
+    line = {"method": method, "poses": poses, "times": [0.5], "key_times": key_times}
+    answer = uam_eval(json.dumps(line) + "\n")[0]
+    assert (grid["cells"][row * g["nx"] + col] == 0) == answer["exists"]
+
+
+def test_the_3d_handles_turn_about_the_view_direction_and_scale(browser, server):
+    open_page(browser, server)
+    browser.find_element(By.TAG_NAME, "body").send_keys("d")
+    settle(browser)
+    assert config(browser)["dim"] == 3
+    right, up, forward = browser.execute_script(
+        "const v = window.uam.views()[0]; return [v.right, v.up, v.forward];")
+    dot = lambda a, b: sum(x * y for x, y in zip(a, b))
+    before = config(browser)["poses"]["3"][2]
+    c = centroid(before)
+    ActionChains(browser).drag_and_drop_by_offset(handle(browser, "rotate", 2), 25, 20).perform()
+    settle(browser)
+    turned = config(browser)["poses"]["3"][2]
+    # A rigid turn about the axis through the centroid towards the eye: the centroid, the
+    # distances and each vertex's depth along the view direction kept.
+    assert largest_difference(centroid(turned), c) < 1e-9
+    assert largest_difference(distances(turned), distances(before)) < 1e-9
+    for p, q in zip(before, turned):
+        assert abs(dot(q, forward) - dot(p, forward)) < 1e-9
+    assert largest_difference(turned, before) > 1e-3
+    # Dragged to the right and down from above the centroid: clockwise on the screen.
+    a = [p - x for p, x in zip(before[0], c)]
+    b = [p - x for p, x in zip(turned[0], c)]
+    cross = dot(a, right) * dot(b, up) - dot(a, up) * dot(b, right)
+    assert cross < 0
+    ActionChains(browser).drag_and_drop_by_offset(handle(browser, "scale", 2), 15, 0).perform()
+    settle(browser)
+    scaled = config(browser)["poses"]["3"][2]
+    assert largest_difference(centroid(scaled), centroid(turned)) < 1e-9
+    ratios = [x / y for x, y in zip(distances(scaled), distances(turned))]
+    assert max(ratios) - min(ratios) < 1e-9 and ratios[0] > 1.05
+    assert severe_logs(browser) == []
+
+
+def test_the_animation_download_plays_the_shape_along_each_trail(browser, server, tmp_path):
+    open_page(browser, server)
+    poses = config(browser)["poses"]["2"]
+    first = poses[0]
+    svg = tmp_path / "tri.svg"
+    svg.write_text('<svg xmlns="http://www.w3.org/2000/svg"><polygon points="0,0 1,0 0,-1"/></svg>')
+    browser.find_element(By.ID, "shape-file").send_keys(str(svg))
+    WebDriverWait(browser, 20).until(lambda d: d.execute_script("return window.uam.shape()"))
+    settle(browser)
+    text = browser.execute_script("return window.uam.animationSvg()")
+    page = results(browser)
+    groups = dict((method, int(i)) for i, method in
+                  re.findall(r'class="uam-carried uam-carried-(\d+)" data-method="([\w-]+)"', text))
+    assert set(groups) == {m for m in config(browser)["methods"] if page[m].get("trail")}
+    checked = 0
+    for method, i in groups.items():
+        if method not in ("sam", "uam-rest", "uam-mid"):
+            continue
+        block = re.search(r"@keyframes uam-motion-%d \{\n(.*?)\n\}" % i, text, re.S).group(1)
+        matrices = [list(map(float, m.split(","))) for m in re.findall(r"matrix\(([^)]*)\)", block)]
+        times = page[method]["trail"]["times"]
+        assert len(matrices) == len(times)
+        line = {"method": method, "times": times,
+                "poses": poses if method == "uam-mid" else [poses[0], poses[2]]}
+        frames = uam_eval(json.dumps(line) + "\n")[0]["frames"]
+        e0 = [[first[1][r] - first[0][r], first[2][r] - first[0][r]] for r in range(2)]
+        det = e0[0][0] * e0[1][1] - e0[0][1] * e0[1][0]
+        inv = [[e0[1][1] / det, -e0[0][1] / det], [-e0[1][0] / det, e0[0][0] / det]]
+        for k in (0, len(times) // 3, len(times) - 1):
+            v = frames[k]
+            e = [[v[1][r] - v[0][r], v[2][r] - v[0][r]] for r in range(2)]
+            lin = [[sum(e[r][j] * inv[j][c] for j in range(2)) for c in range(2)] for r in range(2)]
+            shift = [v[0][r] - lin[r][0] * first[0][0] - lin[r][1] * first[0][1] for r in range(2)]
+            want = [lin[0][0], lin[1][0], lin[0][1], lin[1][1], shift[0], shift[1]]
+            scale = 1 + max(abs(x) for x in want)
+            assert largest_difference(matrices[k], want) < 1e-9 * scale, (method, k)
+        checked += 1
+    assert checked >= 2
+    assert severe_logs(browser) == []

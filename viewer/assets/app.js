@@ -5,7 +5,7 @@ import {
   METHOD_COLOURS, decode, definedOn, encode, keyTimes, motionLine, poses,
 } from "./config.js";
 import { View2D, View3D, fitView } from "./view.js";
-import { fitted, loadShape, shapeSvg } from "./shape.js";
+import { animationSvg, fitted, loadShape, shapeSvg } from "./shape.js";
 
 const TRAIL_SAMPLES = 121; // frames per trail over the t range
 const READOUT_SAMPLES = 9; // times at which K(t) is compared with K at the current t
@@ -257,10 +257,9 @@ function handlesSvg(view, p, i) {
   const c = p[0].map((_, k) => p.reduce((s, q) => s + q[k], 0) / p.length);
   const [cx, cy] = view.toScreen(c);
   out += `<rect class="handle translate" data-pose="${i}" x="${cx - 5}" y="${cy - 5}" width="10" height="10" fill="#444"/>`;
-  if (dim === 2) {
-    out += `<circle class="handle rotate" data-pose="${i}" cx="${cx}" cy="${cy - 28}" r="5" fill="none" stroke="#444" stroke-width="2" pointer-events="all"/>`;
-    out += `<path class="handle scale" data-pose="${i}" d="M ${cx + 28} ${cy - 6} l 6 6 l -6 6 l -6 -6 z" fill="#444"/>`;
-  }
+  // The turn (in 3D about the view direction) and the scale, both about the centroid.
+  out += `<circle class="handle rotate" data-pose="${i}" cx="${cx}" cy="${cy - 28}" r="5" fill="none" stroke="#444" stroke-width="2" pointer-events="all"/>`;
+  out += `<path class="handle scale" data-pose="${i}" d="M ${cx + 28} ${cy - 6} l 6 6 l -6 6 l -6 -6 z" fill="#444"/>`;
   out += `<text x="${cx + 8}" y="${cy + 16}" font-size="12" fill="#333">P${i} (t = ${fmt(keyTimes(app.config)[i])})</text>`;
   p.forEach((q, j) => {
     const [x, y] = view.toScreen(q);
@@ -514,6 +513,31 @@ function svgText() {
   return new XMLSerializer().serializeToString(clone);
 }
 
+// The shape riding each shown motion along its trail, as an SVG animation (2D; the time range
+// played at the page's speed), or null with the reason in the status bar.
+function animationText() {
+  if (!app.shape || app.shape.dimension !== 2 || app.config.dim !== 2) {
+    setStatus("the animation download carries a 2D shape on 2D poses (load one: shape); " +
+              "uam animate writes 3D ones as .glb");
+    return null;
+  }
+  const motions = shown().map((k) => ({ k, r: app.results[k.name] || {} }))
+    .filter(({ r }) => r.trail)
+    .map(({ k, r }) => ({ name: k.name, colour: METHOD_COLOURS[k.name] || "#000", ...r.trail }));
+  if (motions.length === 0) {
+    setStatus("no shown motion has a trail to animate");
+    return null;
+  }
+  const [a, b] = app.config.range;
+  return animationSvg(app.panelViews[0], app.shape, poses(app.config)[0], poses(app.config),
+                      motions, (b - a) / app.config.speed);
+}
+
+function exportAnimation() {
+  const text = animationText();
+  if (text) download("uam-animation.svg", "image/svg+xml", text);
+}
+
 // The first panel as PNG (a Blob): its SVG drawn on a white canvas of the panel's size.
 function pngBlob() {
   const svg = $("panels").children[0];
@@ -578,6 +602,7 @@ const KEYS = [
   ["x", "X", "export the configuration as uam eval lines", () => download("uam-view.jsonl", "application/x-ndjson", evalLinesText())],
   ["s", "S", "export the view as SVG", () => download("uam-view.svg", "image/svg+xml", svgText())],
   ["g", "G", "export the view as PNG", () => exportPng()],
+  ["w", "W", "download the shape riding the shown motions as an SVG animation", () => exportAnimation()],
 ];
 
 function togglePlay() {
@@ -643,7 +668,18 @@ function attachPointer(svg) {
       if (d.kind === "rotate") {
         const angle = -(Math.atan2(to[1], to[0]) - Math.atan2(from[1], from[0])); // y is down on screen
         const cs = Math.cos(angle), sn = Math.sin(angle);
-        ps[d.pose] = d.origin.map((q) => [c[0] + cs * (q[0] - c[0]) - sn * (q[1] - c[1]), c[1] + sn * (q[0] - c[0]) + cs * (q[1] - c[1])]);
+        if (app.config.dim === 2) {
+          ps[d.pose] = d.origin.map((q) => [c[0] + cs * (q[0] - c[0]) - sn * (q[1] - c[1]), c[1] + sn * (q[0] - c[0]) + cs * (q[1] - c[1])]);
+        } else {
+          // Rodrigues about the axis towards the eye (right x up): counterclockwise on screen.
+          const k = view.forward;
+          ps[d.pose] = d.origin.map((q) => {
+            const v = q.map((x, i) => x - c[i]);
+            const kv = [k[1] * v[2] - k[2] * v[1], k[2] * v[0] - k[0] * v[2], k[0] * v[1] - k[1] * v[0]];
+            const along = k[0] * v[0] + k[1] * v[1] + k[2] * v[2];
+            return v.map((x, i) => c[i] + x * cs + kv[i] * sn + k[i] * along * (1 - cs));
+          });
+        }
       } else {
         const s = Math.max(0.05, Math.hypot(...to) / Math.max(1, Math.hypot(...from)));
         ps[d.pose] = d.origin.map((q) => q.map((x, k) => c[k] + s * (x - c[k])));
@@ -745,6 +781,7 @@ function buildControls() {
   $("export-lines").onclick = press("x");
   $("export-svg").onclick = press("s");
   $("export-png").onclick = press("g");
+  $("export-animation").onclick = press("w");
   $("help-button").onclick = press(" ");
   $("shape-file").onchange = (e) => { if (e.target.files[0]) useShape(e.target.files[0]); };
   $("shape-clear").onclick = () => { app.shape = null; $("shape-file").value = ""; render(); };
@@ -800,6 +837,7 @@ window.uam = {
   arrowScales: () => app.arrowScales,
   evalLines: evalLinesText,
   svg: svgText,
+  animationSvg: animationText,
   // The PNG export's bytes, base64 (for tests: the file the G key downloads).
   png: () => pngBlob().then((blob) => new Promise((resolve) => {
     const reader = new FileReader();

@@ -85,6 +85,33 @@ export function fitted(shape, pose) {
   };
 }
 
+// An SVG document that plays the shape carried by each motion along its trail (2D): a CSS
+// animation of matrix(...) keyframes per motion, each the carrier F(t) F(t0)^-1 of a trail
+// frame, in world coordinates under the view's world-to-screen map, as `uam animate` writes
+// one motion (docs/animate.md, "SVG animation"). `motions`: [{name, colour, times, frames}].
+export function animationSvg(view, shape, firstPose, ps, motions, seconds) {
+  const n = (x) => Number(x.toPrecision(12));
+  const toScreen = `matrix(${n(view.ppu)} 0 0 ${n(-view.ppu)} ${n(view.width / 2 - view.center[0] * view.ppu)} ${n(view.height / 2 + view.center[1] * view.ppu)})`;
+  const d = shape.paths.map((path) => path.map(([op, ...xs]) => [op, ...xs.map(n)].join(" ")).join(" "));
+  let style = "", body = "";
+  motions.forEach((m, i) => {
+    const keyframes = m.frames.map((vertices, k) => {
+      const carry = carrier(firstPose, vertices);
+      const o = carry([0, 0]), ex = carry([1, 0]), ey = carry([0, 1]);
+      const c = [ex[0] - o[0], ex[1] - o[1], ey[0] - o[0], ey[1] - o[1], o[0], o[1]].map(n);
+      return `  ${(100 * k / (m.frames.length - 1)).toFixed(6)}% { transform: matrix(${c.join(", ")}); }`;
+    });
+    style += `@keyframes uam-motion-${i} {\n${keyframes.join("\n")}\n}\n` +
+      `.uam-carried-${i} { animation: uam-motion-${i} ${n(seconds)}s linear infinite; transform-box: view-box; transform-origin: 0 0; }\n`;
+    body += `<g class="uam-carried uam-carried-${i}" data-method="${m.name}" fill="${m.colour}" fill-opacity="0.3" fill-rule="evenodd" stroke="${m.colour}" stroke-width="1.5">` +
+      d.map((x) => `<path vector-effect="non-scaling-stroke" d="${x}"/>`).join("") + "</g>\n";
+  });
+  const poses = ps.map((p) => `<polygon vector-effect="non-scaling-stroke" points="${p.map((q) => q.map(n).join(",")).join(" ")}" fill="none" stroke="#000" stroke-dasharray="4 3" stroke-width="1"/>`).join("");
+  return `<?xml version="1.0" encoding="UTF-8"?>\n<svg xmlns="http://www.w3.org/2000/svg" width="${view.width}" height="${view.height}" viewBox="0 0 ${view.width} ${view.height}">\n` +
+    `<title>uam view: ${motions.map((m) => m.name).join(", ")}, t = ${motions[0].times[0]} to ${motions[0].times[motions[0].times.length - 1]}</title>\n` +
+    `<style>\n${style}</style>\n<rect width="100%" height="100%" fill="white"/>\n<g transform="${toScreen}">\n${poses}\n${body}</g>\n</svg>\n`;
+}
+
 // Reads a shape file through the server: the shape, or an Error with the reader's message.
 export async function loadShape(file) {
   const text = await file.text();
