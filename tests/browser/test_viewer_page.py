@@ -256,6 +256,20 @@ def test_a_motion_that_does_not_exist_says_why_where_it_would_be_drawn(browser, 
     assert severe_logs(browser) == []
 
 
+def cell_under_vertex_agrees(browser, grid, line):
+    """Whether the existence cell under the dragged vertex (pose 1, vertex 2) says what `uam eval`
+    says of `line` (its method and key times) on the poses with that vertex at the cell's centre."""
+    poses = config(browser)["poses"]["2"]
+    x, y = poses[1][2]
+    g = grid["grid"]
+    col = math.floor((x - g["x"][0]) / (g["x"][1] - g["x"][0]) * g["nx"])
+    row = math.floor((y - g["y"][0]) / (g["y"][1] - g["y"][0]) * g["ny"])
+    poses[1][2] = [g["x"][0] + (col + 0.5) * (g["x"][1] - g["x"][0]) / g["nx"],
+                   g["y"][0] + (row + 0.5) * (g["y"][1] - g["y"][0]) / g["ny"]]
+    answer = uam_eval(json.dumps(dict(line, poses=poses, times=[0.5])) + "\n")[0]
+    return (grid["cells"][row * g["nx"] + col] == 0) == answer["exists"]
+
+
 def test_dragging_a_vertex_maps_where_it_can_go(browser, server):
     open_page(browser, server)
     actions = ActionChains(browser)
@@ -269,15 +283,7 @@ def test_dragging_a_vertex_maps_where_it_can_go(browser, server):
     assert browser.find_elements(By.CSS_SELECTOR, "#panels image.existence")
     # The cell under the vertex says what `uam eval` says of the poses with the vertex at the
     # cell's centre.
-    poses = config(browser)["poses"]["2"]
-    x, y = poses[1][2]
-    g = grid["grid"]
-    col = math.floor((x - g["x"][0]) / (g["x"][1] - g["x"][0]) * g["nx"])
-    row = math.floor((y - g["y"][0]) / (g["y"][1] - g["y"][0]) * g["ny"])
-    poses[1][2] = [g["x"][0] + (col + 0.5) * (g["x"][1] - g["x"][0]) / g["nx"],
-                   g["y"][0] + (row + 0.5) * (g["y"][1] - g["y"][0]) / g["ny"]]
-    answer = uam_eval(json.dumps({"method": "uam-mid", "poses": poses, "times": [0.5]}) + "\n")[0]
-    assert (grid["cells"][row * g["nx"] + col] == 0) == answer["exists"]
+    assert cell_under_vertex_agrees(browser, grid, {"method": "uam-mid"})
 
 
 def test_three_d_drags_a_vertex_in_the_view_plane(browser, server):
@@ -538,16 +544,7 @@ def test_the_existence_overlay_is_drawn_at_any_key_times(browser, server, method
     assert grid is not None and grid["method"] == method, grid
     assert drawn
     # The cell under the vertex agrees with `uam eval` at those key times.
-    poses = config(browser)["poses"]["2"]
-    x, y = poses[1][2]
-    g = grid["grid"]
-    col = math.floor((x - g["x"][0]) / (g["x"][1] - g["x"][0]) * g["nx"])
-    row = math.floor((y - g["y"][0]) / (g["y"][1] - g["y"][0]) * g["ny"])
-    poses[1][2] = [g["x"][0] + (col + 0.5) * (g["x"][1] - g["x"][0]) / g["nx"],
-                   g["y"][0] + (row + 0.5) * (g["y"][1] - g["y"][0]) / g["ny"]]
-    line = {"method": method, "poses": poses, "times": [0.5], "key_times": key_times}
-    answer = uam_eval(json.dumps(line) + "\n")[0]
-    assert (grid["cells"][row * g["nx"] + col] == 0) == answer["exists"]
+    assert cell_under_vertex_agrees(browser, grid, {"method": method, "key_times": key_times})
 
 
 def test_the_3d_handles_turn_about_the_view_direction_and_scale(browser, server):
