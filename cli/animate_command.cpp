@@ -138,13 +138,13 @@ int run_animate(const AnimateOptions& o) {
 Command add_animate_command(CLI::App& app) {
   auto* animate = app.add_subcommand(
       "animate",
-      "Carry a shape (SVG paths in 2D, an OBJ mesh in 3D, given at the first pose) by the "
+      "Carry a shape (SVG paths in 2D, an OBJ or PLY mesh in 3D, given at the first pose) by the "
       "motion of one `uam eval` line, and write the animation the output's extension names: "
       ".svg (plays in a browser), .gif or .mp4 (ffmpeg), .png (one frame), or .glb (glTF 2.0).");
   auto o = std::make_shared<AnimateOptions>();
   animate->add_option("--case", o->case_file,
                       "a file whose first line is a `uam eval` line ('-': stdin)");
-  animate->add_option("--shape", o->shape_file, "the shape: .svg (2D) or .obj (3D)");
+  animate->add_option("--shape", o->shape_file, "the shape: .svg (2D), .obj or .ply (3D)");
   animate->add_option("-o,--out", o->out, "the animation: .svg, .gif, .mp4, .png or .glb");
   animate->add_option("--builtin", o->builtin,
                       "instead, write the built-in animations of `uam experiments` (the letter S "

@@ -22,7 +22,7 @@ packages=(
   libcpp-httplib-dev  # `uam view`'s HTTP server (viewer/)
   doxygen             # the API reference of the public headers (docs/api)
   chromium chromium-driver python3-selenium  # the viewer's page tests (tests/browser)
-  libpugixml-dev libtinyobjloader-dev  # shapes: SVG documents, OBJ meshes (shape/)
+  libpugixml-dev libtinyobjloader-dev libassimp-dev  # shapes: SVG, OBJ and PLY (shape/)
   libtinygltf-dev     # `uam animate`'s .glb (animate/)
   ffmpeg              # `uam animate`'s .gif and .mp4, and ffprobe for their tests
   nodejs              # npm: the glTF validator and three.js of tests/animate

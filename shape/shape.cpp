@@ -32,6 +32,7 @@ Result<Shape> read_shape(const std::string& file) {
   std::string extension = std::filesystem::path(file).extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (extension == ".obj") return read_obj(file);
+  if (extension == ".ply") return read_ply(file);
   if (extension == ".svg") {
     std::ifstream in(file, std::ios::binary);
     std::ostringstream text;
@@ -39,7 +40,7 @@ Result<Shape> read_shape(const std::string& file) {
     if (!in) return fail("cannot be read");
     return read_svg(text.str(), file);
   }
-  return fail("unknown shape format '" + extension + "' (.svg for 2D, .obj for 3D)");
+  return fail("unknown shape format '" + extension + "' (.svg for 2D, .obj or .ply for 3D)");
 }
 
 Eigen::MatrixXd shape_points(const Shape& shape) {

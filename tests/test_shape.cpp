@@ -10,10 +10,10 @@
 #include <fstream>
 #include <random>
 #include <uam/engine.hpp>
+#include <uam/shape.hpp>
 
 #include "animate/affine_trs.hpp"
 #include "animate/animation.hpp"
-#include <uam/shape.hpp>
 #include "testing/sampling.hpp"
 #include "testing/seed.hpp"
 
@@ -183,6 +183,74 @@ TEST(ObjShape, RefusesWhatTinyobjloaderWouldSilentlyChange) {
     ASSERT_FALSE(s) << text;
     EXPECT_NE(s.failure().message.find(f.path()), std::string::npos) << s.failure().message;
     EXPECT_NE(s.failure().message.find(words), std::string::npos) << s.failure().message;
+  }
+}
+
+TEST(PlyShape, AsciiAndBinaryReadTheSameMeshAsTheObj) {
+  const std::string header =
+      "element vertex 5\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 2\nproperty list uchar int vertex_indices\nend_header\n";
+  const float vertices[5][3] = {
+      {0, 0, 0}, {1, 0, 0}, {1, 1, 0.5f}, {0, 1, 0}, {0.25f, 0.125f, -1e-3f}};
+  std::string ascii = "ply\nformat ascii 1.0\n" + header;
+  std::string binary = "ply\nformat binary_little_endian 1.0\n" + header;
+  for (const auto& v : vertices) {
+    char line[96];
+    std::snprintf(line, sizeof line, "%.9g %.9g %.9g\n", v[0], v[1], v[2]);
+    ascii += line;
+    binary.append(reinterpret_cast<const char*>(v), sizeof v);
+  }
+  ascii += "4 0 1 2 3\n3 4 3 2\n";
+  const auto face = [&](std::initializer_list<std::int32_t> corners) {
+    binary += static_cast<char>(corners.size());
+    for (std::int32_t c : corners) binary.append(reinterpret_cast<const char*>(&c), sizeof c);
+  };
+  face({0, 1, 2, 3});
+  face({4, 3, 2});
+  for (const std::string& text : {ascii, binary}) {
+    const auto s = shape::read_ply_text(text, "mesh.ply");
+    ASSERT_TRUE(s) << s.failure().message;
+    EXPECT_EQ(s->dimension, 3);
+    ASSERT_EQ(s->mesh.vertices.size(), 5u);
+    ASSERT_EQ(s->mesh.triangles.size(), 3u);  // the quad in two, and the triangle
+    // Every triangle's corners are the file's vertices (as floats), in the file's faces.
+    std::vector<std::array<int, 3>> corners;
+    for (const auto& t : s->mesh.triangles) {
+      std::array<int, 3> c{};
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d& p = s->mesh.vertices[t[static_cast<std::size_t>(k)]];
+        c[static_cast<std::size_t>(k)] = -1;
+        for (int i = 0; i < 5; ++i)
+          if (p == Eigen::Vector3d(vertices[i][0], vertices[i][1], vertices[i][2]))
+            c[static_cast<std::size_t>(k)] = i;
+        EXPECT_GE(c[static_cast<std::size_t>(k)], 0);
+      }
+      std::sort(c.begin(), c.end());
+      corners.push_back(c);
+    }
+    std::sort(corners.begin(), corners.end());
+    EXPECT_EQ(corners, (std::vector<std::array<int, 3>>{{0, 1, 2}, {0, 2, 3}, {2, 3, 4}}));
+  }
+}
+
+TEST(PlyShape, RefusesDoublesAMeshPastTheLimitAndWhatIsNotPly) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nend_header\n",
+       "line 4: the vertex coordinate x is stored as double"},
+      {"ply\nformat ascii 1.0\nelement vertex 1000000\nproperty float x\nend_header\n",
+       "line 3: more than 500000 vertices"},
+      {"solid\n", "line 1: not a PLY file"},
+      {"ply\nformat ascii 1.0\nelement vertex 3\n", "the header has no end_header"},
+      {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+       "0 0 0\n1 0 0\n",
+       "the header declares 1 faces and 0 triangles were read"},
+  };
+  for (const auto& [text, words] : cases) {
+    const auto s = shape::read_ply_text(text, "bad.ply");
+    ASSERT_FALSE(s) << text;
+    EXPECT_NE(s.failure().message.find("bad.ply: " + words), std::string::npos)
+        << s.failure().message << " / " << words;
   }
 }
 

@@ -635,7 +635,7 @@ TEST(ViewerServer, ShapesAreReadAsUamAnimateReadsThem) {
            {"bad.svg", "<svg xmlns='http://www.w3.org/2000/svg'>\n<path d='M 0 nan'/></svg>",
             "bad.svg: line 2, <path>"},
            {"bad.obj", "v 0 0 0\nv 1 x 0\n", "bad.obj: line 2"},
-           {"shape.ply", "ply\n", "unknown shape format"}}) {
+           {"shape.stl", "solid\n", "unknown shape format"}}) {
     const auto refused = client.Post("/api/shape?name=" + name, text, "text/plain");
     ASSERT_TRUE(refused);
     EXPECT_EQ(refused->status, 400);

@@ -9,7 +9,7 @@
 //                   motion exists with that vertex moved to each cell's centre
 //   /api/measures   the measures of `uam compare` (analysis/measures.hpp) of the line's motion
 //   /api/methods    the methods and how many poses each takes
-//   /api/shape      a shape file's text (?name=FILE.svg or .obj: the format) -> its paths or
+//   /api/shape      a shape file's bytes (?name=FILE.svg, .obj or .ply: the format) -> its paths or
 //                   mesh in world coordinates, read by <uam/shape.hpp> as `uam animate` reads it
 #pragma once
 

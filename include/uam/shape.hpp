@@ -50,14 +50,19 @@ struct Shape {
 inline constexpr std::size_t kMaxShapeElements = 500'000;
 
 /// The shape in `file`, by its extension: .svg (2D, the subset of docs/animate.md), .obj (3D,
-/// tinyobjloader). invalid-input names the file and the line or element: a missing, empty or
-/// malformed file, a number that is not finite, an element past kMaxShapeElements.
+/// tinyobjloader), .ply (3D, assimp). invalid-input names the file and the line or element: a
+/// missing, empty or malformed file, a number that is not finite, an element past
+/// kMaxShapeElements.
 Result<Shape> read_shape(const std::string& file);
 /// An SVG document's paths; `name` is the file named in errors.
 Result<Shape> read_svg(std::string_view text, const std::string& name);
 Result<Shape> read_obj(const std::string& file);
 /// An OBJ text's mesh; `name` is the file named in errors.
 Result<Shape> read_obj_text(const std::string& text, const std::string& name);
+/// A PLY mesh (ASCII or binary; assimp). Coordinates stored as double are refused: the reader
+/// keeps float32.
+Result<Shape> read_ply(const std::string& file);
+Result<Shape> read_ply_text(const std::string& text, const std::string& name);
 
 /// The points of the shape, column by column (2 or 3 rows): path points in order, or vertices.
 Eigen::MatrixXd shape_points(const Shape& shape);

@@ -339,7 +339,12 @@ BAD_SHAPES = {
     "text.obj": ("v 0 0 0\nv 1 x 0\nv 0 1 0\nf 1 2 3\n", "line 2"),
     "index.obj": ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "vertex"),
     "faceless.obj": ("v 0 0 0\nv 1 0 0\nv 0 1 0\n", "no faces"),
-    "shape.ply": ("ply\n", "unknown shape format"),
+    "shape.stl": ("solid x\n", "unknown shape format"),
+    "double.ply": ("ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\n"
+                   "property double y\nproperty double z\nelement face 1\n"
+                   "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
+                   "3 0 1 2\n", "line 4: the vertex coordinate x is stored as double"),
+    "notply.ply": ("v 0 0 0\n", "line 1: not a PLY file"),
 }
 
 
@@ -349,7 +354,7 @@ def test_a_bad_shape_exits_2_naming_the_file_and_where(tmp_path, name):
     shape = tmp_path / name
     if text is not None:
         shape.write_text(text)
-    dim = 3 if name.endswith(".obj") else 2
+    dim = 3 if name.endswith((".obj", ".ply", ".stl")) else 2
     line = motion_line("sam", dim, 5)
     run = animate(tmp_path, line, shape, tmp_path / "out.glb")
     assert run.returncode == 2, run.stdout + run.stderr

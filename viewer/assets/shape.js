@@ -114,11 +114,11 @@ export function animationSvg(view, shape, firstPose, ps, motions, seconds) {
 
 // Reads a shape file through the server: the shape, or an Error with the reader's message.
 export async function loadShape(file) {
-  const text = await file.text();
+  const bytes = await file.arrayBuffer(); // as they are: a binary PLY is not text
   const response = await fetch(`/api/shape?name=${encodeURIComponent(file.name)}`, {
     method: "POST",
-    headers: { "Content-Type": "text/plain" },
-    body: text,
+    headers: { "Content-Type": "application/octet-stream" },
+    body: bytes,
   });
   const answer = JSON.parse(await response.text());
   if (response.status !== 200) throw new Error(answer.message);
