@@ -21,13 +21,17 @@ std::vector<Eigen::MatrixXd> dynamic_poses(const std::vector<Vertices<D>>& poses
 }
 
 template <int D>
+const std::vector<NamedConfiguration<D>>& configurations() {
+  if constexpr (D == 2)
+    return named_configurations_2d();
+  else
+    return named_configurations_3d();
+}
+
+// The named configuration (of the built-in list, which lives as long as the program).
+template <int D>
 const NamedConfiguration<D>& configuration(const std::string& name) {
-  const auto& all = [] {
-    if constexpr (D == 2)
-      return named_configurations_2d();
-    else
-      return named_configurations_3d();
-  }();
+  const auto& all = configurations<D>();
   for (const auto& c : all)
     if (c.name == name) return c;
   return all.front();

@@ -9,7 +9,7 @@ import { animationSvg, fitted, loadShape, shapeSvg } from "./shape.js";
 
 const TRAIL_SAMPLES = 121; // frames per trail over the t range
 const READOUT_SAMPLES = 9; // times at which K(t) is compared with K at the current t
-const EXISTENCE_CELLS = [64, 48]; // existence grid over the view window
+const EXISTENCE_CELLS = [64, 48]; // existence grid over the view window (config.existenceCells)
 const svgNS = "http://www.w3.org/2000/svg";
 
 const app = {
@@ -154,7 +154,7 @@ async function fetchExistence() {
   const request = {
     ...made.line,
     drag: { pose: index, vertex: drag.vertex },
-    grid: view.grid(EXISTENCE_CELLS[0], EXISTENCE_CELLS[1]),
+    grid: view.grid(...(app.config.existenceCells || EXISTENCE_CELLS)),
   };
   if (app.config.dim === 3) request.plane = view.plane(all[drag.pose][drag.vertex]);
   const answer = await api.existence(request);
