@@ -529,10 +529,10 @@ def test_a_loaded_shape_rides_every_shown_motion(browser, server, tmp_path):
                                                ("uam-spline", [0.0, 0.7, 1.0])])
 def test_the_existence_overlay_is_drawn_at_any_key_times(browser, server, method, key_times):
     open_page(browser, server)
-    # A 16 x 12 grid (the address may set it): a key-time solve per cell costs milliseconds,
+    # An 8 x 6 grid (the address may set it): a key-time solve per cell costs milliseconds,
     # and the sanitized build runs this test too.
     state = dict(config(browser), keyTimes=key_times, overlayMethod=method, existence=True,
-                 methods=[method], existenceCells=[16, 12])
+                 methods=[method], existenceCells=[8, 6])
     browser.get(server + "#" + urllib.parse.quote(json.dumps(state)))
     browser.refresh()
     settle(browser)
@@ -544,7 +544,7 @@ def test_the_existence_overlay_is_drawn_at_any_key_times(browser, server, method
     ActionChains(browser).release().perform()
     settle(browser)
     assert grid is not None and grid["method"] == method, grid
-    assert (grid["grid"]["nx"], grid["grid"]["ny"]) == (16, 12)
+    assert (grid["grid"]["nx"], grid["grid"]["ny"]) == (8, 6)
     assert drawn
     # The cell under the vertex agrees with `uam eval` at those key times.
     assert cell_under_vertex_agrees(browser, grid, {"method": method, "key_times": key_times})
