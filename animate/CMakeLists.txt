@@ -5,4 +5,4 @@ uam_require(TinyGLTF_FOUND libtinygltf-dev)
 
 add_library(uam_animate affine_trs.cpp animation.cpp gltf_animation.cpp svg_animation.cpp video.cpp)
 target_include_directories(uam_animate PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(uam_animate PUBLIC uam_shape PRIVATE uam_plotting TinyGLTF::TinyGLTF uam_warnings)
+target_link_libraries(uam_animate PUBLIC uam_shape PRIVATE uam_plotting uam_io TinyGLTF::TinyGLTF uam_warnings)

@@ -5,9 +5,8 @@
 #include <Eigen/Core>
 #include <string>
 #include <uam/engine.hpp>
-#include <vector>
-
 #include <uam/shape.hpp>
+#include <vector>
 
 namespace uam::animate {
 

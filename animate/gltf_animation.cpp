@@ -3,9 +3,10 @@
 #include <tiny_gltf.h>
 
 #include <cstring>
-#include <filesystem>
+#include <sstream>
 
 #include "animate/affine_trs.hpp"
+#include "io/output.hpp"
 
 namespace uam::animate {
 namespace {
@@ -253,16 +254,13 @@ bool write_gltf_animation(const SampledAnimation& a, const std::string& file, st
   model.animations.push_back(animation);
   bin.finish();
 
-  const std::string temporary = file + ".tmp";
+  std::ostringstream bytes;
   tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToFile(&model, temporary, true, true, false, true)) {
-    *error = "cannot write " + file;
+  if (!writer.WriteGltfSceneToStream(&model, bytes, false, true)) {
+    *error = "cannot encode " + file;
     return false;
   }
-  std::error_code ec;
-  std::filesystem::rename(temporary, file, ec);
-  if (ec) *error = "cannot write " + file + ": " + ec.message();
-  return !ec;
+  return write_file_atomically(file, bytes.str(), error);
 }
 
 }  // namespace uam::animate

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/output.hpp"
+
 namespace uam::animate {
 namespace {
 
@@ -136,19 +138,7 @@ bool write_svg_animations(const std::vector<SampledAnimation>& panels,
       *error = "an SVG animation carries a 2D shape; a 3D one goes to .glb";
       return false;
     }
-  const std::string temporary = file + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << svg_animation_text(panels, labels);
-    if (!out) {
-      *error = "cannot write " + file;
-      return false;
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, file, ec);
-  if (ec) *error = "cannot write " + file + ": " + ec.message();
-  return !ec;
+  return write_file_atomically(file, svg_animation_text(panels, labels), error);
 }
 
 bool write_svg_animation(const SampledAnimation& a, const std::string& file, std::string* error) {

@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <uam/eval.hpp>
+#include <uam/shape.hpp>
 
 #include "animate/animation.hpp"
 #include "animate/gltf_animation.hpp"
@@ -15,7 +16,6 @@
 #include "cli/command.hpp"
 #include "experiments/animation_set.hpp"
 #include "io/output.hpp"
-#include <uam/shape.hpp>
 
 namespace uam::cli {
 namespace {

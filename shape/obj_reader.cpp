@@ -9,7 +9,6 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
-
 #include <uam/shape.hpp>
 
 namespace uam::shape {

@@ -1,9 +1,8 @@
-#include <uam/shape.hpp>
-
 #include <Eigen/LU>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <uam/shape.hpp>
 
 namespace uam::shape {
 

@@ -10,7 +10,6 @@
 #include <optional>
 #include <pugixml.hpp>
 #include <string>
-
 #include <uam/shape.hpp>
 
 namespace uam::shape {
