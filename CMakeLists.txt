@@ -91,7 +91,9 @@ endif()
 # package (find_package(uam CONFIG) -> target uam::uam, the engine, which carries the libraries
 # it is made of and its Eigen dependency; uam::eval adds the `uam eval` contract).
 include(CMakePackageConfigHelpers)
-install(DIRECTORY include/uam TYPE INCLUDE)
+# <uam/animate.hpp> stays out until its library can be: its writers need the project's cairo
+# canvas and tinygltf, which the package does not carry (docs/animate.md, "The library").
+install(DIRECTORY include/uam TYPE INCLUDE PATTERN animate.hpp EXCLUDE)
 install(FILES ${PROJECT_BINARY_DIR}/generated/uam/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/uam)
 install(TARGETS uam_engine uam_eval uam_shape uam_solver uam_comparison uam_matfun uam_analysis

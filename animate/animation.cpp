@@ -5,7 +5,14 @@
 namespace uam::animate {
 
 Result<SampledAnimation> sample_animation(const SolvedMotion& motion, const shape::Shape& shape,
-                                          int frames, double fps) {
+                                          int frames, double fps,
+                                          std::optional<std::array<double, 2>> range) {
+  if (frames < kMinFrames || frames > kMaxFrames)
+    return Failure{Reason::kInvalidInput, "frames must be " + std::to_string(kMinFrames) + " to " +
+                                              std::to_string(kMaxFrames) + ", not " +
+                                              std::to_string(frames)};
+  if (!(fps > 0.0) || !std::isfinite(fps))
+    return Failure{Reason::kInvalidInput, "fps must be a positive number"};
   if (shape.dimension != motion.dimension())
     return Failure{Reason::kInvalidInput, "the shape is " + std::to_string(shape.dimension) +
                                               "D and the poses " +
@@ -17,7 +24,12 @@ Result<SampledAnimation> sample_animation(const SolvedMotion& motion, const shap
   a.poses = motion.problem().poses;
   a.fps = fps;
   const std::vector<double>& keys = motion.problem().key_times;
-  const double first = keys.empty() ? 0.0 : keys.front(), last = keys.empty() ? 1.0 : keys.back();
+  if (!range) range = {keys.empty() ? 0.0 : keys.front(), keys.empty() ? 1.0 : keys.back()};
+  const auto [first, last] = *range;
+  if (!std::isfinite(first) || !std::isfinite(last) || !(first < last))
+    return Failure{Reason::kInvalidInput, "the time range must be finite and increasing, not " +
+                                              std::to_string(first) + " to " +
+                                              std::to_string(last)};
   for (int k = 0; k < frames; ++k) {
     const double t = first + (last - first) * k / (frames - 1);
     Eigen::MatrixXd c = shape::carrier(motion, t);

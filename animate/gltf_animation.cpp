@@ -7,6 +7,7 @@
 
 #include "animate/affine_trs.hpp"
 #include "io/output.hpp"
+#include "plotting/canvas.hpp"
 
 namespace uam::animate {
 namespace {
@@ -148,15 +149,37 @@ int add_mesh(tinygltf::Model& model, BinaryBuilder& bin, const std::vector<float
   return static_cast<int>(model.meshes.size() - 1);
 }
 
+// A mesh with `shape_mesh`'s primitive (its accessors) under another material.
+int add_mesh_sharing(tinygltf::Model& model, int shape_mesh, int material,
+                     const std::string& name) {
+  tinygltf::Mesh mesh = model.meshes[static_cast<std::size_t>(shape_mesh)];
+  mesh.name = name;
+  mesh.primitives.front().material = material;
+  model.meshes.push_back(mesh);
+  return static_cast<int>(model.meshes.size() - 1);
+}
+
+// The base colour of motion m (RGBA), the plots' colour of series m.
+std::vector<double> colour_of(int m) {
+  const Colour c = colours::series(m);
+  return {c.r, c.g, c.b, 1.0};
+}
+
 }  // namespace
 
-bool write_gltf_animation(const SampledAnimation& a, const std::string& file, std::string* error) {
+bool write_gltf_animation(const std::vector<SampledAnimation>& motions, const std::string& file,
+                          std::string* error) {
+  if (motions.empty()) {
+    *error = "no motion to animate";
+    return false;
+  }
+  const SampledAnimation& a = motions.front();
   tinygltf::Model model;
   model.asset.version = "2.0";
   model.asset.generator = "uam animate";
   BinaryBuilder bin(model);
 
-  // The shape, as given at the first pose.
+  // The shape, as given at the first pose: one set of accessors, a mesh per motion (its colour).
   std::vector<float> positions;
   std::vector<std::uint32_t> indices;
   int mode = TINYGLTF_MODE_TRIANGLES;
@@ -167,8 +190,8 @@ bool write_gltf_animation(const SampledAnimation& a, const std::string& file, st
     for (const auto& path : a.shape.paths) add_path_lines(path, positions, indices);
     mode = TINYGLTF_MODE_LINE;
   }
-  const int shape_mesh = add_mesh(model, bin, positions, indices, mode,
-                                  add_material(model, {0.12, 0.47, 0.71, 1.0}), "shape");
+  const int shape_mesh =
+      add_mesh(model, bin, positions, indices, mode, add_material(model, colour_of(0)), "shape");
 
   // The poses, still: each one's edges.
   std::vector<float> pose_positions;
@@ -189,51 +212,15 @@ bool write_gltf_animation(const SampledAnimation& a, const std::string& file, st
   const int pose_mesh = add_mesh(model, bin, pose_positions, pose_indices, TINYGLTF_MODE_LINE,
                                  add_material(model, {0.55, 0.55, 0.55, 1.0}), "poses");
 
-  // Nodes: motion (outer: T, U, S) > shape (inner: V^T, the mesh); poses.
-  tinygltf::Node inner, outer, poses;
-  inner.name = "shape";
-  inner.mesh = shape_mesh;
-  outer.name = "motion";
-  outer.children = {1};
-  poses.name = "poses";
-  poses.mesh = pose_mesh;
-  std::vector<Eigen::Matrix4d> maps;
-  for (const Eigen::MatrixXd& c : a.carriers) {
-    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-    m.topLeftCorner(a.dimension, a.dimension) = c.topLeftCorner(a.dimension, a.dimension);
-    m.topRightCorner(a.dimension, 1) = c.topRightCorner(a.dimension, 1);
-    maps.push_back(m);
-  }
-  const std::vector<NestedTrs> trs = nested_trs_sequence(maps);
-  const auto vec = [](const Eigen::Vector3d& v) {
-    return std::vector<double>{v.x(), v.y(), v.z()};
-  };
-  const auto quat = [](const Eigen::Quaterniond& q) {
-    return std::vector<double>{q.x(), q.y(), q.z(), q.w()};
-  };
-  outer.translation = vec(trs.front().translation);
-  outer.rotation = quat(trs.front().outer_rotation);
-  outer.scale = vec(trs.front().scale);
-  inner.rotation = quat(trs.front().inner_rotation);
-  model.nodes = {outer, inner, poses};
-  tinygltf::Scene scene;
-  scene.name = "uam " + a.method;
-  scene.nodes = {0, 2};
-  model.scenes.push_back(scene);
-  model.defaultScene = 0;
-
-  // The animation: frame k at k / fps seconds, linear between frames.
-  std::vector<float> times, translations, outer_rotations, scales, inner_rotations;
-  for (std::size_t k = 0; k < trs.size(); ++k) {
+  // The animation: frame k at k / fps seconds, linear between frames, every motion's channels in
+  // the one animation so that they play together.
+  std::vector<float> times;
+  for (std::size_t k = 0; k < a.carriers.size(); ++k)
     times.push_back(static_cast<float>(static_cast<double>(k) / a.fps));
-    push(translations, trs[k].translation);
-    push(scales, trs[k].scale);
-    for (double x : quat(trs[k].outer_rotation)) outer_rotations.push_back(static_cast<float>(x));
-    for (double x : quat(trs[k].inner_rotation)) inner_rotations.push_back(static_cast<float>(x));
-  }
   const int input = bin.add_floats(times, TINYGLTF_TYPE_SCALAR, 1, 0, true);
   tinygltf::Animation animation;
   animation.name = a.method;
+  for (std::size_t m = 1; m < motions.size(); ++m) animation.name += " " + motions[m].method;
   const auto channel = [&](const std::vector<float>& values, int type, int components, int node,
                            const char* path) {
     tinygltf::AnimationSampler sampler;
@@ -247,10 +234,67 @@ bool write_gltf_animation(const SampledAnimation& a, const std::string& file, st
     ch.target_path = path;
     animation.channels.push_back(ch);
   };
-  channel(translations, TINYGLTF_TYPE_VEC3, 3, 0, "translation");
-  channel(outer_rotations, TINYGLTF_TYPE_VEC4, 4, 0, "rotation");
-  channel(scales, TINYGLTF_TYPE_VEC3, 3, 0, "scale");
-  channel(inner_rotations, TINYGLTF_TYPE_VEC4, 4, 1, "rotation");
+  const auto vec = [](const Eigen::Vector3d& v) {
+    return std::vector<double>{v.x(), v.y(), v.z()};
+  };
+  const auto quat = [](const Eigen::Quaterniond& q) {
+    return std::vector<double>{q.x(), q.y(), q.z(), q.w()};
+  };
+
+  // Nodes, per motion: motion (outer: T, U, S) > shape (inner: V^T, the mesh); then the poses.
+  tinygltf::Scene scene;
+  scene.name = "uam " + animation.name;
+  for (std::size_t m = 0; m < motions.size(); ++m) {
+    const SampledAnimation& motion = motions[m];
+    if (motion.carriers.size() != a.carriers.size() || motion.dimension != a.dimension) {
+      *error = "the motions of one animation need the same frames and dimension";
+      return false;
+    }
+    const std::string suffix = motions.size() == 1 ? "" : " " + motion.method;
+    const int outer_index = static_cast<int>(model.nodes.size());
+    tinygltf::Node inner, outer;
+    inner.name = "shape" + suffix;
+    inner.mesh =
+        m == 0 ? shape_mesh
+               : add_mesh_sharing(model, shape_mesh,
+                                  add_material(model, colour_of(static_cast<int>(m))), inner.name);
+    outer.name = "motion" + suffix;
+    outer.children = {outer_index + 1};
+    std::vector<Eigen::Matrix4d> maps;
+    for (const Eigen::MatrixXd& c : motion.carriers) {
+      Eigen::Matrix4d map = Eigen::Matrix4d::Identity();
+      map.topLeftCorner(a.dimension, a.dimension) = c.topLeftCorner(a.dimension, a.dimension);
+      map.topRightCorner(a.dimension, 1) = c.topRightCorner(a.dimension, 1);
+      maps.push_back(map);
+    }
+    const std::vector<NestedTrs> trs = nested_trs_sequence(maps);
+    outer.translation = vec(trs.front().translation);
+    outer.rotation = quat(trs.front().outer_rotation);
+    outer.scale = vec(trs.front().scale);
+    inner.rotation = quat(trs.front().inner_rotation);
+    model.nodes.push_back(outer);
+    model.nodes.push_back(inner);
+    scene.nodes.push_back(outer_index);
+
+    std::vector<float> translations, outer_rotations, scales, inner_rotations;
+    for (const NestedTrs& f : trs) {
+      push(translations, f.translation);
+      push(scales, f.scale);
+      for (double x : quat(f.outer_rotation)) outer_rotations.push_back(static_cast<float>(x));
+      for (double x : quat(f.inner_rotation)) inner_rotations.push_back(static_cast<float>(x));
+    }
+    channel(translations, TINYGLTF_TYPE_VEC3, 3, outer_index, "translation");
+    channel(outer_rotations, TINYGLTF_TYPE_VEC4, 4, outer_index, "rotation");
+    channel(scales, TINYGLTF_TYPE_VEC3, 3, outer_index, "scale");
+    channel(inner_rotations, TINYGLTF_TYPE_VEC4, 4, outer_index + 1, "rotation");
+  }
+  tinygltf::Node poses;
+  poses.name = "poses";
+  poses.mesh = pose_mesh;
+  scene.nodes.push_back(static_cast<int>(model.nodes.size()));
+  model.nodes.push_back(poses);
+  model.scenes.push_back(scene);
+  model.defaultScene = 0;
   model.animations.push_back(animation);
   bin.finish();
 

@@ -1,5 +1,6 @@
 #include "animate/video.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <ostream>
@@ -19,11 +20,11 @@ struct View {
   Axes axes{0, 0, 1, 1, 0, 1, 0, 1};
 };
 
-// One view for every frame: the bounds of the shape at all frames and of the poses.
-View view_of(const SampledAnimation& a) {
+// One view for every frame: the bounds of every motion's shape at all frames and of the poses.
+View view_of(const std::vector<SampledAnimation>& motions) {
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector2d hi = -lo;
-  include_bounds(a, &lo, &hi);
+  for (const SampledAnimation& a : motions) include_bounds(a, &lo, &hi);
   const Eigen::Vector2d size = (hi - lo).cwiseMax(1e-300);
   View v;
   const double inner = kVideoWidth - 2 * kMarginPixels;
@@ -33,13 +34,15 @@ View view_of(const SampledAnimation& a) {
   return v;
 }
 
-void draw_frame(const SampledAnimation& a, std::size_t k, const View& v, Canvas& canvas) {
-  for (const auto& p : a.poses) {
-    std::vector<Pt> corners;
-    for (Eigen::Index c = 0; c < p.cols(); ++c) corners.push_back(v.axes(p(0, c), p(1, c)));
-    corners.push_back(corners.front());
-    canvas.polyline(corners, colours::kGrey, 1.0, true);
-  }
+void draw_pose(const Eigen::MatrixXd& p, const View& v, Canvas& canvas) {
+  std::vector<Pt> corners;
+  for (Eigen::Index c = 0; c < p.cols(); ++c) corners.push_back(v.axes(p(0, c), p(1, c)));
+  corners.push_back(corners.front());
+  canvas.polyline(corners, colours::kGrey, 1.0, true);
+}
+
+void draw_shape(const SampledAnimation& a, std::size_t k, const Colour& colour, const View& v,
+                Canvas& canvas) {
   const shape::Shape at = shape::carried(a.shape, a.carriers[k]);
   const auto pt = [&](const Eigen::Vector2d& x) { return v.axes(x.x(), x.y()); };
   for (const shape::Path& path : at.paths) {
@@ -68,8 +71,44 @@ void draw_frame(const SampledAnimation& a, std::size_t k, const View& v, Canvas&
       }
       if (c.point_count() > 0) current = c.points[c.point_count() - 1];
     }
-    canvas.path(steps, colours::kBlue, {0.12, 0.47, 0.71, 0.35}, 2.0);
+    canvas.path(steps, colour, {colour.r, colour.g, colour.b, 0.35}, 2.0);
   }
+}
+
+// Frame k: the poses of every motion (each drawn once), then each motion's shape in its colour.
+void draw_frame(const std::vector<SampledAnimation>& motions, std::size_t k, const View& v,
+                Canvas& canvas) {
+  std::vector<const Eigen::MatrixXd*> drawn;
+  for (const SampledAnimation& a : motions)
+    for (const auto& p : a.poses) {
+      const bool seen = std::any_of(drawn.begin(), drawn.end(), [&](const Eigen::MatrixXd* q) {
+        return q->rows() == p.rows() && q->cols() == p.cols() && *q == p;
+      });
+      if (seen) continue;
+      drawn.push_back(&p);
+      draw_pose(p, v, canvas);
+    }
+  for (std::size_t m = 0; m < motions.size(); ++m)
+    draw_shape(motions[m], k, colours::series(static_cast<int>(m)), v, canvas);
+}
+
+// Whether the motions can be drawn together: 2D, of the same number of frames.
+bool drawable(const std::vector<SampledAnimation>& motions, const char* what, std::string* error) {
+  if (motions.empty()) {
+    *error = "no motion to animate";
+    return false;
+  }
+  for (const SampledAnimation& a : motions) {
+    if (a.dimension != 2) {
+      *error = std::string(what) + " draws a 2D shape; a 3D one goes to .glb";
+      return false;
+    }
+    if (a.carriers.size() != motions.front().carriers.size()) {
+      *error = "the motions of one animation need the same frames";
+      return false;
+    }
+  }
+  return true;
 }
 
 std::string quoted(const std::string& s) {
@@ -80,24 +119,24 @@ std::string quoted(const std::string& s) {
 
 }  // namespace
 
-bool write_frame_png(const SampledAnimation& a, std::size_t frame, const std::string& file,
-                     std::string* error) {
-  if (a.dimension != 2) {
-    *error = "a PNG frame draws a 2D shape; a 3D one goes to .glb";
+bool write_frame_png(const std::vector<SampledAnimation>& motions, std::size_t frame,
+                     const std::string& file, std::string* error) {
+  if (!drawable(motions, "a PNG frame", error)) return false;
+  if (frame >= motions.front().carriers.size()) {
+    *error = "frame " + std::to_string(frame) + " is past the last of " +
+             std::to_string(motions.front().carriers.size());
     return false;
   }
-  const View v = view_of(a);
+  const View v = view_of(motions);
   Canvas canvas(v.width, v.height);
-  draw_frame(a, frame, v, canvas);
+  draw_frame(motions, frame, v, canvas);
   return canvas.save_png(file, error);
 }
 
-bool write_video(const SampledAnimation& a, const std::string& file, std::ostream* progress,
-                 std::string* error) {
-  if (a.dimension != 2) {
-    *error = "a video draws a 2D shape; a 3D one goes to .glb";
-    return false;
-  }
+bool write_video(const std::vector<SampledAnimation>& motions, const std::string& file,
+                 std::ostream* progress, std::string* error) {
+  if (!drawable(motions, "a video", error)) return false;
+  const SampledAnimation& a = motions.front();
   if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
     *error = "ffmpeg is not installed (Debian's ffmpeg; scripts/install-deps.sh installs it)";
     return false;
@@ -107,7 +146,7 @@ bool write_video(const SampledAnimation& a, const std::string& file, std::ostrea
   // Under a temporary name with the same extension (ffmpeg picks the format by it).
   const std::filesystem::path partial =
       target.parent_path() / ("." + target.stem().string() + ".partial" + extension);
-  const View v = view_of(a);
+  const View v = view_of(motions);
   char size[64], rate[32];
   std::snprintf(size, sizeof size, "%dx%d", v.width, v.height);
   std::snprintf(rate, sizeof rate, "%.17g", a.fps);
@@ -130,7 +169,7 @@ bool write_video(const SampledAnimation& a, const std::string& file, std::ostrea
   const std::size_t n = a.carriers.size();
   for (std::size_t k = 0; k < n && written; ++k) {
     Canvas canvas(v.width, v.height);
-    draw_frame(a, k, v, canvas);
+    draw_frame(motions, k, v, canvas);
     int w = 0, h = 0;
     const std::vector<unsigned char> pixels = canvas.pixels(&w, &h);
     written = std::fwrite(pixels.data(), 1, pixels.size(), pipe) == pixels.size();

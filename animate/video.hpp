@@ -5,6 +5,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "animate/animation.hpp"
 
@@ -14,14 +15,15 @@ namespace uam::animate {
 /// 4:2:0 sampling needs).
 inline constexpr int kVideoWidth = 640;
 
-/// Writes every frame of `a` (2D) to `file`, .gif or .mp4 by its extension, reporting progress
-/// on `progress` (nullptr: silent); false with the reason in *error (no ffmpeg, a 3D shape, an
-/// encoder failure). Nothing is left at `file` on failure.
-bool write_video(const SampledAnimation& a, const std::string& file, std::ostream* progress,
-                 std::string* error);
+/// Writes every frame of `motions` (2D, of one shape over the same frames; each motion's shape
+/// in its own colour, over the poses) to `file`, .gif or .mp4 by its extension, reporting
+/// progress on `progress` (nullptr: silent); false with the reason in *error (no ffmpeg, a 3D
+/// shape, an encoder failure). Nothing is left at `file` on failure.
+bool write_video(const std::vector<SampledAnimation>& motions, const std::string& file,
+                 std::ostream* progress, std::string* error);
 
-/// Writes frame `frame` of `a` as the PNG that write_video encodes for it.
-bool write_frame_png(const SampledAnimation& a, std::size_t frame, const std::string& file,
-                     std::string* error);
+/// Writes frame `frame` of `motions` as the PNG that write_video encodes for it.
+bool write_frame_png(const std::vector<SampledAnimation>& motions, std::size_t frame,
+                     const std::string& file, std::string* error);
 
 }  // namespace uam::animate

@@ -1,15 +1,14 @@
 // `uam animate`'s .glb of a large mesh (docs/animate.md): a torus of 10^4 triangles carried by a
 // 3D uam-mid, sampled at 120 frames and written as glTF, from the solved motion to the file:
-//   animate-glb/10000/120   sample_animation + write_gltf_animation (target: under 1 s)
+//   animate-glb/10000/120   sample_animation + write_animation (.glb) (target: under 1 s)
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <uam/animate.hpp>
 #include <uam/engine.hpp>
 
-#include "animate/animation.hpp"
-#include "animate/gltf_animation.hpp"
 #include "bench/inputs.hpp"
 
 namespace uam::bench {
@@ -54,7 +53,7 @@ void BM_AnimateGlb(benchmark::State& state) {
   std::string error;
   for (auto _ : state) {
     const auto sampled = animate::sample_animation(*motion, mesh, frames, 30.0);
-    if (!sampled || !animate::write_gltf_animation(*sampled, file, &error)) {
+    if (!sampled || !animate::write_animation({*sampled}, file, {}, &error)) {
       state.SkipWithError(error.c_str());
       break;
     }

@@ -6,13 +6,10 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <uam/animate.hpp>
 #include <uam/eval.hpp>
 #include <uam/shape.hpp>
 
-#include "animate/animation.hpp"
-#include "animate/gltf_animation.hpp"
-#include "animate/svg_animation.hpp"
-#include "animate/video.hpp"
 #include "cli/command.hpp"
 #include "experiments/animation_set.hpp"
 #include "io/output.hpp"
@@ -29,6 +26,7 @@ struct AnimateOptions {
   bool fit = false;
   std::string builtin;
   int frame = 0;
+  std::optional<double> from, to;
 };
 
 // The first line of `file` ('-': standard input) that is not blank, or nothing.
@@ -61,14 +59,13 @@ int run_animate(const AnimateOptions& o) {
                  "see uam animate --help\n";
     return exit_code::kBadInput;
   }
-  std::string extension = std::filesystem::path(o.out).extension().string();
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  const bool video = extension == ".gif" || extension == ".mp4";
-  if (extension != ".svg" && extension != ".glb" && extension != ".png" && !video) {
+  const std::optional<animate::Format> format = animate::format_of(o.out);
+  if (!format) {
     std::cerr << "uam animate: --out " << o.out
               << ": the extension names the format, one of .svg, .gif, .mp4, .png (2D) and .glb\n";
     return exit_code::kBadInput;
   }
+  const std::string extension = std::filesystem::path(o.out).extension().string();
   if (o.frame >= o.frames) {
     std::cerr << "uam animate: --frame " << o.frame << " is past the last of " << o.frames
               << " frames\n";
@@ -108,22 +105,25 @@ int run_animate(const AnimateOptions& o) {
   }
   const shape::Shape placed =
       o.fit ? shape::fitted_to_pose(*shape, request->problem.poses.front()) : *shape;
-  const auto sampled = animate::sample_animation(*motion, placed, o.frames, o.fps);
+  std::optional<std::array<double, 2>> range;
+  if (o.from || o.to) {
+    const std::vector<double>& keys = request->problem.key_times;
+    range = {o.from.value_or(keys.empty() ? 0.0 : keys.front()),
+             o.to.value_or(keys.empty() ? 1.0 : keys.back())};
+  }
+  const auto sampled = animate::sample_animation(*motion, placed, o.frames, o.fps, range);
   if (!sampled) {
     std::cerr << "uam animate: " << sampled.failure().message << "\n";
     return exit_code::kBadInput;
   }
-  if (extension != ".glb" && sampled->dimension != 2) {
+  if (!animate::draws_3d(*format) && sampled->dimension != 2) {
     std::cerr << "uam animate: " << extension << " draws a 2D shape; a 3D one goes to .glb\n";
     return exit_code::kBadInput;
   }
-  const bool written =
-      extension == ".svg"   ? animate::write_svg_animation(*sampled, o.out, &error)
-      : extension == ".glb" ? animate::write_gltf_animation(*sampled, o.out, &error)
-      : extension == ".png"
-          ? animate::write_frame_png(*sampled, static_cast<std::size_t>(o.frame), o.out, &error)
-          : animate::write_video(*sampled, o.out, &std::cerr, &error);
-  if (!written) {
+  animate::WriteOptions write;
+  write.progress = &std::cerr;
+  write.png_frame = static_cast<std::size_t>(o.frame);
+  if (!animate::write_animation({*sampled}, o.out, write, &error)) {
     std::cerr << "uam animate: " << error << "\n";
     return exit_code::kIoError;
   }
@@ -149,9 +149,7 @@ Command add_animate_command(CLI::App& app) {
   animate->add_option("--builtin", o->builtin,
                       "instead, write the built-in animations of `uam experiments` (the letter S "
                       "under sam, uam-mid and bisam; a torus under a 3D uam-mid) into this folder");
-  animate
-      ->add_option("--frames", o->frames,
-                   "frames, at uniform times from the first key time to the last")
+  animate->add_option("--frames", o->frames, "frames, at uniform times from --from to --to")
       ->check(CLI::Range(animate::kMinFrames, animate::kMaxFrames))
       ->capture_default_str();
   animate->add_option("--fps", o->fps, "frames per second")
@@ -161,6 +159,10 @@ Command add_animate_command(CLI::App& app) {
       ->add_option("--frame", o->frame, "with a .png output: the frame drawn (0 to --frames - 1)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  animate->add_option("--from", o->from,
+                      "the time of the first frame (default: the first key time; 0 without)");
+  animate->add_option("--to", o->to,
+                      "the time of the last frame (default: the last key time; 1 without)");
   animate->add_flag("--fit", o->fit,
                     "scale and move the shape into the first pose's bounding box (else it is "
                     "taken in world coordinates as it is)");

@@ -2,10 +2,9 @@
 
 #include <filesystem>
 #include <ostream>
+#include <uam/animate.hpp>
 
 #include "analysis/named_configurations.hpp"
-#include "animate/gltf_animation.hpp"
-#include "animate/svg_animation.hpp"
 #include "io/output.hpp"
 #include "uam_builtin_shapes.hpp"
 
@@ -79,9 +78,9 @@ int run_animation_set(const std::string& out_dir, std::ostream& log, std::ostrea
   const std::string side_by_side = out_dir + "/letter-s-sam-uam-mid-bisam.svg";
   const std::string letter_glb = out_dir + "/letter-s-uam-mid.glb";
   const std::string torus_glb = out_dir + "/torus-uam-mid-3d.glb";
-  if (!animate::write_svg_animations(panels, methods, side_by_side, &error) ||
-      !animate::write_gltf_animation(panels[1], letter_glb, &error) ||
-      !animate::write_gltf_animation(*torus_motion, torus_glb, &error)) {
+  if (!animate::write_animation(panels, side_by_side, {}, &error) ||
+      !animate::write_animation({panels[1]}, letter_glb, {}, &error) ||
+      !animate::write_animation({*torus_motion}, torus_glb, {}, &error)) {
     err << "uam: " << error << "\n";
     return exit_code::kIoError;
   }

@@ -26,6 +26,7 @@ packages=(
   libtinygltf-dev     # `uam animate`'s .glb (animate/)
   ffmpeg              # `uam animate`'s .gif and .mp4, and ffprobe for their tests
   nodejs              # npm: the glTF validator and three.js of tests/animate
+  blender             # opens the .glb as an animation (tests/animate/blender-probe.py)
 )
 missing=()
 for p in "${packages[@]}"; do

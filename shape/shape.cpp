@@ -21,6 +21,16 @@ int PathCommand::point_count() const {
   return 0;
 }
 
+namespace {
+
+std::string lower_extension(const std::string& file) {
+  std::string extension = std::filesystem::path(file).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension;
+}
+
+}  // namespace
+
 Result<Shape> read_shape(const std::string& file) {
   const auto fail = [&](const std::string& what) -> Failure {
     return {Reason::kInvalidInput, file + ": " + what};
@@ -28,8 +38,7 @@ Result<Shape> read_shape(const std::string& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) return fail("no such file");
   if (std::filesystem::file_size(file, ec) == 0) return fail("the file is empty");
-  std::string extension = std::filesystem::path(file).extension().string();
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string extension = lower_extension(file);
   if (extension == ".obj") return read_obj(file);
   if (extension == ".ply") return read_ply(file);
   if (extension == ".svg") {
@@ -40,6 +49,16 @@ Result<Shape> read_shape(const std::string& file) {
     return read_svg(text.str(), file);
   }
   return fail("unknown shape format '" + extension + "' (.svg for 2D, .obj or .ply for 3D)");
+}
+
+Result<Shape> read_shape_text(const std::string& bytes, const std::string& name) {
+  const std::string extension = lower_extension(name);
+  if (bytes.empty()) return Failure{Reason::kInvalidInput, name + ": the file is empty"};
+  if (extension == ".svg") return read_svg(bytes, name);
+  if (extension == ".obj") return read_obj_text(bytes, name);
+  if (extension == ".ply") return read_ply_text(bytes, name);
+  return Failure{Reason::kInvalidInput, name + ": unknown shape format '" + extension +
+                                            "' (.svg for 2D, .obj or .ply for 3D)"};
 }
 
 Eigen::MatrixXd shape_points(const Shape& shape) {

@@ -96,7 +96,8 @@ add_test(NAME Animate.Exports
          COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
                  ${CMAKE_CURRENT_SOURCE_DIR}/animate)
 set_tests_properties(Animate.Exports PROPERTIES
-  ENVIRONMENT "UAM_BINARY=$<TARGET_FILE:uam>" LABELS browser TIMEOUT 600)
+  ENVIRONMENT "UAM_BINARY=$<TARGET_FILE:uam>;UAM_VIEWER_ASSETS=${PROJECT_SOURCE_DIR}/viewer/assets"
+  LABELS browser TIMEOUT 600)
 
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   # quadmath.h (the quad-precision oracles) lives in GCC's own include directory, which clang

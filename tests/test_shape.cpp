@@ -9,11 +9,11 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <uam/animate.hpp>
 #include <uam/engine.hpp>
 #include <uam/shape.hpp>
 
 #include "animate/affine_trs.hpp"
-#include "animate/animation.hpp"
 #include "testing/sampling.hpp"
 #include "testing/seed.hpp"
 

@@ -315,14 +315,7 @@ ApiAnswer answer_methods() {
 }
 
 ApiAnswer answer_shape(const std::string& text, const std::string& name) {
-  std::string extension = name.substr(std::min(name.size(), name.find_last_of('.')));
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  const Result<shape::Shape> read =
-      extension == ".svg" ? shape::read_svg(text, name)
-      : extension == ".obj"
-          ? shape::read_obj_text(text, name)
-          : Result<shape::Shape>(Failure{
-                Reason::kInvalidInput, name + ": unknown shape format (.svg for 2D, .obj for 3D)"});
+  const Result<shape::Shape> read = shape::read_shape_text(text, name);
   if (!read) return failure_answer("null", "invalid-input", read.failure().message);
   json out = {{"name", name}, {"dimension", read->dimension}};
   if (read->dimension == 3) {

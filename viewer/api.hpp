@@ -11,9 +11,14 @@
 //   /api/methods    the methods and how many poses each takes
 //   /api/shape      a shape file's bytes (?name=FILE.svg, .obj or .ply: the format) -> its paths or
 //                   mesh in world coordinates, read by <uam/shape.hpp> as `uam animate` reads it
+//   /api/animate    multipart: "request" {"lines": [`uam eval` lines], "format": "glb" (svg, gif,
+//                   mp4, png), "frames", "fps", "range": [t0, t1] or "ranges": one per line, "fit"}
+//                   and "shape" (a shape file) -> the animation's file, written by
+//                   <uam/animate.hpp> as `uam animate` writes it (several motions together)
 #pragma once
 
 #include <chrono>
+#include <cstddef>
 #include <string>
 
 namespace uam::viewer {
@@ -45,5 +50,15 @@ ApiAnswer answer_methods();
 /// "triangles": [[i, j, k], ...]}; 400 with the reader's message (file and line) if it does not
 /// read.
 ApiAnswer answer_shape(const std::string& text, const std::string& name);
+
+/// Motions in one animation download: the page shows at most one of each method.
+inline constexpr std::size_t kMaxAnimatedMotions = 32;
+/// Frames of an animation download: 40 s at 30 fps; a video of them is written in seconds, so
+/// that one download does not hold a worker thread for long.
+inline constexpr long kMaxAnimationFrames = 1200;
+/// The animation of `request_text`'s lines carrying the shape in `shape_bytes` (a file named
+/// `shape_name`: its extension is the format), as the bytes of the file; 400 with the reason.
+ApiAnswer answer_animation(const std::string& request_text, const std::string& shape_bytes,
+                           const std::string& shape_name, Clock::time_point deadline);
 
 }  // namespace uam::viewer

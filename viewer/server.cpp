@@ -105,6 +105,22 @@ bool Server::bind(std::string* error) {
     res.status = a.status;
     res.set_content(a.body, a.content_type.c_str());
   });
+  s.http.Post("/api/animate", [limit](const httplib::Request& req, httplib::Response& res) {
+    if (!req.is_multipart_form_data() || !req.has_file("request") || !req.has_file("shape")) {
+      res.status = 400;
+      res.set_content(R"({"exists": false, "reason": "invalid-input", "message": )"
+                      R"("a multipart form with the parts request and shape"})",
+                      "application/json");
+      return;
+    }
+    const httplib::MultipartFormData shape = req.get_file_value("shape");
+    const ApiAnswer a =
+        answer_animation(req.get_file_value("request").content, shape.content,
+                         shape.filename.empty() ? std::string("shape") : shape.filename,
+                         Clock::now() + std::chrono::duration_cast<Clock::duration>(limit));
+    res.status = a.status;
+    res.set_content(a.body, a.content_type.c_str());
+  });
   s.http.Get("/api/methods", [](const httplib::Request&, httplib::Response& res) {
     const ApiAnswer a = answer_methods();
     res.set_content(a.body, a.content_type.c_str());

@@ -54,6 +54,9 @@ inline constexpr std::size_t kMaxShapeElements = 500'000;
 /// missing, empty or malformed file, a number that is not finite, an element past
 /// kMaxShapeElements.
 Result<Shape> read_shape(const std::string& file);
+/// The shape in `bytes`, a file's contents, by the extension of `name` (the file named in errors),
+/// as read_shape reads the file.
+Result<Shape> read_shape_text(const std::string& bytes, const std::string& name);
 /// An SVG document's paths; `name` is the file named in errors.
 Result<Shape> read_svg(std::string_view text, const std::string& name);
 Result<Shape> read_obj(const std::string& file);

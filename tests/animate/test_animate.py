@@ -14,15 +14,17 @@ import os
 import re
 import shutil
 import subprocess
+import sys
 import threading
 
 import numpy as np
 import pytest
-from selenium import webdriver
-from selenium.webdriver.chrome.service import Service
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, os.pardir))
+import headless_chromium  # noqa: E402 (tests/headless_chromium.py)
 
 UAM = os.environ["UAM_BINARY"]
-HERE = os.path.dirname(os.path.abspath(__file__))
 FRAMES = 25
 FPS = 24.0
 PROBED = [0, 6, 12, 18, 24]  # five frames of the glTF check
@@ -167,14 +169,7 @@ def server(served_dir):
 
 @pytest.fixture(scope="module")
 def browser():
-    options = webdriver.ChromeOptions()
-    options.binary_location = "/usr/bin/chromium"
-    for flag in ["--headless=new", "--no-sandbox", "--disable-gpu", "--no-first-run",
-                 "--disable-background-networking", "--disable-component-update",
-                 "--disable-dev-shm-usage", "--window-size=800,800"]:
-        options.add_argument(flag)
-    driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=options)
-    driver.set_script_timeout(60)
+    driver = headless_chromium.start(800, 800)
     yield driver
     driver.quit()
 
@@ -234,6 +229,36 @@ def test_threejs_moves_the_mesh_as_the_motion(tmp_path, server, browser, served_
     for frame, m in zip(result["frames"], expected_maps):
         got = np.asarray(frame)
         want = (homogeneous_points @ m.T)[:, :dim]
+        assert got.shape[0] == len(points)
+        np.testing.assert_allclose(got[:, :dim], want, atol=GLTF_TOLERANCE * scale, rtol=0)
+        if dim == 2:
+            np.testing.assert_allclose(got[:, 2], 0.0, atol=GLTF_TOLERANCE * scale)
+
+
+@pytest.mark.parametrize("method,dim", [("uam-mid", 3), ("polyuam", 3), ("bisam", 2)])
+def test_blender_plays_the_glb_as_the_motion(tmp_path, method, dim):
+    """Blender's own glTF importer (Debian's blender, run headless): the objects, one action per
+    node over the frames, and at 3 frames the mesh's world vertices where the motion takes the
+    shape (Blender is +Z up: its (x, y, z) is glTF's (x, z, -y))."""
+    line, shape, points = make_case(tmp_path, method, dim, 610 + dim)
+    out = tmp_path / f"{method}.glb"
+    run = animate(tmp_path, line, shape, out)
+    assert run.returncode == 0, run.stderr
+    probed = [0, 11, 24]
+    blender = subprocess.run(
+        ["blender", "-b", "--factory-startup", "--python-exit-code", "1", "--python",
+         os.path.join(HERE, "blender-probe.py"), "--", str(out), str(FPS), *map(str, probed)],
+        capture_output=True, text=True, timeout=300)
+    assert blender.returncode == 0, blender.stdout[-3000:] + blender.stderr[-3000:]
+    answer = json.loads(blender.stdout.split("uam-probe:", 1)[1].splitlines()[0])
+    assert answer["objects"] == ["motion", "poses", "shape"]
+    assert answer["frame_ranges"] and all(r == [0.0, FRAMES - 1.0] for r in
+                                          answer["frame_ranges"]), answer["frame_ranges"]
+    times = frame_times(line)
+    scale = max(np.abs(np.asarray(line["poses"])).max(), np.abs(points).max())
+    for frame, m in zip(answer["frames"], carriers(line, [times[k] for k in probed])):
+        got = np.asarray(frame)[:, [0, 2, 1]] * [1, 1, -1]  # Blender's (x, y, z) to glTF's
+        want = (np.c_[points, np.ones(len(points))] @ m.T)[:, :dim]
         assert got.shape[0] == len(points)
         np.testing.assert_allclose(got[:, :dim], want, atol=GLTF_TOLERANCE * scale, rtol=0)
         if dim == 2:

@@ -11,16 +11,18 @@ import re
 import os
 import signal
 import subprocess
+import sys
 import time
 import urllib.parse
 
 import pytest
-from selenium import webdriver
-from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 from selenium.webdriver.support.ui import WebDriverWait
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir))
+import headless_chromium  # noqa: E402 (tests/headless_chromium.py)
 
 UAM = os.environ["UAM_BINARY"]
 ASSETS = os.environ["UAM_VIEWER_ASSETS"]
@@ -44,16 +46,7 @@ def server():
 
 @pytest.fixture(scope="module")
 def browser():
-    options = webdriver.ChromeOptions()
-    options.binary_location = "/usr/bin/chromium"
-    for flag in ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic",
-                 "--no-first-run", "--disable-background-networking",
-                 "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage",
-                 "--window-size=1400,900"]:
-        options.add_argument(flag)
-    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=options)
-    driver.set_script_timeout(60)
+    driver = headless_chromium.start(1400, 900, console_log=True)
     yield driver
     driver.quit()
 
@@ -622,4 +615,98 @@ def test_the_animation_download_plays_the_shape_along_each_trail(browser, server
             assert largest_difference(matrices[k], want) < 1e-9 * scale, (method, k)
         checked += 1
     assert checked >= 2
+    assert severe_logs(browser) == []
+
+
+def glb_parts(data):
+    """The JSON chunk of a binary glTF and a reader of its float accessors (glTF 2.0, 4.4)."""
+    import struct
+    magic, version, length = struct.unpack_from("<III", data, 0)
+    assert magic == 0x46546C67 and version == 2 and length == len(data)
+    json_length, _ = struct.unpack_from("<II", data, 12)
+    doc = json.loads(data[20:20 + json_length])
+    bin_start = 20 + json_length + 8
+    sizes = {"SCALAR": 1, "VEC3": 3, "VEC4": 4}
+
+    def floats(accessor):
+        a = doc["accessors"][accessor]
+        view = doc["bufferViews"][a["bufferView"]]
+        n = a["count"] * sizes[a["type"]]
+        start = bin_start + view.get("byteOffset", 0) + a.get("byteOffset", 0)
+        values = struct.unpack_from(f"<{n}f", data, start)
+        k = sizes[a["type"]]
+        return [values[i:i + k] for i in range(0, n, k)]
+    return doc, floats
+
+
+def trs_matrix(t, r, s):
+    """The 2 x 3 (in the plane z = 0) of a node's translation, rotation (x, y, z, w) and scale."""
+    x, y, z, w = r
+    rot = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+           [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+           [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+    return [[rot[i][j] * s[j] for j in range(3)] + [t[i]] for i in range(3)]
+
+
+def compose(a, b):
+    """a b for 3 x 4 affine maps."""
+    return [[sum(a[i][k] * b[k][j] for k in range(3)) + (a[i][3] if j == 3 else 0)
+             for j in range(4)] for i in range(3)]
+
+
+def test_the_glb_download_moves_the_shape_along_each_shown_trail(browser, server, tmp_path):
+    open_page(browser, server)
+    poses = config(browser)["poses"]["2"]
+    first = poses[0]
+    svg = tmp_path / "tri.svg"
+    svg.write_text('<svg xmlns="http://www.w3.org/2000/svg"><polygon points="0,0 1,0 0,-1"/></svg>')
+    browser.find_element(By.ID, "shape-file").send_keys(str(svg))
+    WebDriverWait(browser, 20).until(lambda d: d.execute_script("return window.uam.shape()"))
+    settle(browser)
+    answer = browser.execute_async_script(
+        "const done = arguments[0]; window.uam.animationFile('glb').then(done, "
+        "(e) => done('error: ' + e.message));")
+    assert answer.startswith("data:model/gltf-binary;base64,"), answer[:200]
+    doc, floats = glb_parts(base64.b64decode(answer.split(",", 1)[1]))
+    page = results(browser)
+    shown = [m for m in config(browser)["methods"] if page[m].get("trail")]
+    names = [n["name"] for n in doc["nodes"]]
+    assert sorted(names) == sorted([f"motion {m}" for m in shown] +
+                                   [f"shape {m}" for m in shown] + ["poses"])
+    animation = doc["animations"][0]
+    assert len(animation["channels"]) == 4 * len(shown)
+    # uam-mid's nodes at the first and last frames: its carrier at the ends of its trail.
+    outer, inner = names.index("motion uam-mid"), names.index("shape uam-mid")
+    track = {}
+    for c in animation["channels"]:
+        if c["target"]["node"] in (outer, inner):
+            sampler = animation["samplers"][c["sampler"]]
+            track[(c["target"]["node"], c["target"]["path"])] = floats(sampler["output"])
+    times = page["uam-mid"]["trail"]["times"]
+    frames = uam_eval(json.dumps({"method": "uam-mid", "poses": poses,
+                                  "times": [times[0], times[-1]]}) + "\n")[0]["frames"]
+    e0 = [[first[1][r] - first[0][r], first[2][r] - first[0][r]] for r in range(2)]
+    det = e0[0][0] * e0[1][1] - e0[0][1] * e0[1][0]
+    inv = [[e0[1][1] / det, -e0[0][1] / det], [-e0[1][0] / det, e0[0][0] / det]]
+    for k, v in ((0, frames[0]), (-1, frames[1])):
+        m = compose(trs_matrix(track[(outer, "translation")][k], track[(outer, "rotation")][k],
+                               track[(outer, "scale")][k]),
+                    trs_matrix((0, 0, 0), track[(inner, "rotation")][k], (1, 1, 1)))
+        e = [[v[1][r] - v[0][r], v[2][r] - v[0][r]] for r in range(2)]
+        lin = [[sum(e[r][j] * inv[j][c] for j in range(2)) for c in range(2)] for r in range(2)]
+        shift = [v[0][r] - lin[r][0] * first[0][0] - lin[r][1] * first[0][1] for r in range(2)]
+        scale = 1 + max(abs(x) for x in lin[0] + lin[1] + shift)
+        got = [m[0][0], m[1][0], m[0][1], m[1][1], m[0][3], m[1][3]]
+        want = [lin[0][0], lin[1][0], lin[0][1], lin[1][1], shift[0], shift[1]]
+        assert largest_difference(got, want) < 1e-5 * scale, (k, got, want)
+    # The page's other formats come the same way; without a shape, the reason.
+    gif = browser.execute_async_script(
+        "const done = arguments[0]; window.uam.animationFile('gif').then(done, "
+        "(e) => done('error: ' + e.message));")
+    assert gif.startswith("data:image/gif;base64,R0lG"), gif[:100]
+    browser.find_element(By.ID, "shape-clear").click()
+    refused = browser.execute_async_script(
+        "const done = arguments[0]; window.uam.animationFile('glb').then(() => done('written'), "
+        "(e) => done('error: ' + e.message));")
+    assert refused.startswith("error: ") and "shape" in refused
     assert severe_logs(browser) == []

@@ -35,3 +35,15 @@ export async function methods() {
   const response = await fetch("/api/methods");
   return (await response.json()).methods;
 }
+
+// The animation of `lines` (each with its "range" of times) carrying the shape file `shapeFile`
+// (a File or Blob, sent as it is), as a Blob in `format` (glb, gif, mp4, svg, png), written by
+// the server as `uam animate` writes it; throws with the server's message.
+export async function animation(shapeFile, shapeName, request) {
+  const form = new FormData();
+  form.append("request", new Blob([JSON.stringify(request)], { type: "application/json" }), "request.json");
+  form.append("shape", shapeFile, shapeName);
+  const response = await fetch("/api/animate", { method: "POST", body: form });
+  if (response.status !== 200) throw new Error(JSON.parse(await response.text()).message);
+  return response.blob();
+}

@@ -25,6 +25,8 @@ const app = {
   waiters: [],
   panelViews: [],
   shape: null, // a shape carried by the shown motions (/api/shape's answer), or null
+  shapeFile: null, // the file it was read from, sent as it is with an animation download
+  shapeFitted: false, // whether it was fitted into the first pose as it was loaded
 };
 
 const $ = (id) => document.getElementById(id);
@@ -533,9 +535,48 @@ function animationText() {
                       motions, (b - a) / app.config.speed);
 }
 
-function exportAnimation() {
-  const text = animationText();
-  if (text) download("uam-animation.svg", "image/svg+xml", text);
+// Frames a second of the server's animations (glb, gif, mp4), and most frames asked for (the
+// server's limit, viewer/api.hpp).
+const ANIMATION_FPS = 30;
+const ANIMATION_MAX_FRAMES = 1200;
+
+// The shown motions carrying the loaded shape, as a Blob in `format` (glb, gif, mp4; any
+// dimension the format draws), over each motion's trail times and played at the page's speed;
+// written by the server (POST /api/animate), as `uam animate` writes it.
+async function animationBlob(format) {
+  if (!app.shapeFile || !app.shape || app.shape.dimension !== app.config.dim)
+    throw new Error("the animation download carries a shape: load one (shape) of the poses' dimension");
+  const entries = shown().map((k) => ({ k, times: trailTimes(k) }))
+    .filter(({ k, times }) => times.length > 1 && (app.results[k.name] || {}).trail);
+  if (entries.length === 0) throw new Error("no shown motion has a trail to animate");
+  const [a, b] = app.config.range;
+  const frames = Math.min(ANIMATION_MAX_FRAMES,
+                          Math.max(2, Math.round(((b - a) / app.config.speed) * ANIMATION_FPS) + 1));
+  return api.animation(app.shapeFile, app.shapeFile.name, {
+    format,
+    frames,
+    fps: ANIMATION_FPS,
+    fit: app.shapeFitted,
+    lines: entries.map(({ k, times }) => motionLine(app.config, k, times).line),
+    ranges: entries.map(({ times }) => [times[0], times[times.length - 1]]),
+  });
+}
+
+async function exportAnimation() {
+  const format = $("animation-format").value;
+  if (format === "svg") {
+    const text = animationText();
+    if (text) download("uam-animation.svg", "image/svg+xml", text);
+    return;
+  }
+  setStatus(`writing the .${format} animation...`);
+  try {
+    const blob = await animationBlob(format);
+    download(`uam-animation.${format}`, blob.type, blob);
+    setStatus(`uam-animation.${format}: ${blob.size} bytes`);
+  } catch (e) {
+    setStatus(String(e.message || e));
+  }
 }
 
 // The first panel as PNG (a Blob): its SVG drawn on a white canvas of the panel's size.
@@ -602,7 +643,7 @@ const KEYS = [
   ["x", "X", "export the configuration as uam eval lines", () => download("uam-view.jsonl", "application/x-ndjson", evalLinesText())],
   ["s", "S", "export the view as SVG", () => download("uam-view.svg", "image/svg+xml", svgText())],
   ["g", "G", "export the view as PNG", () => exportPng()],
-  ["w", "W", "download the shape riding the shown motions as an SVG animation", () => exportAnimation()],
+  ["w", "W", "download the shape riding the shown motions as an animation (.svg, .glb, .gif or .mp4: the format beside the button)", () => exportAnimation()],
 ];
 
 function togglePlay() {
@@ -739,13 +780,16 @@ function attachKeyTimes() {
 async function useShape(file) {
   try {
     app.shape = await loadShape(file);
+    app.shapeFile = file;
     const first = poses({ ...app.config, dim: app.shape.dimension })[0];
-    if ($("shape-fit").checked && first) app.shape = fitted(app.shape, first);
+    app.shapeFitted = $("shape-fit").checked && !!first;
+    if (app.shapeFitted) app.shape = fitted(app.shape, first);
     const other = app.shape.dimension !== app.config.dim;
     setStatus(`shape ${app.shape.name} (${app.shape.dimension}D)` +
               (other ? `: shown with ${app.shape.dimension}D poses (D switches)` : ""));
   } catch (e) {
     app.shape = null;
+    app.shapeFile = null;
     setStatus(String(e.message || e));
   }
   render();
@@ -784,7 +828,7 @@ function buildControls() {
   $("export-animation").onclick = press("w");
   $("help-button").onclick = press(" ");
   $("shape-file").onchange = (e) => { if (e.target.files[0]) useShape(e.target.files[0]); };
-  $("shape-clear").onclick = () => { app.shape = null; $("shape-file").value = ""; render(); };
+  $("shape-clear").onclick = () => { app.shape = null; app.shapeFile = null; $("shape-file").value = ""; render(); };
   // A shape file dropped anywhere on the page.
   document.addEventListener("dragover", (e) => e.preventDefault());
   document.addEventListener("drop", (e) => {
@@ -838,6 +882,13 @@ window.uam = {
   evalLines: evalLinesText,
   svg: svgText,
   animationSvg: animationText,
+  // The server's animation of what is shown, base64 (for tests: the file W downloads when the
+  // format is glb, gif or mp4).
+  animationFile: (format) => animationBlob(format).then((blob) => new Promise((resolve) => {
+    const reader = new FileReader();
+    reader.onload = () => resolve(reader.result);
+    reader.readAsDataURL(blob);
+  })),
   // The PNG export's bytes, base64 (for tests: the file the G key downloads).
   png: () => pngBlob().then((blob) => new Promise((resolve) => {
     const reader = new FileReader();
