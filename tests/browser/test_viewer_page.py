@@ -90,6 +90,23 @@ def largest_difference(a, b):
     return max((largest_difference(x, y) for x, y in zip(a, b)), default=0.0)
 
 
+def carrier_2d(first, v):
+    """The carrier from the first pose to the triangle v, built here: x -> v0 + E E0^-1 (x - p0),
+    as CSS's matrix(a, b, c, d, e, f) orders it (x' = a x + c y + e, y' = b x + d y + f)."""
+    e0 = [[first[1][r] - first[0][r], first[2][r] - first[0][r]] for r in range(2)]
+    e = [[v[1][r] - v[0][r], v[2][r] - v[0][r]] for r in range(2)]
+    det = e0[0][0] * e0[1][1] - e0[0][1] * e0[1][0]
+    inv = [[e0[1][1] / det, -e0[0][1] / det], [-e0[1][0] / det, e0[0][0] / det]]
+    lin = [[sum(e[r][j] * inv[j][c] for j in range(2)) for c in range(2)] for r in range(2)]
+    shift = [v[0][r] - lin[r][0] * first[0][0] - lin[r][1] * first[0][1] for r in range(2)]
+    return [lin[0][0], lin[1][0], lin[0][1], lin[1][1], shift[0], shift[1]]
+
+
+def carried_2d(m, x):
+    """The point x under the CSS-ordered map m."""
+    return [m[0] * x[0] + m[2] * x[1] + m[4], m[1] * x[0] + m[3] * x[1] + m[5]]
+
+
 def vertex(driver, pose, index):
     return driver.find_element(
         By.CSS_SELECTOR, f'#panels svg circle.vertex[data-pose="{pose}"][data-vertex="{index}"]')
@@ -470,24 +487,15 @@ def test_a_loaded_shape_rides_every_shown_motion(browser, server, tmp_path):
         answer = uam_eval(json.dumps(line) + "\n")[0]
         if not answer["exists"]:
             continue
-        v = answer["frames"][0]
-        # The carrier from the first pose to the frame at t, built here: x -> v0 + E E0^-1 (x - p0).
-        e0 = [[first[1][r] - first[0][r], first[2][r] - first[0][r]] for r in range(2)]
-        e = [[v[1][r] - v[0][r], v[2][r] - v[0][r]] for r in range(2)]
-        det = e0[0][0] * e0[1][1] - e0[0][1] * e0[1][0]
-        inv = [[e0[1][1] / det, -e0[0][1] / det], [-e0[1][0] / det, e0[0][0] / det]]
-
-        def carry(x):
-            d = [x[0] - first[0][0], x[1] - first[0][1]]
-            a = [inv[0][0] * d[0] + inv[0][1] * d[1], inv[1][0] * d[0] + inv[1][1] * d[1]]
-            return [v[0][r] + e[r][0] * a[0] + e[r][1] * a[1] for r in range(2)]
+        m = carrier_2d(first, answer["frames"][0])
 
         drawn = browser.find_elements(By.CSS_SELECTOR, f'path.shape[data-method="{method}"]')
         assert len(drawn) == 2, method
         for element, points in zip(drawn, [world, curve]):
             on_screen = shape_points_on_screen(element)
             got = [[cx + (x - width / 2) / ppu, cy - (y - height / 2) / ppu] for x, y in on_screen]
-            assert largest_difference(got, [carry(p) for p in points]) < 0.006 / ppu, method
+            assert largest_difference(got, [carried_2d(m, p) for p in points]) < 0.006 / ppu, \
+                method
         checked += 1
     assert checked >= 2
     # A file the reader refuses: its message (file and line) in the status, and no shape drawn.
@@ -602,15 +610,8 @@ def test_the_animation_download_plays_the_shape_along_each_trail(browser, server
         line = {"method": method, "times": times,
                 "poses": poses if method == "uam-mid" else [poses[0], poses[2]]}
         frames = uam_eval(json.dumps(line) + "\n")[0]["frames"]
-        e0 = [[first[1][r] - first[0][r], first[2][r] - first[0][r]] for r in range(2)]
-        det = e0[0][0] * e0[1][1] - e0[0][1] * e0[1][0]
-        inv = [[e0[1][1] / det, -e0[0][1] / det], [-e0[1][0] / det, e0[0][0] / det]]
         for k in (0, len(times) // 3, len(times) - 1):
-            v = frames[k]
-            e = [[v[1][r] - v[0][r], v[2][r] - v[0][r]] for r in range(2)]
-            lin = [[sum(e[r][j] * inv[j][c] for j in range(2)) for c in range(2)] for r in range(2)]
-            shift = [v[0][r] - lin[r][0] * first[0][0] - lin[r][1] * first[0][1] for r in range(2)]
-            want = [lin[0][0], lin[1][0], lin[0][1], lin[1][1], shift[0], shift[1]]
+            want = carrier_2d(first, frames[k])
             scale = 1 + max(abs(x) for x in want)
             assert largest_difference(matrices[k], want) < 1e-9 * scale, (method, k)
         checked += 1
@@ -685,19 +686,13 @@ def test_the_glb_download_moves_the_shape_along_each_shown_trail(browser, server
     times = page["uam-mid"]["trail"]["times"]
     frames = uam_eval(json.dumps({"method": "uam-mid", "poses": poses,
                                   "times": [times[0], times[-1]]}) + "\n")[0]["frames"]
-    e0 = [[first[1][r] - first[0][r], first[2][r] - first[0][r]] for r in range(2)]
-    det = e0[0][0] * e0[1][1] - e0[0][1] * e0[1][0]
-    inv = [[e0[1][1] / det, -e0[0][1] / det], [-e0[1][0] / det, e0[0][0] / det]]
     for k, v in ((0, frames[0]), (-1, frames[1])):
         m = compose(trs_matrix(track[(outer, "translation")][k], track[(outer, "rotation")][k],
                                track[(outer, "scale")][k]),
                     trs_matrix((0, 0, 0), track[(inner, "rotation")][k], (1, 1, 1)))
-        e = [[v[1][r] - v[0][r], v[2][r] - v[0][r]] for r in range(2)]
-        lin = [[sum(e[r][j] * inv[j][c] for j in range(2)) for c in range(2)] for r in range(2)]
-        shift = [v[0][r] - lin[r][0] * first[0][0] - lin[r][1] * first[0][1] for r in range(2)]
-        scale = 1 + max(abs(x) for x in lin[0] + lin[1] + shift)
+        want = carrier_2d(first, v)
+        scale = 1 + max(abs(x) for x in want)
         got = [m[0][0], m[1][0], m[0][1], m[1][1], m[0][3], m[1][3]]
-        want = [lin[0][0], lin[1][0], lin[0][1], lin[1][1], shift[0], shift[1]]
         assert largest_difference(got, want) < 1e-5 * scale, (k, got, want)
     # The page's other formats come the same way; without a shape, the reason.
     gif = browser.execute_async_script(
