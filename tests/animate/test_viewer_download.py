@@ -6,7 +6,6 @@ vertices); a video has a frame per asked frame; bad requests get 400 with the re
 """
 import json
 import os
-import signal
 import subprocess
 import urllib.error
 import urllib.request
@@ -17,6 +16,7 @@ import pytest
 
 from test_animate import (FPS, GLTF_TOLERANCE, HERE, UAM, browser, carriers,  # noqa: F401
                           make_case, served_dir, server)
+import uam_view  # noqa: E402 (tests/uam_view.py: test_animate puts tests/ on the path)
 
 ASSETS = os.environ.get("UAM_VIEWER_ASSETS",
                         os.path.join(HERE, os.pardir, os.pardir, "viewer", "assets"))
@@ -25,14 +25,8 @@ FRAMES = 25
 
 @pytest.fixture(scope="module")
 def viewer():
-    proc = subprocess.Popen([UAM, "view", "--port", "0", "--assets", ASSETS],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    first = proc.stdout.readline()
-    assert "serving http://127.0.0.1:" in first, first + proc.stderr.read()
-    yield first.split("serving ")[1].split(" ")[0]
-    proc.send_signal(signal.SIGINT)
-    proc.communicate(timeout=20)
-    assert proc.returncode == 0
+    with uam_view.serving(UAM, ASSETS) as url:
+        yield url
 
 
 def post_animation(url, request, shape_bytes, shape_name):

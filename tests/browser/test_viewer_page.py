@@ -9,7 +9,6 @@ import json
 import math
 import re
 import os
-import signal
 import subprocess
 import sys
 import time
@@ -23,6 +22,7 @@ from selenium.webdriver.support.ui import WebDriverWait
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir))
 import headless_chromium  # noqa: E402 (tests/headless_chromium.py)
+import uam_view  # noqa: E402 (tests/uam_view.py)
 
 UAM = os.environ["UAM_BINARY"]
 ASSETS = os.environ["UAM_VIEWER_ASSETS"]
@@ -31,17 +31,8 @@ AGREEMENT = 1e-9  # page's frames vs `uam eval`'s (both are the same doubles; JS
 
 @pytest.fixture(scope="module")
 def server():
-    proc = subprocess.Popen([UAM, "view", "--port", "0", "--assets", ASSETS],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    first = proc.stdout.readline()
-    assert "serving http://127.0.0.1:" in first, first + proc.stderr.read()
-    url = first.split("serving ")[1].split(" ")[0]
-    yield url
-    # Ctrl-C stops the server cleanly: exit status 0 and its last word.
-    proc.send_signal(signal.SIGINT)
-    out, err = proc.communicate(timeout=20)
-    assert proc.returncode == 0, err
-    assert "uam view: stopped" in out
+    with uam_view.serving(UAM, ASSETS) as url:  # Ctrl-C stops it: exit 0 and its last word
+        yield url
 
 
 @pytest.fixture(scope="module")
@@ -585,15 +576,21 @@ def test_the_3d_handles_turn_about_the_view_direction_and_scale(browser, server)
     assert severe_logs(browser) == []
 
 
-def test_the_animation_download_plays_the_shape_along_each_trail(browser, server, tmp_path):
-    open_page(browser, server)
-    poses = config(browser)["poses"]["2"]
-    first = poses[0]
+def open_with_a_triangle_shape(driver, url, tmp_path):
+    """Opens the page and loads a triangle as the shape (picked in the file input); the 2D poses
+    and the first of them."""
+    open_page(driver, url)
+    poses = config(driver)["poses"]["2"]
     svg = tmp_path / "tri.svg"
     svg.write_text('<svg xmlns="http://www.w3.org/2000/svg"><polygon points="0,0 1,0 0,-1"/></svg>')
-    browser.find_element(By.ID, "shape-file").send_keys(str(svg))
-    WebDriverWait(browser, 20).until(lambda d: d.execute_script("return window.uam.shape()"))
-    settle(browser)
+    driver.find_element(By.ID, "shape-file").send_keys(str(svg))
+    WebDriverWait(driver, 20).until(lambda d: d.execute_script("return window.uam.shape()"))
+    settle(driver)
+    return poses, poses[0]
+
+
+def test_the_animation_download_plays_the_shape_along_each_trail(browser, server, tmp_path):
+    poses, first = open_with_a_triangle_shape(browser, server, tmp_path)
     text = browser.execute_script("return window.uam.animationSvg()")
     page = results(browser)
     groups = dict((method, int(i)) for i, method in
@@ -656,14 +653,7 @@ def compose(a, b):
 
 
 def test_the_glb_download_moves_the_shape_along_each_shown_trail(browser, server, tmp_path):
-    open_page(browser, server)
-    poses = config(browser)["poses"]["2"]
-    first = poses[0]
-    svg = tmp_path / "tri.svg"
-    svg.write_text('<svg xmlns="http://www.w3.org/2000/svg"><polygon points="0,0 1,0 0,-1"/></svg>')
-    browser.find_element(By.ID, "shape-file").send_keys(str(svg))
-    WebDriverWait(browser, 20).until(lambda d: d.execute_script("return window.uam.shape()"))
-    settle(browser)
+    poses, first = open_with_a_triangle_shape(browser, server, tmp_path)
     answer = browser.execute_async_script(
         "const done = arguments[0]; window.uam.animationFile('glb').then(done, "
         "(e) => done('error: ' + e.message));")
