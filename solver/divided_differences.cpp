@@ -95,6 +95,8 @@ bool DividedDifferences::build_cluster(int root, unsigned members) {
   } else {
     f_.taylor(c.centre.point, c.order, c.a.data());
   }
+  c.real = c.centre.point.imag() == 0.0;
+  for (int j = 0; j <= c.order && c.real; ++j) c.real = c.a[j].imag() == 0.0;
   cluster_of_root_[root] = cluster_count_++;
   return true;
 }
@@ -121,25 +123,64 @@ cplx DividedDifferences::compute(unsigned subset) {
   return (of(subset & ~(1u << a)) - of(subset & ~(1u << b))) / (s_.node[b] - s_.node[a]);
 }
 
-// f[S] = sum_{j >= 0} a_{k+j} h_j(offsets of S from the centre).
+// f[S] = sum_{j >= 0} a_{k+j} h_j(offsets of S from the centre), h_j built node by node:
+// h_j(d_1..d_m) = h_j(d_1..d_{m-1}) + d_m h_{j-1}(d_1..d_m). Where the cluster's coefficients
+// and the subset's offsets are real (a real spectrum about a real centre: the shear regime),
+// in doubles: the same sums as the complex ones, whose imaginary parts are all zero, at a
+// quarter of the multiplications. The buffers are left uninitialised: only h_0..h_jmax are read.
 cplx DividedDifferences::from_series(const Cluster& c, unsigned subset, int k) const {
   const int jmax = c.order - k;
-  std::array<cplx, thresholds::kMaxTaylorOrder + 1> h;
-  h[0] = 1.0;
+  bool real = c.real;
+  for (int i = 0; i < s_.size && real; ++i)
+    if ((subset >> i & 1u) && s_.node[i].imag() != c.centre.point.imag()) real = false;
+  if (real) {
+    double h[thresholds::kMaxTaylorOrder + 1];
+    h[0] = 1.0;
+    bool started = false;
+    for (int i = 0; i < s_.size; ++i) {
+      if (!(subset >> i & 1u)) continue;
+      const double d = (s_.node[i].real() - c.centre.point.real()) / c.unit;
+      if (!started) {
+        for (int j = 1; j <= jmax; ++j) h[j] = h[j - 1] * d;
+        started = true;
+      } else {
+        for (int j = 1; j <= jmax; ++j) h[j] += d * h[j - 1];
+      }
+    }
+    double sum = 0.0;
+    for (int j = jmax; j >= 0; --j) sum += c.a[k + j].real() * h[j];
+    for (int i = 0; i < k; ++i) sum /= c.unit;  // a[k + j] carries u^(k + j), h[j] u^-j
+    return sum;
+  }
+  double hr[thresholds::kMaxTaylorOrder + 1], hi[thresholds::kMaxTaylorOrder + 1];
+  hr[0] = 1.0;
+  hi[0] = 0.0;
   bool started = false;
   for (int i = 0; i < s_.size; ++i) {
     if (!(subset >> i & 1u)) continue;
     const cplx d = (s_.node[i] - c.centre.point) / c.unit;
+    const double dr = d.real(), di = d.imag();
     if (!started) {
-      for (int j = 1; j <= jmax; ++j) h[j] = h[j - 1] * d;
+      for (int j = 1; j <= jmax; ++j) {
+        hr[j] = hr[j - 1] * dr - hi[j - 1] * di;
+        hi[j] = hr[j - 1] * di + hi[j - 1] * dr;
+      }
       started = true;
     } else {
-      for (int j = 1; j <= jmax; ++j) h[j] += d * h[j - 1];
+      for (int j = 1; j <= jmax; ++j) {
+        hr[j] += dr * hr[j - 1] - di * hi[j - 1];
+        hi[j] += dr * hi[j - 1] + di * hr[j - 1];
+      }
     }
   }
-  cplx sum = 0.0;
-  for (int j = jmax; j >= 0; --j) sum += c.a[k + j] * h[j];
-  for (int i = 0; i < k; ++i) sum /= c.unit;  // a[k + j] carries u^(k + j), h[j] u^-j
+  double sr = 0.0, si = 0.0;
+  for (int j = jmax; j >= 0; --j) {
+    const double ar = c.a[k + j].real(), ai = c.a[k + j].imag();
+    sr += ar * hr[j] - ai * hi[j];
+    si += ar * hi[j] + ai * hr[j];
+  }
+  cplx sum(sr, si);
+  for (int i = 0; i < k; ++i) sum /= c.unit;
   return sum;
 }
 

@@ -32,6 +32,7 @@ class DividedDifferences {
     // offsets are taken in units of u, so that neither d^j nor f^(j)(c) / j! leaves double
     // range (u = 1 unless the radius's powers up to the series' order would).
     double unit = 1.0;
+    bool real = false;  // the centre and every coefficient real
     std::array<cplx, thresholds::kMaxTaylorOrder + 1> a;
   };
 

@@ -202,15 +202,16 @@ double distance_to_ratio_poles(double b, cplx u) {
 
 // Beyond this |Re(a w)| sinh(a w) is formed from exponentials (thresholds::kRatioExponentForm).
 constexpr double kRatioExponentForm = thresholds::kRatioExponentForm;
+// Terms of the series about 0 that value() sums where |u| max(a^2, b^2) < kRatioSeriesReach.
+constexpr int kRatioValueTerms = 12;
 
 cplx SinhRatioKernel::value(cplx u) const {
   // Small |u|: the series about 0 (no cancellation in 1 - e^(-2 b w)).
   const double scale = std::max(a_ * a_, b_ * b_);
   if (std::abs(u) * scale < thresholds::kRatioSeriesReach) {
-    std::array<cplx, 12> a;
-    taylor(0.0, 11, a.data());
+    const double* a = series_at_zero(kRatioValueTerms - 1);
     cplx sum = 0.0;
-    for (int k = 11; k >= 0; --k) sum = sum * u + a[k];
+    for (int k = kRatioValueTerms - 1; k >= 0; --k) sum = sum * u + a[k];
     return sum;
   }
   cplx w = std::sqrt(u);  // principal: Re w >= 0
@@ -245,23 +246,64 @@ TaylorCentre SinhRatioKernel::centre(cplx mean, double spread) const {
   return c;
 }
 
+namespace {
+
+// x / sinh(x) = sum_k q_k x^(2k) (entire in x^2 up to the poles at x = +-i pi), from
+// (sum_k x^(2k) / (2k+1)!) (sum_k q_k x^(2k)) = 1; computed once, in long double so that the
+// table is correct to the last bit of its doubles.
+const std::array<double, thresholds::kMaxTaylorOrder + 1>& x_over_sinh_series() {
+  static const auto table = [] {
+    constexpr int n = thresholds::kMaxTaylorOrder;
+    std::array<long double, n + 1> s{}, q{};
+    long double f = 1.0L;
+    for (int k = 0; k <= n; ++k) {
+      s[k] = 1.0L / f;  // 1 / (2k+1)!
+      f *= (2.0L * k + 2) * (2.0L * k + 3);
+    }
+    std::array<double, n + 1> out{};
+    for (int k = 0; k <= n; ++k) {
+      long double v = k == 0 ? 1.0L : 0.0L;
+      for (int i = 1; i <= k; ++i) v -= s[i] * q[k - i];
+      q[k] = v;  // s_0 = 1
+      out[k] = static_cast<double>(v);
+    }
+    return out;
+  }();
+  return table;
+}
+
+}  // namespace
+
+const double* SinhRatioKernel::series_at_zero(int order) const {
+  if (order <= zero_order_) return zero_series_.data();
+  // In u = w^2: the numerator sinh(a w) / w = sum a^(2k+1) u^k / (2k+1)! (the derivative's
+  // w cosh(a w) / w = sum a^(2k) u^k / (2k)!) times w / sinh(b w) = sum q_k b^(2k-1) u^k, the
+  // Cauchy product; each coefficient a sum of independent products (no division, no chain
+  // through the previous coefficients, as a series quotient would have).
+  const auto& q = x_over_sinh_series();
+  std::array<double, thresholds::kMaxTaylorOrder + 1> num, inv;
+  double pa = derivative_ ? 1.0 : a_, pb = 1.0 / b_;
+  for (int k = 0; k <= order; ++k) {
+    num[k] = pa;
+    inv[k] = q[k] * pb;
+    if (derivative_)
+      pa *= a_ * a_ / ((2.0 * k + 1) * (2.0 * k + 2));
+    else
+      pa *= a_ * a_ / ((2.0 * k + 2) * (2.0 * k + 3));
+    pb *= b_ * b_;
+  }
+  for (int k = 0; k <= order; ++k) {
+    double v = 0.0;
+    for (int i = 0; i <= k; ++i) v += num[i] * inv[k - i];
+    zero_series_[k] = v;
+  }
+  zero_order_ = order;
+  return zero_series_.data();
+}
+
 void SinhRatioKernel::taylor(cplx c, int order, cplx* out) const {
   if (c == cplx(0.0)) {
-    // Numerator sum n_k u^k and denominator sum d_k u^k in u = w^2:
-    //   sinh(a w) / w = sum a^(2k+1) u^k / (2k+1)!,  w cosh(a w) / w... = sum a^(2k) u^k / (2k)!
-    // (the derivative's numerator w cosh(a w) over the denominator's w), sinh(b w) / w likewise.
-    TaylorSeries num(order, 0.0), den(order, 0.0);
-    cplx pa = derivative_ ? 1.0 : a_, pb = b_;
-    for (int k = 0; k <= order; ++k) {
-      num[k] = pa;
-      den[k] = pb;
-      if (derivative_)
-        pa *= a_ * a_ / ((2.0 * k + 1) * (2.0 * k + 2));
-      else
-        pa *= a_ * a_ / ((2.0 * k + 2) * (2.0 * k + 3));
-      pb *= b_ * b_ / ((2.0 * k + 2) * (2.0 * k + 3));
-    }
-    const TaylorSeries y = num / den;
+    const double* y = series_at_zero(order);
     for (int k = 0; k <= order; ++k) out[k] = y[k];
     return;
   }

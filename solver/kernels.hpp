@@ -3,6 +3,9 @@
 // radius within which that Taylor series can be trusted.
 #pragma once
 
+#include <array>
+
+#include "solver/thresholds.hpp"
 #include "solver/types.hpp"
 
 namespace uam {
@@ -117,8 +120,14 @@ class SinhRatioKernel final : public Kernel {
   void taylor(cplx c, int order, cplx* out) const override;
 
  private:
+  // The coefficients about 0, y_0..y_order, computed once per kernel up to the largest order
+  // asked for (value() and the divided differences of one evaluation ask for the same ones).
+  const double* series_at_zero(int order) const;
+
   double a_, b_;
   bool derivative_;
+  mutable int zero_order_ = -1;
+  mutable std::array<double, thresholds::kMaxTaylorOrder + 1> zero_series_;
 };
 
 }  // namespace uam
