@@ -10,6 +10,18 @@ namespace uam {
 namespace {
 // Series beyond 2^kSeriesRange are summed in units (thresholds::kSeriesRangeExponent).
 constexpr int kSeriesRange = thresholds::kSeriesRangeExponent;
+
+// Nodes in a subset of at most four (a table: without a popcount instruction in the target,
+// std::popcount is a library call).
+int node_count(unsigned subset) {
+  static constexpr int kCount[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
+  return kCount[subset & 15u];
+}
+
+// |a - b|, without hypot where both lie on one horizontal line (a real spectrum): the same value.
+double distance(cplx a, cplx b) {
+  return a.imag() == b.imag() ? std::fabs(a.real() - b.real()) : std::abs(a - b);
+}
 }  // namespace
 
 DividedDifferences::DividedDifferences(const Kernel& f, const Spectrum& s) : f_(f), s_(s) {
@@ -17,9 +29,10 @@ DividedDifferences::DividedDifferences(const Kernel& f, const Spectrum& s) : f_(
 }
 
 cplx DividedDifferences::of(unsigned subset) {
-  if (memo_[subset]) return *memo_[subset];
+  if (known_ >> subset & 1u) return memo_[subset];
   const cplx v = compute(subset);
   memo_[subset] = v;
+  known_ = static_cast<std::uint16_t>(known_ | 1u << subset);
   return v;
 }
 
@@ -40,7 +53,7 @@ void DividedDifferences::cluster_within(unsigned members, double fraction) {
     for (int j = i + 1; j < n; ++j) {
       if (!(members >> i & 1u) || !(members >> j & 1u)) continue;
       const double r = std::min(f_.cluster_radius(s_.node[i]), f_.cluster_radius(s_.node[j]));
-      if (std::abs(s_.node[i] - s_.node[j]) <= fraction * r) {
+      if (distance(s_.node[i], s_.node[j]) <= fraction * r) {
         const int from = label_[j], to = label_[i];
         for (int k = 0; k < n; ++k)
           if ((members >> k & 1u) && label_[k] == from) label_[k] = to;
@@ -51,7 +64,7 @@ void DividedDifferences::cluster_within(unsigned members, double fraction) {
     unsigned group = 0;
     for (int k = 0; k < n; ++k)
       if ((members >> k & 1u) && label_[k] == root) group |= 1u << k;
-    if (std::popcount(group) < 2 || build_cluster(root, group)) continue;
+    if (node_count(group) < 2 || build_cluster(root, group)) continue;
     if (fraction > thresholds::kMinClusterFraction) {
       cluster_within(group, 0.25 * fraction);
     } else {
@@ -63,24 +76,27 @@ void DividedDifferences::cluster_within(unsigned members, double fraction) {
 
 bool DividedDifferences::build_cluster(int root, unsigned members) {
   cplx mean = 0.0;
-  const int count = std::popcount(members);
+  const int count = node_count(members);
   for (int k = 0; k < s_.size; ++k)
     if (members >> k & 1u) mean += s_.node[k];
   mean /= double(count);
   double spread = 0.0;
   for (int k = 0; k < s_.size; ++k)
-    if (members >> k & 1u) spread = std::max(spread, std::abs(s_.node[k] - mean));
+    if (members >> k & 1u) spread = std::max(spread, distance(s_.node[k], mean));
   Cluster& c = clusters_[cluster_count_];
   c.centre = f_.centre(mean, spread);
   double reach = 0.0;
   for (int k = 0; k < s_.size; ++k)
-    if (members >> k & 1u) reach = std::max(reach, std::abs(s_.node[k] - c.centre.point));
+    if (members >> k & 1u) reach = std::max(reach, distance(s_.node[k], c.centre.point));
   const double ratio = reach / c.centre.radius;
   if (!(ratio <= thresholds::kMaxSeriesRatio)) return false;
   // Terms beyond the first needed until ratio^j < eps / 8 (binomial growth covered by count).
+  // (At ratio <= eps / 8 the quotient of logs lies in (0, 1]: one term, without the logs.)
   int terms = 0;
-  if (ratio > 0.0)
+  if (ratio > thresholds::kEps / 8.0)
     terms = int(std::ceil(std::log(thresholds::kEps / 8.0) / std::log(ratio))) + count;
+  else if (ratio > 0.0)
+    terms = 1 + count;
   c.order = std::min(count - 1 + terms, thresholds::kMaxTaylorOrder);
   // Eigenvalues of size 1e43 or 1e-43 (poses whose sizes differ by that much) make d^j and
   // f^(j)(c) / j! ~ c^-j leave double range for j >= 8: then both are taken in units of the
@@ -102,7 +118,7 @@ bool DividedDifferences::build_cluster(int root, unsigned members) {
 }
 
 cplx DividedDifferences::compute(unsigned subset) {
-  const int count = std::popcount(subset);
+  const int count = node_count(subset);
   const int first = std::countr_zero(subset);
   if (count == 1) return f_.value(s_.node[first]);
   bool same = true;
@@ -115,7 +131,7 @@ cplx DividedDifferences::compute(unsigned subset) {
   for (int i = 0; i < s_.size; ++i)
     for (int j = i + 1; j < s_.size; ++j)
       if ((subset >> i & 1u) && (subset >> j & 1u) && label_[i] != label_[j]) {
-        const double d = std::abs(s_.node[i] - s_.node[j]);
+        const double d = distance(s_.node[i], s_.node[j]);
         if (d > best) best = d, a = i, b = j;
       }
   // Non-finite nodes leave no pair: the result is NaN, which the solver reports as overflow.

@@ -2,13 +2,27 @@
 #pragma once
 
 #include <array>
-#include <optional>
+#include <cstddef>
+#include <cstdint>
+#include <new>
 
 #include "solver/kernels.hpp"
 #include "solver/spectrum.hpp"
 #include "solver/thresholds.hpp"
 
 namespace uam {
+
+/// N objects of an implicit-lifetime type T (std::complex<double>) in storage that is not
+/// initialised, for buffers of which only a prefix is written and read: a std::array<cplx, N>
+/// would zero all of it at every construction (2 KB per DividedDifferences).
+template <class T, std::size_t N>
+struct UninitialisedArray {
+  alignas(T) std::byte bytes[sizeof(T) * N];
+  T* data() { return std::launder(reinterpret_cast<T*>(bytes)); }
+  const T* data() const { return std::launder(reinterpret_cast<const T*>(bytes)); }
+  T& operator[](std::size_t i) { return data()[i]; }
+  const T& operator[](std::size_t i) const { return data()[i]; }
+};
 
 /// Divided differences f[z_i : i in S] for subsets S of the nodes (bit i of `subset`: node i).
 ///
@@ -33,7 +47,7 @@ class DividedDifferences {
     // range (u = 1 unless the radius's powers up to the series' order would).
     double unit = 1.0;
     bool real = false;  // the centre and every coefficient real
-    std::array<cplx, thresholds::kMaxTaylorOrder + 1> a;
+    UninitialisedArray<cplx, thresholds::kMaxTaylorOrder + 1> a;
   };
 
   void find_clusters();
@@ -48,7 +62,8 @@ class DividedDifferences {
   std::array<int, 4> cluster_of_root_{};  // index into clusters_, -1 if none
   std::array<Cluster, 2> clusters_;       // at most two clusters of >= 2 among 4 nodes
   int cluster_count_ = 0;
-  std::array<std::optional<cplx>, 16> memo_{};
+  std::uint16_t known_ = 0;  // bit S: memo_[S] holds f[S]
+  UninitialisedArray<cplx, 16> memo_;
 };
 
 /// The Newton coefficients d_k = f[z_0, ..., z_k], k = 0..size-1, for the nodes in their order.
