@@ -69,7 +69,7 @@ TaylorCentre AcoshSquaredKernel::centre(cplx mean, double spread) const {
   // The series about 1 converges up to the branch point -1 (radius 2). Away from 1 the
   // coefficients come from sqrt(z - 1) sqrt(z + 1), singular at 1 as well: keep 1 outside twice
   // the spread, or expand about 1 itself.
-  const double to_one = std::abs(mean - 1.0);
+  const double to_one = modulus(mean - 1.0);
   if (to_one <= std::max(thresholds::kAcoshCentreAtOne, 2.0 * spread)) return {cplx(1.0), 2.0};
   return {mean, std::min(distance_to_ray(mean, -1.0), to_one)};
 }
@@ -119,14 +119,14 @@ namespace {
 // Near 0 (|t^2 u| small) the series about 0 itself is used.
 double entire_sqrt_radius(double t, cplx u) {
   if (t == 0.0) return kInf;
-  return std::max(std::abs(u), 1.0 / (t * t));
+  return std::max(modulus(u), 1.0 / (t * t));
 }
 
 TaylorCentre entire_sqrt_centre(double t, cplx mean, double spread) {
   const double t2 = t * t;
-  if (t2 * (std::abs(mean) + spread) <= thresholds::kEntireSeriesAtZero)
+  if (t2 * (modulus(mean) + spread) <= thresholds::kEntireSeriesAtZero)
     return {cplx(0.0), t == 0.0 ? kInf : 2.0 * thresholds::kEntireSeriesAtZero / t2};
-  return {mean, std::abs(mean)};
+  return {mean, modulus(mean)};
 }
 
 }  // namespace
@@ -194,7 +194,7 @@ namespace {
 double distance_to_ratio_poles(double b, cplx u) {
   const double first = std::numbers::pi * std::numbers::pi / (b * b);
   double best = kInf;
-  for (int k = 1; k <= 3; ++k) best = std::min(best, std::abs(u + first * k * k));
+  for (int k = 1; k <= 3; ++k) best = std::min(best, modulus(u + first * k * k));
   return best;
 }
 
@@ -208,7 +208,7 @@ constexpr int kRatioValueTerms = 12;
 cplx SinhRatioKernel::value(cplx u) const {
   // Small |u|: the series about 0 (no cancellation in 1 - e^(-2 b w)).
   const double scale = std::max(a_ * a_, b_ * b_);
-  if (std::abs(u) * scale < thresholds::kRatioSeriesReach) {
+  if (modulus(u) * scale < thresholds::kRatioSeriesReach) {
     const double* a = series_at_zero(kRatioValueTerms - 1);
     cplx sum = 0.0;
     for (int k = kRatioValueTerms - 1; k >= 0; --k) sum = sum * u + a[k];
@@ -241,8 +241,8 @@ TaylorCentre SinhRatioKernel::centre(cplx mean, double spread) const {
   const double t = std::max(std::abs(a_), b_);
   TaylorCentre c = entire_sqrt_centre(t, mean, spread);
   c.radius = std::min(c.radius, distance_to_ratio_poles(b_, c.point));
-  if (c.point == cplx(0.0) && std::abs(mean) + spread > thresholds::kMaxSeriesRatio * c.radius)
-    c = {mean, std::min(std::abs(mean), distance_to_ratio_poles(b_, mean))};
+  if (c.point == cplx(0.0) && modulus(mean) + spread > thresholds::kMaxSeriesRatio * c.radius)
+    c = {mean, std::min(modulus(mean), distance_to_ratio_poles(b_, mean))};
   return c;
 }
 

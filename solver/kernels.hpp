@@ -20,8 +20,11 @@ struct TaylorCentre {
 
 /// Distance from z to the real ray (-inf, a]: the branch cut of log (a = 0), arccosh^2 (a = -1)
 /// and the Mittag-Leffler inverses (a = lambda_c, mittag_leffler.hpp).
+/// |z|, without hypot on the real line (the same value there).
+inline double modulus(cplx z) { return z.imag() == 0.0 ? std::fabs(z.real()) : std::abs(z); }
+
 inline double distance_to_ray(cplx z, double a) {
-  return z.real() > a ? std::abs(z - a) : std::abs(z.imag());
+  return z.real() > a ? modulus(z - a) : std::abs(z.imag());
 }
 
 class Kernel {
