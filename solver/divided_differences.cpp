@@ -91,12 +91,13 @@ bool DividedDifferences::build_cluster(int root, unsigned members) {
   const double ratio = reach / c.centre.radius;
   if (!(ratio <= thresholds::kMaxSeriesRatio)) return false;
   // Terms beyond the first needed until ratio^j < eps / 8 (binomial growth covered by count).
-  // (At ratio <= eps / 8 the quotient of logs lies in (0, 1]: one term, without the logs.)
+  // At ratio <= eps / 8 one term beyond the first is enough: it is at most count ratio <= eps / 2
+  // of the first, and the next ~ratio^2 (nodes equal to rounding: a Jordan block).
   int terms = 0;
   if (ratio > thresholds::kEps / 8.0)
     terms = int(std::ceil(std::log(thresholds::kEps / 8.0) / std::log(ratio))) + count;
   else if (ratio > 0.0)
-    terms = 1 + count;
+    terms = 1;
   c.order = std::min(count - 1 + terms, thresholds::kMaxTaylorOrder);
   // Eigenvalues of size 1e43 or 1e-43 (poses whose sizes differ by that much) make d^j and
   // f^(j)(c) / j! ~ c^-j leave double range for j >= 8: then both are taken in units of the
@@ -165,7 +166,8 @@ cplx DividedDifferences::from_series(const Cluster& c, unsigned subset, int k) c
     }
     double sum = 0.0;
     for (int j = jmax; j >= 0; --j) sum += c.a[k + j].real() * h[j];
-    for (int i = 0; i < k; ++i) sum /= c.unit;  // a[k + j] carries u^(k + j), h[j] u^-j
+    if (c.unit != 1.0)
+      for (int i = 0; i < k; ++i) sum /= c.unit;  // a[k + j] carries u^(k + j), h[j] u^-j
     return sum;
   }
   double hr[thresholds::kMaxTaylorOrder + 1], hi[thresholds::kMaxTaylorOrder + 1];
@@ -196,7 +198,8 @@ cplx DividedDifferences::from_series(const Cluster& c, unsigned subset, int k) c
     si += ar * hi[j] + ai * hr[j];
   }
   cplx sum(sr, si);
-  for (int i = 0; i < k; ++i) sum /= c.unit;
+  if (c.unit != 1.0)
+    for (int i = 0; i < k; ++i) sum /= c.unit;
   return sum;
 }
 
