@@ -645,5 +645,58 @@ TEST(ViewerServer, ShapesAreReadAsUamAnimateReadsThem) {
   }
 }
 
+TEST(ViewerServer, AnimationsAreWrittenAsUamAnimateWritesThem) {
+  RunningServer server(options("viewer-animate"));
+  auto client = server.client();
+  const std::string line =
+      R"({"method": "uam-mid", "poses": [[[0, 0], [1, 0], [0, 1]], [[1, 0], [2, 0.5], [1, 1]],)"
+      R"( [[2, 1], [3, 1], [2, 2.5]]]})";
+  const std::string sam =
+      R"({"method": "sam", "poses": [[[0, 0], [1, 0], [0, 1]], [[2, 1], [3, 1], [2, 2.5]]]})";
+  const std::string svg =
+      "<svg xmlns='http://www.w3.org/2000/svg'><polygon points='0,0 1,0 0,-1'/></svg>";
+  const auto post = [&](const std::string& request, const std::string& shape,
+                        const std::string& name) {
+    const httplib::MultipartFormDataItems items = {
+        {"request", request, "request.json", "application/json"},
+        {"shape", shape, name, "application/octet-stream"}};
+    return client.Post("/api/animate", items);
+  };
+  const auto glb = post(R"({"lines": [)" + line + "," + sam +
+                            R"(], "format": "glb", "frames": 12, "fps": 24, "fit": true})",
+                        svg, "s.svg");
+  ASSERT_TRUE(glb);
+  ASSERT_EQ(glb->status, 200) << glb->body;
+  EXPECT_EQ(glb->get_header_value("Content-Type"), "model/gltf-binary");
+  ASSERT_GE(glb->body.size(), 20u);
+  EXPECT_EQ(glb->body.substr(0, 4), "glTF");
+  // The JSON chunk names a node pair per motion.
+  EXPECT_NE(glb->body.find("\"motion uam-mid\""), std::string::npos);
+  EXPECT_NE(glb->body.find("\"shape sam\""), std::string::npos);
+  const auto animation =
+      post(R"({"lines": [)" + line + R"(], "format": "svg", "frames": 5})", svg, "s.svg");
+  ASSERT_TRUE(animation);
+  ASSERT_EQ(animation->status, 200) << animation->body;
+  EXPECT_NE(animation->body.find("@keyframes"), std::string::npos);
+  for (const auto& [request, shape, name, words] :
+       std::vector<std::tuple<std::string, std::string, std::string, std::string>>{
+           {R"({"lines": [)" + line + R"(], "format": "avi"})", svg, "s.svg", "format"},
+           {R"({"lines": [)" + line + R"(], "frames": 1})", svg, "s.svg", "frames"},
+           {R"({"lines": []})", svg, "s.svg", "lines"},
+           {R"({"lines": [)" + line + R"(], "ranges": [[1, 0]]})", svg, "s.svg", "range"},
+           {R"({"lines": [)" + line + "]}", "v 0 0 0\nv 1 0 0\nv 0 0 1\nf 1 2 3\n", "t.obj", "3D"},
+           {"not json", svg, "s.svg", "JSON"}}) {
+    const auto refused = post(request, shape, name);
+    ASSERT_TRUE(refused);
+    EXPECT_EQ(refused->status, 400) << request;
+    EXPECT_NE(json::parse(refused->body)["message"].get<std::string>().find(words),
+              std::string::npos)
+        << refused->body;
+  }
+  const auto not_a_form = client.Post("/api/animate", "{}", "application/json");
+  ASSERT_TRUE(not_a_form);
+  EXPECT_EQ(not_a_form->status, 400);
+}
+
 }  // namespace
 }  // namespace uam
