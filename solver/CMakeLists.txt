@@ -7,6 +7,7 @@ add_library(uam_solver
   divided_differences.cpp
   eigen_basis.cpp
   existence.cpp
+  frames.cpp
   kernels.cpp
   key_time_spectrum.cpp
   key_times.cpp

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "solver/branches.hpp"
+#include "solver/frames.hpp"
 #include "solver/solve.hpp"
 
 namespace uam {
@@ -57,25 +58,18 @@ const Homogeneous<D>& Motion<D>::first_frame() const {
   return evaluator_->world_from_local0();
 }
 
-namespace {
-
-// t_i = t0 + i (t1 - t0) / (n - 1), i = 0 .. n - 1, with both ends exact.
-double uniform_time(int i, int n, double t0, double t1) {
-  return i == n - 1 ? t1 : t0 + (t1 - t0) * (static_cast<double>(i) / (n - 1));
-}
-
-}  // namespace
-
 template <int D>
 std::vector<Homogeneous<D>> Motion<D>::uniform_frames(int n, double t0, double t1) const {
-  std::vector<Homogeneous<D>> frames;
-  for (int i = 0; i < n && n >= 2; ++i) frames.push_back(frame(uniform_time(i, n, t0, t1)));
+  if (n < 2) return {};
+  std::vector<Homogeneous<D>> frames(static_cast<std::size_t>(n));
+  uam::uniform_frames<D>(*evaluator_, t0, t1, frames.size(), frames.data());
   return frames;
 }
 template <int D>
 std::vector<Vertices<D>> Motion<D>::uniform_vertices(int n, double t0, double t1) const {
   std::vector<Vertices<D>> vertices_at;
-  for (int i = 0; i < n && n >= 2; ++i) vertices_at.push_back(vertices(uniform_time(i, n, t0, t1)));
+  for (const Homogeneous<D>& f : uniform_frames(n, t0, t1))
+    vertices_at.push_back(vertices_of<D>(f));
   return vertices_at;
 }
 

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <random>
+#include <tuple>
 #include <uam/uam.hpp>
 #include <vector>
 
@@ -118,6 +121,46 @@ TEST(PublicApi, UniformFramesSpanTheInterval) {
   Eigen::Matrix2d r;
   r << c, -s, s, c;
   EXPECT_LT((sam->vertices(0.5).col(0) - (centre + r * (x - centre))).norm(), 1e-14);
+}
+
+// uniform_frames by its recurrences against frame(t_i) one by one, for every method on
+// tetrahedra in general position, over [0, 1] and past it: within the documented 1e-12 of the
+// poses' scale, with the ends exact.
+TEST(PublicApi, UniformFramesAgreeWithFrameAtEachTime) {
+  std::mt19937_64 rng(20261224);
+  double worst = 0.0;
+  for (int trial = 0; trial < 8; ++trial) {
+    const Vertices<3> p0 = random_tetrahedron(rng);
+    const Eigen::Vector3d shift = Eigen::Vector3d::Random();
+    const Vertices<3> p1 = mapped(near_identity(rng, 0.4), shift, p0);
+    const Vertices<3> pm = mapped(near_identity(rng, 0.2), 0.5 * shift, p0);
+    const double scale = std::max({p0.cwiseAbs().maxCoeff(), p1.cwiseAbs().maxCoeff(), 1.0});
+    for (Method m : {Method::kSam, Method::kUamRest, Method::kUamMid}) {
+      const std::vector<Vertices<3>> poses =
+          m == Method::kUamMid ? std::vector<Vertices<3>>{p0, pm, p1} : std::vector{p0, p1};
+      const auto motion = uam::solve<3>(m, poses);
+      ASSERT_TRUE(motion.ok()) << motion.failure().message;
+      for (const auto& [n, t0, t1] : {std::tuple{2000, 0.0, 1.0}, std::tuple{777, -0.5, 1.5}}) {
+        const auto frames = motion->uniform_frames(n, t0, t1);
+        ASSERT_EQ(frames.size(), static_cast<std::size_t>(n));
+        EXPECT_EQ(frames.front(), motion->frame(t0));
+        EXPECT_EQ(frames.back(), motion->frame(t1));
+        for (int i = 0; i < n; ++i) {
+          const double t = t0 + (t1 - t0) * i / (n - 1);
+          const double error = (frames[i] - motion->frame(t)).cwiseAbs().maxCoeff() / scale;
+          worst = std::max(worst, error);
+          ASSERT_LT(error, 1e-12) << uam::method_name(m) << " #" << trial << " frame " << i;
+        }
+        const auto vertices = motion->uniform_vertices(n, t0, t1);
+        ASSERT_EQ(vertices.size(), frames.size());
+        EXPECT_LT((vertices[n / 3] - motion->vertices(t0 + (t1 - t0) * (n / 3) / (n - 1)))
+                      .cwiseAbs()
+                      .maxCoeff(),
+                  2e-12 * scale);
+      }
+    }
+  }
+  std::cout << "[uniform frames] worst error " << worst << " of the scale\n";
 }
 
 TEST(PublicApi, FailuresSayWhy) {
