@@ -27,6 +27,8 @@ class MotionModel {
   virtual Failure undefined_at(double t) const = 0;
   virtual bool has_analytic_derivatives() const = 0;
   virtual std::optional<FrameState> state(double t) const = 0;
+  /// SolvedMotion::uniform_frames; here frame(t_i) each.
+  virtual void uniform_frames(int n, double t0, double t1, double* out) const;
 
   std::optional<Eigen::MatrixXd> k, v;  // local acceleration and initial velocity, if any
   std::optional<Eigen::MatrixXd> m;     // the order-n motions' A^-1 A^(n)
@@ -57,6 +59,8 @@ class FixedModel final : public MotionModel {
   Failure undefined_at(double t) const override;
   bool has_analytic_derivatives() const override { return analytic_; }
   std::optional<FrameState> state(double t) const override;
+  /// By solver/frames.hpp's recurrences where the motion is a closed form (in its own clock).
+  void uniform_frames(int n, double t0, double t1, double* out) const override;
 
  private:
   std::shared_ptr<const AnyMotion<D>> motion_;

@@ -1,9 +1,13 @@
 // uam::SolvedMotion (include/uam/engine.hpp) and its evaluators (engine/motion_model.hpp).
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <sstream>
+#include <vector>
 
 #include "analysis/measures.hpp"
 #include "engine/motion_model.hpp"
+#include "solver/frames.hpp"
 
 namespace uam {
 namespace detail {
@@ -31,6 +35,59 @@ template <int D>
 std::optional<FrameState> FixedModel<D>::state(double t) const {
   const MotionState<D> s = world_state<D>(*motion_, t);
   return FrameState{s.pose, s.velocity, s.acceleration};
+}
+
+namespace {
+// t_i = t0 + i (t1 - t0) / (n - 1), both ends exact.
+double uniform_time(int i, int n, double t0, double t1) {
+  return i == n - 1 ? t1 : t0 + (t1 - t0) * (static_cast<double>(i) / (n - 1));
+}
+
+// Frame i of frames[0 .. count) row by row at out[i (D+1)^2 ..].
+template <int D>
+void write_rows(const Hom<D>* frames, std::size_t count, double* out) {
+  for (std::size_t i = 0; i < count; ++i)
+    for (int r = 0; r <= D; ++r)
+      for (int c = 0; c <= D; ++c) *out++ = frames[i](r, c);
+}
+
+// Frames are sampled this many at a time, into a buffer that stays in cache (512 kB in 3D)
+// before it is copied into the caller's rows, each chunk from its own end times (a few direct
+// evaluations per 4096 frames).
+constexpr int kFrameChunk = 4096;
+}  // namespace
+
+void MotionModel::uniform_frames(int n, double t0, double t1, double* out) const {
+  const int size = dimension() + 1;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::MatrixXd f = frame(uniform_time(i, n, t0, t1));
+    for (int r = 0; r < size; ++r)
+      for (int c = 0; c < size; ++c) *out++ = f(r, c);
+  }
+}
+
+template <int D>
+void FixedModel<D>::uniform_frames(int n, double t0, double t1, double* out) const {
+  const ClosedFormMotion<D>* closed = nullptr;
+  double start = 0.0, span = 1.0;  // the closed form's clock: s = (t - start) / span
+  if (const auto* named = dynamic_cast<const NamedClosedForm<D>*>(motion_.get())) {
+    closed = &named->motion();
+  } else if (const auto* timed = dynamic_cast<const KeyTimedClosedForm<D>*>(motion_.get())) {
+    closed = &timed->motion();
+    start = timed->knots().front();
+    span = timed->span();
+  }
+  if (!closed || n < 2) return MotionModel::uniform_frames(n, t0, t1, out);
+  std::vector<Hom<D>> chunk(static_cast<std::size_t>(std::min(n, kFrameChunk)));
+  for (int first = 0; first < n; first += kFrameChunk) {
+    const int last = std::min(n, first + kFrameChunk) - 1;
+    const double s0 = (uniform_time(first, n, t0, t1) - start) / span;
+    const double s1 = (uniform_time(last, n, t0, t1) - start) / span;
+    const auto count = static_cast<std::size_t>(last - first + 1);
+    uam::uniform_frames<D>(*closed, s0, s1, count, chunk.data());
+    write_rows<D>(chunk.data(), count,
+                  out + static_cast<std::ptrdiff_t>(first) * (D + 1) * (D + 1));
+  }
 }
 
 template class FixedModel<2>;
@@ -80,6 +137,9 @@ Eigen::MatrixXd SolvedMotion::vertices(double t) const {
   return v;
 }
 void SolvedMotion::vertices(double t, double* out) const { model_->vertices(t, out); }
+void SolvedMotion::uniform_frames(int n, double t0, double t1, double* out) const {
+  model_->uniform_frames(n, t0, t1, out);
+}
 Failure SolvedMotion::undefined_at(double t) const { return model_->undefined_at(t); }
 bool SolvedMotion::has_analytic_derivatives() const { return model_->has_analytic_derivatives(); }
 std::optional<FrameState> SolvedMotion::state(double t) const { return model_->state(t); }

@@ -8,6 +8,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -159,13 +160,23 @@ class PyMotion {
     return sample(
         t, [&](double s) { return m_.frame(s); }, false);
   }
+  // At t_i = i / (n - 1), both ends exact, by the engine's uniform frames (recurrences for the
+  // closed forms).
   py::array frames(int n) const {
     if (n < 2) throw InvalidInput("frames(n) needs n >= 2");
-    py::array_t<double> times(n);
-    auto w = times.mutable_unchecked<1>();
-    // t_i = i / (n - 1), both ends exact (as Motion::uniform_frames).
-    for (int i = 0; i < n; ++i) w(i) = i == n - 1 ? 1.0 : static_cast<double>(i) / (n - 1);
-    return frame(times);
+    const py::ssize_t size = dimension() + 1;
+    py::array_t<double> out({static_cast<py::ssize_t>(n), size, size});
+    double* o = out.mutable_data();
+    {
+      py::gil_scoped_release unlocked;
+      m_.uniform_frames(n, 0.0, 1.0, o);
+    }
+    for (int i = 0; i < n; ++i) {
+      const double* f = o + i * size * size;
+      if (!std::all_of(f, f + size * size, [](double x) { return std::isfinite(x); }))
+        raise(m_.undefined_at(i == n - 1 ? 1.0 : static_cast<double>(i) / (n - 1)));
+    }
+    return out;
   }
   DynamicMatrix k() const {
     if (!m_.local_acceleration())
@@ -423,7 +434,9 @@ PYBIND11_MODULE(uam, module) {
       .def("frame", &PyMotion::frame, py::arg("t"),
            "The homogeneous world frame F(t), (D+1) x (D+1), of each time.")
       .def("frames", &PyMotion::frames, py::arg("n"),
-           "F(t) at n >= 2 uniform times t_i = i / (n - 1) in [0, 1].")
+           "F(t) at n >= 2 uniform times t_i = i / (n - 1) in [0, 1], shape (n, D+1, D+1). For "
+           "sam, uam-rest and uam-mid by recurrences (about one matrix product a frame; within "
+           "1e-12 of the poses' scale of frame(t_i), the ends exact), else frame(t_i) each.")
       .def("measures", &PyMotion::measures, py::arg("samples") = uam::kDefaultSamplesPerPiece,
            "The measures of `uam compare` over [0, 1] (a dict: local acceleration, "
            "unsteadiness, per-vertex arc length, speed, curvature and cusps, volumes, rigidity "

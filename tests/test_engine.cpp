@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
+#include <string>
 #include <uam/engine.hpp>
 #include <uam/measures.hpp>
 
@@ -146,6 +148,58 @@ TEST(Engine, KeyTimedUamMidHasItsAccelerationInTheKeyTimesClock) {
     }
   }
   EXPECT_GE(checked, 10);
+}
+
+// uniform_frames against frame(t_i) one by one: the closed forms (key times included) by the
+// recurrences, within 1e-12 of the poses' scale with the ends exact, and not bit for bit (so
+// that the recurrence, not the fallback, ran); a comparison motion by frame(t_i) itself.
+TEST(Engine, UniformFramesAreTheFramesAtUniformTimes) {
+  std::mt19937_64 rng(24);
+  const struct {
+    const char* method;
+    int d;
+    std::vector<double> keys;
+    bool recurrence;
+  } cases[] = {{"sam", 2, {}, true},
+               {"uam-rest", 3, {}, true},
+               {"uam-mid", 3, {}, true},
+               {"uam-mid", 2, {1.0, 1.7, 3.0}, true},
+               {"polar", 2, {}, false}};
+  for (const auto& c : cases) {
+    const int count = c.keys.empty() && c.method != std::string("uam-mid") ? 2 : 3;
+    Problem p{c.method, random_poses(rng, c.d, count), c.keys};
+    Result<SolvedMotion> m = solve(p);
+    for (int retry = 0; !m && retry < 20; ++retry) {  // polar refuses a mirror image
+      p.poses = random_poses(rng, c.d, count);
+      m = solve(p);
+    }
+    ASSERT_TRUE(m.ok()) << c.method << ": " << m.failure().message;
+    const int n = 9001, size = (c.d + 1) * (c.d + 1);  // three chunks of the sampler
+    const double t0 = c.keys.empty() ? 0.0 : 0.5, t1 = c.keys.empty() ? 1.0 : 3.5;
+    std::vector<double> out(static_cast<std::size_t>(n * size));
+    m->uniform_frames(n, t0, t1, out.data());
+    const double scale = std::max(1.0, scale_of(p.poses));
+    double worst = 0.0;
+    int bitwise_equal = 0;
+    for (int i = 0; i < n; ++i) {
+      const double t = i == n - 1 ? t1 : t0 + (t1 - t0) * (static_cast<double>(i) / (n - 1));
+      const Eigen::MatrixXd want = m->frame(t);
+      const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>
+          got(out.data() + i * size, c.d + 1, c.d + 1);
+      const double error = (got - want).cwiseAbs().maxCoeff();
+      worst = std::max(worst, error / scale);
+      bitwise_equal += error == 0.0;
+      if (i == 0 || i == n - 1) {
+        EXPECT_EQ(error, 0.0) << c.method << " frame " << i;
+      }
+    }
+    EXPECT_LT(worst, 1e-12) << c.method;
+    if (c.recurrence) {
+      EXPECT_LT(bitwise_equal, n / 2) << c.method << ": the frames of frame(t) itself";
+    } else {
+      EXPECT_EQ(bitwise_equal, n) << c.method;
+    }
+  }
 }
 
 TEST(Engine, InvalidProblemsFailWithTheWordsOfUamEval) {

@@ -222,6 +222,26 @@ def test_motion_derivatives_meet_central_differences():
     assert np.array_equal(frames[-1], motion.frame(1.0))
 
 
+@pytest.mark.parametrize(
+    "method,d,keys",
+    [("sam", 2, None), ("uam-rest", 3, None), ("uam-mid", 2, None), ("uam-mid", 3, [0.0, 0.3, 1.0]),
+     ("bisam", 2, None)])
+def test_frames_equal_frame_at_each_time(method, d, keys):
+    """frames(n) (by the recurrences for the closed forms, frame(t) each for the others) against
+    frame(t_i) one by one: within 1e-12 of the poses' scale, the ends exact."""
+    rng = np.random.default_rng(24)
+    poses = random_poses(rng, d, pose_count(method))
+    motion = uam.solve(method, poses, key_times=keys)
+    n = 1500
+    frames = motion.frames(n)
+    assert frames.shape == (n, d + 1, d + 1)
+    one_by_one = motion.frame(np.linspace(0.0, 1.0, n))
+    scale = max(1.0, np.abs(poses).max())
+    assert np.abs(frames - one_by_one).max() < 1e-12 * scale
+    assert np.array_equal(frames[0], motion.frame(0.0))
+    assert np.array_equal(frames[-1], motion.frame(1.0))
+
+
 def test_batch_calls_equal_the_loop_of_single_calls():
     rng = np.random.default_rng(11)
     batch = np.array([random_poses(rng, 2, 3) for _ in range(200)])
