@@ -58,6 +58,7 @@ constexpr int kFrameChunk = 4096;
 }  // namespace
 
 void MotionModel::uniform_frames(int n, double t0, double t1, double* out) const {
+  if (n < 2) return;
   const int size = dimension() + 1;
   for (int i = 0; i < n; ++i) {
     const Eigen::MatrixXd f = frame(uniform_time(i, n, t0, t1));
@@ -77,7 +78,7 @@ void FixedModel<D>::uniform_frames(int n, double t0, double t1, double* out) con
     start = timed->knots().front();
     span = timed->span();
   }
-  if (!closed || n < 2) return MotionModel::uniform_frames(n, t0, t1, out);
+  if (!closed || n < 2) return MotionModel::uniform_frames(n, t0, t1, out);  // n < 2: nothing
   std::vector<Hom<D>> chunk(static_cast<std::size_t>(std::min(n, kFrameChunk)));
   for (int first = 0; first < n; first += kFrameChunk) {
     const int last = std::min(n, first + kFrameChunk) - 1;

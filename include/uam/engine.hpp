@@ -164,9 +164,9 @@ class SolvedMotion {
   /// The same into out[0 .. D (D+1)), column by column (a point's D coordinates together).
   void vertices(double t, double* out) const;
   /// frame(t_i) at n >= 2 uniform times t_i = t0 + i (t1 - t0) / (n - 1), frame i row by row at
-  /// out[i (D+1)^2 ..] (NumPy's (n, D+1, D+1) in C order). For sam, uam-rest and uam-mid in 2D
-  /// and 3D by the recurrences of Motion::uniform_frames (within 1e-12 of the poses' scale of
-  /// frame(t_i); the first and last exact), for the others frame(t_i) each.
+  /// out[i (D+1)^2 ..] (NumPy's (n, D+1, D+1) in C order); nothing for n < 2. For sam, uam-rest and
+  /// uam-mid in 2D and 3D by the recurrences of Motion::uniform_frames (within 1e-12 of the poses'
+  /// scale of frame(t_i); the first and last exact), for the others frame(t_i) each.
   void uniform_frames(int n, double t0, double t1, double* out) const;
   /// Why vertices(t) is not finite, where it is not: no-real-solution where the construction has
   /// no real pose at t (an inner SAM of bisam), invalid-input where it is beyond double range.
