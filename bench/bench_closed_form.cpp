@@ -2,6 +2,7 @@
 // frames, per method, dimension and eigen-regime; and the scalar floor it is measured against.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -116,6 +117,23 @@ void BM_SampleFrames(benchmark::State& state) {
   state.SetLabel(method_name(method));
 }
 
+// What writing the frames costs alone: 10^6 copies of one frame into the same pages as
+// `frames/` (ordinary stores; the sampler streams frames past 8 MiB around the cache, which
+// skips the read of each line). A sampler cannot go below about this.
+template <int D>
+void BM_WriteFrames(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::vector<Hom<D>> frames(n, Hom<D>::Zero());  // pages touched before timing
+  Hom<D> frame = Hom<D>::Identity();
+  for (auto _ : state) {
+    frame(0, D) += 1.0;
+    std::fill(frames.begin(), frames.end(), frame);
+    benchmark::DoNotOptimize(frames.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
+}
+
 // The floor: the scalar transcendental functions a closed-form evaluation cannot avoid (four
 // of cosh / sinh / cos / sin: A(t) of a 2D UAM needs cosh and sinh, or cos and sin, of t times
 // each of two square roots of eigenvalues), and for a solve one arccosh more.
@@ -154,6 +172,8 @@ BENCHMARK(BM_SampleFrames<3>)
     ->ArgsProduct({{0, 1, 2}, {1000, 1000000}})
     ->Name("frames/3d")
     ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WriteFrames<2>)->Arg(1000000)->Name("frames-write/2d")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WriteFrames<3>)->Arg(1000000)->Name("frames-write/3d")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FloorEvaluate)->Name("floor/evaluate");
 BENCHMARK(BM_FloorSolve)->Name("floor/solve");
 

@@ -147,6 +147,12 @@ int main(int argc, char** argv) {
        ns("viewer-trails/http") / ns("viewer-trails/direct"), "x");
   info("uam view drag frame: trails + 64 x 48 existence over HTTP, ms",
        (ns("viewer-trails/http") + ns("viewer-existence/http")) / 1e6, "");
+  // The sampling targets against the memory: writing 10^6 frames with ordinary stores, per
+  // frame, over the floor evaluate (the 0.1x / 0.2x of the targets above).
+  for (const char* d : {"2d", "3d"})
+    info(std::string(d == std::string("2d") ? "2D" : "3D") +
+             " writing 10^6 frames alone: per frame / floor evaluate",
+         ns(std::string("frames-write/") + d + "/1000000") / 1e6 / ns("floor/evaluate"), "x");
   for (int m = 0; m < 3; ++m)
     info(std::string("3D / 2D solve, ") + methods[m],
          ns("solve/3d/" + std::to_string(m) + "/0") / ns("solve/2d/" + std::to_string(m) + "/0"),

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
+#include <limits>
 
 #if defined(__x86_64__) && defined(__SSE2__)
 #include <emmintrin.h>
@@ -124,6 +126,20 @@ void three_term_chains(std::array<ChainFrame<D>, c>& chains,
   chains_before = before;
 }
 
+// The frames a run of the recurrences may span between direct evaluations (kMaxGrowth in
+// frames.hpp): ln 2 / (g |h|) with g = 2 sqrt(|K|_F) of the linear block, an upper bound of the
+// spread of the motion's growth rates (each |Re sqrt(lambda)| <= sqrt(rho(K)), for a SAM too,
+// K = L^2), and of a non-normal K's transient growth as well: a tighter bound of rho(K) alone,
+// |K^16|^(1/16), let a growing 3D uam-mid with |K|_F = 5e5 come out 1.3e-12 of the scale from
+// direct evaluation. SIZE_MAX where the motion does not grow.
+template <int D>
+std::size_t frames_per_run(const ClosedFormMotion<D>& m, double h) {
+  const double g = 2.0 * std::sqrt(m.local_acceleration().template topLeftCorner<D, D>().norm());
+  const double frames = kMaxGrowthExponent / (g * std::abs(h));
+  return frames >= 1e15 ? std::numeric_limits<std::size_t>::max()
+                        : static_cast<std::size_t>(frames);  // also 0 for g h = inf
+}
+
 }  // namespace
 
 template <int D>
@@ -136,7 +152,11 @@ void uniform_frames(const ClosedFormMotion<D>& m, double t0, double t1, std::siz
   }
   const bool stream = n * sizeof(Hom<D>) > kStreamingBytes;
   const double h = (t1 - t0) / static_cast<double>(n - 1);
-  auto time = [&](std::size_t k) { return t0 + static_cast<double>(k) * h; };
+  // The times as Motion::uniform_frames states them (and the anchors' direct evaluations
+  // take), t0 + (t1 - t0) (k / (n - 1)): a frame can change by |F'| ulp(t) with t's last bit.
+  auto time = [&](std::size_t k) {
+    return t0 + (t1 - t0) * (static_cast<double>(k) / static_cast<double>(n - 1));
+  };
   std::array<ChainFrame<D>, c> x, before;
   if (m.is_steady()) {
     // A(j h) for j < c, the chains' starts from an anchor, by products of A(h); the chains'
@@ -146,12 +166,20 @@ void uniform_frames(const ClosedFormMotion<D>& m, double t0, double t1, std::siz
     if constexpr (c > 1) power[1] = m.relative_pose(h);
     for (std::size_t j = 2; j < c; ++j) power[j] = power[j - 1] * power[1];
     const Hom<D> step = m.relative_pose(static_cast<double>(c) * h);
-    for (std::size_t k0 = 0; k0 < n; k0 += kSteadyAnchor) {
+    const std::size_t run = std::clamp<std::size_t>(frames_per_run(m, h), 1, kSteadyAnchor);
+    for (std::size_t k0 = 0; k0 < n; k0 += run) {
       const Hom<D> anchor = m.pose(time(k0));
       for (std::size_t j = 0; j < c; ++j) x[j] = chain_frame<D>(anchor * power[j]);
-      steady_chains<D>(x, step, out + k0, std::min(n, k0 + kSteadyAnchor) - k0, stream);
+      steady_chains<D>(x, step, out + k0, std::min(n, k0 + run) - k0, stream);
     }
+  } else if (const std::size_t run = frames_per_run(m, h); run < 2 * c) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = m.pose(time(k));  // too fast a growth
   } else {
+    // Blocks of `block` frames (at most kBlock, within a run), a direct state every
+    // `anchor_blocks` blocks (within a run too): the state's advance and the chains together
+    // then amplify rounding by at most 4.
+    const std::size_t block = std::min(kBlock, run / c * c);
+    const std::size_t anchor_blocks = std::clamp<std::size_t>(run / block, 1, kAnchorBlocks);
     // C(j h), S(j h) for j < 2c, which start the chains of a block, by the same recurrence (C
     // and S both satisfy Y(a + b) + Y(a - b) = 2 Y(a) C(b)) from C(h) and S(h): each chain's
     // growth takes their rounding only ~32 times. The chains' own 2 C(c h) is evaluated
@@ -168,7 +196,7 @@ void uniform_frames(const ClosedFormMotion<D>& m, double t0, double t1, std::siz
       sj[j] = sj[j - 1] * two_c_h - sj[j - 2];
     }
     const Hom<D> two_c_step = 2.0 * m.cosh_part(static_cast<double>(c) * h);
-    const double big = h * static_cast<double>(kBlock);
+    const double big = h * static_cast<double>(block);
     const Hom<D> c_big = m.cosh_part(big), s_big = m.sinhc_part(big);
     const Hom<D> ks_big = m.local_acceleration() * s_big;
     // The world state (F, F') at a block start, as chain frames: every factor on the right
@@ -177,9 +205,9 @@ void uniform_frames(const ClosedFormMotion<D>& m, double t0, double t1, std::siz
       return step_product<D, false>(a, b, a);
     };
     ChainFrame<D> f = ChainFrame<D>::Zero(), df = ChainFrame<D>::Zero();
-    for (std::size_t b = 0; b * kBlock < n; ++b) {
-      const std::size_t k0 = b * kBlock;
-      if (b % kAnchorBlocks == 0) {
+    for (std::size_t b = 0; b * block < n; ++b) {
+      const std::size_t k0 = b * block;
+      if (b % anchor_blocks == 0) {
         const MotionState<D> s = m.state(time(k0));
         f = chain_frame<D>(s.pose);
         df = chain_frame<D>(s.velocity);
@@ -192,7 +220,7 @@ void uniform_frames(const ClosedFormMotion<D>& m, double t0, double t1, std::siz
         before[j] = times(f, cj[j]) + times(df, sj[j]);
         x[j] = times(f, cj[c + j]) + times(df, sj[c + j]);
       }
-      const std::size_t count = std::min(n, k0 + kBlock) - k0;
+      const std::size_t count = std::min(n, k0 + block) - k0;
       for (std::size_t j = 0; j < c && j < count; ++j) store<D>(out + k0 + j, before[j], stream);
       if (count > c) three_term_chains<D>(x, before, two_c_step, out + k0 + c, count - c, stream);
     }

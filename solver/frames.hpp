@@ -9,6 +9,14 @@
 //        evaluation every kAnchorBlocks blocks.
 // c = kChains: frame k comes from frame k - c (and k - 2c), so that c independent chains of
 // products are in flight at once (one chain's product waits on the one before it).
+// Growth: a run of products or of the three-term recurrence over a time T amplifies rounding
+// by up to e^(g T) against the frames it computes, g the spread of the motion's growth rates (a
+// UAM's decaying mode computed against its growing one; a SAM's directions shrinking at
+// different rates). Each run between direct evaluations is held to g T <= kMaxGrowthExponent,
+// with g bounded from above by 2 sqrt(|K|_F), so that it amplifies by at most 2 (4 for a
+// state's advance and a chain together); frames of a motion that grows by more than that over
+// 2c steps are evaluated directly. Without this bound, a 2D uam-mid that shrinks a
+// triangle by 1e-6 came out 6e-10 of the scale away from direct evaluation.
 // Error: the product chain adds ~eps per step; the three-term recurrence amplifies rounding by
 // at most ~k after k steps (its growth factor is the Chebyshev U_k(cos(c h w)) <= k + 1), and
 // each chain takes kBlock / c = 32 steps per block, so it stays near 32^2 eps = 2e-13 relative;
@@ -27,7 +35,8 @@ namespace frames_detail {
 inline constexpr std::size_t kChains = 2;
 inline constexpr std::size_t kSteadyAnchor = 256;
 inline constexpr std::size_t kBlock = 32 * kChains;
-inline constexpr std::size_t kAnchorBlocks = 16;  // a direct state every 1024 frames
+inline constexpr std::size_t kAnchorBlocks = 16;  // a direct state every 1024 frames at most
+inline constexpr double kMaxGrowthExponent = 0.6931471805599453;  // ln 2
 // Frames beyond this many bytes are written around the cache (non-temporal stores): they are
 // more than a core's share of a common x86-64 last-level cache, so they would leave it before
 // the caller reads them, and such a store skips the read of each line it fills (72 MB of 2D

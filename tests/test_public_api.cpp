@@ -163,6 +163,53 @@ TEST(PublicApi, UniformFramesAgreeWithFrameAtEachTime) {
   std::cout << "[uniform frames] worst error " << worst << " of the scale\n";
 }
 
+// The same on motions that shrink or grow by up to 1e6, evenly and along one direction, at
+// few and many frames: the recurrences' runs are shortened with the motion's growth (a UAM's
+// decaying mode against its growing one), so the bound holds there too.
+TEST(PublicApi, UniformFramesKeepTheirBoundOnFastShrinkingAndGrowingMotions) {
+  std::mt19937_64 rng(20261225);
+  double worst = 0.0;
+  for (double size : {1e-6, 1e-3, 1e3, 1e6})
+    for (bool along_one_direction : {false, true}) {
+      const Vertices<3> p0 = random_tetrahedron(rng);
+      Eigen::Matrix3d map = near_identity(rng, 0.3);
+      Eigen::Matrix3d half = near_identity(rng, 0.15);
+      if (along_one_direction) {
+        map = map * Eigen::Vector3d(1.0, size, std::sqrt(size)).asDiagonal();
+        half = half * Eigen::Vector3d(1.0, std::sqrt(size), std::pow(size, 0.25)).asDiagonal();
+      } else {
+        map *= size;
+        half *= std::sqrt(size);
+      }
+      const Eigen::Vector3d shift = Eigen::Vector3d::Random();
+      const Vertices<3> p1 = mapped(map, shift, p0), pm = mapped(half, 0.5 * shift, p0);
+      const double scale = std::max({p0.cwiseAbs().maxCoeff(), p1.cwiseAbs().maxCoeff(), 1.0});
+      for (Method m : {Method::kSam, Method::kUamRest, Method::kUamMid}) {
+        const std::vector<Vertices<3>> poses =
+            m == Method::kUamMid ? std::vector<Vertices<3>>{p0, pm, p1} : std::vector{p0, p1};
+        const auto motion = uam::solve<3>(m, poses);
+        if (!motion.ok()) continue;  // a reflection or a branch cut: not this test's business
+        for (int n : {10, 65, 100, 300, 1000}) {
+          const auto frames = motion->uniform_frames(n);
+          for (int i = 0; i < n; ++i) {
+            const double t = static_cast<double>(i) / (n - 1);
+            // Beside the 1e-12 of the scale, what a frame changes by with t's last bit: with a
+            // non-normal K (|K|_F = 5e5 in one growing uam-mid here) F' makes that count.
+            const Homogeneous<3> velocity = motion->first_frame() * motion->relative_velocity(t);
+            const double t_rounding = 4 * 0x1p-52 * velocity.cwiseAbs().maxCoeff() / scale;
+            const double error = (frames[i] - motion->frame(t)).cwiseAbs().maxCoeff() / scale;
+            worst = std::max(worst, error - t_rounding);
+            ASSERT_LT(error, 1e-12 + t_rounding)
+                << uam::method_name(m) << " size " << size
+                << (along_one_direction ? " along one direction" : "") << " n = " << n << " frame "
+                << i;
+          }
+        }
+      }
+    }
+  std::cout << "[uniform frames, fast growth] worst error " << worst << " of the scale\n";
+}
+
 TEST(PublicApi, FailuresSayWhy) {
   Vertices<2> p0, flat, half_turn;
   p0 << 0, 1, 0, 0, 0, 1;

@@ -147,8 +147,9 @@ class Motion {
   const Homogeneous<D>& first_frame() const;
 
   /// F(t) at n >= 2 uniform times t_i = t0 + i (t1 - t0) / (n - 1); empty for n < 2. By
-  /// recurrences, at about one matrix product a frame: within 1e-12 of the poses' scale of
-  /// frame(t_i) (docs/performance.md, "Uniform frames"); the first and last are frame(t0) and
+  /// recurrences, at about one matrix product a frame (fewer where the motion grows fast):
+  /// within 1e-12 of the poses' scale of frame(t_i), beside what F changes by with t_i's last
+  /// bit (docs/performance.md, "Uniform frames"); the first and last are frame(t0) and
   /// frame(t1).
   std::vector<Homogeneous<D>> uniform_frames(int n, double t0 = 0.0, double t1 = 1.0) const;
   /// vertices(t) at the same uniform times.
