@@ -38,11 +38,6 @@ std::optional<FrameState> FixedModel<D>::state(double t) const {
 }
 
 namespace {
-// t_i = t0 + i (t1 - t0) / (n - 1), both ends exact.
-double uniform_time(int i, int n, double t0, double t1) {
-  return i == n - 1 ? t1 : t0 + (t1 - t0) * (static_cast<double>(i) / (n - 1));
-}
-
 // Frame i of frames[0 .. count) row by row at out[i (D+1)^2 ..].
 template <int D>
 void write_rows(const Hom<D>* frames, std::size_t count, double* out) {
@@ -61,7 +56,7 @@ void MotionModel::uniform_frames(int n, double t0, double t1, double* out) const
   if (n < 2) return;
   const int size = dimension() + 1;
   for (int i = 0; i < n; ++i) {
-    const Eigen::MatrixXd f = frame(uniform_time(i, n, t0, t1));
+    const Eigen::MatrixXd f = frame(uam::uniform_time(i, n, t0, t1));
     for (int r = 0; r < size; ++r)
       for (int c = 0; c < size; ++c) *out++ = f(r, c);
   }
@@ -82,8 +77,8 @@ void FixedModel<D>::uniform_frames(int n, double t0, double t1, double* out) con
   std::vector<Hom<D>> chunk(static_cast<std::size_t>(std::min(n, kFrameChunk)));
   for (int first = 0; first < n; first += kFrameChunk) {
     const int last = std::min(n, first + kFrameChunk) - 1;
-    const double s0 = (uniform_time(first, n, t0, t1) - start) / span;
-    const double s1 = (uniform_time(last, n, t0, t1) - start) / span;
+    const double s0 = (uam::uniform_time(first, n, t0, t1) - start) / span;
+    const double s1 = (uam::uniform_time(last, n, t0, t1) - start) / span;
     const auto count = static_cast<std::size_t>(last - first + 1);
     uam::uniform_frames<D>(*closed, s0, s1, count, chunk.data());
     write_rows<D>(chunk.data(), count,

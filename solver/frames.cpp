@@ -152,11 +152,9 @@ void uniform_frames(const ClosedFormMotion<D>& m, double t0, double t1, std::siz
   }
   const bool stream = n * sizeof(Hom<D>) > kStreamingBytes;
   const double h = (t1 - t0) / static_cast<double>(n - 1);
-  // The times as Motion::uniform_frames states them (and the anchors' direct evaluations
-  // take), t0 + (t1 - t0) (k / (n - 1)): a frame can change by |F'| ulp(t) with t's last bit.
-  auto time = [&](std::size_t k) {
-    return t0 + (t1 - t0) * (static_cast<double>(k) / static_cast<double>(n - 1));
-  };
+  // The anchors' times are those a caller evaluates (uniform_time): a frame can change by
+  // |F'| ulp(t) with t's last bit.
+  auto time = [&](std::size_t k) { return uniform_time(k, n, t0, t1); };
   std::array<ChainFrame<D>, c> x, before;
   if (m.is_steady()) {
     // A(j h) for j < c, the chains' starts from an anchor, by products of A(h); the chains'

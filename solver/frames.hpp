@@ -44,7 +44,13 @@ inline constexpr double kMaxGrowthExponent = 0.6931471805599453;  // ln 2
 inline constexpr std::size_t kStreamingBytes = std::size_t{8} << 20;
 }  // namespace frames_detail
 
-/// out[k] = F(t0 + k (t1 - t0) / (n - 1)) for k < n (out[0] = F(t0) when n == 1).
+/// t_k = t0 + (t1 - t0) (k / (n - 1)) for n >= 2, both ends exact: the times of uniform_frames
+/// (and of Motion::uniform_frames, SolvedMotion::uniform_frames).
+inline double uniform_time(std::size_t k, std::size_t n, double t0, double t1) {
+  return k + 1 == n ? t1 : t0 + (t1 - t0) * (static_cast<double>(k) / static_cast<double>(n - 1));
+}
+
+/// out[k] = F(uniform_time(k, n, t0, t1)) for k < n (out[0] = F(t0) when n == 1).
 template <int D>
 void uniform_frames(const ClosedFormMotion<D>& m, double t0, double t1, std::size_t n, Hom<D>* out);
 
