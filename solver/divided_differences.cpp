@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace uam {
 
@@ -22,7 +23,166 @@ int node_count(unsigned subset) {
 double distance(cplx a, cplx b) {
   return a.imag() == b.imag() ? std::fabs(a.real() - b.real()) : std::abs(a - b);
 }
+
+bool cluster_series(const Kernel& f, const Spectrum& s, unsigned members, TaylorCluster* c) {
+  cplx mean = 0.0;
+  const int count = node_count(members);
+  for (int k = 0; k < s.size; ++k)
+    if (members >> k & 1u) mean += s.node[k];
+  mean /= double(count);
+  double spread = 0.0;
+  for (int k = 0; k < s.size; ++k)
+    if (members >> k & 1u) spread = std::max(spread, distance(s.node[k], mean));
+  c->centre = f.centre(mean, spread);
+  double reach = 0.0;
+  for (int k = 0; k < s.size; ++k)
+    if (members >> k & 1u) reach = std::max(reach, distance(s.node[k], c->centre.point));
+  const double ratio = reach / c->centre.radius;
+  if (!(ratio <= thresholds::kMaxSeriesRatio)) return false;
+  // Terms beyond the first needed until ratio^j < eps / 8 (binomial growth covered by count).
+  // At ratio <= eps / 8 one term beyond the first is enough: it is at most count ratio <= eps / 2
+  // of the first, and the next ~ratio^2 (nodes equal to rounding: a Jordan block).
+  int terms = 0;
+  if (ratio > thresholds::kEps / 8.0)
+    terms = int(std::ceil(std::log(thresholds::kEps / 8.0) / std::log(ratio))) + count;
+  else if (ratio > 0.0)
+    terms = 1;
+  c->order = std::min(count - 1 + terms, thresholds::kMaxTaylorOrder);
+  // Eigenvalues of size 1e43 or 1e-43 (poses whose sizes differ by that much) make d^j and
+  // f^(j)(c) / j! ~ c^-j leave double range for j >= 8: then both are taken in units of the
+  // radius's power of two.
+  c->unit = 1.0;
+  int exponent = 0;
+  std::frexp(c->centre.radius, &exponent);
+  if (std::abs(exponent) * c->order > kSeriesRange && std::isfinite(c->centre.radius) &&
+      c->centre.radius > 0.0) {
+    c->unit = std::ldexp(1.0, exponent);
+    f.taylor_in_units(c->centre.point, c->order, c->unit, c->a.data());
+  } else {
+    f.taylor(c->centre.point, c->order, c->a.data());
+  }
+  c->real = c->centre.point.imag() == 0.0;
+  for (int j = 0; j <= c->order && c->real; ++j) c->real = c->a[j].imag() == 0.0;
+  return true;
+}
+
+// f[S] = sum_{j >= 0} a_{k+j} h_j(offsets of S from the centre), h_j built node by node:
+// h_j(d_1..d_m) = h_j(d_1..d_{m-1}) + d_m h_{j-1}(d_1..d_m). Where the cluster's coefficients
+// and the subset's offsets are real (a real spectrum about a real centre: the shear regime),
+// in doubles: the same sums as the complex ones, whose imaginary parts are all zero, at a
+// quarter of the multiplications. The buffers are left uninitialised: only h_0..h_jmax are read.
+cplx from_series(const TaylorCluster& c, const Spectrum& s, unsigned subset, int k) {
+  const int jmax = c.order - k;
+  bool real = c.real;
+  for (int i = 0; i < s.size && real; ++i)
+    if ((subset >> i & 1u) && s.node[i].imag() != c.centre.point.imag()) real = false;
+  if (real) {
+    double h[thresholds::kMaxTaylorOrder + 1];
+    h[0] = 1.0;
+    bool started = false;
+    for (int i = 0; i < s.size; ++i) {
+      if (!(subset >> i & 1u)) continue;
+      const double d = (s.node[i].real() - c.centre.point.real()) / c.unit;
+      if (!started) {
+        for (int j = 1; j <= jmax; ++j) h[j] = h[j - 1] * d;
+        started = true;
+      } else {
+        for (int j = 1; j <= jmax; ++j) h[j] += d * h[j - 1];
+      }
+    }
+    double sum = 0.0;
+    for (int j = jmax; j >= 0; --j) sum += c.a[k + j].real() * h[j];
+    if (c.unit != 1.0)
+      for (int i = 0; i < k; ++i) sum /= c.unit;  // a[k + j] carries u^(k + j), h[j] u^-j
+    return sum;
+  }
+  double hr[thresholds::kMaxTaylorOrder + 1], hi[thresholds::kMaxTaylorOrder + 1];
+  hr[0] = 1.0;
+  hi[0] = 0.0;
+  bool started = false;
+  for (int i = 0; i < s.size; ++i) {
+    if (!(subset >> i & 1u)) continue;
+    const cplx d = (s.node[i] - c.centre.point) / c.unit;
+    const double dr = d.real(), di = d.imag();
+    if (!started) {
+      for (int j = 1; j <= jmax; ++j) {
+        hr[j] = hr[j - 1] * dr - hi[j - 1] * di;
+        hi[j] = hr[j - 1] * di + hi[j - 1] * dr;
+      }
+      started = true;
+    } else {
+      for (int j = 1; j <= jmax; ++j) {
+        hr[j] += dr * hr[j - 1] - di * hi[j - 1];
+        hi[j] += dr * hi[j - 1] + di * hr[j - 1];
+      }
+    }
+  }
+  double sr = 0.0, si = 0.0;
+  for (int j = jmax; j >= 0; --j) {
+    const double ar = c.a[k + j].real(), ai = c.a[k + j].imag();
+    sr += ar * hr[j] - ai * hi[j];
+    si += ar * hi[j] + ai * hr[j];
+  }
+  cplx sum(sr, si);
+  if (c.unit != 1.0)
+    for (int i = 0; i < k; ++i) sum /= c.unit;
+  return sum;
+}
+
+// from_series's real sum for k + 1 nodes whose h_0..h_jmax are given.
+double real_series_sum(const TaylorCluster& c, const double* h, int k) {
+  const int jmax = c.order - k;
+  double sum = 0.0;
+  for (int j = jmax; j >= 0; --j) sum += c.a[k + j].real() * h[j];
+  if (c.unit != 1.0)
+    for (int i = 0; i < k; ++i) sum /= c.unit;
+  return sum;
+}
+
+// h_1..h_jmax of the nodes in h, updated for one more node at offset d (from_series's step).
+void add_node(double* h, double d, int jmax) {
+  for (int j = 1; j <= jmax; ++j) h[j] += d * h[j - 1];
+}
+
 }  // namespace
+
+std::optional<HomogeneousDifferences> one_real_cluster(const Kernel& f, const Spectrum& s) {
+  const int n = s.size;
+  double diameter = 0.0, radius = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i) {
+    if (s.node[i].imag() != 0.0) return std::nullopt;
+    radius = std::min(radius, f.cluster_radius(s.node[i]));
+    for (int j = i + 1; j < n; ++j)
+      diameter = std::max(diameter, std::fabs(s.node[i].real() - s.node[j].real()));
+  }
+  // Every pair within the fraction of the smaller radius: DividedDifferences' single linkage
+  // joins them all (the comparison it makes, pair by pair, holds for the widest pair).
+  if (!(diameter <= thresholds::kClusterFraction * radius)) return std::nullopt;
+  TaylorCluster c;
+  if (!cluster_series(f, s, (1u << n) - 1u, &c) || !c.real) return std::nullopt;
+  const double centre = c.centre.point.real();
+  auto offset = [&](int i) { return (s.node[i].real() - centre) / c.unit; };
+  // hp: the h_j of nodes 0..k; hc: of nodes 0..k and the corner, added last as from_series
+  // adds nodes in their order.
+  double hp[thresholds::kMaxTaylorOrder + 1], hc[thresholds::kMaxTaylorOrder + 1];
+  hp[0] = 1.0;
+  const double d0 = offset(0);
+  for (int j = 1; j <= c.order - 1; ++j) hp[j] = hp[j - 1] * d0;
+  const double dc = offset(n - 1);
+  HomogeneousDifferences out{};
+  out.leading[0] = f.value(s.node[0]).real();
+  out.corner = f.value(s.node[n - 1]).real();
+  for (int k = 0; k + 1 < n; ++k) {
+    if (k > 0) {
+      add_node(hp, offset(k), c.order - k);
+      out.leading[static_cast<std::size_t>(k)] = real_series_sum(c, hp, k);
+    }
+    std::copy(hp, hp + (c.order - k), hc);
+    add_node(hc, dc, c.order - k - 1);
+    out.with_corner[static_cast<std::size_t>(k)] = real_series_sum(c, hc, k + 1);
+  }
+  return out;
+}
 
 DividedDifferences::DividedDifferences(const Kernel& f, const Spectrum& s) : f_(f), s_(s) {
   find_clusters();
@@ -75,45 +235,7 @@ void DividedDifferences::cluster_within(unsigned members, double fraction) {
 }
 
 bool DividedDifferences::build_cluster(int root, unsigned members) {
-  cplx mean = 0.0;
-  const int count = node_count(members);
-  for (int k = 0; k < s_.size; ++k)
-    if (members >> k & 1u) mean += s_.node[k];
-  mean /= double(count);
-  double spread = 0.0;
-  for (int k = 0; k < s_.size; ++k)
-    if (members >> k & 1u) spread = std::max(spread, distance(s_.node[k], mean));
-  Cluster& c = clusters_[cluster_count_];
-  c.centre = f_.centre(mean, spread);
-  double reach = 0.0;
-  for (int k = 0; k < s_.size; ++k)
-    if (members >> k & 1u) reach = std::max(reach, distance(s_.node[k], c.centre.point));
-  const double ratio = reach / c.centre.radius;
-  if (!(ratio <= thresholds::kMaxSeriesRatio)) return false;
-  // Terms beyond the first needed until ratio^j < eps / 8 (binomial growth covered by count).
-  // At ratio <= eps / 8 one term beyond the first is enough: it is at most count ratio <= eps / 2
-  // of the first, and the next ~ratio^2 (nodes equal to rounding: a Jordan block).
-  int terms = 0;
-  if (ratio > thresholds::kEps / 8.0)
-    terms = int(std::ceil(std::log(thresholds::kEps / 8.0) / std::log(ratio))) + count;
-  else if (ratio > 0.0)
-    terms = 1;
-  c.order = std::min(count - 1 + terms, thresholds::kMaxTaylorOrder);
-  // Eigenvalues of size 1e43 or 1e-43 (poses whose sizes differ by that much) make d^j and
-  // f^(j)(c) / j! ~ c^-j leave double range for j >= 8: then both are taken in units of the
-  // radius's power of two.
-  c.unit = 1.0;
-  int exponent = 0;
-  std::frexp(c.centre.radius, &exponent);
-  if (std::abs(exponent) * c.order > kSeriesRange && std::isfinite(c.centre.radius) &&
-      c.centre.radius > 0.0) {
-    c.unit = std::ldexp(1.0, exponent);
-    f_.taylor_in_units(c.centre.point, c.order, c.unit, c.a.data());
-  } else {
-    f_.taylor(c.centre.point, c.order, c.a.data());
-  }
-  c.real = c.centre.point.imag() == 0.0;
-  for (int j = 0; j <= c.order && c.real; ++j) c.real = c.a[j].imag() == 0.0;
+  if (!cluster_series(f_, s_, members, &clusters_[cluster_count_])) return false;
   cluster_of_root_[root] = cluster_count_++;
   return true;
 }
@@ -125,7 +247,7 @@ cplx DividedDifferences::compute(unsigned subset) {
   bool same = true;
   for (int k = 0; k < s_.size; ++k)
     if ((subset >> k & 1u) && label_[k] != label_[first]) same = false;
-  if (same) return from_series(clusters_[cluster_of_root_[label_[first]]], subset, count - 1);
+  if (same) return from_series(clusters_[cluster_of_root_[label_[first]]], s_, subset, count - 1);
   // Split on the farthest pair of nodes that lie in different clusters.
   int a = -1, b = -1;
   double best = -1.0;
@@ -138,69 +260,6 @@ cplx DividedDifferences::compute(unsigned subset) {
   // Non-finite nodes leave no pair: the result is NaN, which the solver reports as overflow.
   if (a < 0) return cplx(std::numeric_limits<double>::quiet_NaN(), 0.0);
   return (of(subset & ~(1u << a)) - of(subset & ~(1u << b))) / (s_.node[b] - s_.node[a]);
-}
-
-// f[S] = sum_{j >= 0} a_{k+j} h_j(offsets of S from the centre), h_j built node by node:
-// h_j(d_1..d_m) = h_j(d_1..d_{m-1}) + d_m h_{j-1}(d_1..d_m). Where the cluster's coefficients
-// and the subset's offsets are real (a real spectrum about a real centre: the shear regime),
-// in doubles: the same sums as the complex ones, whose imaginary parts are all zero, at a
-// quarter of the multiplications. The buffers are left uninitialised: only h_0..h_jmax are read.
-cplx DividedDifferences::from_series(const Cluster& c, unsigned subset, int k) const {
-  const int jmax = c.order - k;
-  bool real = c.real;
-  for (int i = 0; i < s_.size && real; ++i)
-    if ((subset >> i & 1u) && s_.node[i].imag() != c.centre.point.imag()) real = false;
-  if (real) {
-    double h[thresholds::kMaxTaylorOrder + 1];
-    h[0] = 1.0;
-    bool started = false;
-    for (int i = 0; i < s_.size; ++i) {
-      if (!(subset >> i & 1u)) continue;
-      const double d = (s_.node[i].real() - c.centre.point.real()) / c.unit;
-      if (!started) {
-        for (int j = 1; j <= jmax; ++j) h[j] = h[j - 1] * d;
-        started = true;
-      } else {
-        for (int j = 1; j <= jmax; ++j) h[j] += d * h[j - 1];
-      }
-    }
-    double sum = 0.0;
-    for (int j = jmax; j >= 0; --j) sum += c.a[k + j].real() * h[j];
-    if (c.unit != 1.0)
-      for (int i = 0; i < k; ++i) sum /= c.unit;  // a[k + j] carries u^(k + j), h[j] u^-j
-    return sum;
-  }
-  double hr[thresholds::kMaxTaylorOrder + 1], hi[thresholds::kMaxTaylorOrder + 1];
-  hr[0] = 1.0;
-  hi[0] = 0.0;
-  bool started = false;
-  for (int i = 0; i < s_.size; ++i) {
-    if (!(subset >> i & 1u)) continue;
-    const cplx d = (s_.node[i] - c.centre.point) / c.unit;
-    const double dr = d.real(), di = d.imag();
-    if (!started) {
-      for (int j = 1; j <= jmax; ++j) {
-        hr[j] = hr[j - 1] * dr - hi[j - 1] * di;
-        hi[j] = hr[j - 1] * di + hi[j - 1] * dr;
-      }
-      started = true;
-    } else {
-      for (int j = 1; j <= jmax; ++j) {
-        hr[j] += dr * hr[j - 1] - di * hi[j - 1];
-        hi[j] += dr * hi[j - 1] + di * hr[j - 1];
-      }
-    }
-  }
-  double sr = 0.0, si = 0.0;
-  for (int j = jmax; j >= 0; --j) {
-    const double ar = c.a[k + j].real(), ai = c.a[k + j].imag();
-    sr += ar * hr[j] - ai * hi[j];
-    si += ar * hi[j] + ai * hr[j];
-  }
-  cplx sum(sr, si);
-  if (c.unit != 1.0)
-    for (int i = 0; i < k; ++i) sum /= c.unit;
-  return sum;
 }
 
 std::array<cplx, 4> newton_coefficients(const Kernel& f, const Spectrum& s) {

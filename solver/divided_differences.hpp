@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <new>
+#include <optional>
 
 #include "solver/kernels.hpp"
 #include "solver/spectrum.hpp"
@@ -24,6 +25,19 @@ struct UninitialisedArray {
   const T& operator[](std::size_t i) const { return data()[i]; }
 };
 
+/// The Taylor series of a kernel about the centre of a cluster of nodes, to the order that the
+/// cluster's divided differences need.
+struct TaylorCluster {
+  TaylorCentre centre;
+  int order = 0;  // highest Taylor coefficient computed
+  // The series' unit of length u, a power of two: a[j] holds the coefficient times u^j and
+  // offsets are taken in units of u, so that neither d^j nor f^(j)(c) / j! leaves double
+  // range (u = 1 unless the radius's powers up to the series' order would).
+  double unit = 1.0;
+  bool real = false;  // the centre and every coefficient real
+  UninitialisedArray<cplx, thresholds::kMaxTaylorOrder + 1> a;
+};
+
 /// Divided differences f[z_i : i in S] for subsets S of the nodes (bit i of `subset`: node i).
 ///
 /// Nodes closer than thresholds::kClusterFraction of the kernel's convergence radius form a
@@ -39,22 +53,12 @@ class DividedDifferences {
   cplx of(unsigned subset);
 
  private:
-  struct Cluster {
-    TaylorCentre centre;
-    int order = 0;  // highest Taylor coefficient computed
-    // The series' unit of length u, a power of two: a[j] holds the coefficient times u^j and
-    // offsets are taken in units of u, so that neither d^j nor f^(j)(c) / j! leaves double
-    // range (u = 1 unless the radius's powers up to the series' order would).
-    double unit = 1.0;
-    bool real = false;  // the centre and every coefficient real
-    UninitialisedArray<cplx, thresholds::kMaxTaylorOrder + 1> a;
-  };
+  using Cluster = TaylorCluster;
 
   void find_clusters();
   void cluster_within(unsigned members, double fraction);
   bool build_cluster(int root, unsigned members);
   cplx compute(unsigned subset);
-  cplx from_series(const Cluster& c, unsigned subset, int k) const;
 
   const Kernel& f_;
   Spectrum s_;
@@ -65,6 +69,23 @@ class DividedDifferences {
   std::uint16_t known_ = 0;  // bit S: memo_[S] holds f[S]
   UninitialisedArray<cplx, 16> memo_;
 };
+
+/// The divided differences that f of a homogeneous matrix needs (matrix_function.hpp), for
+/// nodes z_0..z_(n-2) of its linear block and the corner c = z_(n-1).
+struct HomogeneousDifferences {
+  std::array<double, 3> leading;      // f[z_0..z_k], k = 0..n-2
+  std::array<double, 3> with_corner;  // f[z_0..z_k, c], k = 0..n-2
+  double corner;                      // f[c]
+};
+
+/// Those differences where every two nodes are closer than thresholds::kClusterFraction of
+/// f's radius at both, so that DividedDifferences would take them all as one cluster, and the
+/// nodes, the centre and the series are real: the shear regime (a generator whose eigenvalues
+/// and corner are equal to rounding), or any real spectrum at small enough t. The h_j are
+/// built once along the nested subsets, node by node in the order DividedDifferences adds
+/// them, so each difference is the same double it gives, without its search for clusters and
+/// its memo. nullopt elsewhere (DividedDifferences decides).
+std::optional<HomogeneousDifferences> one_real_cluster(const Kernel& f, const Spectrum& s);
 
 /// The Newton coefficients d_k = f[z_0, ..., z_k], k = 0..size-1, for the nodes in their order.
 std::array<cplx, 4> newton_coefficients(const Kernel& f, const Spectrum& s);

@@ -205,13 +205,31 @@ constexpr double kRatioExponentForm = thresholds::kRatioExponentForm;
 // Terms of the series about 0 that value() sums where |u| max(a^2, b^2) < kRatioSeriesReach.
 constexpr int kRatioValueTerms = 12;
 
+// The terms value() sums at x = |u| max(a^2, b^2) < kRatioSeriesReach: term m is below
+// x^m / (2m)! of the first (thresholds::kRatioSeriesReach), so the sum stops where x^m <= eps / 8
+// (without the factorial: a margin). Nodes equal to rounding (x ~ 1e-16: a shear) take two.
+namespace {
+int ratio_value_terms(double x) {
+  int m = 1;
+  for (double p = x; m < kRatioValueTerms && p > thresholds::kEps / 8.0; p *= x) ++m;
+  return m;
+}
+}  // namespace
+
 cplx SinhRatioKernel::value(cplx u) const {
   // Small |u|: the series about 0 (no cancellation in 1 - e^(-2 b w)).
   const double scale = std::max(a_ * a_, b_ * b_);
-  if (modulus(u) * scale < thresholds::kRatioSeriesReach) {
-    const double* a = series_at_zero(kRatioValueTerms - 1);
+  const double x = modulus(u) * scale;
+  if (x < thresholds::kRatioSeriesReach) {
+    const int terms = ratio_value_terms(x);
+    const double* a = series_at_zero(terms - 1);
+    if (u.imag() == 0.0) {  // the complex Horner's real part, without its zero products
+      double sum = 0.0;
+      for (int k = terms - 1; k >= 0; --k) sum = sum * u.real() + a[k];
+      return sum;
+    }
     cplx sum = 0.0;
-    for (int k = kRatioValueTerms - 1; k >= 0; --k) sum = sum * u + a[k];
+    for (int k = terms - 1; k >= 0; --k) sum = sum * u + a[k];
     return sum;
   }
   cplx w = std::sqrt(u);  // principal: Re w >= 0
@@ -292,11 +310,11 @@ const double* SinhRatioKernel::series_at_zero(int order) const {
       pa *= a_ * a_ / ((2.0 * k + 2) * (2.0 * k + 3));
     pb *= b_ * b_;
   }
-  for (int k = 0; k <= order; ++k) {
-    double v = 0.0;
-    for (int i = 0; i <= k; ++i) v += num[i] * inv[k - i];
-    zero_series_[k] = v;
-  }
+  // Each coefficient summed over i = 0..k in that order, all coefficients at once: independent
+  // sums side by side instead of one chain of additions after another.
+  std::fill(zero_series_.begin(), zero_series_.begin() + order + 1, 0.0);
+  for (int i = 0; i <= order; ++i)
+    for (int k = i; k <= order; ++k) zero_series_[k] += num[i] * inv[k - i];
   zero_order_ = order;
   return zero_series_.data();
 }

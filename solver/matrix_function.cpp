@@ -33,22 +33,36 @@ HomogeneousFunction<D>::HomogeneousFunction(const Hom<D>& x, const Spectrum& s)
 
 template <int D>
 Hom<D> HomogeneousFunction<D>::operator()(const Kernel& f) const {
+  if (!s_.deflated) {
+    if (const auto one = one_real_cluster(f, s_)) return assembled(*one);
+  }
   DividedDifferences dd(f, s_);
   if constexpr (D == 3) {
     if (s_.deflated) return deflated(dd);
   }
   const unsigned corner = 1u << D;
-  Lin<D> fm = dd.of(1u).real() * basis_[0];
-  Lin<D> gm = dd.of(1u | corner).real() * basis_[0];
-  for (int k = 1; k < D; ++k) {
+  HomogeneousDifferences h{};
+  for (int k = 0; k < D; ++k) {
     const unsigned leading = (1u << (k + 1)) - 1u;  // nodes 0..k
-    fm += dd.of(leading).real() * basis_[k];
-    gm += dd.of(leading | corner).real() * basis_[k];
+    h.leading[static_cast<std::size_t>(k)] = dd.of(leading).real();
+    h.with_corner[static_cast<std::size_t>(k)] = dd.of(leading | corner).real();
+  }
+  h.corner = dd.of(corner).real();
+  return assembled(h);
+}
+
+template <int D>
+Hom<D> HomogeneousFunction<D>::assembled(const HomogeneousDifferences& h) const {
+  Lin<D> fm = h.leading[0] * basis_[0];
+  Lin<D> gm = h.with_corner[0] * basis_[0];
+  for (int k = 1; k < D; ++k) {
+    fm += h.leading[static_cast<std::size_t>(k)] * basis_[k];
+    gm += h.with_corner[static_cast<std::size_t>(k)] * basis_[k];
   }
   Hom<D> r = Hom<D>::Zero();
   r.template topLeftCorner<D, D>() = fm;
   r.template topRightCorner<D, 1>() = gm * x_.template topRightCorner<D, 1>();
-  r(D, D) = dd.of(corner).real();
+  r(D, D) = h.corner;
   return r;
 }
 

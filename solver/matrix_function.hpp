@@ -44,6 +44,8 @@ class HomogeneousFunction {
  private:
   // Nodes: 0, 1 (the block B), 2 (mu), 3 (the corner c); bit k of a subset: node k.
   Hom<D> deflated(DividedDifferences& dd) const;
+  // f(X) from f's Newton coefficients on the nodes (the non-deflated form).
+  Hom<D> assembled(const HomogeneousDifferences& h) const;
 
   Hom<D> x_;
   Spectrum s_;

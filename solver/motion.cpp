@@ -226,7 +226,11 @@ Hom<D> ClosedFormMotion<D>::own_pose(double t) const {
     return g1_ * (*generator_)(SinhRatioKernel(t - 0.5, 0.5, false)) -
            gm_ * (*generator_)(SinhRatioKernel(t - 1.0, 0.5, false));
   }
-  if (!steady_) return (*generator_)(CoshSqrtKernel(t)) + v_ * (*generator_)(SinhcSqrtKernel(t));
+  if (!steady_) {
+    const Hom<D> c = (*generator_)(CoshSqrtKernel(t));
+    if (v_.isZero()) return c;  // from rest: A = C(t)
+    return c + v_ * (*generator_)(SinhcSqrtKernel(t));
+  }
   return (*generator_)(ExpKernel(t));
 }
 

@@ -5,6 +5,7 @@
 #include <quadmath.h>
 
 #include <cmath>
+#include <random>
 
 #include "solver/divided_differences.hpp"
 #include "solver/thresholds.hpp"
@@ -137,6 +138,53 @@ TEST(DividedDifferences, ConjugatePairsGiveRealCoefficients) {
   const auto d = newton_coefficients(l, nodes({cplx(-1.0, 1e-6), cplx(-1.0, -1e-6), 1.0}, true));
   EXPECT_EQ(d[1].imag(), 0.0);
   EXPECT_NEAR(d[1].real(), std::atan2(1e-6, -1.0) / 1e-6, 1e-9);  // arg z / Im z
+}
+
+// one_real_cluster, the shear regime's shortcut, gives the very doubles of DividedDifferences
+// wherever it answers, on nodes equal to rounding and spread up to the cluster threshold, for
+// every kernel; it declines complex and widely spread spectra.
+TEST(DividedDifferences, OneRealClusterGivesTheGeneralPathsDoubles) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> uniform(-4.0, 1.0);
+  const ExpKernel e(0.7);
+  const CoshSqrtKernel c(1.3);
+  const SinhcSqrtKernel sc(0.4);
+  const SinhRatioKernel r(0.3, 0.5, false), dr(-0.2, 0.5, true);
+  const LogKernel l;
+  const AcoshSquaredKernel a;
+  const Kernel* kernels[] = {&e, &c, &sc, &r, &dr, &l, &a};
+  int answered = 0, declined = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const int n = 3 + trial % 2;  // 2D and 3D: the linear block's nodes and the corner
+    const double centre = (trial % 3 == 0 ? 0.0 : 1.0) + std::pow(10.0, uniform(rng)) * normal(rng);
+    const double spread = trial % 4 == 0 ? thresholds::kEps : std::pow(10.0, 3.0 * uniform(rng));
+    Spectrum s;
+    for (int i = 0; i < n; ++i)
+      s.push_real(centre * (1.0 + spread * normal(rng)) + spread * normal(rng));
+    if (trial % 5 == 0) s.node[1] = s.node[0];  // exactly repeated (a Jordan block)
+    for (const Kernel* k : kernels) {
+      const auto fast = one_real_cluster(*k, s);
+      if (!fast) {
+        ++declined;
+        continue;
+      }
+      ++answered;
+      DividedDifferences dd(*k, s);
+      const unsigned corner = 1u << (n - 1);
+      for (int j = 0; j + 1 < n; ++j) {
+        const unsigned leading = (1u << (j + 1)) - 1u;
+        ASSERT_EQ(fast->leading[j], dd.of(leading).real()) << "trial " << trial << " j " << j;
+        ASSERT_EQ(fast->with_corner[j], dd.of(leading | corner).real())
+            << "trial " << trial << " j " << j;
+      }
+      ASSERT_EQ(fast->corner, dd.of(corner).real()) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(answered, 4000);
+  EXPECT_GT(declined, 4000);
+  EXPECT_FALSE(one_real_cluster(e, nodes({0.0, 40.0, -30.0}, false)));
+  EXPECT_FALSE(one_real_cluster(e, nodes({cplx(0.1, 1e-9), cplx(0.1, -1e-9), 0.1}, true)));
 }
 
 }  // namespace
