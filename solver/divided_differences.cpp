@@ -139,11 +139,6 @@ double real_series_sum(const TaylorCluster& c, const double* h, int k) {
   return sum;
 }
 
-// h_1..h_jmax of the nodes in h, updated for one more node at offset d (from_series's step).
-void add_node(double* h, double d, int jmax) {
-  for (int j = 1; j <= jmax; ++j) h[j] += d * h[j - 1];
-}
-
 }  // namespace
 
 std::optional<HomogeneousDifferences> one_real_cluster(const Kernel& f, const Spectrum& s) {
@@ -162,24 +157,30 @@ std::optional<HomogeneousDifferences> one_real_cluster(const Kernel& f, const Sp
   if (!cluster_series(f, s, (1u << n) - 1u, &c) || !c.real) return std::nullopt;
   const double centre = c.centre.point.real();
   auto offset = [&](int i) { return (s.node[i].real() - centre) / c.unit; };
-  // hp: the h_j of nodes 0..k; hc: of nodes 0..k and the corner, added last as from_series
-  // adds nodes in their order.
-  double hp[thresholds::kMaxTaylorOrder + 1], hc[thresholds::kMaxTaylorOrder + 1];
-  hp[0] = 1.0;
-  const double d0 = offset(0);
-  for (int j = 1; j <= c.order - 1; ++j) hp[j] = hp[j - 1] * d0;
+  // hp[k]: the h_j of nodes 0..k; hc[k]: of nodes 0..k and then the corner, each node added as
+  // from_series adds it (h_j += d h_(j-1), in node order, the corner last). The recurrences
+  // are independent chains, so they advance side by side, one j at a time, to the longest
+  // any subset needs (each subset reads only its own h_0..h_(order - k)).
+  constexpr int kTerms = thresholds::kMaxTaylorOrder + 1;
+  const int linear = n - 1;
+  const int last = c.order - 1;
+  double d[3], hp[3][kTerms], hc[3][kTerms];
+  for (int k = 0; k < linear; ++k) d[k] = offset(k), hp[k][0] = 1.0, hc[k][0] = 1.0;
   const double dc = offset(n - 1);
+  for (int j = 1; j <= last; ++j) {
+    hp[0][j] = hp[0][j - 1] * d[0];
+    hc[0][j] = hp[0][j] + dc * hc[0][j - 1];
+    for (int k = 1; k < linear; ++k) {
+      hp[k][j] = hp[k - 1][j] + d[k] * hp[k][j - 1];
+      hc[k][j] = hp[k][j] + dc * hc[k][j - 1];
+    }
+  }
   HomogeneousDifferences out{};
   out.leading[0] = f.value(s.node[0]).real();
   out.corner = f.value(s.node[n - 1]).real();
-  for (int k = 0; k + 1 < n; ++k) {
-    if (k > 0) {
-      add_node(hp, offset(k), c.order - k);
-      out.leading[static_cast<std::size_t>(k)] = real_series_sum(c, hp, k);
-    }
-    std::copy(hp, hp + (c.order - k), hc);
-    add_node(hc, dc, c.order - k - 1);
-    out.with_corner[static_cast<std::size_t>(k)] = real_series_sum(c, hc, k + 1);
+  for (int k = 0; k < linear; ++k) {
+    if (k > 0) out.leading[static_cast<std::size_t>(k)] = real_series_sum(c, hp[k], k);
+    out.with_corner[static_cast<std::size_t>(k)] = real_series_sum(c, hc[k], k + 1);
   }
   return out;
 }
