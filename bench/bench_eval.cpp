@@ -3,6 +3,7 @@
 //   eval-line/json      the same line through the JSON reader alone (the reader before the
 //                       plain one)
 //   solve-evaluate      the solve and the 3 evaluations alone, no text
+//   python-batch-loop   the same on bench/python_batch.py's poses, into one array
 //   run-eval/<threads>  run_eval over 4096 lines in a stream (batched, in parallel)
 #include <benchmark/benchmark.h>
 
@@ -77,6 +78,33 @@ void BM_SolveEvaluate(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_SolveEvaluate)->Name("solve-evaluate");
+
+// The C++ loop that bench/python_batch.py holds uam.vertices_many against: the same poses
+// (python_batch_poses), each solved and its vertices at the 3 times written to one array,
+// through the public API.
+void BM_PythonBatchLoop(benchmark::State& state) {
+  static const auto batch = [] {
+    std::vector<std::vector<Vertices<2>>> b;
+    for (int i = 0; i < kPythonBatchSize; ++i) b.push_back(python_batch_poses(i));
+    return b;
+  }();
+  std::vector<Vertices<2>> out(batch.size() * std::size(kTimes));
+  std::size_t i = 0;
+  std::int64_t solved = 0;
+  for (auto _ : state) {
+    const auto m = solve<2>(Method::kUamMid, batch[i]);
+    if (m) {
+      ++solved;
+      for (std::size_t j = 0; j < std::size(kTimes); ++j)
+        out[i * std::size(kTimes) + j] = m->vertices(kTimes[j]);
+    }
+    if (++i == batch.size()) i = 0;
+  }
+  benchmark::DoNotOptimize(out.data());
+  state.SetItemsProcessed(state.iterations());
+  state.counters["solved"] = static_cast<double>(solved) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_PythonBatchLoop)->Name("python-batch-loop");
 
 // run_eval on all cores: 4096 lines per iteration, real time.
 void BM_RunEval(benchmark::State& state) {
