@@ -310,11 +310,20 @@ const double* SinhRatioKernel::series_at_zero(int order) const {
       pa *= a_ * a_ / ((2.0 * k + 2) * (2.0 * k + 3));
     pb *= b_ * b_;
   }
-  // Each coefficient summed over i = 0..k in that order, all coefficients at once: independent
-  // sums side by side instead of one chain of additions after another.
-  std::fill(zero_series_.begin(), zero_series_.begin() + order + 1, 0.0);
-  for (int i = 0; i <= order; ++i)
-    for (int k = i; k <= order; ++k) zero_series_[k] += num[i] * inv[k - i];
+  // Each coefficient in four partial sums (i mod 4), so that no chain of additions is longer
+  // than a quarter of its terms.
+  for (int k = 0; k <= order; ++k) {
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    int i = 0;
+    for (; i + 3 <= k; i += 4) {
+      s0 += num[i] * inv[k - i];
+      s1 += num[i + 1] * inv[k - i - 1];
+      s2 += num[i + 2] * inv[k - i - 2];
+      s3 += num[i + 3] * inv[k - i - 3];
+    }
+    for (; i <= k; ++i) s0 += num[i] * inv[k - i];
+    zero_series_[k] = (s0 + s1) + (s2 + s3);
+  }
   zero_order_ = order;
   return zero_series_.data();
 }
