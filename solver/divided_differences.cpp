@@ -24,6 +24,21 @@ double distance(cplx a, cplx b) {
   return a.imag() == b.imag() ? std::fabs(a.real() - b.real()) : std::abs(a - b);
 }
 
+// The least j with ratio^j <= eps / 8, for eps / 8 < ratio <= kMaxSeriesRatio: ceil(log(eps / 8)
+// / log(ratio)), found among the roots (eps / 8)^(1/j), computed once, instead of by a log at
+// each series (ratio <= root_j exactly when j >= log(eps / 8) / log(ratio)).
+int powers_to_eps(double ratio) {
+  static const auto roots = [] {
+    std::array<double, thresholds::kMaxTaylorOrder + 1> r{};
+    for (int j = 1; j <= thresholds::kMaxTaylorOrder; ++j)
+      r[static_cast<std::size_t>(j)] = std::pow(thresholds::kEps / 8.0, 1.0 / j);
+    return r;
+  }();
+  // roots increase with j; ratio <= 1/2 is below root 56 (2^(-55/56) > 1/2).
+  const auto at = std::lower_bound(roots.begin() + 1, roots.end(), ratio);
+  return static_cast<int>(at - roots.begin());
+}
+
 bool cluster_series(const Kernel& f, const Spectrum& s, unsigned members, TaylorCluster* c) {
   cplx mean = 0.0;
   const int count = node_count(members);
@@ -44,7 +59,7 @@ bool cluster_series(const Kernel& f, const Spectrum& s, unsigned members, Taylor
   // of the first, and the next ~ratio^2 (nodes equal to rounding: a Jordan block).
   int terms = 0;
   if (ratio > thresholds::kEps / 8.0)
-    terms = int(std::ceil(std::log(thresholds::kEps / 8.0) / std::log(ratio))) + count;
+    terms = powers_to_eps(ratio) + count;
   else if (ratio > 0.0)
     terms = 1;
   c->order = std::min(count - 1 + terms, thresholds::kMaxTaylorOrder);
