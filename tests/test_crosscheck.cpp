@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
 
+#include "testing/seed.hpp"
 #include "tests/process.hpp"
 
 namespace uam {
@@ -14,17 +16,19 @@ namespace {
 TEST(Crosscheck, SmallDefaultSetPassesAndWritesEveryPairAsJson) {
   const std::string json_path = ::testing::TempDir() + "crosscheck.json";
   std::remove(json_path.c_str());
-  const auto r = testing::run_process(testing::uam_binary() +
-                                          " crosscheck -n 3 --seed 5 --order-n-every 3 --json " +
-                                          json_path + " 2>/dev/null",
-                                      "");
+  // Per regime and map: 3, or fewer where the sanitized suites set UAM_CROSSCHECK_PER_REGIME.
+  const int per_regime = testing::sample_count("UAM_CROSSCHECK_PER_REGIME", 3);
+  const auto r =
+      testing::run_process(testing::uam_binary() + " crosscheck -n " + std::to_string(per_regime) +
+                               " --seed 5 --order-n-every 3 --json " + json_path + " 2>/dev/null",
+                           "");
   EXPECT_EQ(r.exit_status, 0) << r.out;
   EXPECT_NE(r.out.find("odeint"), std::string::npos) << r.out;
   std::ifstream in(json_path);
   ASSERT_TRUE(in.good());
   const auto report = nlohmann::json::parse(in);
   // 9 sampled regimes and 10 structured maps in general position, in 2D and 3D.
-  EXPECT_EQ(report["configurations"], 3 * (9 + 10) * 2);
+  EXPECT_EQ(report["configurations"], per_regime * (9 + 10) * 2);
   EXPECT_NE(r.out.find("structured maps in general position"), std::string::npos) << r.out;
   EXPECT_TRUE(report.contains("closed_form_declined_per_family"));
   EXPECT_TRUE(report["matfun_declined_per_family"].is_object());

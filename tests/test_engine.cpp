@@ -13,6 +13,8 @@
 #include <uam/engine.hpp>
 #include <uam/measures.hpp>
 
+#include "testing/seed.hpp"
+
 namespace uam {
 namespace {
 
@@ -61,9 +63,10 @@ int poses_for(const MethodInfo& m) {
 
 TEST(Engine, EveryMethodMeetsItsPosesInBothDimensions) {
   std::mt19937_64 rng(20261222);
+  const int problems = testing::sample_count("UAM_ENGINE_PROBLEMS", 24);
   for (const MethodInfo& method : methods()) {
     int solved = 0;
-    for (int i = 0; i < 24; ++i) {
+    for (int i = 0; i < problems; ++i) {
       const int d = 2 + i % 2;
       Problem p{method.name, random_poses(rng, d, poses_for(method))};
       if (method.name == "order-n-rest") p.order = 1 + i % 6;
@@ -93,7 +96,7 @@ TEST(Engine, EveryMethodMeetsItsPosesInBothDimensions) {
       EXPECT_EQ(m->local_derivative().has_value(), method.takes_order || method.name == "order-3")
           << method.name;
     }
-    EXPECT_GE(solved, 6) << method.name;
+    EXPECT_GE(solved, problems / 4) << method.name;
   }
 }
 
