@@ -81,6 +81,17 @@ bool cluster_series(const Kernel& f, const Spectrum& s, unsigned members, Taylor
   return true;
 }
 
+// The real sum f[S] = sum_j a_(k+j) h_j for k + 1 nodes whose h_0..h_(order - k) are given
+// (a[k + j] carries u^(k + j), h[j] u^-j).
+double real_series_sum(const TaylorCluster& c, const double* h, int k) {
+  const int jmax = c.order - k;
+  double sum = 0.0;
+  for (int j = jmax; j >= 0; --j) sum += c.a[k + j].real() * h[j];
+  if (c.unit != 1.0)
+    for (int i = 0; i < k; ++i) sum /= c.unit;
+  return sum;
+}
+
 // f[S] = sum_{j >= 0} a_{k+j} h_j(offsets of S from the centre), h_j built node by node:
 // h_j(d_1..d_m) = h_j(d_1..d_{m-1}) + d_m h_{j-1}(d_1..d_m). Where the cluster's coefficients
 // and the subset's offsets are real (a real spectrum about a real centre: the shear regime),
@@ -105,11 +116,7 @@ cplx from_series(const TaylorCluster& c, const Spectrum& s, unsigned subset, int
         for (int j = 1; j <= jmax; ++j) h[j] += d * h[j - 1];
       }
     }
-    double sum = 0.0;
-    for (int j = jmax; j >= 0; --j) sum += c.a[k + j].real() * h[j];
-    if (c.unit != 1.0)
-      for (int i = 0; i < k; ++i) sum /= c.unit;  // a[k + j] carries u^(k + j), h[j] u^-j
-    return sum;
+    return real_series_sum(c, h, k);
   }
   double hr[thresholds::kMaxTaylorOrder + 1], hi[thresholds::kMaxTaylorOrder + 1];
   hr[0] = 1.0;
@@ -139,16 +146,6 @@ cplx from_series(const TaylorCluster& c, const Spectrum& s, unsigned subset, int
     si += ar * hi[j] + ai * hr[j];
   }
   cplx sum(sr, si);
-  if (c.unit != 1.0)
-    for (int i = 0; i < k; ++i) sum /= c.unit;
-  return sum;
-}
-
-// from_series's real sum for k + 1 nodes whose h_0..h_jmax are given.
-double real_series_sum(const TaylorCluster& c, const double* h, int k) {
-  const int jmax = c.order - k;
-  double sum = 0.0;
-  for (int j = jmax; j >= 0; --j) sum += c.a[k + j].real() * h[j];
   if (c.unit != 1.0)
     for (int i = 0; i < k; ++i) sum /= c.unit;
   return sum;

@@ -202,7 +202,7 @@ double distance_to_ratio_poles(double b, cplx u) {
 
 // Beyond this |Re(a w)| sinh(a w) is formed from exponentials (thresholds::kRatioExponentForm).
 constexpr double kRatioExponentForm = thresholds::kRatioExponentForm;
-// Terms of the series about 0 that value() sums where |u| max(a^2, b^2) < kRatioSeriesReach.
+// The most terms of the series about 0 that value() sums (|u| max(a^2, b^2) < kRatioSeriesReach).
 constexpr int kRatioValueTerms = 12;
 
 // The terms value() sums at x = |u| max(a^2, b^2) < kRatioSeriesReach: term m is below
