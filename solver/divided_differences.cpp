@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <span>
 
 namespace uam {
 
@@ -153,26 +154,32 @@ cplx from_series(const TaylorCluster& c, const Spectrum& s, unsigned subset, int
 
 }  // namespace
 
-std::optional<HomogeneousDifferences> one_real_cluster(const Kernel& f, const Spectrum& s) {
+bool one_real_cluster(std::span<const Kernel* const> kernels, const Spectrum& s,
+                      HomogeneousDifferences* out) {
+  if (kernels.empty()) return true;
+  const Kernel& f = *kernels[0];
+  for (const Kernel* g : kernels.subspan(1))
+    if (!f.same_clusters(*g)) return false;
   const int n = s.size;
   double diameter = 0.0, radius = std::numeric_limits<double>::infinity();
   for (int i = 0; i < n; ++i) {
-    if (s.node[i].imag() != 0.0) return std::nullopt;
+    if (s.node[i].imag() != 0.0) return false;
     radius = std::min(radius, f.cluster_radius(s.node[i]));
     for (int j = i + 1; j < n; ++j)
       diameter = std::max(diameter, std::fabs(s.node[i].real() - s.node[j].real()));
   }
   // Every pair within the fraction of the smaller radius: DividedDifferences' single linkage
   // joins them all (the comparison it makes, pair by pair, holds for the widest pair).
-  if (!(diameter <= thresholds::kClusterFraction * radius)) return std::nullopt;
+  if (!(diameter <= thresholds::kClusterFraction * radius)) return false;
   TaylorCluster c;
-  if (!cluster_series(f, s, (1u << n) - 1u, &c) || !c.real) return std::nullopt;
+  if (!cluster_series(f, s, (1u << n) - 1u, &c) || !c.real) return false;
   const double centre = c.centre.point.real();
   auto offset = [&](int i) { return (s.node[i].real() - centre) / c.unit; };
   // hp[k]: the h_j of nodes 0..k; hc[k]: of nodes 0..k and then the corner, each node added as
   // from_series adds it (h_j += d h_(j-1), in node order, the corner last). The recurrences
   // are independent chains, so they advance side by side, one j at a time, to the longest
-  // any subset needs (each subset reads only its own h_0..h_(order - k)).
+  // any subset needs (each subset reads only its own h_0..h_(order - k)). They depend on the
+  // nodes and the centre alone, so kernels with the same clusters share them.
   constexpr int kTerms = thresholds::kMaxTaylorOrder + 1;
   const int linear = n - 1;
   const int last = c.order - 1;
@@ -187,13 +194,31 @@ std::optional<HomogeneousDifferences> one_real_cluster(const Kernel& f, const Sp
       hc[k][j] = hp[k][j] + dc * hc[k][j - 1];
     }
   }
-  HomogeneousDifferences out{};
-  out.leading[0] = f.value(s.node[0]).real();
-  out.corner = f.value(s.node[n - 1]).real();
-  for (int k = 0; k < linear; ++k) {
-    if (k > 0) out.leading[static_cast<std::size_t>(k)] = real_series_sum(c, hp[k], k);
-    out.with_corner[static_cast<std::size_t>(k)] = real_series_sum(c, hc[k], k + 1);
+  for (std::size_t i = 0; i < kernels.size(); ++i) {
+    const Kernel& g = *kernels[i];
+    if (i > 0) {  // the same centre, order and unit as cluster_series gives g alone
+      if (c.unit != 1.0)
+        g.taylor_in_units(c.centre.point, c.order, c.unit, c.a.data());
+      else
+        g.taylor(c.centre.point, c.order, c.a.data());
+      for (int j = 0; j <= c.order; ++j)
+        if (c.a[j].imag() != 0.0) return false;
+    }
+    HomogeneousDifferences& h = out[i];
+    h.leading[0] = g.value(s.node[0]).real();
+    h.corner = g.value(s.node[n - 1]).real();
+    for (int k = 0; k < linear; ++k) {
+      if (k > 0) h.leading[static_cast<std::size_t>(k)] = real_series_sum(c, hp[k], k);
+      h.with_corner[static_cast<std::size_t>(k)] = real_series_sum(c, hc[k], k + 1);
+    }
   }
+  return true;
+}
+
+std::optional<HomogeneousDifferences> one_real_cluster(const Kernel& f, const Spectrum& s) {
+  const Kernel* kernels[] = {&f};
+  HomogeneousDifferences out{};
+  if (!one_real_cluster(kernels, s, &out)) return std::nullopt;
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <new>
 #include <optional>
+#include <span>
 
 #include "solver/kernels.hpp"
 #include "solver/spectrum.hpp"
@@ -86,6 +87,13 @@ struct HomogeneousDifferences {
 /// them, so each difference is the same double it gives, without its search for clusters and
 /// its memo. nullopt elsewhere (DividedDifferences decides).
 std::optional<HomogeneousDifferences> one_real_cluster(const Kernel& f, const Spectrum& s);
+
+/// The same for several kernels with the same clusters (Kernel::same_clusters), out[i] for
+/// kernels[i], each the same doubles as one_real_cluster(*kernels[i], s) gives; the offsets'
+/// h_j are built once. False where any of them would decline or the kernels' clusters differ
+/// (then out is unspecified).
+bool one_real_cluster(std::span<const Kernel* const> kernels, const Spectrum& s,
+                      HomogeneousDifferences* out);
 
 /// The Newton coefficients d_k = f[z_0, ..., z_k], k = 0..size-1, for the nodes in their order.
 std::array<cplx, 4> newton_coefficients(const Kernel& f, const Spectrum& s);

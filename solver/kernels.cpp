@@ -264,6 +264,11 @@ TaylorCentre SinhRatioKernel::centre(cplx mean, double spread) const {
   return c;
 }
 
+bool SinhRatioKernel::same_clusters(const Kernel& other) const {
+  const auto* r = dynamic_cast<const SinhRatioKernel*>(&other);
+  return r && r->b_ == b_ && std::max(std::abs(r->a_), r->b_) == std::max(std::abs(a_), b_);
+}
+
 namespace {
 
 // x / sinh(x) = sum_k q_k x^(2k) (entire in x^2 up to the poles at x = +-i pi), from

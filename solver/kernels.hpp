@@ -47,6 +47,13 @@ class Kernel {
     for (int k = 1; k <= order; ++k)
       for (int i = 0; i < k; ++i) out[k] *= unit;
   }
+  /// Whether `other` has this kernel's cluster_radius and centre at every point, so that one
+  /// grouping of the nodes, one centre and one series order serve both (their coefficients
+  /// differ). False unless a kernel knows it (the default).
+  virtual bool same_clusters(const Kernel& other) const {
+    (void)other;
+    return false;
+  }
 };
 
 /// log z, principal branch, cut (-inf, 0]. SAM: L = log G1 (docs/math.md).
@@ -121,6 +128,9 @@ class SinhRatioKernel final : public Kernel {
   double cluster_radius(cplx u) const override;
   TaylorCentre centre(cplx mean, double spread) const override;
   void taylor(cplx c, int order, cplx* out) const override;
+  /// Both depend on b and max(|a|, b) alone: R(t) and R(t - 1/2) (and their derivatives) for
+  /// t in [0, 1] share their clusters.
+  bool same_clusters(const Kernel& other) const override;
 
  private:
   // The coefficients about 0, y_0..y_order, computed once per kernel up to the largest order

@@ -52,6 +52,33 @@ Hom<D> HomogeneousFunction<D>::operator()(const Kernel& f) const {
 }
 
 template <int D>
+template <std::size_t N>
+std::array<Hom<D>, N> HomogeneousFunction<D>::several(
+    const std::array<const Kernel*, N>& kernels) const {
+  std::array<Hom<D>, N> out;
+  if (!s_.deflated) {
+    std::array<HomogeneousDifferences, N> h;
+    if (one_real_cluster(kernels, s_, h.data())) {
+      for (std::size_t i = 0; i < N; ++i) out[i] = assembled(h[i]);
+      return out;
+    }
+  }
+  for (std::size_t i = 0; i < N; ++i) out[i] = (*this)(*kernels[i]);
+  return out;
+}
+
+template <int D>
+std::array<Hom<D>, 2> HomogeneousFunction<D>::operator()(const Kernel& f, const Kernel& g) const {
+  return several<2>({&f, &g});
+}
+
+template <int D>
+std::array<Hom<D>, 4> HomogeneousFunction<D>::operator()(const Kernel& f, const Kernel& g,
+                                                         const Kernel& h, const Kernel& k) const {
+  return several<4>({&f, &g, &h, &k});
+}
+
+template <int D>
 Hom<D> HomogeneousFunction<D>::assembled(const HomogeneousDifferences& h) const {
   Lin<D> fm = h.leading[0] * basis_[0];
   Lin<D> gm = h.with_corner[0] * basis_[0];

@@ -39,6 +39,13 @@ class HomogeneousFunction {
   /// f(X). Cost: 2D + 1 divided differences of f at the nodes and a few D x D operations.
   Hom<D> operator()(const Kernel& f) const;
 
+  /// f(X), g(X) (and h(X), k(X)) for kernels with the same clusters (Kernel::same_clusters):
+  /// the same matrices as operator() one kernel at a time, with the nodes' offsets built once
+  /// where one real cluster holds every node (one_real_cluster).
+  std::array<Hom<D>, 2> operator()(const Kernel& f, const Kernel& g) const;
+  std::array<Hom<D>, 4> operator()(const Kernel& f, const Kernel& g, const Kernel& h,
+                                   const Kernel& k) const;
+
   const Spectrum& spectrum() const { return s_; }
 
  private:
@@ -46,6 +53,8 @@ class HomogeneousFunction {
   Hom<D> deflated(DividedDifferences& dd) const;
   // f(X) from f's Newton coefficients on the nodes (the non-deflated form).
   Hom<D> assembled(const HomogeneousDifferences& h) const;
+  template <std::size_t N>
+  std::array<Hom<D>, N> several(const std::array<const Kernel*, N>& kernels) const;
 
   Hom<D> x_;
   Spectrum s_;

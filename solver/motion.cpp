@@ -200,10 +200,9 @@ MotionState<D> ClosedFormMotion<D>::own_state(double t) const {
     const bool first = t <= 0.5;
     const Hom<D>& a = first ? gm_ : g1_;
     const double t0 = first ? t : t - 0.5, t1 = t0 - 0.5;
-    const Hom<D> r0 = (*generator_)(SinhRatioKernel(t0, 0.5, false));
-    const Hom<D> r1 = (*generator_)(SinhRatioKernel(t1, 0.5, false));
-    const Hom<D> dr0 = (*generator_)(SinhRatioKernel(t0, 0.5, true));
-    const Hom<D> dr1 = (*generator_)(SinhRatioKernel(t1, 0.5, true));
+    const auto [r0, r1, dr0, dr1] =
+        (*generator_)(SinhRatioKernel(t0, 0.5, false), SinhRatioKernel(t1, 0.5, false),
+                      SinhRatioKernel(t0, 0.5, true), SinhRatioKernel(t1, 0.5, true));
     s.pose = a * r0 - (first ? r1 : Hom<D>(gm_ * r1));
     s.velocity = a * dr0 - (first ? dr1 : Hom<D>(gm_ * dr1));
   } else {
@@ -220,11 +219,12 @@ template <int D>
 Hom<D> ClosedFormMotion<D>::own_pose(double t) const {
   if (sum_) return basis_pose(t);
   if (!steady_ && midpoint_) {
-    if (t <= 0.5)
-      return gm_ * (*generator_)(SinhRatioKernel(t, 0.5, false)) -
-             (*generator_)(SinhRatioKernel(t - 0.5, 0.5, false));
-    return g1_ * (*generator_)(SinhRatioKernel(t - 0.5, 0.5, false)) -
-           gm_ * (*generator_)(SinhRatioKernel(t - 1.0, 0.5, false));
+    // First half: Gm R(t) - R(t - 1/2); second half: G1 R(t - 1/2) - Gm R(t - 1).
+    const bool first = t <= 0.5;
+    const double t0 = first ? t : t - 0.5, t1 = first ? t - 0.5 : t - 1.0;
+    const auto [r0, r1] =
+        (*generator_)(SinhRatioKernel(t0, 0.5, false), SinhRatioKernel(t1, 0.5, false));
+    return first ? Hom<D>(gm_ * r0 - r1) : Hom<D>(g1_ * r0 - gm_ * r1);
   }
   if (!steady_) {
     const Hom<D> c = (*generator_)(CoshSqrtKernel(t));

@@ -16,6 +16,7 @@ add_executable(uam_solver_tests
   test_hyperbolic.cpp
   test_key_time_spectrum.cpp
   test_key_times.cpp
+  test_matrix_function.cpp
   test_motion_properties.cpp
   test_pose.cpp
   test_spectrum.cpp

@@ -187,5 +187,60 @@ TEST(DividedDifferences, OneRealClusterGivesTheGeneralPathsDoubles) {
   EXPECT_FALSE(one_real_cluster(e, nodes({cplx(0.1, 1e-9), cplx(0.1, -1e-9), 0.1}, true)));
 }
 
+// Kernels with the same clusters share one_real_cluster's offsets: each kernel's differences
+// are the doubles it gives alone. R(t), R(t - 1/2) and their derivatives for t in [0, 1] (the
+// midpoint UAM's four kernels) say they share; with max(|a|, b) or b different they do not.
+TEST(DividedDifferences, KernelsWithTheSameClustersShareTheOffsetsAndKeepTheirDoubles) {
+  std::mt19937_64 rng(12);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> uniform(-4.0, 1.0), time(0.0, 1.0);
+  int shared = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const int n = 3 + trial % 2;
+    const double centre = (trial % 3 == 0 ? 0.0 : 1.0) + std::pow(10.0, uniform(rng)) * normal(rng);
+    const double spread = trial % 4 == 0 ? thresholds::kEps : std::pow(10.0, 3.0 * uniform(rng));
+    Spectrum s;
+    for (int i = 0; i < n; ++i)
+      s.push_real(centre * (1.0 + spread * normal(rng)) + spread * normal(rng));
+    if (trial % 5 == 0) s.node[1] = s.node[0];
+    const double t = time(rng);
+    const double t0 = t <= 0.5 ? t : t - 0.5, t1 = t <= 0.5 ? t - 0.5 : t - 1.0;
+    const SinhRatioKernel r0(t0, 0.5, false), r1(t1, 0.5, false), dr0(t0, 0.5, true),
+        dr1(t1, 0.5, true);
+    const Kernel* kernels[] = {&r0, &r1, &dr0, &dr1};
+    for (const Kernel* k : kernels) {
+      ASSERT_TRUE(r0.same_clusters(*k));
+      const cplx u(std::pow(10.0, uniform(rng)) * normal(rng), trial % 2 * normal(rng));
+      ASSERT_EQ(k->cluster_radius(u), r0.cluster_radius(u));
+      const TaylorCentre mine = k->centre(u, spread), theirs = r0.centre(u, spread);
+      ASSERT_EQ(mine.point, theirs.point);
+      ASSERT_EQ(mine.radius, theirs.radius);
+    }
+    HomogeneousDifferences together[4];
+    if (!one_real_cluster(kernels, s, together)) {
+      for (const Kernel* k : kernels) ASSERT_FALSE(one_real_cluster(*k, s)) << "trial " << trial;
+      continue;
+    }
+    ++shared;
+    for (int i = 0; i < 4; ++i) {
+      const auto alone = one_real_cluster(*kernels[i], s);
+      ASSERT_TRUE(alone) << "trial " << trial << " kernel " << i;
+      for (int j = 0; j + 1 < n; ++j) {
+        ASSERT_EQ(together[i].leading[j], alone->leading[j]) << "trial " << trial << " " << i;
+        ASSERT_EQ(together[i].with_corner[j], alone->with_corner[j]) << "trial " << trial;
+      }
+      ASSERT_EQ(together[i].corner, alone->corner) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(shared, 1000);
+  const SinhRatioKernel r(0.3, 0.5, false), later(1.7, 0.5, false), wider(0.3, 0.7, false);
+  EXPECT_FALSE(r.same_clusters(later));
+  EXPECT_FALSE(r.same_clusters(wider));
+  EXPECT_FALSE(r.same_clusters(CoshSqrtKernel(0.3)));
+  const Kernel* mixed[] = {&r, &later};
+  HomogeneousDifferences out[2];
+  EXPECT_FALSE(one_real_cluster(mixed, nodes({0.1, 0.1, 0.1}, false), out));
+}
+
 }  // namespace
 }  // namespace uam
