@@ -83,46 +83,75 @@ bool cluster_series(const Kernel& f, const Spectrum& s, unsigned members, Taylor
 }
 
 // The real sum f[S] = sum_j a_(k+j) h_j for k + 1 nodes whose h_0..h_(order - k) are given
-// (a[k + j] carries u^(k + j), h[j] u^-j).
-double real_series_sum(const TaylorCluster& c, const double* h, int k) {
+// (a[k + j] carries u^(k + j), h[j] u^-j), with the coefficients a of one kernel about c's centre.
+double real_series_sum(const TaylorCluster& c, const cplx* a, const double* h, int k) {
   const int jmax = c.order - k;
   double sum = 0.0;
-  for (int j = jmax; j >= 0; --j) sum += c.a[k + j].real() * h[j];
+  for (int j = jmax; j >= 0; --j) sum += a[k + j].real() * h[j];
+  if (c.unit != 1.0)
+    for (int i = 0; i < k; ++i) sum /= c.unit;
+  return sum;
+}
+
+double real_series_sum(const TaylorCluster& c, const double* h, int k) {
+  return real_series_sum(c, c.a.data(), h, k);
+}
+
+// The complex sum for the same (hi = 0 where the offsets are real).
+cplx complex_series_sum(const TaylorCluster& c, const cplx* a, const double* hr, const double* hi,
+                        int k) {
+  const int jmax = c.order - k;
+  double sr = 0.0, si = 0.0;
+  for (int j = jmax; j >= 0; --j) {
+    const double ar = a[k + j].real(), ai = a[k + j].imag();
+    sr += ar * hr[j] - ai * hi[j];
+    si += ar * hi[j] + ai * hr[j];
+  }
+  cplx sum(sr, si);
   if (c.unit != 1.0)
     for (int i = 0; i < k; ++i) sum /= c.unit;
   return sum;
 }
 
 // f[S] = sum_{j >= 0} a_{k+j} h_j(offsets of S from the centre), h_j built node by node:
-// h_j(d_1..d_m) = h_j(d_1..d_{m-1}) + d_m h_{j-1}(d_1..d_m). Where the cluster's coefficients
-// and the subset's offsets are real (a real spectrum about a real centre: the shear regime),
-// in doubles: the same sums as the complex ones, whose imaginary parts are all zero, at a
-// quarter of the multiplications. The buffers are left uninitialised: only h_0..h_jmax are read.
-cplx from_series(const TaylorCluster& c, const Spectrum& s, unsigned subset, int k) {
+// h_j(d_1..d_m) = h_j(d_1..d_{m-1}) + d_m h_{j-1}(d_1..d_m), once for every kernel of the
+// cluster (a[i]: kernel i's coefficients, real[i]: its centre and coefficients real). Where the
+// centre and the subset's offsets are real (a real spectrum about a real centre: the shear
+// regime), the h_j are doubles, and a kernel with real coefficients sums in doubles: the same
+// sums as the complex ones, whose imaginary parts are all zero, at a quarter of the
+// multiplications. The buffers are left uninitialised: only h_0..h_jmax are read.
+void from_series(const TaylorCluster& c, const cplx* const* a, const bool* real, int kernels,
+                 const Spectrum& s, unsigned subset, int k, cplx* out) {
   const int jmax = c.order - k;
-  bool real = c.real;
-  for (int i = 0; i < s.size && real; ++i)
-    if ((subset >> i & 1u) && s.node[i].imag() != c.centre.point.imag()) real = false;
-  if (real) {
-    double h[thresholds::kMaxTaylorOrder + 1];
-    h[0] = 1.0;
-    bool started = false;
-    for (int i = 0; i < s.size; ++i) {
-      if (!(subset >> i & 1u)) continue;
-      const double d = (s.node[i].real() - c.centre.point.real()) / c.unit;
-      if (!started) {
-        for (int j = 1; j <= jmax; ++j) h[j] = h[j - 1] * d;
-        started = true;
-      } else {
-        for (int j = 1; j <= jmax; ++j) h[j] += d * h[j - 1];
-      }
-    }
-    return real_series_sum(c, h, k);
-  }
+  bool real_offsets = c.centre.point.imag() == 0.0;
+  for (int i = 0; i < s.size && real_offsets; ++i)
+    if ((subset >> i & 1u) && s.node[i].imag() != 0.0) real_offsets = false;
   double hr[thresholds::kMaxTaylorOrder + 1], hi[thresholds::kMaxTaylorOrder + 1];
   hr[0] = 1.0;
   hi[0] = 0.0;
   bool started = false;
+  if (real_offsets) {
+    for (int i = 0; i < s.size; ++i) {
+      if (!(subset >> i & 1u)) continue;
+      const double d = (s.node[i].real() - c.centre.point.real()) / c.unit;
+      if (!started) {
+        for (int j = 1; j <= jmax; ++j) hr[j] = hr[j - 1] * d;
+        started = true;
+      } else {
+        for (int j = 1; j <= jmax; ++j) hr[j] += d * hr[j - 1];
+      }
+    }
+    bool zeros = false;
+    for (int f = 0; f < kernels; ++f) {
+      if (real[f]) {
+        out[f] = real_series_sum(c, a[f], hr, k);
+        continue;
+      }
+      if (!zeros) std::fill(hi, hi + jmax + 1, 0.0), zeros = true;
+      out[f] = complex_series_sum(c, a[f], hr, hi, k);
+    }
+    return;
+  }
   for (int i = 0; i < s.size; ++i) {
     if (!(subset >> i & 1u)) continue;
     const cplx d = (s.node[i] - c.centre.point) / c.unit;
@@ -140,16 +169,7 @@ cplx from_series(const TaylorCluster& c, const Spectrum& s, unsigned subset, int
       }
     }
   }
-  double sr = 0.0, si = 0.0;
-  for (int j = jmax; j >= 0; --j) {
-    const double ar = c.a[k + j].real(), ai = c.a[k + j].imag();
-    sr += ar * hr[j] - ai * hi[j];
-    si += ar * hi[j] + ai * hr[j];
-  }
-  cplx sum(sr, si);
-  if (c.unit != 1.0)
-    for (int i = 0; i < k; ++i) sum /= c.unit;
-  return sum;
+  for (int f = 0; f < kernels; ++f) out[f] = complex_series_sum(c, a[f], hr, hi, k);
 }
 
 }  // namespace
@@ -222,16 +242,24 @@ std::optional<HomogeneousDifferences> one_real_cluster(const Kernel& f, const Sp
   return out;
 }
 
-DividedDifferences::DividedDifferences(const Kernel& f, const Spectrum& s) : f_(f), s_(s) {
+DividedDifferences::DividedDifferences(const Kernel& f, const Spectrum& s) : s_(s) {
+  f_[0] = &f;
   find_clusters();
 }
 
-cplx DividedDifferences::of(unsigned subset) {
-  if (known_ >> subset & 1u) return memo_[subset];
-  const cplx v = compute(subset);
-  memo_[subset] = v;
-  known_ = static_cast<std::uint16_t>(known_ | 1u << subset);
-  return v;
+DividedDifferences::DividedDifferences(std::span<const Kernel* const> kernels, const Spectrum& s)
+    : s_(s), kernels_(static_cast<int>(kernels.size())) {
+  for (int i = 0; i < kernels_; ++i) f_[static_cast<std::size_t>(i)] = kernels[i];
+  find_clusters();
+}
+
+const cplx* DividedDifferences::values(unsigned subset) {
+  cplx* slot = &memo_[subset * kMaxKernels];
+  if (!(known_ >> subset & 1u)) {
+    compute(subset, slot);
+    known_ = static_cast<std::uint16_t>(known_ | 1u << subset);
+  }
+  return slot;
 }
 
 void DividedDifferences::find_clusters() {
@@ -244,13 +272,14 @@ void DividedDifferences::find_clusters() {
 // of the fraction, so that nodes that are (nearly) equal always share a series: split apart
 // they would give the quotient 0 / 0, or lose half their digits to its cancellation.
 void DividedDifferences::cluster_within(unsigned members, double fraction) {
+  const Kernel& f = *f_[0];  // every kernel's radius is the same (Kernel::same_clusters)
   const int n = s_.size;
   for (int i = 0; i < n; ++i)
     if (members >> i & 1u) label_[i] = i;
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
       if (!(members >> i & 1u) || !(members >> j & 1u)) continue;
-      const double r = std::min(f_.cluster_radius(s_.node[i]), f_.cluster_radius(s_.node[j]));
+      const double r = std::min(f.cluster_radius(s_.node[i]), f.cluster_radius(s_.node[j]));
       if (distance(s_.node[i], s_.node[j]) <= fraction * r) {
         const int from = label_[j], to = label_[i];
         for (int k = 0; k < n; ++k)
@@ -272,20 +301,47 @@ void DividedDifferences::cluster_within(unsigned members, double fraction) {
   }
 }
 
+// The series of kernel 0 decides the centre, order and unit (the same for every kernel); the
+// other kernels' coefficients are taken there.
 bool DividedDifferences::build_cluster(int root, unsigned members) {
-  if (!cluster_series(f_, s_, members, &clusters_[cluster_count_])) return false;
+  const auto index = static_cast<std::size_t>(cluster_count_);
+  Cluster& c = clusters_[index];
+  if (!cluster_series(*f_[0], s_, members, &c)) return false;
+  coefficients_[index][0] = c.a.data();
+  real_[index][0] = c.real;
+  for (int i = 1; i < kernels_; ++i) {
+    cplx* a = more_coefficients_[index][static_cast<std::size_t>(i - 1)].data();
+    const Kernel& g = *f_[static_cast<std::size_t>(i)];
+    if (c.unit != 1.0)
+      g.taylor_in_units(c.centre.point, c.order, c.unit, a);
+    else
+      g.taylor(c.centre.point, c.order, a);
+    bool real = c.centre.point.imag() == 0.0;
+    for (int j = 0; j <= c.order && real; ++j) real = a[j].imag() == 0.0;
+    coefficients_[index][static_cast<std::size_t>(i)] = a;
+    real_[index][static_cast<std::size_t>(i)] = real;
+  }
   cluster_of_root_[root] = cluster_count_++;
   return true;
 }
 
-cplx DividedDifferences::compute(unsigned subset) {
+void DividedDifferences::compute(unsigned subset, cplx* out) {
   const int count = node_count(subset);
   const int first = std::countr_zero(subset);
-  if (count == 1) return f_.value(s_.node[first]);
+  if (count == 1) {
+    for (int i = 0; i < kernels_; ++i)
+      out[i] = f_[static_cast<std::size_t>(i)]->value(s_.node[first]);
+    return;
+  }
   bool same = true;
   for (int k = 0; k < s_.size; ++k)
     if ((subset >> k & 1u) && label_[k] != label_[first]) same = false;
-  if (same) return from_series(clusters_[cluster_of_root_[label_[first]]], s_, subset, count - 1);
+  if (same) {
+    const auto index = static_cast<std::size_t>(cluster_of_root_[label_[first]]);
+    from_series(clusters_[index], coefficients_[index].data(), real_[index].data(), kernels_, s_,
+                subset, count - 1, out);
+    return;
+  }
   // Split on the farthest pair of nodes that lie in different clusters.
   int a = -1, b = -1;
   double best = -1.0;
@@ -296,8 +352,14 @@ cplx DividedDifferences::compute(unsigned subset) {
         if (d > best) best = d, a = i, b = j;
       }
   // Non-finite nodes leave no pair: the result is NaN, which the solver reports as overflow.
-  if (a < 0) return cplx(std::numeric_limits<double>::quiet_NaN(), 0.0);
-  return (of(subset & ~(1u << a)) - of(subset & ~(1u << b))) / (s_.node[b] - s_.node[a]);
+  if (a < 0) {
+    for (int i = 0; i < kernels_; ++i) out[i] = cplx(std::numeric_limits<double>::quiet_NaN(), 0.0);
+    return;
+  }
+  const cplx* without_a = values(subset & ~(1u << a));
+  const cplx* without_b = values(subset & ~(1u << b));
+  const cplx step = s_.node[b] - s_.node[a];
+  for (int i = 0; i < kernels_; ++i) out[i] = (without_a[i] - without_b[i]) / step;
 }
 
 std::array<cplx, 4> newton_coefficients(const Kernel& f, const Spectrum& s) {

@@ -49,9 +49,17 @@ struct TaylorCluster {
 /// Cost: at most 16 subsets of at most 4 nodes; Taylor coefficients only for clusters.
 class DividedDifferences {
  public:
-  DividedDifferences(const Kernel& f, const Spectrum& s);
+  /// The most kernels one instance carries.
+  static constexpr int kMaxKernels = 4;
 
-  cplx of(unsigned subset);
+  DividedDifferences(const Kernel& f, const Spectrum& s);
+  /// The differences of several kernels with the same clusters (Kernel::same_clusters; at most
+  /// kMaxKernels): one grouping, one centre and one set of offsets per cluster, and for each
+  /// kernel the same doubles as its own DividedDifferences gives.
+  DividedDifferences(std::span<const Kernel* const> kernels, const Spectrum& s);
+
+  /// f[S] of kernel `kernel` (its index among the kernels given).
+  cplx of(unsigned subset, int kernel = 0) { return values(subset)[kernel]; }
 
  private:
   using Cluster = TaylorCluster;
@@ -59,16 +67,26 @@ class DividedDifferences {
   void find_clusters();
   void cluster_within(unsigned members, double fraction);
   bool build_cluster(int root, unsigned members);
-  cplx compute(unsigned subset);
+  // f[S] of every kernel, memoised.
+  const cplx* values(unsigned subset);
+  void compute(unsigned subset, cplx* out);
 
-  const Kernel& f_;
   Spectrum s_;
+  std::array<const Kernel*, kMaxKernels> f_{};
+  int kernels_ = 1;
   std::array<int, 4> label_{};
   std::array<int, 4> cluster_of_root_{};  // index into clusters_, -1 if none
   std::array<Cluster, 2> clusters_;       // at most two clusters of >= 2 among 4 nodes
   int cluster_count_ = 0;
-  std::uint16_t known_ = 0;  // bit S: memo_[S] holds f[S]
-  UninitialisedArray<cplx, 16> memo_;
+  // Per cluster: each kernel's coefficients (kernel 0's in the cluster itself) and whether
+  // they and the centre are real.
+  std::array<std::array<UninitialisedArray<cplx, thresholds::kMaxTaylorOrder + 1>, kMaxKernels - 1>,
+             2>
+      more_coefficients_;
+  std::array<std::array<const cplx*, kMaxKernels>, 2> coefficients_{};
+  std::array<std::array<bool, kMaxKernels>, 2> real_{};
+  std::uint16_t known_ = 0;  // bit S: memo_[S kMaxKernels + i] holds f_i[S]
+  UninitialisedArray<cplx, 16 * kMaxKernels> memo_;
 };
 
 /// The divided differences that f of a homogeneous matrix needs (matrix_function.hpp), for

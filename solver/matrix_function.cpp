@@ -37,17 +37,22 @@ Hom<D> HomogeneousFunction<D>::operator()(const Kernel& f) const {
     if (const auto one = one_real_cluster(f, s_)) return assembled(*one);
   }
   DividedDifferences dd(f, s_);
+  return from_differences(dd, 0);
+}
+
+template <int D>
+Hom<D> HomogeneousFunction<D>::from_differences(DividedDifferences& dd, int kernel) const {
   if constexpr (D == 3) {
-    if (s_.deflated) return deflated(dd);
+    if (s_.deflated) return deflated(dd, kernel);
   }
   const unsigned corner = 1u << D;
   HomogeneousDifferences h{};
   for (int k = 0; k < D; ++k) {
     const unsigned leading = (1u << (k + 1)) - 1u;  // nodes 0..k
-    h.leading[static_cast<std::size_t>(k)] = dd.of(leading).real();
-    h.with_corner[static_cast<std::size_t>(k)] = dd.of(leading | corner).real();
+    h.leading[static_cast<std::size_t>(k)] = dd.of(leading, kernel).real();
+    h.with_corner[static_cast<std::size_t>(k)] = dd.of(leading | corner, kernel).real();
   }
-  h.corner = dd.of(corner).real();
+  h.corner = dd.of(corner, kernel).real();
   return assembled(h);
 }
 
@@ -55,7 +60,14 @@ template <int D>
 template <std::size_t N>
 std::array<Hom<D>, N> HomogeneousFunction<D>::several(
     const std::array<const Kernel*, N>& kernels) const {
+  static_assert(N <= DividedDifferences::kMaxKernels);
   std::array<Hom<D>, N> out;
+  bool shared = true;
+  for (std::size_t i = 1; i < N; ++i) shared = shared && kernels[0]->same_clusters(*kernels[i]);
+  if (!shared) {
+    for (std::size_t i = 0; i < N; ++i) out[i] = (*this)(*kernels[i]);
+    return out;
+  }
   if (!s_.deflated) {
     std::array<HomogeneousDifferences, N> h;
     if (one_real_cluster(kernels, s_, h.data())) {
@@ -63,7 +75,8 @@ std::array<Hom<D>, N> HomogeneousFunction<D>::several(
       return out;
     }
   }
-  for (std::size_t i = 0; i < N; ++i) out[i] = (*this)(*kernels[i]);
+  DividedDifferences dd(kernels, s_);
+  for (std::size_t i = 0; i < N; ++i) out[i] = from_differences(dd, static_cast<int>(i));
   return out;
 }
 
@@ -94,29 +107,30 @@ Hom<D> HomogeneousFunction<D>::assembled(const HomogeneousDifferences& h) const 
 }
 
 template <int D>
-Hom<D> HomogeneousFunction<D>::deflated(DividedDifferences& dd) const {
+Hom<D> HomogeneousFunction<D>::deflated(DividedDifferences& dd, int kernel) const {
   if constexpr (D != 3) {  // only 3D spectra are deflated
     (void)dd;
+    (void)kernel;
     return Hom<D>::Zero();
   } else {
     constexpr unsigned kB0 = 1, kB = 3, kMu = 4, kC = 8;
     // h(B) for a function h on B's nodes given by its divided differences over the extra nodes.
     auto on_b = [&](unsigned extra) -> Eigen::Matrix2d {
-      return dd.of(kB0 | extra).real() * Eigen::Matrix2d::Identity() +
-             dd.of(kB | extra).real() * b_basis_;
+      return dd.of(kB0 | extra, kernel).real() * Eigen::Matrix2d::Identity() +
+             dd.of(kB | extra, kernel).real() * b_basis_;
     };
     Eigen::Matrix3d ft = Eigen::Matrix3d::Zero();
-    ft(0, 0) = dd.of(kMu).real();
+    ft(0, 0) = dd.of(kMu, kernel).real();
     ft.block<1, 2>(0, 1) = w_ * on_b(kMu);
     ft.block<2, 2>(1, 1) = on_b(0);
     Eigen::Vector3d r;
     const Eigen::Vector2d s2 = shifted_translation_.tail<2>();
-    r(0) = dd.of(kMu | kC).real() * shifted_translation_(0) + (w_ * on_b(kMu | kC) * s2)(0);
+    r(0) = dd.of(kMu | kC, kernel).real() * shifted_translation_(0) + (w_ * on_b(kMu | kC) * s2)(0);
     r.tail<2>() = on_b(kC) * s2;
     Hom<D> out = Hom<D>::Zero();
     out.template topLeftCorner<3, 3>() = s_.deflation * ft * s_.deflation.transpose();
     out.template topRightCorner<3, 1>() = s_.deflation * r;
-    out(3, 3) = dd.of(kC).real();
+    out(3, 3) = dd.of(kC, kernel).real();
     return out;
   }
 }

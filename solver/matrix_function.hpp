@@ -50,7 +50,9 @@ class HomogeneousFunction {
 
  private:
   // Nodes: 0, 1 (the block B), 2 (mu), 3 (the corner c); bit k of a subset: node k.
-  Hom<D> deflated(DividedDifferences& dd) const;
+  Hom<D> deflated(DividedDifferences& dd, int kernel) const;
+  // f(X) for kernel `kernel` of dd, deflated or not.
+  Hom<D> from_differences(DividedDifferences& dd, int kernel) const;
   // f(X) from f's Newton coefficients on the nodes (the non-deflated form).
   Hom<D> assembled(const HomogeneousDifferences& h) const;
   template <std::size_t N>

@@ -44,16 +44,26 @@ void expect_same_matrices_as_one_at_a_time(int seed) {
   int shared = 0;
   for (int trial = 0; trial < 600; ++trial) {
     Lin<D> m;
-    switch (trial % 3) {
+    switch (trial % 5) {
       case 0:
         m = sheared<D>(rng);
         break;
       case 1:
         m = random_matrix<D>(rng, 1.0);
         break;
-      default:
+      case 2:
         m = Lin<D>::Identity() * normal(rng) + random_matrix<D>(rng, 1e-7);
         break;
+      case 3:  // about -pi^2, a quarter of the way to R's first pole: one series about 0
+        m = -9.87 * Lin<D>::Identity() + random_matrix<D>(rng, 1e-3);
+        break;
+      default: {  // two eigenvalues clustered, one apart: the deflated 3D form
+        Lin<D> d = Lin<D>::Identity() * 0.3;
+        d(0, 1) = normal(rng);
+        d(D - 1, D - 1) = 2.5;
+        const Lin<D> frame = Lin<D>::Identity() + random_matrix<D>(rng, 0.3);
+        m = frame * d * frame.inverse();
+      }
     }
     Hom<D> x = Hom<D>::Zero();
     x.template topLeftCorner<D, D>() = m;
@@ -77,9 +87,9 @@ void expect_same_matrices_as_one_at_a_time(int seed) {
       ASSERT_EQ(four[i], alone[i]) << "trial " << trial << " kernel " << i;
     }
   }
-  // The shears and the near-confluent matrices take the shared path; the generic ones do not.
-  EXPECT_GT(shared, 200);
-  EXPECT_LT(shared, 500);
+  // The shears and the near-confluent matrices take one real cluster; the others do not.
+  EXPECT_GT(shared, 150);
+  EXPECT_LT(shared, 480);
 }
 
 TEST(HomogeneousFunction, SeveralKernelsGiveTheMatricesOfOneAtATime2D) {
