@@ -80,9 +80,12 @@ namespace detail {
 // 12 for |u| <= 4). It is summed as E(u^2) + u O(u^2) (even and odd coefficients): two independent
 // Horner chains of half the length, so the sum's latency (the cost of an evaluation) halves. A real
 // u (u = t^2 k at a real eigenvalue k of the generator: w real or imaginary) is summed in real
-// arithmetic.
+// arithmetic. Both are forced inline: these header functions are emitted in every file that
+// uses them, the linker keeps one copy of each, and a copy that calls horner out of line made
+// the generic uam-rest evaluation a third slower (48 -> 64 ns).
 template <class T>
-T horner_split(const std::array<double, kSeriesTerms>& c, int n, T u) {
+[[gnu::always_inline]] inline T horner_split(const std::array<double, kSeriesTerms>& c, int n,
+                                             T u) {
   const T v = u * u;
   const int last_even = (n - 1) & ~1, last_odd = (n - 2) | 1;
   T even = c[last_even], odd = c[last_odd];
@@ -90,7 +93,7 @@ T horner_split(const std::array<double, kSeriesTerms>& c, int n, T u) {
   for (int j = last_odd - 2; j >= 1; j -= 2) odd = odd * v + c[j];
   return even + u * odd;
 }
-inline cplx horner(const std::array<double, kSeriesTerms>& c, cplx u) {
+[[gnu::always_inline]] inline cplx horner(const std::array<double, kSeriesTerms>& c, cplx u) {
   const double s = l1_size(u);
   const int n = s <= 0.25 ? 8 : s <= 1.0 ? 10 : kSeriesTerms;
   if (u.imag() == 0.0) return horner_split<double>(c, n, u.real());
