@@ -329,8 +329,7 @@ void DividedDifferences::compute(unsigned subset, cplx* out) {
   const int count = node_count(subset);
   const int first = std::countr_zero(subset);
   if (count == 1) {
-    for (int i = 0; i < kernels_; ++i)
-      out[i] = f_[static_cast<std::size_t>(i)]->value(s_.node[first]);
+    f_[0]->values(std::span(f_.data(), static_cast<std::size_t>(kernels_)), s_.node[first], out);
     return;
   }
   bool same = true;

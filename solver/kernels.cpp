@@ -216,26 +216,21 @@ int ratio_value_terms(double x) {
 }
 }  // namespace
 
-cplx SinhRatioKernel::value(cplx u) const {
-  // Small |u|: the series about 0 (no cancellation in 1 - e^(-2 b w)).
-  const double scale = std::max(a_ * a_, b_ * b_);
-  const double x = modulus(u) * scale;
-  if (x < thresholds::kRatioSeriesReach) {
-    const int terms = ratio_value_terms(x);
-    const double* a = series_at_zero(terms - 1);
-    if (u.imag() == 0.0) {  // the complex Horner's real part, without its zero products
-      double sum = 0.0;
-      for (int k = terms - 1; k >= 0; --k) sum = sum * u.real() + a[k];
-      return sum;
-    }
-    cplx sum = 0.0;
-    for (int k = terms - 1; k >= 0; --k) sum = sum * u + a[k];
+cplx SinhRatioKernel::series_value(cplx u, double x) const {
+  const int terms = ratio_value_terms(x);
+  const double* a = series_at_zero(terms - 1);
+  if (u.imag() == 0.0) {  // the complex Horner's real part, without its zero products
+    double sum = 0.0;
+    for (int k = terms - 1; k >= 0; --k) sum = sum * u.real() + a[k];
     return sum;
   }
-  cplx w = std::sqrt(u);  // principal: Re w >= 0
-  if (w.real() == 0.0 && w.imag() < 0.0) w = -w;
-  // With Re w >= 0 and b > 0: 1 / sinh(b w) = 2 e^(-b w) / (1 - e^(-2 b w)), free of overflow.
-  const cplx denominator = 1.0 - std::exp(-2.0 * b_ * w);
+  cplx sum = 0.0;
+  for (int k = terms - 1; k >= 0; --k) sum = sum * u + a[k];
+  return sum;
+}
+
+cplx SinhRatioKernel::direct_value(cplx w, cplx denominator, cplx& inv_sinh,
+                                   bool& inv_sinh_known) const {
   if (std::abs(a_ * w.real()) > kRatioExponentForm) {
     // sinh(a w) alone overflows for |a w| > 710 while the ratio, ~ e^((|a| - b) w), may not
     // (extrapolating a UAM whose poses differ in size by 1e200): the exponents are combined,
@@ -243,9 +238,47 @@ cplx SinhRatioKernel::value(cplx u) const {
     const cplx up = std::exp((a_ - b_) * w), down = std::exp((-a_ - b_) * w);
     return (derivative_ ? w * (up + down) : up - down) / denominator;
   }
-  const cplx inv_sinh = 2.0 * std::exp(-b_ * w) / denominator;
+  if (!inv_sinh_known) inv_sinh = 2.0 * std::exp(-b_ * w) / denominator, inv_sinh_known = true;
   if (derivative_) return w * std::cosh(a_ * w) * inv_sinh;
   return std::sinh(a_ * w) * inv_sinh;
+}
+
+namespace {
+// w = sqrt u with Re w >= 0 (Im w >= 0 where Re w = 0). With b > 0, 1 / sinh(b w) = 2 e^(-b w)
+// / (1 - e^(-2 b w)) is then free of overflow.
+cplx ratio_root(cplx u) {
+  cplx w = std::sqrt(u);  // principal: Re w >= 0
+  if (w.real() == 0.0 && w.imag() < 0.0) w = -w;
+  return w;
+}
+}  // namespace
+
+cplx SinhRatioKernel::value(cplx u) const {
+  // Small |u|: the series about 0 (no cancellation in 1 - e^(-2 b w)).
+  const double x = modulus(u) * std::max(a_ * a_, b_ * b_);
+  if (x < thresholds::kRatioSeriesReach) return series_value(u, x);
+  const cplx w = ratio_root(u);
+  cplx inv_sinh;
+  bool known = false;
+  return direct_value(w, 1.0 - std::exp(-2.0 * b_ * w), inv_sinh, known);
+}
+
+void SinhRatioKernel::values(std::span<const Kernel* const> kernels, cplx u, cplx* out) const {
+  // Every kernel is a SinhRatioKernel with this b and max(|a|, b) (same_clusters), so x, the
+  // root and the denominator are the ones value() computes for each.
+  const double x = modulus(u) * std::max(a_ * a_, b_ * b_);
+  if (x < thresholds::kRatioSeriesReach) {
+    for (std::size_t i = 0; i < kernels.size(); ++i)
+      out[i] = static_cast<const SinhRatioKernel*>(kernels[i])->series_value(u, x);
+    return;
+  }
+  const cplx w = ratio_root(u);
+  const cplx denominator = 1.0 - std::exp(-2.0 * b_ * w);
+  cplx inv_sinh;
+  bool known = false;
+  for (std::size_t i = 0; i < kernels.size(); ++i)
+    out[i] = static_cast<const SinhRatioKernel*>(kernels[i])
+                 ->direct_value(w, denominator, inv_sinh, known);
 }
 
 double SinhRatioKernel::cluster_radius(cplx u) const {

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <span>
 
 #include "solver/thresholds.hpp"
 #include "solver/types.hpp"
@@ -53,6 +55,11 @@ class Kernel {
   virtual bool same_clusters(const Kernel& other) const {
     (void)other;
     return false;
+  }
+  /// out[i] = kernels[i]->value(z), the same doubles, for kernels that each have the same
+  /// clusters as this one (same_clusters); a kernel may share the work they have in common.
+  virtual void values(std::span<const Kernel* const> kernels, cplx z, cplx* out) const {
+    for (std::size_t i = 0; i < kernels.size(); ++i) out[i] = kernels[i]->value(z);
   }
 };
 
@@ -131,8 +138,16 @@ class SinhRatioKernel final : public Kernel {
   /// Both depend on b and max(|a|, b) alone: R(t) and R(t - 1/2) (and their derivatives) for
   /// t in [0, 1] share their clusters.
   bool same_clusters(const Kernel& other) const override;
+  /// Away from 0, sqrt u, 1 - e^(-2 b sqrt u) and 1 / sinh(b sqrt u) once for all of them.
+  void values(std::span<const Kernel* const> kernels, cplx u, cplx* out) const override;
 
  private:
+  // value() near 0 (x = |u| max(a^2, b^2) < kRatioSeriesReach): the series about 0.
+  cplx series_value(cplx u, double x) const;
+  // value() elsewhere, given w = sqrt u (Re w >= 0), 1 - e^(-2 b w) and, once known, 1 /
+  // sinh(b w) (computed here the first time a kernel needs it).
+  cplx direct_value(cplx w, cplx denominator, cplx& inv_sinh, bool& inv_sinh_known) const;
+
   // The coefficients about 0, y_0..y_order, computed once per kernel up to the largest order
   // asked for (value() and the divided differences of one evaluation ask for the same ones).
   const double* series_at_zero(int order) const;

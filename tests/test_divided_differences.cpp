@@ -242,5 +242,37 @@ TEST(DividedDifferences, KernelsWithTheSameClustersShareTheOffsetsAndKeepTheirDo
   EXPECT_FALSE(one_real_cluster(mixed, nodes({0.1, 0.1, 0.1}, false), out));
 }
 
+// values() of kernels with the same clusters: each kernel's value(), to the bit, near 0 (the
+// series), on and off the real line, and far out (e^(a w) combined with e^(-b w)).
+TEST(DividedDifferences, SinhRatioValuesOfSeveralKernelsAreEachKernelsValue) {
+  std::mt19937_64 rng(13);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> size(-8.0, 7.0), time(0.0, 1.0);
+  int finite = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    // t in [0, 1]: R(t), R(t - 1/2); far out, R(a) and R(-a) (the same max(|a|, b)).
+    const bool far = trial % 7 == 0;
+    const double t = far ? 1.0 + 1e3 * time(rng) : time(rng);
+    const double t0 = far || t <= 0.5 ? t : t - 0.5, t1 = far ? -t : t <= 0.5 ? t - 0.5 : t - 1.0;
+    const SinhRatioKernel r0(t0, 0.5, false), r1(t1, 0.5, false), dr0(t0, 0.5, true),
+        dr1(t1, 0.5, true);
+    const Kernel* kernels[] = {&r0, &r1, &dr0, &dr1};
+    const double scale = std::pow(10.0, size(rng));
+    const cplx u(scale * normal(rng), trial % 3 == 0 ? 0.0 : scale * normal(rng));
+    cplx out[4];
+    for (const Kernel* k : kernels) ASSERT_TRUE(r0.same_clusters(*k));
+    r0.values(kernels, u, out);
+    finite += std::isfinite(out[0].real()) ? 1 : 0;
+    for (int i = 0; i < 4; ++i) {
+      const cplx alone = kernels[i]->value(u);
+      // Far out both may overflow to NaN alike (value()'s callers report that as overflow).
+      auto same = [](double a, double b) { return std::isnan(a) ? std::isnan(b) : a == b; };
+      ASSERT_TRUE(same(out[i].real(), alone.real())) << "trial " << trial << " kernel " << i;
+      ASSERT_TRUE(same(out[i].imag(), alone.imag())) << "trial " << trial << " kernel " << i;
+    }
+  }
+  EXPECT_GT(finite, 15000);
+}
+
 }  // namespace
 }  // namespace uam
