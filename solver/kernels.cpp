@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 
@@ -349,18 +350,28 @@ const double* SinhRatioKernel::series_at_zero(int order) const {
     pb *= b_ * b_;
   }
   // Each coefficient in four partial sums (i mod 4), so that no chain of additions is longer
-  // than a quarter of its terms.
+  // than a quarter of its terms. With inv reversed (rev[order - k + i] = inv[k - i]), both
+  // factors run forward, and sums 0, 1 and 2, 3 advance as pairs of doubles, lane by lane the
+  // same operations as four scalar sums.
+  using Pair = double __attribute__((vector_size(16)));
+  std::array<double, thresholds::kMaxTaylorOrder + 1> rev;
+  for (int k = 0; k <= order; ++k) rev[order - k] = inv[k];
+  auto load = [](const double* p) {
+    Pair v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  };
   for (int k = 0; k <= order; ++k) {
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    const double* r = rev.data() + (order - k);  // r[i] = inv[k - i]
+    Pair s01 = {0.0, 0.0}, s23 = {0.0, 0.0};
     int i = 0;
     for (; i + 3 <= k; i += 4) {
-      s0 += num[i] * inv[k - i];
-      s1 += num[i + 1] * inv[k - i - 1];
-      s2 += num[i + 2] * inv[k - i - 2];
-      s3 += num[i + 3] * inv[k - i - 3];
+      s01 += load(num.data() + i) * load(r + i);
+      s23 += load(num.data() + i + 2) * load(r + i + 2);
     }
-    for (; i <= k; ++i) s0 += num[i] * inv[k - i];
-    zero_series_[k] = (s0 + s1) + (s2 + s3);
+    double s0 = s01[0];
+    for (; i <= k; ++i) s0 += num[i] * r[i];
+    zero_series_[k] = (s0 + s01[1]) + (s23[0] + s23[1]);
   }
   zero_order_ = order;
   return zero_series_.data();
