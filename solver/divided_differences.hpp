@@ -53,9 +53,10 @@ class DividedDifferences {
   static constexpr int kMaxKernels = 4;
 
   DividedDifferences(const Kernel& f, const Spectrum& s);
-  /// The differences of several kernels with the same clusters (Kernel::same_clusters; at most
-  /// kMaxKernels): one grouping, one centre and one set of offsets per cluster, and for each
-  /// kernel the same doubles as its own DividedDifferences gives.
+  /// The differences of several kernels (at most kMaxKernels), each of which must have the same
+  /// clusters as kernels[0] (Kernel::same_clusters; the caller checks it, as HomogeneousFunction
+  /// does): one grouping, one centre and one set of offsets per cluster, and for each kernel the
+  /// same doubles as its own DividedDifferences gives.
   DividedDifferences(std::span<const Kernel* const> kernels, const Spectrum& s);
 
   /// f[S] of kernel `kernel` (its index among the kernels given).

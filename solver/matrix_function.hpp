@@ -39,9 +39,10 @@ class HomogeneousFunction {
   /// f(X). Cost: 2D + 1 divided differences of f at the nodes and a few D x D operations.
   Hom<D> operator()(const Kernel& f) const;
 
-  /// f(X), g(X) (and h(X), k(X)) for kernels with the same clusters (Kernel::same_clusters):
-  /// the same matrices as operator() one kernel at a time, with the nodes' offsets built once
-  /// where one real cluster holds every node (one_real_cluster).
+  /// f(X), g(X) (and h(X), k(X)): the same matrices as operator() one kernel at a time. Where
+  /// the kernels have the same clusters (Kernel::same_clusters), the grouping of the nodes, the
+  /// series' centres and the offsets are built once for all of them (one_real_cluster, or
+  /// DividedDifferences with several kernels); otherwise each kernel is taken on its own.
   std::array<Hom<D>, 2> operator()(const Kernel& f, const Kernel& g) const;
   std::array<Hom<D>, 4> operator()(const Kernel& f, const Kernel& g, const Kernel& h,
                                    const Kernel& k) const;
