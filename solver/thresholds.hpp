@@ -285,6 +285,12 @@ inline constexpr double kSplineStagnation = 1e-10;
 // The forward-difference step of the joins' curvature (uam_spline.cpp), relative to 1 + |K|:
 // about sqrt(eps), which balances truncation (step) against rounding (eps / step).
 inline constexpr double kSplineCurvatureStep = 1.5e-8;
+// Two converged starts found the same minimiser when their K_i agree within this fraction of
+// 1 + |K|: far above where one minimiser's convergence leaves them, far below the distance
+// between two. On 2400 2D and 800 3D configurations at N = 3, 4, 6, 8 (half of them poses of one
+// UAM, half moved by 2%), starts on one minimiser agreed within 2.8e-12 and distinct minimisers
+// were more than 0.6 apart.
+inline constexpr double kSplineSameMinimiser = 1e-8;
 
 // --- Every real UAM through the poses (branches.hpp; docs/math.md, "Every real UAM") ---
 // The branches listed by default: arccosh values theta (cosh theta = lambda at each eigenvalue

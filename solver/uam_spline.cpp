@@ -286,14 +286,16 @@ std::optional<std::pair<std::vector<Hom<D>>, int>> find_accelerations(
     if (i + 1 < n && triple[u]) sum += *triple[u], ++found;
     from_triples[u] = found ? Hom<D>(sum / found) : from_sam[u];
   }
-  // The converged start with the smallest jumps is taken; one with none (a single UAM through
-  // every pose, C2) ends the search.
+  // The converged start with the smallest jumps is taken. The search ends at one with none (a
+  // single UAM through every pose, C2), or where a start converges to a minimiser found before
+  // (its K_i within kSplineSameMinimiser of that one's): two starts agree on it.
   std::vector<std::vector<Hom<D>>> starts = {from_triples};
   for (const auto& t : triple)
     if (t) starts.push_back(std::vector<Hom<D>>(static_cast<std::size_t>(n), *t));
   starts.push_back(from_sam);
   int iterations = 0;
   std::optional<std::vector<Hom<D>>> k;
+  std::vector<std::vector<Hom<D>>> minimisers;
   double least = HUGE_VAL;
   for (const auto& start : starts) {
     int taken = 0;
@@ -305,8 +307,19 @@ std::optional<std::pair<std::vector<Hom<D>>, int>> find_accelerations(
       size = std::max(size, (*found)[u].cwiseAbs().maxCoeff());
       if (j + 1 < n) jumps += ((*found)[u + 1] - (*found)[u]).squaredNorm();
     }
+    const bool seen = std::any_of(minimisers.begin(), minimisers.end(), [&](const auto& other) {
+      for (int j = 0; j < n; ++j) {
+        const auto u = static_cast<std::size_t>(j);
+        if (!(((*found)[u] - other[u]).cwiseAbs().maxCoeff() <=
+              thresholds::kSplineSameMinimiser * (1.0 + size)))
+          return false;
+      }
+      return true;
+    });
+    if (!seen) minimisers.push_back(*found);
     if (jumps < least) least = jumps, k = std::move(found), iterations = taken;
-    if (std::sqrt(least) <= thresholds::kSplineUpdateTolerance * thresholds::kEps * (1.0 + size))
+    if (seen ||
+        std::sqrt(least) <= thresholds::kSplineUpdateTolerance * thresholds::kEps * (1.0 + size))
       break;
   }
   if (!k) k = continue_from<D>(from_sam, pb, &iterations);
