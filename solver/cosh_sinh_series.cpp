@@ -9,33 +9,45 @@ namespace uam {
 namespace {
 
 // C(t), S(t) of a homogeneous K (last row zero), entire in K: their Taylor series in
-// Y = (t / 2^m)^2 K with |Y|_inf <= 1 (kKeyTimeTaylorTerms terms: the remainder is below
-// 1 / (2 n)! < 1e-24) by Horner's rule, then m doublings C(2h) = 2 C(h)^2 - I,
-// S(2h) = 2 S(h) C(h). Y has a zero last row, so only its top D rows are multiplied.
+// Y = (t / 2^m)^2 K with |Y|_inf <= y <= 1, by Horner's rule, then m doublings
+// C(2h) = 2 C(h)^2 - I, S(2h) = 2 S(h) C(h). Y has a zero last row, so only its top D rows are
+// multiplied. The series stop at the fewest terms n whose first omitted term of the derivative
+// series, (n + 1) y^n / (2n + 2)!, is below kKeyTimeSeriesTail (it bounds the values' first
+// omitted term, y^(n+1) / (2n + 2)!, too): 10 terms at y = 1, 7 at y = 0.05.
 struct Halved {
   int doublings = 0;
   double h = 0.0;  // t / 2^doublings
+  int terms = 0;
 };
 
 template <int D>
 Halved halving(const Hom<D>& k, double t) {
-  const double size = t * t * k.cwiseAbs().rowwise().sum().maxCoeff();
-  Halved r{0, t};
-  while (size > std::ldexp(1.0, 2 * r.doublings) &&
-         r.doublings < thresholds::kKeyTimeMaxDoublings) {
+  double size = t * t * k.cwiseAbs().rowwise().sum().maxCoeff();
+  Halved r{0, t, 0};
+  while (size > 1.0 && r.doublings < thresholds::kKeyTimeMaxDoublings) {
     ++r.doublings;
     r.h *= 0.5;
+    size *= 0.25;
+  }
+  // tail = (n + 1) y^n / (2n + 2)! for n = terms.
+  double power = 1.0, factorial = 2.0;  // y^n, (2n + 2)!
+  r.terms = 0;
+  while (r.terms < thresholds::kKeyTimeTaylorTerms &&
+         !(double(r.terms + 1) * power / factorial <= thresholds::kKeyTimeSeriesTail)) {
+    ++r.terms;
+    power *= size;
+    factorial *= double(2 * r.terms + 1) * double(2 * r.terms + 2);
   }
   return r;
 }
 
 template <int D>
-void horner(const Hom<D>& y, double h, CoshSinhc<D>* r) {
+void horner(const Hom<D>& y, double h, int terms, CoshSinhc<D>* r) {
   const Hom<D> identity = Hom<D>::Identity();
   const auto y_top = y.template topRows<D>();
   r->c = identity, r->s = identity;
   // C = sum Y^k / (2k)!, S / h = sum Y^k / (2k + 1)!.
-  for (int j = thresholds::kKeyTimeTaylorTerms; j >= 1; --j) {
+  for (int j = terms; j >= 1; --j) {
     const double to_c = 1.0 / double((2 * j) * (2 * j - 1)),
                  to_s = 1.0 / double((2 * j + 1) * (2 * j));
     r->c.template topRows<D>() = (identity.template topRows<D>() + y_top * r->c * to_c).eval();
@@ -47,45 +59,54 @@ void horner(const Hom<D>& y, double h, CoshSinhc<D>* r) {
 // The Frechet derivatives of the two series in the directions dY = dy e_a e_b^T, all at once.
 // With gamma_k the k-th coefficient (1 / (2k)! for C, 1 / (2k + 1)! for S / h),
 //   L(Y, e_a e_b^T) = sum_{p + q <= n - 1} gamma_{p+q+1} (Y^p e_a)(e_b^T Y^q),
-// a sum of outer products of the powers' columns and rows: with U_a = [Y^p e_a]_p (columns)
-// and Z = Hankel(gamma) [e_b^T Y^q]_q (rows, every b side by side), L = U_a Z_b. The powers are
+// a sum of outer products of the powers' columns and rows: with the rows of Y^q side by side
+// (every b) as row q of R, Z = Hankel(gamma) R, L = sum_p (Y^p e_a) Z_p,b. The powers are
 // bounded by |Y|_inf <= 1 and the coefficients positive, so the sums round as Horner's does.
 template <int D>
-void series_derivatives(const Hom<D>& y, double h, double dy, CoshSinhc<D>* r) {
-  constexpr int n = D + 1, terms = thresholds::kKeyTimeTaylorTerms;
-  std::array<Hom<D>, terms> power;  // Y^0 .. Y^(terms - 1)
+void series_derivatives(const Hom<D>& y, double h, double dy, int terms, CoshSinhc<D>* r) {
+  constexpr int n = D + 1;
+  using Rows = Eigen::Matrix<double, 1, n * n>;               // e_b^T Y^q for every b, side by side
+  std::array<Hom<D>, thresholds::kKeyTimeTaylorTerms> power;  // Y^0 .. Y^(terms - 1)
+  std::array<Rows, thresholds::kKeyTimeTaylorTerms> rows, z_c, z_s;
+  std::array<double, thresholds::kKeyTimeTaylorTerms + 1> gamma_c, gamma_s;
+  const auto count = static_cast<std::size_t>(terms);
   power[0] = Hom<D>::Identity();
-  for (std::size_t p = 1; p < power.size(); ++p) {
+  for (std::size_t p = 1; p < count; ++p) {
     power[p].setZero();
     power[p].template topRows<D>() = y.template topRows<D>() * power[p - 1];
   }
-  Eigen::Matrix<double, terms, n * n> rows;  // row q, block b: e_b^T Y^q
-  for (int q = 0; q < terms; ++q)
-    for (int b = 0; b < n; ++b)
-      rows.block(q, b * n, 1, n) = power[static_cast<std::size_t>(q)].row(b);
-  Eigen::Matrix<double, terms, terms> hankel_c = Eigen::Matrix<double, terms, terms>::Zero(),
-                                      hankel_s = Eigen::Matrix<double, terms, terms>::Zero();
-  double gamma_c = 1.0, gamma_s = 1.0;  // 1 / (2k)!, 1 / (2k + 1)!
-  for (int k = 1; k <= terms; ++k) {
-    gamma_c /= double((2 * k) * (2 * k - 1));
-    gamma_s /= double((2 * k + 1) * (2 * k));
-    for (int p = 0; p < k; ++p) hankel_c(p, k - 1 - p) = gamma_c, hankel_s(p, k - 1 - p) = gamma_s;
+  for (std::size_t q = 0; q < count; ++q)
+    for (int b = 0; b < n; ++b) rows[q].template segment<n>(b * n) = power[q].row(b);
+  gamma_c[0] = gamma_s[0] = 1.0;  // 1 / (2k)!, 1 / (2k + 1)!
+  for (std::size_t k = 1; k <= count; ++k) {
+    gamma_c[k] = gamma_c[k - 1] / double((2 * k) * (2 * k - 1));
+    gamma_s[k] = gamma_s[k - 1] / double((2 * k + 1) * (2 * k));
   }
-  const Eigen::Matrix<double, terms, n*n> z_c = dy * hankel_c * rows,
-                                          z_s = (dy * h) * hankel_s * rows;
-  const std::size_t count = static_cast<std::size_t>(kUnknowns(D));
-  r->dc.assign(count, Hom<D>::Zero());
-  r->ds.assign(count, Hom<D>::Zero());
-  for (int a = 0; a < D; ++a) {
-    Eigen::Matrix<double, D, terms> columns;  // Y^p e_a, top D rows (the last row is zero)
-    for (int p = 0; p < terms; ++p)
-      columns.col(p) = power[static_cast<std::size_t>(p)].col(a).template head<D>();
-    for (int b = 0; b < n; ++b) {
-      const auto j = static_cast<std::size_t>(a * n + b);
-      r->dc[j].template topRows<D>() = columns * z_c.middleCols(b * n, n);
-      r->ds[j].template topRows<D>() = columns * z_s.middleCols(b * n, n);
+  for (std::size_t p = 0; p < count; ++p) {
+    z_c[p].setZero();
+    z_s[p].setZero();
+    for (std::size_t q = 0; p + q < count; ++q) {
+      z_c[p] += gamma_c[p + q + 1] * rows[q];
+      z_s[p] += gamma_s[p + q + 1] * rows[q];
     }
+    z_c[p] *= dy;
+    z_s[p] *= dy * h;
   }
+  const std::size_t unknowns = static_cast<std::size_t>(kUnknowns(D));
+  r->dc.assign(unknowns, Hom<D>::Zero());
+  r->ds.assign(unknowns, Hom<D>::Zero());
+  for (int a = 0; a < D; ++a)
+    for (int b = 0; b < n; ++b) {
+      Eigen::Matrix<double, D, n> dc = Eigen::Matrix<double, D, n>::Zero(), ds = dc;
+      for (std::size_t p = 0; p < count; ++p) {
+        const Eigen::Matrix<double, D, 1> column = power[p].col(a).template head<D>();
+        dc.noalias() += column * z_c[p].template segment<n>(b * n);
+        ds.noalias() += column * z_s[p].template segment<n>(b * n);
+      }
+      const auto j = static_cast<std::size_t>(a * n + b);
+      r->dc[j].template topRows<D>() = dc;
+      r->ds[j].template topRows<D>() = ds;
+    }
 }
 
 // The doublings, with the derivatives by the product rule (the block-triangular identity
@@ -96,8 +117,8 @@ CoshSinhc<D> series(const Hom<D>& k, double t, bool derivatives, double scale) {
   const double h = halved.h;
   const Hom<D> y = h * h * k, identity = Hom<D>::Identity();
   CoshSinhc<D> r;
-  horner<D>(y, h, &r);
-  if (derivatives) series_derivatives<D>(y, h, h * h * scale, &r);
+  horner<D>(y, h, halved.terms, &r);
+  if (derivatives) series_derivatives<D>(y, h, h * h * scale, halved.terms, &r);
   const std::size_t n = r.dc.size();
   for (int m = 0; m < halved.doublings; ++m) {
     for (std::size_t i = 0; i < n; ++i) {

@@ -164,8 +164,12 @@ inline constexpr double kDeflationResidual = 8.0;
 inline constexpr double kIsolatedRoot = 1e-2;
 
 // Key times (key_times.hpp). C(t) and S(t) of any matrix by Taylor series on an argument of
-// norm at most 1 after halvings of t: 12 terms leave a remainder below 1 / 24! ~ 1.6e-24; at
-// most 60 halvings (norms up to 4^60 ~ 1e36, far beyond any motion within double range).
+// norm y at most 1 after halvings of t, to the fewest terms whose first omitted term
+// (cosh_sinh_series.cpp) is below kKeyTimeSeriesTail: 1e-20, ~1e-4 eps, so that the truncation
+// stays far below the series' rounding (10 terms at y = 1); at most kKeyTimeTaylorTerms (the
+// storage; y <= 1 never needs more), and at most 60 halvings (norms up to 4^60 ~ 1e36, far
+// beyond any motion within double range).
+inline constexpr double kKeyTimeSeriesTail = 1e-20;
 inline constexpr int kKeyTimeTaylorTerms = 12;
 inline constexpr int kKeyTimeMaxDoublings = 60;
 // Newton's method has converged when max |F(K)| is within this many eps of the poses' relative
