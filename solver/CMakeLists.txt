@@ -2,6 +2,7 @@
 # Its public API is include/uam/uam.hpp (and engine.hpp over it); the headers here are internal
 # (not installed).
 add_library(uam_solver
+  banded_solve.cpp
   branches.cpp
   cosh_sinh_series.cpp
   divided_differences.cpp

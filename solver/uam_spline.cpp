@@ -5,6 +5,7 @@
 #include <sstream>
 #include <utility>
 
+#include "solver/banded_solve.hpp"
 #include "solver/cosh_sinh_series.hpp"
 #include "solver/key_times.hpp"
 #include "solver/pose.hpp"
@@ -134,6 +135,14 @@ std::optional<std::vector<Hom<D>>> minimise_jumps(std::vector<Hom<D>> k, const P
     }
   }
   const Eigen::MatrixXd laplacian = kkt.topLeftCorner(n * m, n * m);
+  Eigen::MatrixXd banded(size, size);
+  BandedLu lu;
+  std::vector<int> interleaved;  // the band order of the unknowns (below)
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < m; ++j) interleaved.push_back(i * m + j);
+    if (i + 1 < n)
+      for (int j = 0; j < m; ++j) interleaved.push_back((n + i) * m + j);
+  }
   Eigen::VectorXd lambda;
   double last_update = HUGE_VAL, update_before = HUGE_VAL;
   for (int step = 0; step <= max_steps; ++step) {
@@ -181,11 +190,19 @@ std::optional<std::vector<Hom<D>>> minimise_jumps(std::vector<Hom<D>> k, const P
         rhs.head(n * m) = *h * x;
       }
     }
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(kkt);
-    const Eigen::VectorXd solution = lu.solve(rhs);
-    if (!solution.allFinite()) return std::nullopt;
-    const Eigen::VectorXd next = solution.head(n * m);
-    lambda = solution.tail(joins * m);
+    // In the order K_0, lambda_0, K_1, lambda_1, ..., K_n-1 the system is a band matrix:
+    // K_i meets K_i+1 (the jumps' -I) 2m entries off the diagonal, lambda_i meets K_i and K_i+1
+    // within 2m - 1.
+    banded = kkt(interleaved, interleaved);
+    if (!lu.factor(banded, 2 * m, 2 * m)) return std::nullopt;
+    const auto solution = lu.solve_refined(banded, rhs(interleaved));
+    if (!solution) return std::nullopt;
+    Eigen::VectorXd next(n * m);
+    lambda.resize(joins * m);
+    for (int i = 0; i < size; ++i) {
+      const int at = interleaved[static_cast<std::size_t>(i)];
+      (at < n * m ? next(at) : lambda(at - n * m)) = (*solution)(i);
+    }
     update_before = last_update;
     last_update = (next - x).cwiseAbs().maxCoeff();
     for (int i = 0; i < n; ++i)

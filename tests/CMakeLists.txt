@@ -10,6 +10,7 @@ target_compile_definitions(uam_test_support PRIVATE UAM_BINARY="$<TARGET_FILE:ua
 # `uam` command as a user runs it.
 add_executable(uam_solver_tests
   test_adversarial.cpp
+  test_banded_solve.cpp
   test_divided_differences.cpp
   test_existence.cpp
   test_frames.cpp
