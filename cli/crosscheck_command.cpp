@@ -30,8 +30,8 @@ Command add_crosscheck_command(CLI::App& app) {
       "leave out the MPFR path (the slowest reference)");
   crosscheck
       ->add_option("--order-n-every", options->order_n_every,
-                   "check jerk-rest and order-3 on every K-th configuration of each family (their "
-                   "Ceres fits cost ~100 ms a case)")
+                   "check jerk-rest and order-3 on every K-th configuration, counted over every "
+                   "family and dimension in run order (their Ceres fits cost ~100 ms a case)")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   return {crosscheck,

@@ -365,7 +365,7 @@ int run_crosscheck(const CrosscheckOptions& options, std::ostream& out, std::ost
       }
       check_config<D>(draw, i, options.high_precision, &pairs, &closed_cost, &matfun_declines,
                       &closed_declines);
-      if (i % options.order_n_every == 0)
+      if (done % options.order_n_every == 0)
         crosscheck_order_n<D>(draw.p0, draw.pm, draw.p1,
                               draw.family + " " + std::to_string(D) + "D #" + std::to_string(i),
                               options.high_precision, &order_n);
@@ -470,7 +470,7 @@ int run_crosscheck(const CrosscheckOptions& options, std::ostream& out, std::ost
   json["order_n_every"] = options.order_n_every;
   if (options.order_n_every > 1)
     out << "(order-n rows on one configuration in " << options.order_n_every
-        << " of each family: --order-n-every)\n";
+        << ", counted over every family and dimension: --order-n-every)\n";
   char line[200];
   std::snprintf(line, sizeof line, "closed form itself: %.1f us per case\n",
                 1e6 * closed_cost.seconds / per_case(closed_cost));

@@ -17,7 +17,7 @@ struct CrosscheckOptions {
   std::uint64_t seed = 1;
   std::string json_path;       // optional machine-readable report
   bool high_precision = true;  // include the MPFR path (the slowest reference)
-  int order_n_every = 1;       // the order-n rows on every K-th configuration of each family
+  int order_n_every = 1;       // the order-n rows on every K-th configuration (in run order)
 };
 
 /// Runs the cross-check, prints the table on `out` and progress on `err`. Returns 0 when every

@@ -21,6 +21,7 @@
 #include "solver/order_n.hpp"
 #include "solver/order_n_branches.hpp"
 #include "solver/solve.hpp"
+#include "testing/seed.hpp"
 
 namespace uam {
 namespace {
@@ -685,15 +686,16 @@ TEST(OrderNReferences, FromRestAgreesWithHighPrecisionAndCeres3D) {
 // Order 3 through four poses of a sampled motion (|M| entries ~ 2): Ceres from the cubic through
 // the poses (never the solver's answer) and the MPFR reference from the solver's answer both
 // give the sampled M, V and W back, and the solver's motion lies within 1e-11 of the scale of
-// the MPFR one between the poses.
+// the MPFR one between the poses. UAM_ORDER_N_FOUR_POSE_CASES sets the number of motions
+// (default 30; fewer run the first of the same draws).
 template <int D>
 void four_poses_agree_with_the_references(unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g;
-  constexpr int kCases = 30;
+  const int cases = testing::sample_count("UAM_ORDER_N_FOUR_POSE_CASES", 30);
   int ceres_same = 0;
   const std::vector<double> times = {0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0};
-  for (int i = 0; i < kCases; ++i) {
+  for (int i = 0; i < cases; ++i) {
     const Vertices<D> p0 = random_pose<D>(rng);
     const Hom<D> f0 = *world_from_local<D>(p0, "p0");
     Hom<D> m = Hom<D>::Zero(), v = Hom<D>::Zero(), w = Hom<D>::Zero();
@@ -729,7 +731,7 @@ void four_poses_agree_with_the_references(unsigned seed) {
   std::printf(
       "order 3 through four poses, %dD: Ceres from the cubic gave back %d/%d sampled "
       "motions; MPFR agreed on all\n",
-      D, ceres_same, kCases);
+      D, ceres_same, cases);
 }
 
 TEST(OrderNReferences, ThroughFourPosesAgreesWithHighPrecisionAndCeres2D) {
