@@ -1,7 +1,7 @@
 #include "solver/banded_solve.hpp"
 
 #include <algorithm>
-#include <cmath>
+#include <utility>
 
 namespace uam {
 
@@ -9,11 +9,11 @@ bool BandedLu::factor(const Eigen::MatrixXd& a, int lower, int upper) {
   const int n = static_cast<int>(a.rows());
   lu_ = a;
   lower_ = lower, upper_ = upper;
-  width_ = lower + upper;  // the upper band after row exchanges
+  const int width = lower + upper;  // the upper band after row exchanges
   pivots_.assign(static_cast<std::size_t>(n), 0);
   for (int k = 0; k < n; ++k) {
     const int below = std::min(n - 1, k + lower) - k;  // rows under the pivot within the band
-    const int right = std::min(n - 1, k + width_);
+    const int right = std::min(n - 1, k + width);
     int pivot = 0;
     lu_.col(k).segment(k, below + 1).cwiseAbs().maxCoeff(&pivot);
     pivot += k;
@@ -38,8 +38,8 @@ Eigen::VectorXd BandedLu::solve(Eigen::VectorXd b) const {
     const int below = std::min(n - 1, k + lower_) - k;
     if (below > 0) b.segment(k + 1, below) -= b(k) * lu_.col(k).segment(k + 1, below);
   }
-  for (int k = n - 1; k >= 0; --k) {  // U x = y
-    const int count = std::min(n - 1, k + width_) - k;
+  for (int k = n - 1; k >= 0; --k) {  // U x = y, U of band lower + upper
+    const int count = std::min(n - 1, k + lower_ + upper_) - k;
     double sum = b(k);
     if (count > 0) sum -= lu_.row(k).segment(k + 1, count).dot(b.segment(k + 1, count));
     b(k) = sum / lu_(k, k);

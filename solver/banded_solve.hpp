@@ -27,7 +27,7 @@ class BandedLu {
  private:
   Eigen::MatrixXd lu_;
   std::vector<int> pivots_;
-  int lower_ = 0, upper_ = 0, width_ = 0;
+  int lower_ = 0, upper_ = 0;
 };
 
 }  // namespace uam
