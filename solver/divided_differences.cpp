@@ -55,15 +55,7 @@ bool cluster_series(const Kernel& f, const Spectrum& s, unsigned members, Taylor
     if (members >> k & 1u) reach = std::max(reach, distance(s.node[k], c->centre.point));
   const double ratio = reach / c->centre.radius;
   if (!(ratio <= thresholds::kMaxSeriesRatio)) return false;
-  // Terms beyond the first needed until ratio^j < eps / 8 (binomial growth covered by count).
-  // At ratio <= eps / 8 one term beyond the first is enough: it is at most count ratio <= eps / 2
-  // of the first, and the next ~ratio^2 (nodes equal to rounding: a Jordan block).
-  int terms = 0;
-  if (ratio > thresholds::kEps / 8.0)
-    terms = powers_to_eps(ratio) + count;
-  else if (ratio > 0.0)
-    terms = 1;
-  c->order = std::min(count - 1 + terms, thresholds::kMaxTaylorOrder);
+  c->order = cluster_series_order(count, ratio);
   // Eigenvalues of size 1e43 or 1e-43 (poses whose sizes differ by that much) make d^j and
   // f^(j)(c) / j! ~ c^-j leave double range for j >= 8: then both are taken in units of the
   // radius's power of two.
@@ -173,6 +165,18 @@ void from_series(const TaylorCluster& c, const cplx* const* a, const bool* real,
 }
 
 }  // namespace
+
+int cluster_series_order(int count, double ratio) {
+  // Terms beyond the first needed until ratio^j < eps / 8 (binomial growth covered by count).
+  // At ratio <= eps / 8 one term beyond the first is enough: it is at most count ratio <= eps / 2
+  // of the first, and the next ~ratio^2 (nodes equal to rounding: a Jordan block).
+  int terms = 0;
+  if (ratio > thresholds::kEps / 8.0)
+    terms = powers_to_eps(ratio) + count;
+  else if (ratio > 0.0)
+    terms = 1;
+  return std::min(count - 1 + terms, thresholds::kMaxTaylorOrder);
+}
 
 bool one_real_cluster(std::span<const Kernel* const> kernels, const Spectrum& s,
                       HomogeneousDifferences* out) {

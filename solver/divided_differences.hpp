@@ -90,6 +90,11 @@ class DividedDifferences {
   UninitialisedArray<cplx, 16 * kMaxKernels> memo_;
 };
 
+/// The highest Taylor coefficient that the divided differences of `count` nodes need, all within
+/// `ratio` of the series' convergence radius from its centre (0 < ratio <= kMaxSeriesRatio, or
+/// 0 for nodes at the centre): the terms until ratio^j < eps / 8, capped at kMaxTaylorOrder.
+int cluster_series_order(int count, double ratio);
+
 /// The divided differences that f of a homogeneous matrix needs (matrix_function.hpp), for
 /// nodes z_0..z_(n-2) of its linear block and the corner c = z_(n-1).
 struct HomogeneousDifferences {

@@ -1,6 +1,9 @@
 // HomogeneousFunction (matrix_function.hpp), compiled once for D = 2 and 3.
 #include "solver/matrix_function.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace uam {
 
 template <int D>
@@ -19,6 +22,23 @@ HomogeneousFunction<D>::HomogeneousFunction(const Hom<D>& x, const Spectrum& s)
   }
   const Lin<D> m = x.template topLeftCorner<D, D>();
   const Lin<D> id = Lin<D>::Identity();
+  if (s_.node[D] == cplx(0.0)) {
+    // e_1, e_2 (, e_3): the nodes' elementary symmetric polynomials, real for a conjugate pair.
+    zero_reach_ = 0.0;
+    cplx e1 = 0.0, e2 = 0.0, e3 = 1.0;
+    for (int i = 0; i < D; ++i) {
+      zero_reach_ = std::max(zero_reach_, modulus(s_.node[i]));
+      e1 += s_.node[i];
+      e3 *= s_.node[i];
+      for (int j = i + 1; j < D; ++j) e2 += s_.node[i] * s_.node[j];
+    }
+    invariant_[0] = e1.real();
+    invariant_[1] = e2.real();
+    if constexpr (D == 3) {
+      invariant_[2] = e3.real();
+      m_squared_ = m * m;
+    }
+  }
   basis_[0] = id;
   basis_[1] = m - s_.node[0].real() * id;
   if constexpr (D == 3) {
@@ -34,6 +54,8 @@ HomogeneousFunction<D>::HomogeneousFunction(const Hom<D>& x, const Spectrum& s)
 template <int D>
 Hom<D> HomogeneousFunction<D>::operator()(const Kernel& f) const {
   if (!s_.deflated) {
+    const Kernel* kernels[] = {&f};
+    if (Hom<D> out; about_zero(kernels, &out)) return out;
     if (const auto one = one_real_cluster(f, s_)) return assembled(*one);
   }
   DividedDifferences dd(f, s_);
@@ -69,6 +91,7 @@ std::array<Hom<D>, N> HomogeneousFunction<D>::several(
     return out;
   }
   if (!s_.deflated) {
+    if (about_zero(kernels, out.data())) return out;
     std::array<HomogeneousDifferences, N> h;
     if (one_real_cluster(kernels, s_, h.data())) {
       for (std::size_t i = 0; i < N; ++i) out[i] = assembled(h[i]);
@@ -89,6 +112,70 @@ template <int D>
 std::array<Hom<D>, 4> HomogeneousFunction<D>::operator()(const Kernel& f, const Kernel& g,
                                                          const Kernel& h, const Kernel& k) const {
   return several<4>({&f, &g, &h, &k});
+}
+
+template <int D>
+bool HomogeneousFunction<D>::about_zero(std::span<const Kernel* const> kernels, Hom<D>* out) const {
+  if (!(zero_reach_ >= 0.0)) return false;
+  const Kernel& f = *kernels[0];
+  // The kernel's series about 0, trusted out to the farthest node; and the nodes either one
+  // cluster with the corner (every node within the fraction of the radius at it and at 0:
+  // DividedDifferences' single linkage joins all of them through the corner) or well inside
+  // that series (kZeroSeriesRatio).
+  const TaylorCentre centre = f.centre(cplx(0.0), zero_reach_);
+  if (centre.point != cplx(0.0)) return false;
+  const double ratio = zero_reach_ / centre.radius;
+  if (!(ratio <= thresholds::kMaxSeriesRatio)) return false;
+  if (!(ratio <= thresholds::kZeroSeriesRatio)) {
+    double radius = f.cluster_radius(cplx(0.0));
+    for (int i = 0; i < D; ++i) radius = std::min(radius, f.cluster_radius(s_.node[i]));
+    if (!(zero_reach_ <= thresholds::kClusterFraction * radius)) return false;
+  }
+  const int order = cluster_series_order(D + 1, ratio);
+  // The series in plain units only (cluster_series takes units of the radius beyond this).
+  if (int exponent = 0; std::isfinite(centre.radius)) {
+    std::frexp(centre.radius, &exponent);
+    if (std::abs(exponent) * order > thresholds::kSeriesRangeExponent) return false;
+  }
+  // M^k = p_k M^2 + q_k M + r_k I (q_k alone in 2D, as p_k M + r_k I: p below is unused).
+  constexpr int kTerms = thresholds::kMaxTaylorOrder + 1;
+  double p[kTerms], q[kTerms], r[kTerms];
+  p[0] = 0.0, q[0] = 0.0, r[0] = 1.0;
+  for (int k = 0; k < order; ++k) {
+    if constexpr (D == 2) {
+      p[k + 1] = 0.0;
+      q[k + 1] = invariant_[0] * q[k] + r[k];
+      r[k + 1] = -invariant_[1] * q[k];
+    } else {
+      p[k + 1] = invariant_[0] * p[k] + q[k];
+      q[k + 1] = r[k] - invariant_[1] * p[k];
+      r[k + 1] = invariant_[2] * p[k];
+    }
+  }
+  const Lin<D> m = x_.template topLeftCorner<D, D>();
+  cplx a[kTerms];
+  for (std::size_t i = 0; i < kernels.size(); ++i) {
+    kernels[i]->taylor(cplx(0.0), order, a);
+    for (int k = 0; k <= order; ++k)
+      if (a[k].imag() != 0.0) return false;
+    // f(M) from sum_k a_k M^k, g(M) from sum_k a_(k+1) M^k: the small terms first.
+    double fp = 0.0, fq = 0.0, fr = 0.0, gp = 0.0, gq = 0.0, gr = 0.0;
+    for (int k = order; k >= 0; --k) {
+      const double ak = a[k].real();
+      fp += ak * p[k], fq += ak * q[k], fr += ak * r[k];
+      if (k > 0) gp += ak * p[k - 1], gq += ak * q[k - 1], gr += ak * r[k - 1];
+    }
+    Lin<D> fm = fq * m, gm = gq * m;
+    if constexpr (D == 3) fm += fp * m_squared_, gm += gp * m_squared_;
+    fm.diagonal().array() += fr;
+    gm.diagonal().array() += gr;
+    Hom<D>& o = out[i];
+    o.setZero();
+    o.template topLeftCorner<D, D>() = fm;
+    o.template topRightCorner<D, 1>() = gm * x_.template topRightCorner<D, 1>();
+    o(D, D) = a[0].real();
+  }
+  return true;
 }
 
 template <int D>

@@ -19,11 +19,19 @@
 // each f[.., B, ..] a function of the 2x2 block B by the 2x2 Newton form above.
 // No Schur form is computed: the only spectral information is the nodes and, when deflated,
 // one eigenvector in closed form.
+// A generator (K or L: corner c = 0) whose eigenvalues all lie in the series of f about 0 (a
+// shear, or any generator at small enough t) is taken by that series in the power basis:
+//   f(X) = sum_k a_k X^k,  f(M) = sum_k a_k M^k,  g(M) = sum_(k >= 1) a_k M^(k-1),
+// with M^k reduced to p_k M^2 + q_k M + r_k I (D = 3; p_k M + r_k I for D = 2) by M's
+// characteristic polynomial on the nodes, x^D = e_1 x^(D-1) - e_2 x^(D-2) + e_3 x^(D-3)
+// (Cayley-Hamilton): the same interpolant and the same truncated series as the Newton form
+// above, in real arithmetic for a conjugate pair too (docs/math.md, "Generators near zero").
 #pragma once
 
 // The member functions are compiled once, in matrix_function.cpp, for D = 2 and 3.
 
 #include <array>
+#include <span>
 
 #include "solver/divided_differences.hpp"
 
@@ -58,6 +66,10 @@ class HomogeneousFunction {
   Hom<D> assembled(const HomogeneousDifferences& h) const;
   template <std::size_t N>
   std::array<Hom<D>, N> several(const std::array<const Kernel*, N>& kernels) const;
+  // f(X) for each kernel (all with kernels[0]'s clusters) by the series about 0 in the power
+  // basis (above), where every node lies in one cluster with the corner 0 and that series'
+  // coefficients are real; false elsewhere (out is then unspecified).
+  bool about_zero(std::span<const Kernel* const> kernels, Hom<D>* out) const;
 
   Hom<D> x_;
   Spectrum s_;
@@ -66,6 +78,11 @@ class HomogeneousFunction {
   Eigen::RowVector2d w_;
   Eigen::Matrix2d b_, b_basis_;
   Eigen::Vector3d shifted_translation_;
+  // For about_zero: the largest |node| where the corner is 0 and the spectrum not deflated
+  // (else -1); e_1..e_D of the nodes (the characteristic polynomial); M^2 (D = 3).
+  double zero_reach_ = -1.0;
+  std::array<double, D> invariant_{};
+  Lin<D> m_squared_ = Lin<D>::Zero();
 };
 
 extern template class HomogeneousFunction<2>;

@@ -52,6 +52,15 @@ inline constexpr double kMergeRounding = 1e3;
 /// Upper bound on Taylor terms for a divided difference; enough for kMaxSeriesRatio.
 inline constexpr int kMaxTaylorOrder = 64;
 
+/// A generator's eigenvalues and its corner 0 are also taken by the series about 0 (in the power
+/// basis, matrix_function.hpp) when they are not one cluster by kClusterFraction but lie within
+/// this fraction of the radius of the series about 0 that the kernel itself centres there: for
+/// cosh(t sqrt u) and sinh(t sqrt u) / sqrt u that is |t^2 u| <= 1 (radius 64 / t^2), where the
+/// series' terms fall from the first, so summing them loses nothing to cancellation (a shear
+/// with a uniform scaling: a multiple eigenvalue away from 0, whose own series about itself
+/// costs a Taylor expansion of sqrt and exp).
+inline constexpr double kZeroSeriesRatio = 1.0 / 64.0;
+
 /// Entire kernels cosh(t sqrt u), sinh(t sqrt u)/sqrt u are expanded about u = 0 while
 /// |t^2 u| stays below this: their series terms peak near 45 times the result, losing < 2 digits.
 inline constexpr double kEntireSeriesAtZero = 32.0;

@@ -4,7 +4,10 @@
 // and where the general divided differences or the deflated 3D form take over.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <random>
+#include <vector>
 
 #include "solver/matrix_function.hpp"
 #include "solver/spectrum.hpp"
@@ -98,6 +101,106 @@ TEST(HomogeneousFunction, SeveralKernelsGiveTheMatricesOfOneAtATime2D) {
 
 TEST(HomogeneousFunction, SeveralKernelsGiveTheMatricesOfOneAtATime3D) {
   expect_same_matrices_as_one_at_a_time<3>(22);
+}
+
+// f(X) = sum_k a_k X^k in quadruple precision, from the kernel's own Taylor coefficients about
+// 0 (exact closed forms there) out to where the terms fall below 1e-40 of the largest: an
+// oracle that shares neither the power basis' reduction by the characteristic polynomial nor
+// the spectrum.
+template <int D>
+Hom<D> quad_series(const Hom<D>& x, const Kernel& f) {
+  using Quad = __float128;
+  constexpr int n = D + 1;
+  constexpr int kOrder = 400;
+  std::vector<cplx> a(kOrder + 1);
+  f.taylor(cplx(0.0), kOrder, a.data());
+  Quad power[n][n], sum[n][n], next[n][n];
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) power[i][j] = i == j ? 1 : 0, sum[i][j] = 0;
+  Quad largest = 0;
+  for (int k = 0; k <= kOrder; ++k) {
+    Quad size = 0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const Quad term = static_cast<Quad>(a[k].real()) * power[i][j];
+        sum[i][j] += term;
+        size = std::max(size, term < 0 ? -term : term);
+      }
+    largest = std::max(largest, size);
+    if (k > 8 && size < 1e-40 * largest) break;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        next[i][j] = 0;
+        for (int l = 0; l < n; ++l) next[i][j] += power[i][l] * static_cast<Quad>(x(l, j));
+      }
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) power[i][j] = next[i][j];
+  }
+  Hom<D> out;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) out(i, j) = static_cast<double>(sum[i][j]);
+  return out;
+}
+
+// Generators (corner 0) whose eigenvalues lie near 0 or within |t^2 u| <= 1, in world
+// coordinates: a shear along a random direction in a random frame, alone (nilpotent) and with
+// a uniform scaling, a small rotation (a conjugate pair) and a small random matrix. These take
+// the series about 0 in the power basis; each of cosh(t sqrt X), sinh(t sqrt X) / sqrt X and
+// exp(t X) is held to a few eps of (1 + |M|)^2, the size of the basis I, M, M^2 it sums in.
+template <int D>
+void expect_generators_near_zero_match_quad_series(int seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> time(0.0, 1.0), unit(-1.0, 1.0);
+  double worst = 0.0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Lin<D> m;
+    switch (trial % 4) {
+      case 0:
+        m = sheared<D>(rng);
+        m -= (m.trace() / D) * Lin<D>::Identity();  // nilpotent up to rounding
+        break;
+      case 1:
+        m = sheared<D>(rng);  // a multiple eigenvalue 0.4 N(0, 1) away from 0
+        break;
+      case 2: {
+        Lin<D> r = Lin<D>::Zero();
+        const double w = 0.5 * unit(rng);
+        r(0, 1) = -w, r(1, 0) = w;
+        const Lin<D> frame = Lin<D>::Identity() + random_matrix<D>(rng, 0.3);
+        m = frame * r * frame.inverse();
+        break;
+      }
+      default:
+        m = random_matrix<D>(rng, 1e-3);
+    }
+    Hom<D> x = Hom<D>::Zero();
+    x.template topLeftCorner<D, D>() = m;
+    for (int i = 0; i < D; ++i) x(i, D) = normal(rng);
+    const HomogeneousFunction<D> f(x, homogeneous_spectrum<D>(x));
+    const double t = time(rng);
+    const CoshSqrtKernel c(t);
+    const SinhcSqrtKernel s(t);
+    const ExpKernel e(t);
+    const double size = 1.0 + m.cwiseAbs().maxCoeff();
+    for (const Kernel* k : {static_cast<const Kernel*>(&c), static_cast<const Kernel*>(&s),
+                            static_cast<const Kernel*>(&e)}) {
+      const Hom<D> got = f(*k), want = quad_series<D>(x, *k);
+      const double error = (got - want).cwiseAbs().maxCoeff() /
+                           (thresholds::kEps * size * size * (1.0 + want.cwiseAbs().maxCoeff()));
+      worst = std::max(worst, error);
+      ASSERT_LE(error, 16.0) << "trial " << trial << " t " << t << "\n" << x;
+    }
+  }
+  std::printf("worst error: %.3g eps (1 + |M|)^2 (1 + |f(X)|)\n", worst);
+}
+
+TEST(HomogeneousFunction, GeneratorsNearZeroMatchTheirQuadPrecisionSeries2D) {
+  expect_generators_near_zero_match_quad_series<2>(31);
+}
+
+TEST(HomogeneousFunction, GeneratorsNearZeroMatchTheirQuadPrecisionSeries3D) {
+  expect_generators_near_zero_match_quad_series<3>(32);
 }
 
 }  // namespace
