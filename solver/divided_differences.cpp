@@ -362,6 +362,10 @@ void DividedDifferences::compute(unsigned subset, cplx* out) {
   const cplx* without_a = values(subset & ~(1u << a));
   const cplx* without_b = values(subset & ~(1u << b));
   const cplx step = s_.node[b] - s_.node[a];
+  if (step.imag() == 0.0) {  // the same quotient without the complex division's scaling
+    for (int i = 0; i < kernels_; ++i) out[i] = (without_a[i] - without_b[i]) / step.real();
+    return;
+  }
   for (int i = 0; i < kernels_; ++i) out[i] = (without_a[i] - without_b[i]) / step;
 }
 

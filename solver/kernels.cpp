@@ -230,18 +230,37 @@ cplx SinhRatioKernel::series_value(cplx u, double x) const {
   return sum;
 }
 
-cplx SinhRatioKernel::direct_value(cplx w, cplx denominator, cplx& inv_sinh,
-                                   bool& inv_sinh_known) const {
-  if (std::abs(a_ * w.real()) > kRatioExponentForm) {
+namespace {
+double real_part(cplx z) { return z.real(); }
+double real_part(double x) { return x; }
+}  // namespace
+
+template <class T>
+T SinhRatioKernel::direct_form(T w, T denominator, T& inv_sinh, bool& inv_sinh_known) const {
+  if (std::abs(a_ * real_part(w)) > kRatioExponentForm) {
     // sinh(a w) alone overflows for |a w| > 710 while the ratio, ~ e^((|a| - b) w), may not
     // (extrapolating a UAM whose poses differ in size by 1e200): the exponents are combined,
     // e^(+-a w) e^(-b w), and sinh(a w) has no cancellation at this size.
-    const cplx up = std::exp((a_ - b_) * w), down = std::exp((-a_ - b_) * w);
+    const T up = std::exp((a_ - b_) * w), down = std::exp((-a_ - b_) * w);
     return (derivative_ ? w * (up + down) : up - down) / denominator;
   }
   if (!inv_sinh_known) inv_sinh = 2.0 * std::exp(-b_ * w) / denominator, inv_sinh_known = true;
   if (derivative_) return w * std::cosh(a_ * w) * inv_sinh;
   return std::sinh(a_ * w) * inv_sinh;
+}
+
+cplx SinhRatioKernel::direct_value(cplx w, cplx denominator, cplx& inv_sinh,
+                                   bool& inv_sinh_known) const {
+  return direct_form(w, denominator, inv_sinh, inv_sinh_known);
+}
+
+double SinhRatioKernel::direct_value(double w, double denominator, double& inv_sinh,
+                                     bool& inv_sinh_known) const {
+  return direct_form(w, denominator, inv_sinh, inv_sinh_known);
+}
+
+double SinhRatioKernel::oscillating_value(double s, double inv_sin) const {
+  return derivative_ ? s * std::cos(a_ * s) * inv_sin : std::sin(a_ * s) * inv_sin;
 }
 
 namespace {
@@ -258,6 +277,16 @@ cplx SinhRatioKernel::value(cplx u) const {
   // Small |u|: the series about 0 (no cancellation in 1 - e^(-2 b w)).
   const double x = modulus(u) * std::max(a_ * a_, b_ * b_);
   if (x < thresholds::kRatioSeriesReach) return series_value(u, x);
+  if (u.imag() == 0.0) {
+    if (u.real() < 0.0) {
+      const double s = std::sqrt(-u.real());
+      return oscillating_value(s, 1.0 / std::sin(b_ * s));
+    }
+    const double w = std::sqrt(u.real());
+    double inv_sinh = 0.0;
+    bool known = false;
+    return direct_value(w, 1.0 - std::exp(-2.0 * b_ * w), inv_sinh, known);
+  }
   const cplx w = ratio_root(u);
   cplx inv_sinh;
   bool known = false;
@@ -273,13 +302,29 @@ void SinhRatioKernel::values(std::span<const Kernel* const> kernels, cplx u, cpl
       out[i] = static_cast<const SinhRatioKernel*>(kernels[i])->series_value(u, x);
     return;
   }
+  auto kernel = [&](std::size_t i) { return static_cast<const SinhRatioKernel*>(kernels[i]); };
+  if (u.imag() == 0.0) {
+    if (u.real() < 0.0) {
+      const double s = std::sqrt(-u.real());
+      const double inv_sin = 1.0 / std::sin(b_ * s);
+      for (std::size_t i = 0; i < kernels.size(); ++i)
+        out[i] = kernel(i)->oscillating_value(s, inv_sin);
+      return;
+    }
+    const double w = std::sqrt(u.real());
+    const double denominator = 1.0 - std::exp(-2.0 * b_ * w);
+    double inv_sinh = 0.0;
+    bool known = false;
+    for (std::size_t i = 0; i < kernels.size(); ++i)
+      out[i] = kernel(i)->direct_value(w, denominator, inv_sinh, known);
+    return;
+  }
   const cplx w = ratio_root(u);
   const cplx denominator = 1.0 - std::exp(-2.0 * b_ * w);
   cplx inv_sinh;
   bool known = false;
   for (std::size_t i = 0; i < kernels.size(); ++i)
-    out[i] = static_cast<const SinhRatioKernel*>(kernels[i])
-                 ->direct_value(w, denominator, inv_sinh, known);
+    out[i] = kernel(i)->direct_value(w, denominator, inv_sinh, known);
 }
 
 double SinhRatioKernel::cluster_radius(cplx u) const {

@@ -147,6 +147,12 @@ class SinhRatioKernel final : public Kernel {
   // value() elsewhere, given w = sqrt u (Re w >= 0), 1 - e^(-2 b w) and, once known, 1 /
   // sinh(b w) (computed here the first time a kernel needs it).
   cplx direct_value(cplx w, cplx denominator, cplx& inv_sinh, bool& inv_sinh_known) const;
+  // The same on the real line, in real arithmetic: for u = w^2 > 0 the form above in doubles;
+  // for u = -s^2 < 0 (w = i s) sin(a s) / sin(b s) and s cos(a s) / sin(b s), given 1 / sin(b s).
+  double direct_value(double w, double denominator, double& inv_sinh, bool& inv_sinh_known) const;
+  double oscillating_value(double s, double inv_sin) const;
+  template <class T>
+  T direct_form(T w, T denominator, T& inv_sinh, bool& inv_sinh_known) const;
 
   // The coefficients about 0, y_0..y_order, computed once per kernel up to the largest order
   // asked for (value() and the divided differences of one evaluation ask for the same ones).

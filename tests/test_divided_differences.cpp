@@ -5,6 +5,7 @@
 #include <quadmath.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "solver/divided_differences.hpp"
@@ -272,6 +273,44 @@ TEST(DividedDifferences, SinhRatioValuesOfSeveralKernelsAreEachKernelsValue) {
     }
   }
   EXPECT_GT(finite, 15000);
+}
+
+// On the real line the ratio is summed in real arithmetic (sin / sin for u < 0): against the
+// complex form in quad precision, away from the poles (|sin(b s)| >= 0.1), within 8 eps of the
+// rounding its arguments carry, 1 + |a| sqrt|u| + b sqrt|u|, times the size of its parts.
+TEST(DividedDifferences, SinhRatioOnTheRealLineMatchesItsQuadPrecisionValue) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> size(-2.0, 3.0), time(-1.0, 1.0);
+  int checked = 0;
+  double worst = 0.0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double a = time(rng), b = 0.5;
+    const double u = (trial % 2 == 0 ? -1.0 : 1.0) * std::pow(10.0, size(rng));
+    const double s = std::sqrt(std::abs(u));
+    if (u < 0.0 && std::abs(std::sin(b * s)) < 0.1) continue;
+    for (bool derivative : {false, true}) {
+      const SinhRatioKernel r(a, b, derivative);
+      const cplx ours = r.value(cplx(u, 0.0));
+      const qcplx w = csqrtq(to_q(cplx(u, 0.0)));
+      const qcplx qa = static_cast<__float128>(a), qb = static_cast<__float128>(b);
+      const qcplx ref =
+          derivative ? w * ccoshq(qa * w) / csinhq(qb * w) : csinhq(qa * w) / csinhq(qb * w);
+      const double want = static_cast<double>(crealq(ref));
+      // The size of the parts: for u < 0 the numerator's (at most 1, or s) over |sin(b s)|.
+      const double parts =
+          u < 0.0 ? (derivative ? s : 1.0) / std::abs(std::sin(b * s)) : std::abs(want);
+      const double error =
+          std::abs(ours.real() - want) / (std::max({1.0, std::abs(want), parts}) *
+                                          thresholds::kEps * (1.0 + (std::abs(a) + b) * s));
+      worst = std::max(worst, error);
+      ASSERT_EQ(ours.imag(), 0.0);
+      ASSERT_LE(error, 8.0) << "u " << u << " a " << a << " derivative " << derivative << " ours "
+                            << ours.real() << " quad " << want;
+      ++checked;
+    }
+  }
+  std::printf("worst: %.3g eps\n", worst);
+  EXPECT_GT(checked, 30000);
 }
 
 }  // namespace
