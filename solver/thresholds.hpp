@@ -304,6 +304,12 @@ inline constexpr double kSplineCurvatureStep = 1.5e-8;
 // UAM, half moved by 2%), starts on one minimiser agreed within 2.8e-12 and distinct minimisers
 // were more than 0.6 apart.
 inline constexpr double kSplineSameMinimiser = 1e-8;
+// uam-spline tries the first triple's UAM at key times in every piece before any other start
+// when the joins' velocity gaps it leaves are within this of the largest velocity: poses of one
+// UAM leave the key-time solve's error there (rounding), poses moved by 2% gaps of ~1e-2. Past
+// it the search runs as without it; below it, a start that does not end at zero jumps costs
+// one SQP run more.
+inline constexpr double kSplineOneUamGap = 1e-6;
 
 // --- Every real UAM through the poses (branches.hpp; docs/math.md, "Every real UAM") ---
 // The branches listed by default: arccosh values theta (cosh theta = lambda at each eigenvalue

@@ -211,16 +211,22 @@ std::optional<std::vector<Hom<D>>> minimise_jumps(std::vector<Hom<D>> k, const P
   return std::nullopt;
 }
 
-// The joins' velocity gaps V_i+1 - V_end,i of the pieces of accelerations k, or nothing.
+// The joins' velocity gaps V_i+1 - V_end,i of the pieces of accelerations k, or nothing; with
+// `speed`, the largest velocity entry (at least 1) as well.
 template <int D>
-std::optional<Eigen::VectorXd> join_gaps(const std::vector<Hom<D>>& k, const Problem<D>& pb) {
+std::optional<Eigen::VectorXd> join_gaps(const std::vector<Hom<D>>& k, const Problem<D>& pb,
+                                         double* speed = nullptr) {
   constexpr int m = kUnknowns(D);
   const int n = static_cast<int>(k.size());
   std::vector<PieceVelocities<D>> p;
+  if (speed) *speed = 1.0;
   for (int i = 0; i < n; ++i) {
     const auto u = static_cast<std::size_t>(i);
     p.push_back(piece_velocities<D>(k[u], pb.h[u], pb.g[u], pb.g_inverse[u]));
     if (!p.back().ok) return std::nullopt;
+    if (speed)
+      *speed = std::max(
+          {*speed, p.back().start.cwiseAbs().maxCoeff(), p.back().end.cwiseAbs().maxCoeff()});
   }
   Eigen::VectorXd c((n - 1) * m);
   for (int i = 0; i + 1 < n; ++i)
@@ -281,13 +287,38 @@ std::optional<std::pair<std::vector<Hom<D>>, int>> find_accelerations(
   // (their mean where two do; where neither exists, from the piece's SAM, K = L^2); every piece
   // at one triple's K, for each triple; every piece from its SAM.
   std::vector<std::optional<Hom<D>>> triple(static_cast<std::size_t>(n - 1));
-  for (int j = 0; j + 1 < n; ++j) {
+  auto solve_triple = [&](int j) {
     const auto u = static_cast<std::size_t>(j);
     const double span = key_times[u + 2] - key_times[u];
     const auto uam = solve_uam_at_tau<D>({poses[u], poses[u + 1], poses[u + 2]},
                                          (key_times[u + 1] - key_times[u]) / span);
     if (uam) triple[u] = uam->local_acceleration() / (span * span);
+  };
+  solve_triple(0);
+  // Poses of one UAM: the first triple's UAM at key times then meets every pose with C1 joins
+  // and no jumps, which no spline improves on (the jumps are >= 0), so its K needs neither the
+  // other triples' key-time solves nor the other starts. Where its joins close to
+  // kSplineOneUamGap of the velocities, the SQP from it confirms that (or the search below runs).
+  if (triple[0]) {
+    const std::vector<Hom<D>> one(static_cast<std::size_t>(n), *triple[0]);
+    double speed = 1.0;
+    const auto gaps = join_gaps<D>(one, pb, &speed);
+    if (gaps && gaps->cwiseAbs().maxCoeff() <= thresholds::kSplineOneUamGap * speed) {
+      int taken = 0;
+      if (auto found = minimise_jumps<D>(one, pb, &taken, thresholds::kSplineIterations)) {
+        double jumps = 0.0, size = 0.0;
+        for (int j = 0; j < n; ++j) {
+          const auto u = static_cast<std::size_t>(j);
+          size = std::max(size, (*found)[u].cwiseAbs().maxCoeff());
+          if (j + 1 < n) jumps += ((*found)[u + 1] - (*found)[u]).squaredNorm();
+        }
+        if (std::sqrt(jumps) <=
+            thresholds::kSplineUpdateTolerance * thresholds::kEps * (1.0 + size))
+          return std::make_pair(std::move(*found), taken);
+      }
+    }
   }
+  for (int j = 1; j + 1 < n; ++j) solve_triple(j);
   std::vector<Hom<D>> from_sam(static_cast<std::size_t>(n), Hom<D>::Zero());
   for (int i = 0; i < n; ++i) {
     const auto u = static_cast<std::size_t>(i);
