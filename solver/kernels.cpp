@@ -236,7 +236,7 @@ double real_part(double x) { return x; }
 }  // namespace
 
 template <class T>
-T SinhRatioKernel::direct_form(T w, T denominator, T& inv_sinh, bool& inv_sinh_known) const {
+T SinhRatioKernel::direct_value(T w, T denominator, T& inv_sinh, bool& inv_sinh_known) const {
   if (std::abs(a_ * real_part(w)) > kRatioExponentForm) {
     // sinh(a w) alone overflows for |a w| > 710 while the ratio, ~ e^((|a| - b) w), may not
     // (extrapolating a UAM whose poses differ in size by 1e200): the exponents are combined,
@@ -247,16 +247,6 @@ T SinhRatioKernel::direct_form(T w, T denominator, T& inv_sinh, bool& inv_sinh_k
   if (!inv_sinh_known) inv_sinh = 2.0 * std::exp(-b_ * w) / denominator, inv_sinh_known = true;
   if (derivative_) return w * std::cosh(a_ * w) * inv_sinh;
   return std::sinh(a_ * w) * inv_sinh;
-}
-
-cplx SinhRatioKernel::direct_value(cplx w, cplx denominator, cplx& inv_sinh,
-                                   bool& inv_sinh_known) const {
-  return direct_form(w, denominator, inv_sinh, inv_sinh_known);
-}
-
-double SinhRatioKernel::direct_value(double w, double denominator, double& inv_sinh,
-                                     bool& inv_sinh_known) const {
-  return direct_form(w, denominator, inv_sinh, inv_sinh_known);
 }
 
 double SinhRatioKernel::oscillating_value(double s, double inv_sin) const {
@@ -274,35 +264,22 @@ cplx ratio_root(cplx u) {
 }  // namespace
 
 cplx SinhRatioKernel::value(cplx u) const {
-  // Small |u|: the series about 0 (no cancellation in 1 - e^(-2 b w)).
-  const double x = modulus(u) * std::max(a_ * a_, b_ * b_);
-  if (x < thresholds::kRatioSeriesReach) return series_value(u, x);
-  if (u.imag() == 0.0) {
-    if (u.real() < 0.0) {
-      const double s = std::sqrt(-u.real());
-      return oscillating_value(s, 1.0 / std::sin(b_ * s));
-    }
-    const double w = std::sqrt(u.real());
-    double inv_sinh = 0.0;
-    bool known = false;
-    return direct_value(w, 1.0 - std::exp(-2.0 * b_ * w), inv_sinh, known);
-  }
-  const cplx w = ratio_root(u);
-  cplx inv_sinh;
-  bool known = false;
-  return direct_value(w, 1.0 - std::exp(-2.0 * b_ * w), inv_sinh, known);
+  const Kernel* self[] = {this};
+  cplx out;
+  values(self, u, &out);
+  return out;
 }
 
 void SinhRatioKernel::values(std::span<const Kernel* const> kernels, cplx u, cplx* out) const {
   // Every kernel is a SinhRatioKernel with this b and max(|a|, b) (same_clusters), so x, the
-  // root and the denominator are the ones value() computes for each.
+  // root and the denominator are each kernel's own (value() is this for one kernel).
+  auto kernel = [&](std::size_t i) { return static_cast<const SinhRatioKernel*>(kernels[i]); };
+  // Small |u|: the series about 0 (no cancellation in 1 - e^(-2 b w)).
   const double x = modulus(u) * std::max(a_ * a_, b_ * b_);
   if (x < thresholds::kRatioSeriesReach) {
-    for (std::size_t i = 0; i < kernels.size(); ++i)
-      out[i] = static_cast<const SinhRatioKernel*>(kernels[i])->series_value(u, x);
+    for (std::size_t i = 0; i < kernels.size(); ++i) out[i] = kernel(i)->series_value(u, x);
     return;
   }
-  auto kernel = [&](std::size_t i) { return static_cast<const SinhRatioKernel*>(kernels[i]); };
   if (u.imag() == 0.0) {
     if (u.real() < 0.0) {
       const double s = std::sqrt(-u.real());

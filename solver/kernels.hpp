@@ -145,14 +145,13 @@ class SinhRatioKernel final : public Kernel {
   // value() near 0 (x = |u| max(a^2, b^2) < kRatioSeriesReach): the series about 0.
   cplx series_value(cplx u, double x) const;
   // value() elsewhere, given w = sqrt u (Re w >= 0), 1 - e^(-2 b w) and, once known, 1 /
-  // sinh(b w) (computed here the first time a kernel needs it).
-  cplx direct_value(cplx w, cplx denominator, cplx& inv_sinh, bool& inv_sinh_known) const;
-  // The same on the real line, in real arithmetic: for u = w^2 > 0 the form above in doubles;
-  // for u = -s^2 < 0 (w = i s) sin(a s) / sin(b s) and s cos(a s) / sin(b s), given 1 / sin(b s).
-  double direct_value(double w, double denominator, double& inv_sinh, bool& inv_sinh_known) const;
-  double oscillating_value(double s, double inv_sin) const;
+  // sinh(b w) (computed here the first time a kernel needs it); T = double on the positive
+  // real line (the same form in real arithmetic), else cplx.
   template <class T>
-  T direct_form(T w, T denominator, T& inv_sinh, bool& inv_sinh_known) const;
+  T direct_value(T w, T denominator, T& inv_sinh, bool& inv_sinh_known) const;
+  // value() on the negative real line, u = -s^2 (w = i s): sin(a s) / sin(b s), or
+  // s cos(a s) / sin(b s), given 1 / sin(b s).
+  double oscillating_value(double s, double inv_sin) const;
 
   // The coefficients about 0, y_0..y_order, computed once per kernel up to the largest order
   // asked for (value() and the divided differences of one evaluation ask for the same ones).

@@ -275,6 +275,27 @@ Problem<D> reversed(const Problem<D>& pb) {
           {pb.g.rbegin(), pb.g.rend()}};
 }
 
+// The jumps sum_j |K_j+1 - K_j|^2 of piece accelerations k and their largest entry; none()
+// where the jumps are at the rounding of the SQP's steps (kSplineUpdateTolerance eps of
+// 1 + |K|): a global minimum, as the jumps are >= 0.
+struct Jumps {
+  double squared = 0.0, size = 0.0;
+  bool none() const {
+    return std::sqrt(squared) <=
+           thresholds::kSplineUpdateTolerance * thresholds::kEps * (1.0 + size);
+  }
+};
+
+template <int D>
+Jumps jumps_of(const std::vector<Hom<D>>& k) {
+  Jumps j;
+  for (std::size_t i = 0; i < k.size(); ++i) {
+    j.size = std::max(j.size, k[i].cwiseAbs().maxCoeff());
+    if (i + 1 < k.size()) j.squared += (k[i + 1] - k[i]).squaredNorm();
+  }
+  return j;
+}
+
 // The accelerations K_i (real time) of the spline problem `pb` through `poses` at `key_times`,
 // and the Gauss-Newton steps taken, or nothing when no start converges.
 template <int D>
@@ -305,17 +326,8 @@ std::optional<std::pair<std::vector<Hom<D>>, int>> find_accelerations(
     const auto gaps = join_gaps<D>(one, pb, &speed);
     if (gaps && gaps->cwiseAbs().maxCoeff() <= thresholds::kSplineOneUamGap * speed) {
       int taken = 0;
-      if (auto found = minimise_jumps<D>(one, pb, &taken, thresholds::kSplineIterations)) {
-        double jumps = 0.0, size = 0.0;
-        for (int j = 0; j < n; ++j) {
-          const auto u = static_cast<std::size_t>(j);
-          size = std::max(size, (*found)[u].cwiseAbs().maxCoeff());
-          if (j + 1 < n) jumps += ((*found)[u + 1] - (*found)[u]).squaredNorm();
-        }
-        if (std::sqrt(jumps) <=
-            thresholds::kSplineUpdateTolerance * thresholds::kEps * (1.0 + size))
-          return std::make_pair(std::move(*found), taken);
-      }
+      auto found = minimise_jumps<D>(one, pb, &taken, thresholds::kSplineIterations);
+      if (found && jumps_of<D>(*found).none()) return std::make_pair(std::move(*found), taken);
     }
   }
   for (int j = 1; j + 1 < n; ++j) solve_triple(j);
@@ -349,12 +361,8 @@ std::optional<std::pair<std::vector<Hom<D>>, int>> find_accelerations(
     int taken = 0;
     auto found = minimise_jumps<D>(start, pb, &taken, thresholds::kSplineIterations);
     if (!found) continue;
-    double jumps = 0.0, size = 0.0;
-    for (int j = 0; j < n; ++j) {
-      const auto u = static_cast<std::size_t>(j);
-      size = std::max(size, (*found)[u].cwiseAbs().maxCoeff());
-      if (j + 1 < n) jumps += ((*found)[u + 1] - (*found)[u]).squaredNorm();
-    }
+    const Jumps measured = jumps_of<D>(*found);
+    const double jumps = measured.squared, size = measured.size;
     const bool seen = std::any_of(minimisers.begin(), minimisers.end(), [&](const auto& other) {
       for (int j = 0; j < n; ++j) {
         const auto u = static_cast<std::size_t>(j);
@@ -366,9 +374,7 @@ std::optional<std::pair<std::vector<Hom<D>>, int>> find_accelerations(
     });
     if (!seen) minimisers.push_back(*found);
     if (jumps < least) least = jumps, k = std::move(found), iterations = taken;
-    if (seen ||
-        std::sqrt(least) <= thresholds::kSplineUpdateTolerance * thresholds::kEps * (1.0 + size))
-      break;
+    if (seen || Jumps{least, size}.none()) break;
   }
   if (!k) k = continue_from<D>(from_sam, pb, &iterations);
   if (!k) return std::nullopt;

@@ -24,6 +24,12 @@ Lin<D> random_matrix(std::mt19937_64& rng, double scale) {
   return m;
 }
 
+// I + 0.3 N(0, 1) per entry: a random frame, well conditioned.
+template <int D>
+Lin<D> random_frame(std::mt19937_64& rng) {
+  return Lin<D>::Identity() + random_matrix<D>(rng, 0.3);
+}
+
 // F (c I + s u v^T) F^-1, u perpendicular to v: one eigenvalue c of multiplicity D, defective,
 // in a random frame F.
 template <int D>
@@ -34,7 +40,7 @@ Lin<D> sheared(std::mt19937_64& rng) {
   u.normalize();
   v -= v.dot(u) * u;
   v.normalize();
-  const Lin<D> frame = Lin<D>::Identity() + random_matrix<D>(rng, 0.3);
+  const Lin<D> frame = random_frame<D>(rng);
   const Lin<D> shear = 0.4 * normal(rng) * Lin<D>::Identity() + normal(rng) * u * v.transpose();
   return frame * shear * frame.inverse();
 }
@@ -64,7 +70,7 @@ void expect_same_matrices_as_one_at_a_time(int seed) {
         Lin<D> d = Lin<D>::Identity() * 0.3;
         d(0, 1) = normal(rng);
         d(D - 1, D - 1) = 2.5;
-        const Lin<D> frame = Lin<D>::Identity() + random_matrix<D>(rng, 0.3);
+        const Lin<D> frame = random_frame<D>(rng);
         m = frame * d * frame.inverse();
       }
     }
@@ -167,7 +173,7 @@ void expect_generators_near_zero_match_quad_series(int seed) {
         Lin<D> r = Lin<D>::Zero();
         const double w = 0.5 * unit(rng);
         r(0, 1) = -w, r(1, 0) = w;
-        const Lin<D> frame = Lin<D>::Identity() + random_matrix<D>(rng, 0.3);
+        const Lin<D> frame = random_frame<D>(rng);
         m = frame * r * frame.inverse();
         break;
       }
