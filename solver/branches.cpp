@@ -291,6 +291,18 @@ double acceleration_energy(const ClosedFormMotion<D>& m) {
 }
 
 template <int D>
+double linear_acceleration_energy(const ClosedFormMotion<D>& m, int every) {
+  const Quadrature& q = quadrature();
+  const Eigen::Matrix<double, D, D> k = m.local_acceleration().template topLeftCorner<D, D>();
+  const auto stride = static_cast<std::size_t>(std::max(every, 1));
+  double sum = 0.0;
+  for (std::size_t i = stride / 2; i < q.node.size(); i += stride)
+    sum +=
+        q.weight[i] * (m.relative_pose(q.node[i]).template topLeftCorner<D, D>() * k).squaredNorm();
+  return sum;
+}
+
+template <int D>
 double pose_miss(const ClosedFormMotion<D>& m, const std::vector<Vertices<D>>& poses,
                  const std::vector<double>& times) {
   const double scale = configuration_scale<D>(poses);
@@ -507,6 +519,7 @@ std::optional<Failure> classify(Method m, const std::vector<Vertices<D>>& poses)
 
 #define UAM_INSTANTIATE(D)                                                                        \
   template double acceleration_energy<D>(const ClosedFormMotion<D>&);                             \
+  template double linear_acceleration_energy<D>(const ClosedFormMotion<D>&, int);                 \
   template double pose_miss<D>(const ClosedFormMotion<D>&, const std::vector<Vertices<D>>&,       \
                                const std::vector<double>&);                                       \
   template Result<BranchSet<D>> solve_all_closed_form<D>(Method, const std::vector<Vertices<D>>&, \

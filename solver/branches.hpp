@@ -86,6 +86,13 @@ struct BranchSet {
 template <int D>
 double acceleration_energy(const ClosedFormMotion<D>& m);
 
+/// The same quadrature of the linear block alone, |A_l(t) K_l|_F^2 (from poses, no derivative
+/// kernels): node by node at most acceleration_energy's terms, so a lower bound on it, and the
+/// same for every motion with this K_l and V_l (A_l depends on them alone). With every > 1, the
+/// terms of every every-th node only: a lower bound on the full sum, at a fraction of its cost.
+template <int D>
+double linear_acceleration_energy(const ClosedFormMotion<D>& m, int every = 1);
+
 /// max over i of |P(times[i]) - poses[i]| / configuration_scale(poses), infinity where a vertex is
 /// not finite.
 template <int D>

@@ -201,6 +201,22 @@ class KeyTimeSearch {
     return f;
   }
 
+  /// The motion whose linear block is that of the motion at_tau(k) finds from a K with k's
+  /// linear block, for a lower bound on its measure (linear_acceleration_energy): A'' = A K has
+  /// the linear block A_l K_l and the translation column A_l k_t, and A_l depends on K_l and
+  /// V_l = (Gb_l - C_l(1)) S_l(1)^-1 alone (the functions of a homogeneous K are block
+  /// triangular), which the polish leaves at their rounding (K_l is a root already). Nothing
+  /// where S(1) is singular (at_tau then finds no motion either).
+  std::optional<ClosedFormMotion<D>> linear_motion(const Hom<D>& k) const {
+    const ClosedFormMotion<D> unit =
+        ClosedFormMotion<D>::accelerated(Hom<D>::Identity(), k, Hom<D>::Zero());
+    const Eigen::FullPivLU<Hom<D>> s1(unit.sinhc_part(1.0));
+    if (!s1.isInvertible()) return std::nullopt;
+    const Hom<D> v = with_last_row<D>((gb_ - unit.cosh_part(1.0)) * s1.inverse(), 0.0);
+    if (!v.allFinite()) return std::nullopt;
+    return ClosedFormMotion<D>::accelerated(Hom<D>::Identity(), k, v);
+  }
+
   /// The roots of det T for these poses (key_time_spectrum.hpp) within `max_turn`.
   KeyTimeSpectrum<D> spectrum(double max_turn) const {
     return key_time_spectrum<D>(ga_.template topLeftCorner<D, D>(),
@@ -305,17 +321,54 @@ Result<ClosedFormMotion<D>> checked(const typename KeyTimeSearch<D>::Found& best
 // at most kKeyTimeMaxBasisCondition, from the spectrum (key_time_spectrum.hpp). Whether that list
 // is complete: every root the argument principle counts was found (the K on worse bases are
 // outside it, as those beyond the bound are, and are counted in `tried`).
+//
+// With `least_within` (solve_uam_at_tau: only the least measure among the motions within that
+// pose bound is wanted, least_measure), a block is polished only while lower bounds on its
+// motion's measure (linear_acceleration_energy of its linear_motion: first over every
+// kKeyTimeCoarseEnergyStride-th node, in whose order the blocks are taken, then over all) do not
+// exceed the least measure found within the bound so far: the others cannot have a lesser one.
 template <int D, class Take>
-bool spectrum_branches(const KeyTimeSearch<D>& search, std::ostream& tried, Take take) {
+bool spectrum_branches(const KeyTimeSearch<D>& search, std::ostream& tried, Take take,
+                       std::optional<double> least_within = std::nullopt) {
   const KeyTimeSpectrum<D> spectrum =
       search.spectrum(2.0 * (std::numbers::pi + thresholds::kBranchBound));
   int skipped = 0;
   const std::vector<KeyTimeBlock<D>> blocks =
       key_time_linear_blocks<D>(spectrum, thresholds::kKeyTimeMaxBasisCondition, &skipped);
-  for (const KeyTimeBlock<D>& block : blocks) {
+  const auto k_of = [](const KeyTimeBlock<D>& block) {
     Hom<D> k = Hom<D>::Zero();
     k.template topLeftCorner<D, D>() = block.k;
-    take(search.at_tau(k, block.condition));
+    return k;
+  };
+  if (!least_within) {
+    for (const KeyTimeBlock<D>& block : blocks) take(search.at_tau(k_of(block), block.condition));
+  } else {
+    struct Candidate {
+      double coarse = 0.0;  // the bound over every kKeyTimeCoarseEnergyStride-th node
+      std::size_t block = 0;
+      std::optional<ClosedFormMotion<D>> linear;
+    };
+    std::vector<Candidate> order;
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+      Candidate c{0.0, i, search.linear_motion(k_of(blocks[i]))};
+      if (c.linear)
+        c.coarse = linear_acceleration_energy<D>(*c.linear, thresholds::kKeyTimeCoarseEnergyStride);
+      order.push_back(std::move(c));
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [](const Candidate& a, const Candidate& b) { return a.coarse < b.coarse; });
+    const double keep = 1.0 - thresholds::kKeyTimeEnergyBoundMargin;
+    double least = HUGE_VAL;
+    for (const Candidate& c : order) {
+      if (c.coarse * keep > least) break;  // and every block after it
+      if (c.linear && least < HUGE_VAL && linear_acceleration_energy<D>(*c.linear) * keep > least)
+        continue;
+      const std::size_t i = c.block;
+      const auto found = search.at_tau(k_of(blocks[i]), blocks[i].condition);
+      if (found.motion && found.miss <= std::max(*least_within, found.bound))
+        least = std::min(least, acceleration_energy<D>(*found.motion));
+      take(found);
+    }
   }
   tried << "; the spectrum: " << spectrum.found << " of the " << spectrum.count
         << " roots of det T (argument principle) with 0 <= Re sqrt K <= " << spectrum.max_stretch
@@ -335,8 +388,9 @@ bool spectrum_branches(const KeyTimeSearch<D>& search, std::ostream& tried, Take
 // the default branch bound (branches.hpp), and the seeds below.
 template <int D, class Take>
 void other_branches(const KeyTimeSearch<D>& search, const std::vector<Vertices<D>>& poses,
-                    std::ostream& tried, Take take, bool* complete) {
-  *complete = spectrum_branches<D>(search, tried, take);
+                    std::ostream& tried, Take take, bool* complete,
+                    std::optional<double> least_within) {
+  *complete = spectrum_branches<D>(search, tried, take, least_within);
   if (*complete) return;
   const auto half = solve_all_closed_form<D>(Method::kUamMid, poses);
   if (half) {
@@ -456,10 +510,12 @@ typename KeyTimeSearch<D>::Found least_measure(
   return best;
 }
 
-// The motions continued from every other branch (other_branches), and whether any reached tau.
+// The motions continued from every other branch (other_branches), and whether any reached tau;
+// with `least_within`, only those that may have the least measure among the motions within
+// that pose bound (spectrum_branches).
 template <int D>
 Reached<D> other_paths(const KeyTimeSearch<D>& search, const std::vector<Vertices<D>>& poses,
-                       std::ostream& tried) {
+                       std::ostream& tried, std::optional<double> least_within = std::nullopt) {
   Reached<D> r;
   other_branches<D>(
       search, poses, tried,
@@ -469,7 +525,7 @@ Reached<D> other_paths(const KeyTimeSearch<D>& search, const std::vector<Vertice
         if (f->motion) r.found.push_back(*f);
         return true;
       },
-      &r.complete);
+      &r.complete, least_within);
   return r;
 }
 
@@ -487,8 +543,8 @@ Result<ClosedFormMotion<D>> solve_uam_at_tau(const std::vector<Vertices<D>>& pos
   if (known.any) return checked<D>(first_meeting<D>(known), true, tau, *frames, tried.str());
   // Where no path from a known motion reaches tau: the least measure of those from every other
   // branch (docs/math.md, "Key times").
-  const Reached<D> others = other_paths<D>(search, poses, tried);
   const double bound = newton_pose_bound<D>(std::vector<Hom<D>>(frames->begin(), frames->end()));
+  const Reached<D> others = other_paths<D>(search, poses, tried, bound);
   return checked<D>(least_measure<D>(others.found, bound), others.any, tau, *frames, tried.str());
 }
 

@@ -253,6 +253,15 @@ inline constexpr double kSpectrumMaxStretch = 60.0;
 // longer lowers it); beyond 100 they reach 1e-5 and more. Below 100 the generating UAM of every
 // one of 800 sampled configurations is listed; below 30 only 392 of 400 in 3D.
 inline constexpr double kKeyTimeMaxBasisCondition = 100.0;
+// The lower bound on a spectrum motion's measure (key_times.cpp, linear_energy) is taken as
+// this fraction less: the polish moves K's linear block, a root already, only at its rounding
+// (~1e-14 relative at condition 100), and both energies round alike; 1e-6 covers both many
+// times over, so a block is skipped only where its measure is surely above the least.
+inline constexpr double kKeyTimeEnergyBoundMargin = 1e-6;
+// The first of those bounds sums every 6th of the kMeasureNodes quadrature nodes (4 of 24): a
+// quarter of the evaluations, enough to set most blocks of a listing aside (their measures are
+// orders of magnitude above the least).
+inline constexpr int kKeyTimeCoarseEnergyStride = 6;
 // The column and row of starts just off the axes (in mu): a nearly real pair (a nearly double
 // real root split by the poses) is reached from there, not from the axes.
 inline constexpr double kSpectrumNearAxis = 1e-2;

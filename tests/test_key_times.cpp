@@ -7,6 +7,7 @@
 #include <iostream>
 #include <random>
 
+#include "solver/branches.hpp"
 #include "solver/key_times.hpp"
 #include "solver/pose.hpp"
 #include "solver/solve.hpp"
@@ -122,6 +123,29 @@ TEST(KeyTimes, ContinueTheClosedFormNearOneHalf) {
     const double size = std::max(1.0, closed->local_acceleration().cwiseAbs().maxCoeff());
     EXPECT_LT((keyed->local_acceleration() - closed->local_acceleration()).cwiseAbs().maxCoeff(),
               1e-4 * size);
+  }
+}
+
+// Where no path from a known motion reaches tau, the answer is the least measure among the
+// motions from the spectrum (and the other seeds), found without polishing the blocks whose lower
+// bounds on the measure exceed the least found (key_times.cpp, spectrum_branches): the same
+// motion, bit for bit, as the default of the listing, which polishes every block. Cases 14 and 32
+// of this seed (the inputs of the benchmark key-times-solve/3d/30) take that path.
+TEST(KeyTimes, TheLeastMeasureSearchChoosesTheListingsDefault) {
+  sampling::ConfigurationSampler<3> sampler(20261223);
+  for (int i = 0; i < 33; ++i) {
+    const auto poses = sample_uam<3>(sampler).poses(0.3);
+    const auto chosen = solve_uam_at_tau<3>(poses, 0.3);
+    const auto all = solve_all_uam_at_tau<3>(poses, 0.3);
+    ASSERT_EQ(chosen.ok(), all.ok()) << "case " << i;
+    if (!chosen) continue;
+    int defaults = 0;
+    for (const BranchMotion<3>& b : all->motions)
+      if (b.is_default) {
+        ++defaults;
+        EXPECT_EQ(b.motion.vertices(0.3), chosen->vertices(0.3)) << "case " << i;
+      }
+    EXPECT_EQ(defaults, 1) << "case " << i;
   }
 }
 
