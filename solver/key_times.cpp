@@ -343,27 +343,23 @@ bool spectrum_branches(const KeyTimeSearch<D>& search, std::ostream& tried, Take
   if (!least_within) {
     for (const KeyTimeBlock<D>& block : blocks) take(search.at_tau(k_of(block), block.condition));
   } else {
-    struct Candidate {
-      double coarse = 0.0;  // the bound over every kKeyTimeCoarseEnergyStride-th node
-      std::size_t block = 0;
-      std::optional<ClosedFormMotion<D>> linear;
+    // Only (bound, block) pairs are kept (a motion is 5 kB in 3D): the few blocks whose bound
+    // over every node is needed rebuild their linear motion.
+    const auto bound = [&](std::size_t i, int every) {
+      const auto m = search.linear_motion(k_of(blocks[i]));
+      return m ? linear_acceleration_energy<D>(*m, every) : 0.0;
     };
-    std::vector<Candidate> order;
-    for (std::size_t i = 0; i < blocks.size(); ++i) {
-      Candidate c{0.0, i, search.linear_motion(k_of(blocks[i]))};
-      if (c.linear)
-        c.coarse = linear_acceleration_energy<D>(*c.linear, thresholds::kKeyTimeCoarseEnergyStride);
-      order.push_back(std::move(c));
-    }
+    std::vector<std::pair<double, std::size_t>> order;  // (bound over every stride-th node, block)
+    order.reserve(blocks.size());
+    for (std::size_t i = 0; i < blocks.size(); ++i)
+      order.emplace_back(bound(i, thresholds::kKeyTimeCoarseEnergyStride), i);
     std::stable_sort(order.begin(), order.end(),
-                     [](const Candidate& a, const Candidate& b) { return a.coarse < b.coarse; });
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
     const double keep = 1.0 - thresholds::kKeyTimeEnergyBoundMargin;
     double least = HUGE_VAL;
-    for (const Candidate& c : order) {
-      if (c.coarse * keep > least) break;  // and every block after it
-      if (c.linear && least < HUGE_VAL && linear_acceleration_energy<D>(*c.linear) * keep > least)
-        continue;
-      const std::size_t i = c.block;
+    for (const auto& [coarse, i] : order) {
+      if (coarse * keep > least) break;  // and every block after it
+      if (least < HUGE_VAL && bound(i, 1) * keep > least) continue;
       const auto found = search.at_tau(k_of(blocks[i]), blocks[i].condition);
       if (found.motion && found.miss <= std::max(*least_within, found.bound))
         least = std::min(least, acceleration_energy<D>(*found.motion));
