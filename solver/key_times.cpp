@@ -179,17 +179,13 @@ class KeyTimeSearch {
     return polish(*end);
   }
 
-  /// From the UAM with local acceleration k through the first and last poses (V = (Gb - C(1))
-  /// S(1)^-1), along the intermediate pose; nothing where S(1) is singular.
+  /// From the UAM with local acceleration k through the first and last poses (through_ends),
+  /// along the intermediate pose; nothing where S(1) is singular.
   std::optional<Found> along_pose_from(const Hom<D>& k, std::ostream& tried,
                                        const char* name) const {
-    const ClosedFormMotion<D> unit =
-        ClosedFormMotion<D>::accelerated(Hom<D>::Identity(), k, Hom<D>::Zero());
-    const Eigen::FullPivLU<Hom<D>> s1(unit.sinhc_part(1.0));
-    if (!s1.isInvertible()) return std::nullopt;
-    const Hom<D> v = with_last_row<D>((gb_ - unit.cosh_part(1.0)) * s1.inverse(), 0.0);
-    if (!v.allFinite()) return std::nullopt;
-    return along_pose(ClosedFormMotion<D>::accelerated(Hom<D>::Identity(), k, v), tried, name);
+    const auto from = through_ends(k);
+    if (!from) return std::nullopt;
+    return along_pose(*from, tried, name);
   }
 
   /// From K with its linear block from the spectrum (key_time_spectrum.hpp): Newton's method on
@@ -201,13 +197,14 @@ class KeyTimeSearch {
     return f;
   }
 
-  /// The motion whose linear block is that of the motion at_tau(k) finds from a K with k's
-  /// linear block, for a lower bound on its measure (linear_acceleration_energy): A'' = A K has
-  /// the linear block A_l K_l and the translation column A_l k_t, and A_l depends on K_l and
-  /// V_l = (Gb_l - C_l(1)) S_l(1)^-1 alone (the functions of a homogeneous K are block
-  /// triangular), which the polish leaves at their rounding (K_l is a root already). Nothing
-  /// where S(1) is singular (at_tau then finds no motion either).
-  std::optional<ClosedFormMotion<D>> linear_motion(const Hom<D>& k) const {
+  /// The UAM with local acceleration k through the first and last poses, V = (Gb - C(1))
+  /// S(1)^-1, relative to the first; nothing where S(1) is singular. Its linear block is that of
+  /// the motion at_tau finds from any K with k's linear block, for a lower bound on that motion's
+  /// measure (linear_acceleration_energy): A'' = A K has the linear block A_l K_l and the
+  /// translation column A_l k_t, and A_l depends on K_l and V_l = (Gb_l - C_l(1)) S_l(1)^-1 alone
+  /// (the functions of a homogeneous K are block triangular), which the polish leaves at their
+  /// rounding (K_l is a root already).
+  std::optional<ClosedFormMotion<D>> through_ends(const Hom<D>& k) const {
     const ClosedFormMotion<D> unit =
         ClosedFormMotion<D>::accelerated(Hom<D>::Identity(), k, Hom<D>::Zero());
     const Eigen::FullPivLU<Hom<D>> s1(unit.sinhc_part(1.0));
@@ -324,7 +321,7 @@ Result<ClosedFormMotion<D>> checked(const typename KeyTimeSearch<D>::Found& best
 //
 // With `least_within` (solve_uam_at_tau: only the least measure among the motions within that
 // pose bound is wanted, least_measure), a block is polished only while lower bounds on its
-// motion's measure (linear_acceleration_energy of its linear_motion: first over every
+// motion's measure (linear_acceleration_energy of its through_ends motion: first over every
 // kKeyTimeCoarseEnergyStride-th node, in whose order the blocks are taken, then over all) do not
 // exceed the least measure found within the bound so far: the others cannot have a lesser one.
 template <int D, class Take>
@@ -346,7 +343,7 @@ bool spectrum_branches(const KeyTimeSearch<D>& search, std::ostream& tried, Take
     // Only (bound, block) pairs are kept (a motion is 5 kB in 3D): the few blocks whose bound
     // over every node is needed rebuild their linear motion.
     const auto bound = [&](std::size_t i, int every) {
-      const auto m = search.linear_motion(k_of(blocks[i]));
+      const auto m = search.through_ends(k_of(blocks[i]));
       return m ? linear_acceleration_energy<D>(*m, every) : 0.0;
     };
     std::vector<std::pair<double, std::size_t>> order;  // (bound over every stride-th node, block)
