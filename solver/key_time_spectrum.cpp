@@ -22,22 +22,66 @@ struct Sigma {
   cplx value, slope;
 };
 
-Sigma sigma(double t, cplx lambda) {
-  const cplx z = t * t * lambda;
-  if (std::abs(z) <= 1.0) {
-    cplx value = 0.0, slope = 0.0, power = 1.0;  // power = z^n
-    double factorial = 1.0;                      // (2n + 1)!
-    for (int n = 0; n < thresholds::kSpectrumSeriesTerms; ++n) {
-      value += power / factorial;
-      if (n + 1 < thresholds::kSpectrumSeriesTerms)
-        slope += double(n + 1) * power / (factorial * double(2 * n + 2) * double(2 * n + 3));
-      power *= z;
-      factorial *= double(2 * n + 2) * double(2 * n + 3);
-    }
-    return {t * value, t * t * t * slope};
+// The series' coefficients: 1 / (2n + 1)! and, for the slope, (n + 1) / (2n + 3)!.
+struct SigmaCoefficients {
+  std::array<double, thresholds::kSpectrumSeriesTerms> value{}, slope{};
+};
+
+constexpr SigmaCoefficients sigma_coefficients() {
+  SigmaCoefficients c;
+  double factorial = 1.0;  // (2n + 1)!
+  for (int n = 0; n < thresholds::kSpectrumSeriesTerms; ++n) {
+    c.value[std::size_t(n)] = 1.0 / factorial;
+    factorial *= double(2 * n + 2) * double(2 * n + 3);
+    c.slope[std::size_t(n)] = double(n + 1) / factorial;
   }
-  const cplx mu = std::sqrt(lambda), s = std::sinh(t * mu), c = std::cosh(t * mu);
-  return {s / mu, (t * mu * c - s) / (2.0 * mu * mu * mu)};
+  return c;
+}
+
+constexpr SigmaCoefficients kSigmaCoefficients = sigma_coefficients();
+
+Sigma sigma_series(double t, cplx z) {
+  // Horner's rule, highest term first (the slope's series has one term fewer).
+  constexpr int n = thresholds::kSpectrumSeriesTerms;
+  cplx value = kSigmaCoefficients.value[n - 1], slope = kSigmaCoefficients.slope[n - 2];
+  for (int i = n - 2; i >= 0; --i) value = value * z + kSigmaCoefficients.value[std::size_t(i)];
+  for (int i = n - 3; i >= 0; --i) slope = slope * z + kSigmaCoefficients.slope[std::size_t(i)];
+  return {t * value, t * t * t * slope};
+}
+
+// sinh w and cosh w from one expm1 and one sine and cosine of w's parts (Re w >= 0 here, as
+// Re sqrt(lambda) is): with e = e^x - 1, sinh x = e (e + 2) / (2 (e + 1)) and cosh x =
+// 1 + e^2 / (2 (e + 1)) keep their relative accuracy as x -> 0.
+struct SinhCosh {
+  cplx sinh, cosh;
+};
+
+SinhCosh sinh_cosh(cplx w) {
+  const double e = std::expm1(w.real());
+  const double r = 1.0 / (e + 1.0);  // e^-x, in (0, 1]: no overflow before e^x's own
+  const double sh = 0.5 * e * ((e + 2.0) * r), ch = 1.0 + 0.5 * e * (e * r);
+  const double sn = std::sin(w.imag()), cs = std::cos(w.imag());
+  return {{sh * cs, ch * sn}, {ch * cs, sh * sn}};
+}
+
+// sigma_t at t = 1, tau and 1 - tau, sharing mu = sqrt(lambda) and 1 / mu.
+struct Sigmas {
+  Sigma one, tau, rest;
+};
+
+Sigmas sigmas(double tau, cplx lambda) {
+  const double size = std::norm(lambda);   // |lambda|^2
+  cplx mu, inverse_mu, half_inverse_cube;  // mu, 1 / mu, 1 / (2 mu^3)
+  if (size > 1.0) {
+    mu = std::sqrt(lambda), inverse_mu = std::conj(mu) / std::norm(mu);
+    half_inverse_cube = 0.5 * inverse_mu * inverse_mu * inverse_mu;
+  }
+  const auto at = [&](double t) {
+    if (t * t * t * t * size <= 1.0) return sigma_series(t, t * t * lambda);
+    const SinhCosh f = sinh_cosh(t * mu);
+    return Sigma{f.sinh * inverse_mu, (t * mu * f.cosh - f.sinh) * half_inverse_cube};
+  };
+  return {at(1.0), at(tau), at(1.0 - tau)};
 }
 
 template <int D>
@@ -50,10 +94,18 @@ struct Pencil {
 
 template <int D>
 Pencil<D> pencil(const Linear<D>& m1, const Linear<D>& m2, double tau, cplx lambda) {
-  const Sigma s1 = sigma(1.0, lambda), st = sigma(tau, lambda), sr = sigma(1.0 - tau, lambda);
-  const CLinear<D> a = m1.template cast<cplx>(), b = m2.template cast<cplx>();
-  const CLinear<D> id = CLinear<D>::Identity();
-  return {s1.value * a - st.value * b - sr.value * id, s1.slope * a - st.slope * b - sr.slope * id};
+  const auto [s1, st, sr] = sigmas(tau, lambda);
+  // sigma_1 M1 - sigma_tau M2 - sigma_{1-tau} I with real M1, M2: its real and imaginary parts.
+  const auto combine = [&](cplx x, cplx y, cplx z) {
+    Linear<D> re = x.real() * m1 - y.real() * m2, im = x.imag() * m1 - y.imag() * m2;
+    re.diagonal().array() -= z.real();
+    im.diagonal().array() -= z.imag();
+    CLinear<D> out;
+    out.real() = re;
+    out.imag() = im;
+    return out;
+  };
+  return {combine(s1.value, st.value, sr.value), combine(s1.slope, st.slope, sr.slope)};
 }
 
 // A null vector of a rank-deficient T: in 2D a row turned a quarter, in 3D the largest cross
@@ -114,18 +166,23 @@ bool newton(const Linear<D>& m1, const Linear<D>& m2, double tau, cplx* lambda,
     cplx ratio = slope / det;  // (det T)' / det T
     for (cplx r : deflated) ratio -= 1.0 / (l - r);
     if (ratio == 0.0) return false;
-    cplx update = -1.0 / ratio;
-    if (!std::isfinite(std::abs(update))) return false;
+    cplx update = -std::conj(ratio) / std::norm(ratio);  // -1 / ratio
+    // |.| as the square root of std::norm, without hypot's guard against overflow: that needs
+    // |.| ~ 1e154, and lambda = mu^2 stays within (kSpectrumMaxStretch + max_turn + the steps'
+    // kSpectrumMaxMove)^2 here.
+    double length = std::sqrt(std::norm(update));
+    if (!std::isfinite(length)) return false;
     const double h = thresholds::kSpectrumMaxMove;
-    const double most = 2.0 * std::abs(std::sqrt(l)) * h + h * h;
-    if (std::abs(update) > most) update *= most / std::abs(update);
+    const double size = std::sqrt(std::norm(l));
+    const double most = 2.0 * std::sqrt(size) * h + h * h;  // |mu| = sqrt |lambda|
+    if (length > most) update *= most / length, length = most;
     l += update;
-    if (std::abs(update) <= thresholds::kSpectrumRootTolerance * kEps * (1.0 + std::abs(l))) break;
+    const double new_size = std::sqrt(std::norm(l));
+    if (length <= thresholds::kSpectrumRootTolerance * kEps * (1.0 + new_size)) break;
     // Steps that no longer shrink, already small: Newton's method at the rounding of det T.
-    if (std::abs(update) > 0.5 * previous &&
-        std::abs(update) <= thresholds::kSpectrumStagnation * (1.0 + std::abs(l)))
+    if (length > 0.5 * previous && length <= thresholds::kSpectrumStagnation * (1.0 + new_size))
       break;
-    previous = std::abs(update);
+    previous = length;
   }
   // A root makes T singular relative to itself (|det T| / |T|^D ~ sigma_min / sigma_max): not
   // merely small, as T is where its terms cancel (at tau near 0, T ~ M1 - I ~ tau).
