@@ -56,15 +56,23 @@ Eigen::Matrix<double, kUnknowns(D), kUnknowns(D)> jacobian(const Hom<D>& k, doub
 }
 
 // Newton's method for F(K) = 0 at tau from `start`: K when max |F| falls within
-// kKeyTimeNewtonTolerance eps of the poses' relative motions, or nothing.
+// kKeyTimeNewtonTolerance eps of the poses' relative motions, or nothing. Nothing also as soon as
+// max |F| rises above kKeyTimeNewtonGrowth times the least it has reached, while above
+// kKeyTimeNewtonStallFloor of them: the start lay outside the basin of the root the path is on
+// (the continuation then halves its step), and an iteration that wanders may end on another.
 template <int D>
 std::optional<Hom<D>> newton(Hom<D> k, double tau, const Hom<D>& ga, const Hom<D>& gb) {
   const double size = std::max({1.0, ga.cwiseAbs().maxCoeff(), gb.cwiseAbs().maxCoeff()});
   const double tolerance = thresholds::kKeyTimeNewtonTolerance * thresholds::kEps * size;
+  const double floor = thresholds::kKeyTimeNewtonStallFloor * size;
+  double least = HUGE_VAL;
   for (int step = 0; step < thresholds::kKeyTimeNewtonSteps; ++step) {
     const Residual<D> r = residual<D>(k, tau, ga, gb);
     if (!r.ok) return std::nullopt;
-    if (r.f.cwiseAbs().maxCoeff() <= tolerance) return k;
+    const double miss = r.f.cwiseAbs().maxCoeff();
+    if (miss <= tolerance) return k;
+    if (miss > floor && miss > thresholds::kKeyTimeNewtonGrowth * least) return std::nullopt;
+    least = std::min(least, miss);
     const auto lu = jacobian<D>(k, tau, r.v).fullPivLu();
     if (!lu.isInvertible()) return std::nullopt;
     const Hom<D> update = matrix_of<D>(lu.solve(unknowns_of<D>(r.f)));

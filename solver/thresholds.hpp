@@ -198,6 +198,17 @@ inline constexpr int kKeyTimeSpectrumPolishSteps = 8;
 // Newton steps per continuation step: from a secant predictor it converges quadratically in
 // 3 to 5; more than this means the step left the basin, and it is halved.
 inline constexpr int kKeyTimeNewtonSteps = 12;
+// And it is abandoned as soon as max |F| rises above this many times the least it has reached
+// in that solve, while above kKeyTimeNewtonStallFloor of the poses' relative motions. In 1800
+// key-time solves (true UAMs, D = 2 and 3, tau = 0.1, 0.3, 0.9), 265 Newton solves converged
+// after max |F| had risen at all, every one in 5 or more steps; 176 had risen 2x or more (114
+// of them 4x to 2e5x: an iteration thrown far off that lands on whatever root is near). Cutting
+// those at 2x halves the step instead: the path's own root was recovered more often (the
+// generating K 1772 -> 1782 times of 1800) and a failed solve costs 2-4 steps, not 12 (most of
+// a fold's cost). Below the floor, max |F| may stall at the rounding of a large K's
+// evaluation, which the update test above ends.
+inline constexpr double kKeyTimeNewtonGrowth = 2.0;
+inline constexpr double kKeyTimeNewtonStallFloor = 1e-6;
 // A continuation's step (in its path parameter, 0 to 1) grows by this factor after a success;
 // below kKeyTimeMinStep the branch is taken to end (a fold, where dF/dK is singular).
 inline constexpr double kKeyTimeStepGrowth = 1.5;
