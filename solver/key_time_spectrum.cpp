@@ -310,22 +310,22 @@ KeyTimeSpectrum<D> key_time_spectrum(const Linear<D>& m1, const Linear<D>& m2, d
   // Starts on a grid uniform in u = 4 log(1 + Re mu / 4) and Im mu (denser near the axes, where
   // the turns and the mild stretches are), with a column and a row just off the axes (there
   // Newton's method in real arithmetic could not leave them for a nearly real pair); each
-  // refinement halves the spacing, starting only from the new points, until every root the
-  // argument principle counts has been found.
+  // refinement halves the spacing, starting only from the new points. The starts end, on any
+  // level, as soon as every root the argument principle counts has been found: there are no
+  // others in the region.
   const double u_end = 4.0 * std::log1p(out.max_stretch / 4.0);
-  for (int level = 0; level <= thresholds::kSpectrumRefinements; ++level) {
+  const auto complete = [&] { return out.count >= 0 && found() >= out.count; };
+  for (int level = 0; level <= thresholds::kSpectrumRefinements && !complete(); ++level) {
+    out.refinements = level;
     const double h = thresholds::kSpectrumGrid / double(1 << level);
-    for (int i = 0; i * h <= u_end + 0.5 * h; ++i)
-      for (int j = 0; j * h <= max_turn + 0.5 * h; ++j) {
+    for (int i = 0; i * h <= u_end + 0.5 * h && !complete(); ++i)
+      for (int j = 0; j * h <= max_turn + 0.5 * h && !complete(); ++j) {
         if (level > 0 && i % 2 == 0 && j % 2 == 0) continue;  // started at the level before
         try_start(cplx(4.0 * std::expm1(i * h / 4.0), j * h), level > 0);
         if (level == 0 && i == 0) try_start(cplx(thresholds::kSpectrumNearAxis, j * h), false);
         if (level == 0 && j == 0)
           try_start(cplx(4.0 * std::expm1(i * h / 4.0), thresholds::kSpectrumNearAxis), false);
-        if (level > 0 && out.count >= 0 && found() >= out.count) break;
       }
-    out.refinements = level;
-    if (out.count >= 0 && found() >= out.count) break;
   }
   out.found = found();
   return out;
