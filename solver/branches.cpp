@@ -291,15 +291,34 @@ double acceleration_energy(const ClosedFormMotion<D>& m) {
 }
 
 template <int D>
-double linear_acceleration_energy(const ClosedFormMotion<D>& m, int every) {
+double linear_acceleration_energy(const Eigen::Matrix<cplx, D, D>& basis,
+                                  const Eigen::Matrix<cplx, D, D>& basis_inverse,
+                                  const Eigen::Matrix<cplx, D, 1>& eigenvalues,
+                                  const Eigen::Matrix<double, D, D>& gb, int every) {
+  using CMatrix = Eigen::Matrix<cplx, D, D>;
+  // sinh(t mu) / mu, t at mu = 0 (even in mu: either root serves).
+  const auto sinhc = [](double t, cplx mu) { return mu == 0.0 ? cplx(t) : std::sinh(t * mu) / mu; };
+  Eigen::Matrix<cplx, D, 1> mu;
+  CMatrix w = gb.template cast<cplx>() * basis;
+  for (int j = 0; j < D; ++j) {
+    mu(j) = std::sqrt(eigenvalues(j));
+    const cplx s1 = sinhc(1.0, mu(j));
+    if (s1 == 0.0) return 0.0;
+    w.col(j) = (w.col(j) - basis.col(j) * std::cosh(mu(j))) / s1;
+  }
   const Quadrature& q = quadrature();
-  const Eigen::Matrix<double, D, D> k = m.local_acceleration().template topLeftCorner<D, D>();
   const auto stride = static_cast<std::size_t>(std::max(every, 1));
   double sum = 0.0;
-  for (std::size_t i = stride / 2; i < q.node.size(); i += stride)
-    sum +=
-        q.weight[i] * (m.relative_pose(q.node[i]).template topLeftCorner<D, D>() * k).squaredNorm();
-  return sum;
+  for (std::size_t i = stride / 2; i < q.node.size(); i += stride) {
+    const double t = q.node[i];
+    CMatrix m;
+    for (int j = 0; j < D; ++j)
+      m.col(j) =
+          (basis.col(j) * std::cosh(t * mu(j)) + w.col(j) * sinhc(t, mu(j))) * eigenvalues(j);
+    // A_l K_l is real: the imaginary part is rounding.
+    sum += q.weight[i] * (m * basis_inverse).real().squaredNorm();
+  }
+  return std::isfinite(sum) ? sum : 0.0;
 }
 
 template <int D>
@@ -519,7 +538,9 @@ std::optional<Failure> classify(Method m, const std::vector<Vertices<D>>& poses)
 
 #define UAM_INSTANTIATE(D)                                                                        \
   template double acceleration_energy<D>(const ClosedFormMotion<D>&);                             \
-  template double linear_acceleration_energy<D>(const ClosedFormMotion<D>&, int);                 \
+  template double linear_acceleration_energy<D>(                                                  \
+      const Eigen::Matrix<cplx, D, D>&, const Eigen::Matrix<cplx, D, D>&,                         \
+      const Eigen::Matrix<cplx, D, 1>&, const Eigen::Matrix<double, D, D>&, int);                 \
   template double pose_miss<D>(const ClosedFormMotion<D>&, const std::vector<Vertices<D>>&,       \
                                const std::vector<double>&);                                       \
   template Result<BranchSet<D>> solve_all_closed_form<D>(Method, const std::vector<Vertices<D>>&, \

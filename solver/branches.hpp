@@ -86,12 +86,20 @@ struct BranchSet {
 template <int D>
 double acceleration_energy(const ClosedFormMotion<D>& m);
 
-/// The same quadrature of the linear block alone, |A_l(t) K_l|_F^2 (from poses, no derivative
-/// kernels): node by node at most acceleration_energy's terms, so a lower bound on it, and the
-/// same for every motion with this K_l and V_l (A_l depends on them alone). With every > 1, the
-/// terms of every every-th node only: a lower bound on the full sum, at a fraction of its cost.
+/// The same quadrature of the linear block alone, |A_l(t) K_l|_F^2, for the motions relative to
+/// the first pose whose linear block meets the last pose Gb_l at t = 1 from K_l = P diag(lambda)
+/// P^-1 (so V_l = (Gb_l - C_l(1)) S_l(1)^-1): node by node at most acceleration_energy's terms,
+/// so a lower bound on it, whatever K's translation column and V's (A_l depends on K_l and V_l
+/// alone). Computed in the eigenbasis, where C_l(t) = P cosh(t mu) P^-1 and S_l(t) = P sinh(t mu)
+/// / mu P^-1 are diagonal (mu^2 = lambda): A_l(t) K_l = (P cosh(t mu) + W sinh(t mu) / mu)
+/// diag(lambda) P^-1 with W = V_l P = (Gb_l P - P cosh(mu)) (sinh(mu) / mu)^-1. With every > 1,
+/// the terms of every every-th node only: a lower bound on the full sum, at a fraction of its
+/// cost. 0 (no bound) where sinh(mu) / mu vanishes or a term is not finite.
 template <int D>
-double linear_acceleration_energy(const ClosedFormMotion<D>& m, int every = 1);
+double linear_acceleration_energy(const Eigen::Matrix<cplx, D, D>& basis,
+                                  const Eigen::Matrix<cplx, D, D>& basis_inverse,
+                                  const Eigen::Matrix<cplx, D, 1>& eigenvalues,
+                                  const Eigen::Matrix<double, D, D>& gb, int every = 1);
 
 /// max over i of |P(times[i]) - poses[i]| / configuration_scale(poses), infinity where a vertex is
 /// not finite.

@@ -360,7 +360,7 @@ std::vector<KeyTimeBlock<D>> key_time_linear_blocks(const KeyTimeSpectrum<D>& s,
       ++*skipped;
       return;
     }
-    out.push_back({(p * lambda.asDiagonal() * inverse).real(), condition});
+    out.push_back({(p * lambda.asDiagonal() * inverse).real(), condition, p, inverse, lambda});
   };
   const int nr = int(real.size()), np = int(pair.size());
   if constexpr (D == 2) {

@@ -55,6 +55,8 @@ template <int D>
 struct KeyTimeBlock {
   Linear<D> k;
   double condition;
+  Eigen::Matrix<cplx, D, D> basis, basis_inverse;  // P, P^-1
+  Eigen::Matrix<cplx, D, 1> eigenvalues;           // lambda
 };
 
 /// Every real Kl from D roots of `s` (real roots singly, complex ones with their conjugates)

@@ -206,12 +206,7 @@ class KeyTimeSearch {
   }
 
   /// The UAM with local acceleration k through the first and last poses, V = (Gb - C(1))
-  /// S(1)^-1, relative to the first; nothing where S(1) is singular. Its linear block is that of
-  /// the motion at_tau finds from any K with k's linear block, for a lower bound on that motion's
-  /// measure (linear_acceleration_energy): A'' = A K has the linear block A_l K_l and the
-  /// translation column A_l k_t, and A_l depends on K_l and V_l = (Gb_l - C_l(1)) S_l(1)^-1 alone
-  /// (the functions of a homogeneous K are block triangular), which the polish leaves at their
-  /// rounding (K_l is a root already).
+  /// S(1)^-1, relative to the first; nothing where S(1) is singular.
   std::optional<ClosedFormMotion<D>> through_ends(const Hom<D>& k) const {
     const ClosedFormMotion<D> unit =
         ClosedFormMotion<D>::accelerated(Hom<D>::Identity(), k, Hom<D>::Zero());
@@ -229,6 +224,8 @@ class KeyTimeSearch {
   }
 
   double tau() const { return tau_; }
+  /// The last pose relative to the first, Gb.
+  const Hom<D>& last_pose() const { return gb_; }
 
  private:
   // The motion of K, with V and F taken from the closed form's own C and S.
@@ -329,9 +326,11 @@ Result<ClosedFormMotion<D>> checked(const typename KeyTimeSearch<D>::Found& best
 //
 // With `least_within` (solve_uam_at_tau: only the least measure among the motions within that
 // pose bound is wanted, least_measure), a block is polished only while lower bounds on its
-// motion's measure (linear_acceleration_energy of its through_ends motion: first over every
+// motion's measure (linear_acceleration_energy in the block's eigenbasis: first over every
 // kKeyTimeCoarseEnergyStride-th node, in whose order the blocks are taken, then over all) do not
 // exceed the least measure found within the bound so far: the others cannot have a lesser one.
+// The polish leaves K's linear block a root at its rounding, and V's linear block is then
+// (Gb_l - C_l(1)) S_l(1)^-1 (the functions of a homogeneous K are block triangular).
 template <int D, class Take>
 bool spectrum_branches(const KeyTimeSearch<D>& search, std::ostream& tried, Take take,
                        std::optional<double> least_within = std::nullopt) {
@@ -348,11 +347,10 @@ bool spectrum_branches(const KeyTimeSearch<D>& search, std::ostream& tried, Take
   if (!least_within) {
     for (const KeyTimeBlock<D>& block : blocks) take(search.at_tau(k_of(block), block.condition));
   } else {
-    // Only (bound, block) pairs are kept (a motion is 5 kB in 3D): the few blocks whose bound
-    // over every node is needed rebuild their linear motion.
+    const Linear<D> gb = search.last_pose().template topLeftCorner<D, D>();
     const auto bound = [&](std::size_t i, int every) {
-      const auto m = search.through_ends(k_of(blocks[i]));
-      return m ? linear_acceleration_energy<D>(*m, every) : 0.0;
+      const KeyTimeBlock<D>& b = blocks[i];
+      return linear_acceleration_energy<D>(b.basis, b.basis_inverse, b.eigenvalues, gb, every);
     };
     std::vector<std::pair<double, std::size_t>> order;  // (bound over every stride-th node, block)
     order.reserve(blocks.size());

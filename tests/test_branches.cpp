@@ -10,10 +10,12 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
 #include <complex>
 #include <iostream>
 #include <numbers>
+#include <random>
 
 #include "analysis/iterative_eigenvalues.hpp"
 #include "reference/least_squares.hpp"
@@ -325,6 +327,73 @@ TEST(Branches, ListTheGeneratingUamAtKeyTimesIn3D) {
   for (double tau : {0.05, 0.3, 0.7, 0.95})
     for (bool turning : {false, true})
       check_key_time_branches<3>(tau, turning, testing::test_seed() + 706);
+}
+
+// The key-time search's lower bound on a block's measure, computed in the block's eigenbasis
+// (linear_acceleration_energy), against acceleration_energy of the ClosedFormMotion through the
+// ends with that linear block and a zero translation column (then A'' = A K has no translation
+// part, so the two are the same quadrature by two evaluations). Bases of random directions (of
+// condition up to the listing's kKeyTimeMaxBasisCondition), with real eigenvalues of either sign
+// and conjugate pairs.
+template <int D>
+void check_linear_energy_in_the_eigenbasis(unsigned seed) {
+  using CMatrix = Eigen::Matrix<cplx, D, D>;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  double worst = 0.0;
+  int checked = 0;
+  for (int c = 0; c < 200; ++c) {
+    CMatrix p;
+    Eigen::Matrix<cplx, D, 1> lambda;
+    const bool pair = c % 2 == 1;
+    int j = 0;
+    if (pair) {  // (a + i w)^2 and its conjugate on columns q and conj(q)
+      Eigen::Matrix<cplx, D, 1> q;
+      for (int r = 0; r < D; ++r) q(r) = cplx(normal(rng), normal(rng));
+      const cplx mu(uniform(rng), 3.0 * std::abs(uniform(rng)) + 0.1);
+      p.col(0) = q.normalized(), p.col(1) = q.conjugate().normalized();
+      lambda(0) = mu * mu, lambda(1) = std::conj(mu * mu);
+      j = 2;
+    }
+    for (; j < D; ++j) {
+      Eigen::Matrix<cplx, D, 1> q;
+      for (int r = 0; r < D; ++r) q(r) = normal(rng);
+      p.col(j) = q.normalized();
+      lambda(j) = 4.0 * uniform(rng);
+    }
+    const CMatrix inverse = p.inverse();
+    // The search lists blocks on bases up to this condition only.
+    if (!(p.norm() * inverse.norm() <= thresholds::kKeyTimeMaxBasisCondition)) continue;
+    Hom<D> k = Hom<D>::Zero();
+    k.template topLeftCorner<D, D>() = (p * lambda.asDiagonal() * inverse).real();
+    Hom<D> gb = Hom<D>::Identity();
+    for (int r = 0; r < D; ++r)
+      for (int col = 0; col <= D; ++col) gb(r, col) += 0.5 * normal(rng);
+    const auto unit = ClosedFormMotion<D>::accelerated(Hom<D>::Identity(), k, Hom<D>::Zero());
+    const Eigen::FullPivLU<Hom<D>> s1(unit.sinhc_part(1.0));
+    if (!s1.isInvertible()) continue;
+    Hom<D> v = (gb - unit.cosh_part(1.0)) * s1.inverse();
+    v.row(D).setZero();
+    const auto m = ClosedFormMotion<D>::accelerated(Hom<D>::Identity(), k, v);
+    const double energy = acceleration_energy<D>(m);
+    const Eigen::Matrix<double, D, D> gb_l = gb.template topLeftCorner<D, D>();
+    const double bound = linear_acceleration_energy<D>(p, inverse, lambda, gb_l);
+    const double coarse = linear_acceleration_energy<D>(p, inverse, lambda, gb_l, 6);
+    ASSERT_TRUE(std::isfinite(energy) && energy > 0.0) << "case " << c;
+    worst = std::max(worst, std::abs(bound - energy) / energy);
+    EXPECT_LE(coarse, bound) << "case " << c;
+    ++checked;
+  }
+  std::cout << "D " << D << ": " << checked << " blocks, worst relative difference " << worst
+            << "\n";
+  EXPECT_GE(checked, 150);
+  EXPECT_LT(worst, 1e-10);
+}
+
+TEST(Branches, TheKeyTimeMeasureBoundInTheEigenbasisIsTheMotionsOwnQuadrature) {
+  check_linear_energy_in_the_eigenbasis<2>(testing::test_seed() + 708);
+  check_linear_energy_in_the_eigenbasis<3>(testing::test_seed() + 709);
 }
 
 }  // namespace
