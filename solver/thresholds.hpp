@@ -210,9 +210,12 @@ inline constexpr int kKeyTimeNewtonSteps = 12;
 inline constexpr double kKeyTimeNewtonGrowth = 2.0;
 inline constexpr double kKeyTimeNewtonStallFloor = 1e-6;
 // A continuation's step (in its path parameter, 0 to 1) grows by this factor after a success;
-// below kKeyTimeMinStep the branch is taken to end (a fold, where dF/dK is singular).
+// below kKeyTimeMinStep the branch is taken to end (a fold, where dF/dK is singular). Of the
+// 1759 paths that reached their end in 1800 key-time solves (true UAMs, D = 2 and 3, tau =
+// 0.1, 0.3, 0.9), none took a step below 1e-3 and all but one none below 1e-2; the 145 that
+// ended at folds took 32-37 steps each with 1e-6 here and 21-24 with 1e-4, every answer the same.
 inline constexpr double kKeyTimeStepGrowth = 1.5;
-inline constexpr double kKeyTimeMinStep = 1e-6;
+inline constexpr double kKeyTimeMinStep = 1e-4;
 // And a path that needs more steps than this is abandoned as well (at most 129, failed ones
 // included, on 8000 configurations sampled from true UAMs): it bounds the time one line of
 // `uam eval` may take.
