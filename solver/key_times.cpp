@@ -64,14 +64,14 @@ template <int D>
 std::optional<Hom<D>> newton(Hom<D> k, double tau, const Hom<D>& ga, const Hom<D>& gb) {
   const double size = std::max({1.0, ga.cwiseAbs().maxCoeff(), gb.cwiseAbs().maxCoeff()});
   const double tolerance = thresholds::kKeyTimeNewtonTolerance * thresholds::kEps * size;
-  const double floor = thresholds::kKeyTimeNewtonStallFloor * size;
+  const double stall_floor = thresholds::kKeyTimeNewtonStallFloor * size;
   double least = HUGE_VAL;
   for (int step = 0; step < thresholds::kKeyTimeNewtonSteps; ++step) {
     const Residual<D> r = residual<D>(k, tau, ga, gb);
     if (!r.ok) return std::nullopt;
     const double miss = r.f.cwiseAbs().maxCoeff();
     if (miss <= tolerance) return k;
-    if (miss > floor && miss > thresholds::kKeyTimeNewtonGrowth * least) return std::nullopt;
+    if (miss > stall_floor && miss > thresholds::kKeyTimeNewtonGrowth * least) return std::nullopt;
     least = std::min(least, miss);
     const auto lu = jacobian<D>(k, tau, r.v).fullPivLu();
     if (!lu.isInvertible()) return std::nullopt;
@@ -142,6 +142,8 @@ class KeyTimeSearch {
     /// The pose residual it is held to beyond the poses' own bound (0: none): that of an
     /// eigenbasis of condition kappa, kConditionedResidual eps kappa^2 (branches.hpp).
     double bound = 0.0;
+    /// Whether it meets its poses within the larger of `poses_bound` and its own bound.
+    bool admitted(double poses_bound) const { return miss <= std::max(poses_bound, bound); }
   };
 
   KeyTimeSearch(const std::vector<Vertices<D>>& poses, const std::array<Hom<D>, 3>& frames,
@@ -364,7 +366,7 @@ bool spectrum_branches(const KeyTimeSearch<D>& search, std::ostream& tried, Take
       if (coarse * keep > least) break;  // and every block after it
       if (least < HUGE_VAL && bound(i, 1) * keep > least) continue;
       const auto found = search.at_tau(k_of(blocks[i]), blocks[i].condition);
-      if (found.motion && found.miss <= std::max(*least_within, found.bound))
+      if (found.motion && found.admitted(*least_within))
         least = std::min(least, acceleration_energy<D>(*found.motion));
       take(found);
     }
@@ -499,7 +501,7 @@ typename KeyTimeSearch<D>::Found least_measure(
   typename KeyTimeSearch<D>::Found best;
   double least = HUGE_VAL;
   for (const auto& f : found) {
-    if (!(f.miss <= std::max(bound, f.bound))) continue;
+    if (!f.admitted(bound)) continue;
     const double measure = acceleration_energy<D>(*f.motion);
     if (measure < least) least = measure, best = f;
   }
@@ -588,7 +590,7 @@ Result<BranchSet<D>> solve_all_uam_at_tau(const std::vector<Vertices<D>>& poses,
   if (chosen) add(*chosen, true);
   for (const Reached<D>* r : {&known, &others})
     for (const auto& f : r->found) {
-      if (f.miss <= std::max(bound, f.bound)) {
+      if (f.admitted(bound)) {
         add(*f.motion, false);
         out.miss_bound = std::max(out.miss_bound, f.bound);
       } else {
