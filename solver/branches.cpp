@@ -296,8 +296,8 @@ double linear_acceleration_energy(const Eigen::Matrix<cplx, D, D>& basis,
                                   const Eigen::Matrix<cplx, D, 1>& eigenvalues,
                                   const Eigen::Matrix<double, D, D>& gb, int every) {
   using CMatrix = Eigen::Matrix<cplx, D, D>;
-  // sinh(t mu) / mu, t at mu = 0 (even in mu: either root serves).
-  const auto sinhc = [](double t, cplx mu) { return mu == 0.0 ? cplx(t) : std::sinh(t * mu) / mu; };
+  // sinh(t mu) / mu (even in mu: either root serves).
+  const auto sinhc = [](double t, cplx mu) { return t * hyperbolic::sinhc(t * mu); };
   Eigen::Matrix<cplx, D, 1> mu;
   CMatrix w = gb.template cast<cplx>() * basis;
   for (int j = 0; j < D; ++j) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "solver/hyperbolic.hpp"
 #include "solver/thresholds.hpp"
 
 namespace uam {
@@ -73,7 +74,7 @@ Sigmas sigmas(double tau, cplx lambda) {
   const double size = std::norm(lambda);   // |lambda|^2
   cplx mu, inverse_mu, half_inverse_cube;  // mu, 1 / mu, 1 / (2 mu^3)
   if (size > 1.0) {
-    mu = std::sqrt(lambda), inverse_mu = std::conj(mu) / std::norm(mu);
+    mu = std::sqrt(lambda), inverse_mu = hyperbolic::reciprocal(mu);
     half_inverse_cube = 0.5 * inverse_mu * inverse_mu * inverse_mu;
   }
   const auto at = [&](double t) {
@@ -166,7 +167,7 @@ bool newton(const Linear<D>& m1, const Linear<D>& m2, double tau, cplx* lambda,
     cplx ratio = slope / det;  // (det T)' / det T
     for (cplx r : deflated) ratio -= 1.0 / (l - r);
     if (ratio == 0.0) return false;
-    cplx update = -std::conj(ratio) / std::norm(ratio);  // -1 / ratio
+    cplx update = -hyperbolic::reciprocal(ratio);
     // |.| as the square root of std::norm, without hypot's guard against overflow: that needs
     // |.| ~ 1e154, and lambda = mu^2 stays within (kSpectrumMaxStretch + max_turn + the steps'
     // kSpectrumMaxMove)^2 here.
