@@ -322,6 +322,25 @@ double linear_acceleration_energy(const Eigen::Matrix<cplx, D, D>& basis,
 }
 
 template <int D>
+double eigenpair_acceleration_energy(const Eigen::Matrix<cplx, D, 1>& p, cplx lambda,
+                                     const Eigen::Matrix<double, D, D>& gb) {
+  const cplx mu = std::sqrt(lambda);
+  const cplx s1 = hyperbolic::sinhc(mu);
+  const double p_norm = p.squaredNorm();
+  if (s1 == 0.0 || p_norm == 0.0) return 0.0;
+  const Eigen::Matrix<cplx, D, 1> w = (gb.template cast<cplx>() * p - p * std::cosh(mu)) / s1;
+  const Quadrature& q = quadrature();
+  double sum = 0.0;
+  for (std::size_t i = 0; i < q.node.size(); ++i) {
+    const double t = q.node[i];
+    sum +=
+        q.weight[i] * (p * std::cosh(t * mu) + w * (t * hyperbolic::sinhc(t * mu))).squaredNorm();
+  }
+  sum *= std::norm(lambda) / p_norm;
+  return std::isfinite(sum) ? sum : 0.0;
+}
+
+template <int D>
 double pose_miss(const ClosedFormMotion<D>& m, const std::vector<Vertices<D>>& poses,
                  const std::vector<double>& times) {
   const double scale = configuration_scale<D>(poses);
@@ -541,6 +560,8 @@ std::optional<Failure> classify(Method m, const std::vector<Vertices<D>>& poses)
   template double linear_acceleration_energy<D>(                                                  \
       const Eigen::Matrix<cplx, D, D>&, const Eigen::Matrix<cplx, D, D>&,                         \
       const Eigen::Matrix<cplx, D, 1>&, const Eigen::Matrix<double, D, D>&, int);                 \
+  template double eigenpair_acceleration_energy<D>(const Eigen::Matrix<cplx, D, 1>&, cplx,        \
+                                                   const Eigen::Matrix<double, D, D>&);           \
   template double pose_miss<D>(const ClosedFormMotion<D>&, const std::vector<Vertices<D>>&,       \
                                const std::vector<double>&);                                       \
   template Result<BranchSet<D>> solve_all_closed_form<D>(Method, const std::vector<Vertices<D>>&, \

@@ -101,6 +101,16 @@ double linear_acceleration_energy(const Eigen::Matrix<cplx, D, D>& basis,
                                   const Eigen::Matrix<cplx, D, 1>& eigenvalues,
                                   const Eigen::Matrix<double, D, D>& gb, int every = 1);
 
+/// A lower bound, from one eigenpair (lambda, p) alone, on linear_acceleration_energy of every
+/// block that has it (and so on those motions' measure): the block's A_l(t) K_l maps p to
+/// lambda x(t), x(t) = p cosh(t mu) + w sinh(t mu) / mu with w = (Gb_l p - p cosh(mu)) (sinh(mu) /
+/// mu)^-1 (the column of the block's W above, whatever the other eigenpairs), and |M|_F >= |M p|
+/// / |p|, so node by node |A_l K_l|_F^2 >= |lambda|^2 |x(t)|^2 / |p|^2. 0 (no bound) where
+/// sinh(mu) / mu vanishes or a term is not finite.
+template <int D>
+double eigenpair_acceleration_energy(const Eigen::Matrix<cplx, D, 1>& p, cplx lambda,
+                                     const Eigen::Matrix<double, D, D>& gb);
+
 /// max over i of |P(times[i]) - poses[i]| / configuration_scale(poses), infinity where a vertex is
 /// not finite.
 template <int D>

@@ -333,47 +333,58 @@ KeyTimeSpectrum<D> key_time_spectrum(const Linear<D>& m1, const Linear<D>& m2, d
 }
 
 template <int D>
-std::vector<KeyTimeBlock<D>> key_time_linear_blocks(const KeyTimeSpectrum<D>& s,
-                                                    double max_condition, int* skipped) {
+std::vector<KeyTimeRootChoice<D>> key_time_root_choices(const KeyTimeSpectrum<D>& s) {
   std::vector<int> real, pair;
   for (int i = 0; i < int(s.roots.size()); ++i)
     (s.roots[std::size_t(i)].lambda.imag() == 0.0 ? real : pair).push_back(i);
+  const std::size_t nr = real.size(), np = pair.size();
+  std::vector<KeyTimeRootChoice<D>> out;
+  if constexpr (D == 2) {
+    for (std::size_t i = 0; i < nr; ++i)
+      for (std::size_t j = i + 1; j < nr; ++j) out.push_back({real[i], real[j]});
+    for (std::size_t i = 0; i < np; ++i) out.push_back({pair[i], -1});
+  } else {
+    for (std::size_t i = 0; i < nr; ++i)
+      for (std::size_t j = i + 1; j < nr; ++j)
+        for (std::size_t k = j + 1; k < nr; ++k) out.push_back({real[i], real[j], real[k]});
+    for (std::size_t i = 0; i < nr; ++i)
+      for (std::size_t j = 0; j < np; ++j) out.push_back({real[i], pair[j], -1});
+  }
+  return out;
+}
+
+template <int D>
+std::optional<KeyTimeBlock<D>> key_time_linear_block(const KeyTimeSpectrum<D>& s,
+                                                     const KeyTimeRootChoice<D>& choice,
+                                                     double max_condition) {
+  CLinear<D> p;
+  Eigen::Matrix<cplx, D, 1> lambda;
+  int col = 0;
+  for (int i : choice) {
+    if (i < 0) continue;
+    const KeyTimeRoot<D>& r = s.roots[std::size_t(i)];
+    p.col(col) = r.p, lambda(col++) = r.lambda;
+    if (r.lambda.imag() != 0.0) p.col(col) = r.p.conjugate(), lambda(col++) = std::conj(r.lambda);
+  }
+  const Eigen::FullPivLU<CLinear<D>> lu(p);
+  if (!lu.isInvertible()) return std::nullopt;
+  const CLinear<D> inverse = lu.inverse();
+  const double condition = p.norm() * inverse.norm();
+  if (!(condition <= max_condition)) return std::nullopt;
+  return KeyTimeBlock<D>{(p * lambda.asDiagonal() * inverse).real(), condition, p, inverse, lambda};
+}
+
+template <int D>
+std::vector<KeyTimeBlock<D>> key_time_linear_blocks(const KeyTimeSpectrum<D>& s,
+                                                    double max_condition, int* skipped) {
   std::vector<KeyTimeBlock<D>> out;
   *skipped = 0;
-  // K from slots (a root index per column; a complex root fills two, with its conjugate).
-  const auto build = [&](const std::vector<int>& slots) {
-    CLinear<D> p;
-    Eigen::Matrix<cplx, D, 1> lambda;
-    int col = 0;
-    for (int i : slots) {
-      const KeyTimeRoot<D>& r = s.roots[std::size_t(i)];
-      p.col(col) = r.p, lambda(col++) = r.lambda;
-      if (r.lambda.imag() != 0.0) p.col(col) = r.p.conjugate(), lambda(col++) = std::conj(r.lambda);
-    }
-    const Eigen::FullPivLU<CLinear<D>> lu(p);
-    if (!lu.isInvertible()) {
+  for (const KeyTimeRootChoice<D>& choice : key_time_root_choices<D>(s)) {
+    auto block = key_time_linear_block<D>(s, choice, max_condition);
+    if (block)
+      out.push_back(std::move(*block));
+    else
       ++*skipped;
-      return;
-    }
-    const CLinear<D> inverse = lu.inverse();
-    const double condition = p.norm() * inverse.norm();
-    if (!(condition <= max_condition)) {
-      ++*skipped;
-      return;
-    }
-    out.push_back({(p * lambda.asDiagonal() * inverse).real(), condition, p, inverse, lambda});
-  };
-  const int nr = int(real.size()), np = int(pair.size());
-  if constexpr (D == 2) {
-    for (int i = 0; i < nr; ++i)
-      for (int j = i + 1; j < nr; ++j) build({real[i], real[j]});
-    for (int i = 0; i < np; ++i) build({pair[i]});
-  } else {
-    for (int i = 0; i < nr; ++i)
-      for (int j = i + 1; j < nr; ++j)
-        for (int k = j + 1; k < nr; ++k) build({real[i], real[j], real[k]});
-    for (int i = 0; i < nr; ++i)
-      for (int j = 0; j < np; ++j) build({real[i], pair[j]});
   }
   return out;
 }
@@ -382,6 +393,14 @@ template KeyTimeSpectrum<2> key_time_spectrum<2>(const Linear<2>&, const Linear<
                                                  double);
 template KeyTimeSpectrum<3> key_time_spectrum<3>(const Linear<3>&, const Linear<3>&, double,
                                                  double);
+template std::vector<KeyTimeRootChoice<2>> key_time_root_choices<2>(const KeyTimeSpectrum<2>&);
+template std::vector<KeyTimeRootChoice<3>> key_time_root_choices<3>(const KeyTimeSpectrum<3>&);
+template std::optional<KeyTimeBlock<2>> key_time_linear_block<2>(const KeyTimeSpectrum<2>&,
+                                                                 const KeyTimeRootChoice<2>&,
+                                                                 double);
+template std::optional<KeyTimeBlock<3>> key_time_linear_block<3>(const KeyTimeSpectrum<3>&,
+                                                                 const KeyTimeRootChoice<3>&,
+                                                                 double);
 template std::vector<KeyTimeBlock<2>> key_time_linear_blocks<2>(const KeyTimeSpectrum<2>&, double,
                                                                 int*);
 template std::vector<KeyTimeBlock<3>> key_time_linear_blocks<3>(const KeyTimeSpectrum<3>&, double,

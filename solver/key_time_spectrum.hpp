@@ -14,6 +14,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,9 +61,25 @@ struct KeyTimeBlock {
   Eigen::Matrix<cplx, D, 1> eigenvalues;           // lambda
 };
 
-/// Every real Kl from D roots of `s` (real roots singly, complex ones with their conjugates)
-/// whose basis P has condition at most max_condition; `skipped` counts the choices refused for
-/// their condition.
+/// A choice of roots of `s` that makes a real Kl: D real roots, or (in 2D) one complex root, or
+/// (in 3D) a real root and a complex one; a complex root fills two columns, with its conjugate,
+/// and the unused slots are -1.
+template <int D>
+using KeyTimeRootChoice = std::array<int, D>;
+
+/// Every such choice, real roots before pairs, in increasing indices.
+template <int D>
+std::vector<KeyTimeRootChoice<D>> key_time_root_choices(const KeyTimeSpectrum<D>& s);
+
+/// The real Kl of one choice, or nothing where its basis P is singular or of condition above
+/// max_condition.
+template <int D>
+std::optional<KeyTimeBlock<D>> key_time_linear_block(const KeyTimeSpectrum<D>& s,
+                                                     const KeyTimeRootChoice<D>& choice,
+                                                     double max_condition);
+
+/// Every real Kl from D roots of `s` (key_time_root_choices) whose basis P has condition at most
+/// max_condition; `skipped` counts the choices refused for their condition.
 template <int D>
 std::vector<KeyTimeBlock<D>> key_time_linear_blocks(const KeyTimeSpectrum<D>& s,
                                                     double max_condition, int* skipped);

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <optional>
 #include <ostream>
+#include <queue>
 #include <random>
 #include <sstream>
 
@@ -327,48 +328,90 @@ Result<ClosedFormMotion<D>> checked(const typename KeyTimeSearch<D>::Found& best
 // outside it, as those beyond the bound are, and are counted in `tried`).
 //
 // With `least_within` (solve_uam_at_tau: only the least measure among the motions within that
-// pose bound is wanted, least_measure), a block is polished only while lower bounds on its
-// motion's measure (linear_acceleration_energy in the block's eigenbasis: first over every
-// kKeyTimeCoarseEnergyStride-th node, in whose order the blocks are taken, then over all) do not
-// exceed the least measure found within the bound so far: the others cannot have a lesser one.
-// The polish leaves K's linear block a root at its rounding, and V's linear block is then
-// (Gb_l - C_l(1)) S_l(1)^-1 (the functions of a homogeneous K are block triangular).
+// pose bound is wanted, least_measure), the choices of roots are taken best first by lower bounds
+// on their motions' measure, each made tighter only when it comes up: the largest of the
+// eigenpairs' own (eigenpair_acceleration_energy: no block built), then the block's
+// linear_acceleration_energy in its eigenbasis over every kKeyTimeCoarseEnergyStride-th node,
+// then over all; a block is polished when its tightest bound comes up, and the search ends once
+// the least bound left exceeds the least measure found within the pose bound: the others cannot
+// have a lesser one. The polish leaves K's linear block a root at its rounding, and V's linear
+// block is then (Gb_l - C_l(1)) S_l(1)^-1 (the functions of a homogeneous K are block triangular).
 template <int D, class Take>
 bool spectrum_branches(const KeyTimeSearch<D>& search, std::ostream& tried, Take take,
                        std::optional<double> least_within = std::nullopt) {
   const KeyTimeSpectrum<D> spectrum =
       search.spectrum(2.0 * (std::numbers::pi + thresholds::kBranchBound));
-  int skipped = 0;
-  const std::vector<KeyTimeBlock<D>> blocks =
-      key_time_linear_blocks<D>(spectrum, thresholds::kKeyTimeMaxBasisCondition, &skipped);
   const auto k_of = [](const KeyTimeBlock<D>& block) {
     Hom<D> k = Hom<D>::Zero();
     k.template topLeftCorner<D, D>() = block.k;
     return k;
   };
+  int skipped = 0;
+  std::size_t built = 0, not_built = 0;
   if (!least_within) {
+    const std::vector<KeyTimeBlock<D>> blocks =
+        key_time_linear_blocks<D>(spectrum, thresholds::kKeyTimeMaxBasisCondition, &skipped);
+    built = blocks.size();
     for (const KeyTimeBlock<D>& block : blocks) take(search.at_tau(k_of(block), block.condition));
   } else {
     const Linear<D> gb = search.last_pose().template topLeftCorner<D, D>();
-    const auto bound = [&](std::size_t i, int every) {
-      const KeyTimeBlock<D>& b = blocks[i];
-      return linear_acceleration_energy<D>(b.basis, b.basis_inverse, b.eigenvalues, gb, every);
+    std::vector<double> root_bound;
+    root_bound.reserve(spectrum.roots.size());
+    for (const KeyTimeRoot<D>& r : spectrum.roots)
+      root_bound.push_back(eigenpair_acceleration_energy<D>(r.p, r.lambda, gb));
+    const std::vector<KeyTimeRootChoice<D>> choices = key_time_root_choices<D>(spectrum);
+    // A choice with its tightest bound so far: from its eigenpairs (stage 0), its block's
+    // coarse (1) or full (2) quadrature; `block` indexes `blocks` from stage 1 on.
+    struct Candidate {
+      double bound;
+      int stage;
+      std::size_t choice, block;
     };
-    std::vector<std::pair<double, std::size_t>> order;  // (bound over every stride-th node, block)
-    order.reserve(blocks.size());
-    for (std::size_t i = 0; i < blocks.size(); ++i)
-      order.emplace_back(bound(i, thresholds::kKeyTimeCoarseEnergyStride), i);
-    std::stable_sort(order.begin(), order.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    const auto later = [](const Candidate& a, const Candidate& b) {
+      return a.bound != b.bound ? a.bound > b.bound : a.choice > b.choice;
+    };
+    std::priority_queue<Candidate, std::vector<Candidate>, decltype(later)> queue(later);
+    for (std::size_t c = 0; c < choices.size(); ++c) {
+      double bound = 0.0;
+      for (int i : choices[c])
+        if (i >= 0) bound = std::max(bound, root_bound[std::size_t(i)]);
+      queue.push({bound, 0, c, 0});
+    }
+    std::vector<KeyTimeBlock<D>> blocks;
     const double keep = 1.0 - thresholds::kKeyTimeEnergyBoundMargin;
     double least = HUGE_VAL;
-    for (const auto& [coarse, i] : order) {
-      if (coarse * keep > least) break;  // and every block after it
-      if (least < HUGE_VAL && bound(i, 1) * keep > least) continue;
-      const auto found = search.at_tau(k_of(blocks[i]), blocks[i].condition);
+    while (!queue.empty() && !(queue.top().bound * keep > least)) {
+      Candidate next = queue.top();
+      queue.pop();
+      if (next.stage == 0) {
+        auto block = key_time_linear_block<D>(spectrum, choices[next.choice],
+                                              thresholds::kKeyTimeMaxBasisCondition);
+        if (!block) {
+          ++skipped;
+          continue;
+        }
+        next.block = blocks.size();
+        blocks.push_back(std::move(*block));
+      }
+      if (next.stage < 2) {
+        const KeyTimeBlock<D>& b = blocks[next.block];
+        const int every = next.stage == 0 ? thresholds::kKeyTimeCoarseEnergyStride : 1;
+        next.bound = std::max(next.bound, linear_acceleration_energy<D>(b.basis, b.basis_inverse,
+                                                                        b.eigenvalues, gb, every));
+        ++next.stage;
+        queue.push(next);
+        continue;
+      }
+      const KeyTimeBlock<D>& b = blocks[next.block];
+      const auto found = search.at_tau(k_of(b), b.condition);
       if (found.motion && found.admitted(*least_within))
         least = std::min(least, acceleration_energy<D>(*found.motion));
       take(found);
+    }
+    built = blocks.size();
+    while (!queue.empty()) {
+      not_built += queue.top().stage == 0;
+      queue.pop();
     }
   }
   tried << "; the spectrum: " << spectrum.found << " of the " << spectrum.count
@@ -376,7 +419,11 @@ bool spectrum_branches(const KeyTimeSearch<D>& search, std::ostream& tried, Take
         << ", |Im sqrt K| <= " << spectrum.max_turn << " found";
   if (spectrum.undetermined > 0)
     tried << " (" << spectrum.undetermined << " at sinh(sqrt K) = 0, whose velocity is free)";
-  tried << ", " << blocks.size() << " real K built on them";
+  tried << ", " << built << " real K built on them";
+  if (not_built > 0)
+    tried << " (" << not_built
+          << " more choices of roots not built: their eigenpairs bound the measure above the "
+             "least)";
   if (skipped > 0)
     tried << ", " << skipped << " more on eigenbases of condition above "
           << thresholds::kKeyTimeMaxBasisCondition << " not listed";

@@ -332,7 +332,8 @@ TEST(Branches, ListTheGeneratingUamAtKeyTimesIn3D) {
 // The key-time search's lower bound on a block's measure, computed in the block's eigenbasis
 // (linear_acceleration_energy), against acceleration_energy of the ClosedFormMotion through the
 // ends with that linear block and a zero translation column (then A'' = A K has no translation
-// part, so the two are the same quadrature by two evaluations). Bases of random directions (of
+// part, so the two are the same quadrature by two evaluations); and each eigenpair's own bound
+// (eigenpair_acceleration_energy), at most that measure. Bases of random directions (of
 // condition up to the listing's kKeyTimeMaxBasisCondition), with real eigenvalues of either sign
 // and conjugate pairs.
 template <int D>
@@ -341,7 +342,7 @@ void check_linear_energy_in_the_eigenbasis(unsigned seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  double worst = 0.0;
+  double worst = 0.0, closest_pair = 0.0;
   int checked = 0;
   for (int c = 0; c < 200; ++c) {
     CMatrix p;
@@ -383,10 +384,15 @@ void check_linear_energy_in_the_eigenbasis(unsigned seed) {
     ASSERT_TRUE(std::isfinite(energy) && energy > 0.0) << "case " << c;
     worst = std::max(worst, std::abs(bound - energy) / energy);
     EXPECT_LE(coarse, bound) << "case " << c;
+    for (int col = 0; col < D; ++col) {
+      const double own = eigenpair_acceleration_energy<D>(p.col(col), lambda(col), gb_l);
+      EXPECT_LE(own, energy * (1.0 + 1e-10)) << "case " << c << ", eigenpair " << col;
+      closest_pair = std::max(closest_pair, own / energy);
+    }
     ++checked;
   }
   std::cout << "D " << D << ": " << checked << " blocks, worst relative difference " << worst
-            << "\n";
+            << "; an eigenpair's own bound at most " << closest_pair << " of the measure\n";
   EXPECT_GE(checked, 150);
   EXPECT_LT(worst, 1e-10);
 }
