@@ -214,8 +214,12 @@ inline constexpr double kKeyTimeNewtonStallFloor = 1e-6;
 // 1759 paths that reached their end in 1800 key-time solves (true UAMs, D = 2 and 3, tau =
 // 0.1, 0.3, 0.9), none took a step below 1e-3 and all but one none below 1e-2; the 145 that
 // ended at folds took 32-37 steps each with 1e-6 here and 21-24 with 1e-4, every answer the same.
+// With 1e-3 a fold costs ~3 halvings (6 Newton solves) fewer again: the same K bit for bit on
+// 2056 solves (those and the benchmark's 256), 3D tau = 0.9 295 -> 218 us a solve; of the paths
+// that reached their end in 3556 solves (with 1500 of seed 778: 2D and 3D at tau 0.05 and 0.95,
+// 3D at 0.7), the smallest step was 3.6e-3, the next 4.8e-3.
 inline constexpr double kKeyTimeStepGrowth = 1.5;
-inline constexpr double kKeyTimeMinStep = 1e-4;
+inline constexpr double kKeyTimeMinStep = 1e-3;
 // And a path that needs more steps than this is abandoned as well (at most 129, failed ones
 // included, on 8000 configurations sampled from true UAMs): it bounds the time one line of
 // `uam eval` may take.
