@@ -370,13 +370,16 @@ bool spectrum_branches(const KeyTimeSearch<D>& search, std::ostream& tried, Take
     const auto later = [](const Candidate& a, const Candidate& b) {
       return a.bound != b.bound ? a.bound > b.bound : a.choice > b.choice;
     };
-    std::priority_queue<Candidate, std::vector<Candidate>, decltype(later)> queue(later);
+    std::vector<Candidate> candidates;
+    candidates.reserve(choices.size());
     for (std::size_t c = 0; c < choices.size(); ++c) {
       double bound = 0.0;
       for (int i : choices[c])
         if (i >= 0) bound = std::max(bound, root_bound[std::size_t(i)]);
-      queue.push({bound, 0, c, 0});
+      candidates.push_back({bound, 0, c, 0});
     }
+    std::priority_queue<Candidate, std::vector<Candidate>, decltype(later)> queue(
+        later, std::move(candidates));
     std::vector<KeyTimeBlock<D>> blocks;
     const double keep = 1.0 - thresholds::kKeyTimeEnergyBoundMargin;
     double least = HUGE_VAL;
@@ -409,10 +412,7 @@ bool spectrum_branches(const KeyTimeSearch<D>& search, std::ostream& tried, Take
       take(found);
     }
     built = blocks.size();
-    while (!queue.empty()) {
-      not_built += queue.top().stage == 0;
-      queue.pop();
-    }
+    not_built = choices.size() - built - std::size_t(skipped);
   }
   tried << "; the spectrum: " << spectrum.found << " of the " << spectrum.count
         << " roots of det T (argument principle) with 0 <= Re sqrt K <= " << spectrum.max_stretch
