@@ -3,6 +3,7 @@
 
 #include <Eigen/SVD>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -50,6 +51,28 @@ struct Quadrature {
 const Quadrature& quadrature() {
   static const Quadrature q;
   return q;
+}
+
+// One eigenpair's column of a linear block's motion (branches.hpp, linear_acceleration_energy):
+// A_l(t) p = x(t) = p cosh(t mu) + w sinh(t mu) / mu with mu^2 = lambda (either root: x is even
+// in mu) and w = (Gb_l p - p cosh(mu)) (sinh(mu) / mu)^-1, so that x(0) = p and x(1) = Gb_l p.
+template <int D>
+struct EigenpairPath {
+  Eigen::Matrix<cplx, D, 1> p, w;
+  cplx mu;
+  Eigen::Matrix<cplx, D, 1> at(double t) const {
+    return p * std::cosh(t * mu) + w * (t * hyperbolic::sinhc(t * mu));
+  }
+};
+
+// The path of (lambda, p), or nothing where sinh(mu) / mu vanishes (no block has it).
+template <int D>
+std::optional<EigenpairPath<D>> eigenpair_path(const Eigen::Matrix<cplx, D, 1>& p, cplx lambda,
+                                               const Eigen::Matrix<double, D, D>& gb) {
+  const cplx mu = std::sqrt(lambda);
+  const cplx s1 = hyperbolic::sinhc(mu);
+  if (s1 == 0.0) return std::nullopt;
+  return EigenpairPath<D>{p, (gb.template cast<cplx>() * p - p * std::cosh(mu)) / s1, mu};
 }
 
 // A choice of arccosh values for a group of slots of the basis (one simple eigenvalue, a
@@ -296,25 +319,19 @@ double linear_acceleration_energy(const Eigen::Matrix<cplx, D, D>& basis,
                                   const Eigen::Matrix<cplx, D, 1>& eigenvalues,
                                   const Eigen::Matrix<double, D, D>& gb, int every) {
   using CMatrix = Eigen::Matrix<cplx, D, D>;
-  // sinh(t mu) / mu (even in mu: either root serves).
-  const auto sinhc = [](double t, cplx mu) { return t * hyperbolic::sinhc(t * mu); };
-  Eigen::Matrix<cplx, D, 1> mu;
-  CMatrix w = gb.template cast<cplx>() * basis;
+  std::array<EigenpairPath<D>, D> path;
   for (int j = 0; j < D; ++j) {
-    mu(j) = std::sqrt(eigenvalues(j));
-    const cplx s1 = sinhc(1.0, mu(j));
-    if (s1 == 0.0) return 0.0;
-    w.col(j) = (w.col(j) - basis.col(j) * std::cosh(mu(j))) / s1;
+    const auto column = eigenpair_path<D>(basis.col(j), eigenvalues(j), gb);
+    if (!column) return 0.0;
+    path[static_cast<std::size_t>(j)] = *column;
   }
   const Quadrature& q = quadrature();
   const auto stride = static_cast<std::size_t>(std::max(every, 1));
   double sum = 0.0;
   for (std::size_t i = stride / 2; i < q.node.size(); i += stride) {
-    const double t = q.node[i];
     CMatrix m;
     for (int j = 0; j < D; ++j)
-      m.col(j) =
-          (basis.col(j) * std::cosh(t * mu(j)) + w.col(j) * sinhc(t, mu(j))) * eigenvalues(j);
+      m.col(j) = path[static_cast<std::size_t>(j)].at(q.node[i]) * eigenvalues(j);
     // A_l K_l is real: the imaginary part is rounding.
     sum += q.weight[i] * (m * basis_inverse).real().squaredNorm();
   }
@@ -324,18 +341,13 @@ double linear_acceleration_energy(const Eigen::Matrix<cplx, D, D>& basis,
 template <int D>
 double eigenpair_acceleration_energy(const Eigen::Matrix<cplx, D, 1>& p, cplx lambda,
                                      const Eigen::Matrix<double, D, D>& gb) {
-  const cplx mu = std::sqrt(lambda);
-  const cplx s1 = hyperbolic::sinhc(mu);
   const double p_norm = p.squaredNorm();
-  if (s1 == 0.0 || p_norm == 0.0) return 0.0;
-  const Eigen::Matrix<cplx, D, 1> w = (gb.template cast<cplx>() * p - p * std::cosh(mu)) / s1;
+  const auto path = eigenpair_path<D>(p, lambda, gb);
+  if (!path || p_norm == 0.0) return 0.0;
   const Quadrature& q = quadrature();
   double sum = 0.0;
-  for (std::size_t i = 0; i < q.node.size(); ++i) {
-    const double t = q.node[i];
-    sum +=
-        q.weight[i] * (p * std::cosh(t * mu) + w * (t * hyperbolic::sinhc(t * mu))).squaredNorm();
-  }
+  for (std::size_t i = 0; i < q.node.size(); ++i)
+    sum += q.weight[i] * path->at(q.node[i]).squaredNorm();
   sum *= std::norm(lambda) / p_norm;
   return std::isfinite(sum) ? sum : 0.0;
 }
