@@ -152,10 +152,11 @@ CLinear<D> adjugate(const CLinear<D>& t) {
 // each at most kSpectrumMaxMove in mu (a move in lambda of 2 |mu| h + h^2), so that a start
 // converges to a root near it rather than jumping across the region. With `deflated` roots r
 // (with multiplicity), on det T / prod (lambda - r) instead, which has only the other roots.
-// The root, or nothing.
+// With `known` roots, nothing as soon as an iterate is within kSpectrumKnownBasin of 1 + |r| of
+// one of them (it is converging to r). The root, or nothing.
 template <int D>
 bool newton(const Linear<D>& m1, const Linear<D>& m2, double tau, cplx* lambda,
-            const std::vector<cplx>& deflated = {}) {
+            const std::vector<cplx>& deflated = {}, const std::vector<cplx>& known = {}) {
   cplx l = *lambda;
   double previous = HUGE_VAL;  // the last step's length
   for (int step = 0;; ++step) {
@@ -179,6 +180,10 @@ bool newton(const Linear<D>& m1, const Linear<D>& m2, double tau, cplx* lambda,
     if (length > most) update *= most / length, length = most;
     l += update;
     const double new_size = std::sqrt(std::norm(l));
+    for (cplx r : known) {
+      const double basin = thresholds::kSpectrumKnownBasin * (1.0 + std::sqrt(std::norm(r)));
+      if (std::norm(l - r) <= basin * basin) return false;
+    }
     if (length <= thresholds::kSpectrumRootTolerance * kEps * (1.0 + new_size)) break;
     // Steps that no longer shrink, already small: Newton's method at the rounding of det T.
     if (length > 0.5 * previous && length <= thresholds::kSpectrumStagnation * (1.0 + new_size))
@@ -259,7 +264,8 @@ KeyTimeSpectrum<D> key_time_spectrum(const Linear<D>& m1, const Linear<D>& m2, d
   std::vector<cplx> deflated;  // the roots found, conjugates included, with multiplicity
   const auto try_start = [&](cplx mu0, bool deflate) {
     cplx l = mu0 * mu0;
-    if (!newton<D>(m1, m2, tau, &l, deflate ? deflated : std::vector<cplx>{})) return;
+    const std::vector<cplx> none;
+    if (!newton<D>(m1, m2, tau, &l, deflate ? deflated : none, deflate ? none : deflated)) return;
     // A real root to rounding is real: polish it in real arithmetic.
     if (std::abs(l.imag()) <= thresholds::kSpectrumRealRoot * (1.0 + std::abs(l))) {
       l = l.real();

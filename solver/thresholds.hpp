@@ -260,6 +260,14 @@ inline constexpr double kSpectrumStagnation = 1e-9;
 // imaginary part is within kSpectrumRealRoot of it is real (det T is real on the real axis).
 inline constexpr double kSpectrumSameRoot = 1e-7;
 inline constexpr double kSpectrumRealRoot = 1e-9;
+// A start on the first level of the grid (key_time_spectrum, no deflation there) is given up
+// once its iterate comes within kSpectrumKnownBasin of 1 + |r| of a root r already found:
+// Newton's method converges quadratically from there, so it would only find r again (~60% of
+// the starts did, at 10-40 evaluations of T each). A new root that close to a known one is left
+// to the deflated starts of the next level, which this does not stop. At 1e-3 the same K bit
+// for bit on 1800 solves and a third fewer evaluations of T in 3D; at 1e-2 the first level
+// missed such roots often enough to cost more than it saved (docs/performance.md).
+inline constexpr double kSpectrumKnownBasin = 1e-3;
 // The stretch searched (Re mu) never exceeds this, whatever the bound from M1 and M2 says:
 // sinh(60) ~ 6e25, the stretch of a pose 1e26 times its size.
 inline constexpr double kSpectrumMaxStretch = 60.0;
