@@ -60,8 +60,9 @@ void horner(const Hom<D>& y, double h, int terms, CoshSinhc<D>* r) {
 // With gamma_k the k-th coefficient (1 / (2k)! for C, 1 / (2k + 1)! for S / h),
 //   L(Y, e_a e_b^T) = sum_{p + q <= n - 1} gamma_{p+q+1} (Y^p e_a)(e_b^T Y^q),
 // a sum of outer products of the powers' columns and rows: with the rows of Y^q side by side
-// (every b) as row q of R, Z = Hankel(gamma) R, L = sum_p (Y^p e_a) Z_p,b. The powers are
-// bounded by |Y|_inf <= 1 and the coefficients positive, so the sums round as Horner's does.
+// (every b) as row q of R, Z = Hankel(gamma) R, and row i of L(Y, e_a e_b^T) for every b side by
+// side is sum_p (Y^p)_ia Z_p: one axpy of a row of n^2 per term, a and i. The powers are bounded
+// by |Y|_inf <= 1 and the coefficients positive, so the sums round as Horner's does.
 template <int D>
 void series_derivatives(const Hom<D>& y, double h, double dy, int terms, CoshSinhc<D>* r) {
   constexpr int n = D + 1;
@@ -96,17 +97,40 @@ void series_derivatives(const Hom<D>& y, double h, double dy, int terms, CoshSin
   r->dc.assign(unknowns, Hom<D>::Zero());
   r->ds.assign(unknowns, Hom<D>::Zero());
   for (int a = 0; a < D; ++a)
-    for (int b = 0; b < n; ++b) {
-      Eigen::Matrix<double, D, n> dc = Eigen::Matrix<double, D, n>::Zero(), ds = dc;
+    for (int i = 0; i < D; ++i) {
+      Rows row_c = Rows::Zero(), row_s = Rows::Zero();  // row i of L(Y, e_a e_b^T), every b
       for (std::size_t p = 0; p < count; ++p) {
-        const Eigen::Matrix<double, D, 1> column = power[p].col(a).template head<D>();
-        dc.noalias() += column * z_c[p].template segment<n>(b * n);
-        ds.noalias() += column * z_s[p].template segment<n>(b * n);
+        row_c += power[p](i, a) * z_c[p];
+        row_s += power[p](i, a) * z_s[p];
       }
-      const auto j = static_cast<std::size_t>(a * n + b);
-      r->dc[j].template topRows<D>() = dc;
-      r->ds[j].template topRows<D>() = ds;
+      for (int b = 0; b < n; ++b) {
+        const auto j = static_cast<std::size_t>(a * n + b);
+        r->dc[j].row(i) = row_c.template segment<n>(b * n);
+        r->ds[j].row(i) = row_s.template segment<n>(b * n);
+      }
     }
+}
+
+// One doubling of a direction's derivatives, dC <- 2 (dC C + C dC), dS <- 2 (dS C + S dC). In
+// the directions of K's last column (`in_column`) dC = [[0, l], [0, 0]] and dS likewise, exactly
+// (series_derivatives: e_D^T Y^q = 0 for q >= 1; f(K)'s linear block depends on K's alone),
+// and with C = [[C_l, c], [0, 1]], S = [[S_l, s], [0, h]] only the column moves, to
+// 2 (l + C_l l) and 2 (l_S + S_l l): a quarter of the directions at a few percent of the cost.
+template <int D>
+void double_derivative(const Hom<D>& c, const Hom<D>& s, bool in_column, Hom<D>* dc, Hom<D>* ds) {
+  if (in_column) {
+    const Eigen::Matrix<double, D + 1, 1> l = dc->col(D);  // (l, 0)
+    dc->template topRightCorner<D, 1>() =
+        2.0 * (l.template head<D>() + c.template topRows<D>() * l);
+    ds->template topRightCorner<D, 1>() =
+        2.0 * (ds->template topRightCorner<D, 1>() + s.template topRows<D>() * l);
+    return;
+  }
+  const Hom<D> old_dc = *dc;
+  dc->template topRows<D>() =
+      2.0 * (old_dc.template topRows<D>() * c + c.template topRows<D>() * old_dc);
+  ds->template topRows<D>() =
+      2.0 * (ds->template topRows<D>() * c + s.template topRows<D>() * old_dc);
 }
 
 // The doublings, with the derivatives by the product rule (the block-triangular identity
@@ -121,13 +145,8 @@ CoshSinhc<D> series(const Hom<D>& k, double t, bool derivatives, double scale) {
   if (derivatives) series_derivatives<D>(y, h, h * h * scale, halved.terms, &r);
   const std::size_t n = r.dc.size();
   for (int m = 0; m < halved.doublings; ++m) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const Hom<D> dc = r.dc[i];
-      r.dc[i].template topRows<D>() =
-          2.0 * (dc.template topRows<D>() * r.c + r.c.template topRows<D>() * dc);
-      r.ds[i].template topRows<D>() =
-          2.0 * (r.ds[i].template topRows<D>() * r.c + r.s.template topRows<D>() * dc);
-    }
+    for (std::size_t i = 0; i < n; ++i)
+      double_derivative<D>(r.c, r.s, i % (D + 1) == D, &r.dc[i], &r.ds[i]);
     r.s = 2.0 * r.s * r.c;
     r.c = 2.0 * r.c * r.c - identity;
   }
