@@ -620,16 +620,17 @@ std::vector<Eigen::MatrixXd> dynamic_poses(const std::vector<Vertices<D>>& poses
 // lies within 1e-12 x scale x conditioning of it. Ceres, started from n! (G1 - I) and never told
 // the solver's answer, reaches the same M wherever G1 is near I (|G1 - I| <= 0.4: the principal
 // branch is the root nearest 0 there); on the general set, every M it reaches meets the poses
-// by the ODE reference, and the count that is the solver's is reported.
+// by the ODE reference, and the count that is the solver's is reported. UAM_ORDER_N_REST_CASES
+// sets the number of each kind (default 30; fewer run the first of the same draws of each).
 template <int D>
 void from_rest_agrees_with_the_references(int n, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g;
   int near_agree = 0, general_converged = 0, general_same = 0;
   double worst_hp = 0.0;
-  constexpr int kCases = 30;
-  for (int i = 0; i < 2 * kCases; ++i) {
-    const bool near = i < kCases;
+  const int cases = testing::sample_count("UAM_ORDER_N_REST_CASES", 30);
+  for (int i = 0; i < 2 * cases; ++i) {
+    const bool near = i % 2 == 0;
     const Vertices<D> p0 = random_pose<D>(rng);
     Vertices<D> p1 = moved<D>(p0, rng);
     if (near) {  // a world map within 0.4 / (D + 1) of the identity in each entry
@@ -671,7 +672,7 @@ void from_rest_agrees_with_the_references(int n, unsigned seed) {
   std::printf(
       "order %d from rest, %dD: MPFR within %.3g of the bar; Ceres from n! (G1 - I): %d/%d near I "
       "the solver's M, %d/%d general converged (%d the solver's)\n",
-      n, D, worst_hp, near_agree, kCases, general_converged, kCases, general_same);
+      n, D, worst_hp, near_agree, cases, general_converged, cases, general_same);
 }
 
 TEST(OrderNReferences, FromRestAgreesWithHighPrecisionAndCeres2D) {
