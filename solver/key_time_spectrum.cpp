@@ -150,13 +150,15 @@ CLinear<D> adjugate(const CLinear<D>& t) {
 
 // Newton's method on det T from lambda: the step -det T / tr(adj(T) T') (Jacobi's formula),
 // each at most kSpectrumMaxMove in mu (a move in lambda of 2 |mu| h + h^2), so that a start
-// converges to a root near it rather than jumping across the region. With `deflated` roots r
-// (with multiplicity), on det T / prod (lambda - r) instead, which has only the other roots.
-// With `known` roots, nothing as soon as an iterate is within kSpectrumKnownBasin of 1 + |r| of
-// one of them (it is converging to r). The root, or nothing.
+// converges to a root near it rather than jumping across the region. With the roots r already
+// `found` (with multiplicity): kDeflate runs on det T / prod (lambda - r) instead, which has only
+// the other roots; kStopNear gives up as soon as an iterate is within kSpectrumKnownBasin of
+// 1 + |r| of one of them (it is converging to r). The root, or nothing.
+enum class FoundRoots { kDeflate, kStopNear };
 template <int D>
 bool newton(const Linear<D>& m1, const Linear<D>& m2, double tau, cplx* lambda,
-            const std::vector<cplx>& deflated = {}, const std::vector<cplx>& known = {}) {
+            const std::vector<cplx>& found = {}, FoundRoots use = FoundRoots::kDeflate) {
+  const bool deflate = use == FoundRoots::kDeflate;
   cplx l = *lambda;
   double previous = HUGE_VAL;  // the last step's length
   for (int step = 0;; ++step) {
@@ -166,7 +168,8 @@ bool newton(const Linear<D>& m1, const Linear<D>& m2, double tau, cplx* lambda,
     const cplx det = (p.t.row(0) * adj.col(0))(0), slope = (adj * p.slope).trace();
     if (det == 0.0) break;
     cplx ratio = slope / det;  // (det T)' / det T
-    for (cplx r : deflated) ratio -= 1.0 / (l - r);
+    if (deflate)
+      for (cplx r : found) ratio -= 1.0 / (l - r);
     if (ratio == 0.0) return false;
     cplx update = -hyperbolic::reciprocal(ratio);
     // |.| as the square root of std::norm, without hypot's guard against overflow: that needs
@@ -180,10 +183,11 @@ bool newton(const Linear<D>& m1, const Linear<D>& m2, double tau, cplx* lambda,
     if (length > most) update *= most / length, length = most;
     l += update;
     const double new_size = std::sqrt(std::norm(l));
-    for (cplx r : known) {
-      const double basin = thresholds::kSpectrumKnownBasin * (1.0 + std::sqrt(std::norm(r)));
-      if (std::norm(l - r) <= basin * basin) return false;
-    }
+    if (!deflate)
+      for (cplx r : found) {
+        const double basin = thresholds::kSpectrumKnownBasin * (1.0 + std::sqrt(std::norm(r)));
+        if (std::norm(l - r) <= basin * basin) return false;
+      }
     if (length <= thresholds::kSpectrumRootTolerance * kEps * (1.0 + new_size)) break;
     // Steps that no longer shrink, already small: Newton's method at the rounding of det T.
     if (length > 0.5 * previous && length <= thresholds::kSpectrumStagnation * (1.0 + new_size))
@@ -261,11 +265,11 @@ KeyTimeSpectrum<D> key_time_spectrum(const Linear<D>& m1, const Linear<D>& m2, d
         return true;
     return false;
   };
-  std::vector<cplx> deflated;  // the roots found, conjugates included, with multiplicity
-  const auto try_start = [&](cplx mu0, bool deflate) {
+  // The roots found, conjugates and those at mu = i pi k included, with multiplicity.
+  std::vector<cplx> found_roots;
+  const auto try_start = [&](cplx mu0, FoundRoots use) {
     cplx l = mu0 * mu0;
-    const std::vector<cplx> none;
-    if (!newton<D>(m1, m2, tau, &l, deflate ? deflated : none, deflate ? none : deflated)) return;
+    if (!newton<D>(m1, m2, tau, &l, found_roots, use)) return;
     // A real root to rounding is real: polish it in real arithmetic.
     if (std::abs(l.imag()) <= thresholds::kSpectrumRealRoot * (1.0 + std::abs(l))) {
       l = l.real();
@@ -286,10 +290,10 @@ KeyTimeSpectrum<D> key_time_spectrum(const Linear<D>& m1, const Linear<D>& m2, d
       p = p.real().template cast<cplx>().normalized();
     }
     out.roots.push_back({l, p});
-    deflated.push_back(l);
-    if (l.imag() != 0.0) deflated.push_back(std::conj(l));
+    found_roots.push_back(l);
+    if (l.imag() != 0.0) found_roots.push_back(std::conj(l));
   };
-  const auto found = [&] { return int(deflated.size()); };
+  const auto found = [&] { return int(found_roots.size()); };
   // The region reaches a little past the bound: a root of every rational tau lies at a multiple
   // of pi (above), and a bound such as 10 pi would put it on the path.
   for (double past : thresholds::kSpectrumPastBound) {
@@ -312,7 +316,7 @@ KeyTimeSpectrum<D> key_time_spectrum(const Linear<D>& m1, const Linear<D>& m2, d
             ? D
             : D - int(lu.rank());
     out.undetermined += nullity;
-    for (int i = 0; i < nullity; ++i) deflated.push_back(l);
+    for (int i = 0; i < nullity; ++i) found_roots.push_back(l);
   }
   // Starts on a grid uniform in u = 4 log(1 + Re mu / 4) and Im mu (denser near the axes, where
   // the turns and the mild stretches are), with a column and a row just off the axes (there
@@ -328,10 +332,12 @@ KeyTimeSpectrum<D> key_time_spectrum(const Linear<D>& m1, const Linear<D>& m2, d
     for (int i = 0; i * h <= u_end + 0.5 * h && !complete(); ++i)
       for (int j = 0; j * h <= max_turn + 0.5 * h && !complete(); ++j) {
         if (level > 0 && i % 2 == 0 && j % 2 == 0) continue;  // started at the level before
-        try_start(cplx(4.0 * std::expm1(i * h / 4.0), j * h), level > 0);
-        if (level == 0 && i == 0) try_start(cplx(thresholds::kSpectrumNearAxis, j * h), false);
+        // The first level stops near the roots it has found; the refinements deflate them.
+        const FoundRoots use = level > 0 ? FoundRoots::kDeflate : FoundRoots::kStopNear;
+        try_start(cplx(4.0 * std::expm1(i * h / 4.0), j * h), use);
+        if (level == 0 && i == 0) try_start(cplx(thresholds::kSpectrumNearAxis, j * h), use);
         if (level == 0 && j == 0)
-          try_start(cplx(4.0 * std::expm1(i * h / 4.0), thresholds::kSpectrumNearAxis), false);
+          try_start(cplx(4.0 * std::expm1(i * h / 4.0), thresholds::kSpectrumNearAxis), use);
       }
   }
   out.found = found();
